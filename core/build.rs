@@ -1,0 +1,38 @@
+//! Generates the output-encoding tables from their f64 definitions, so the tables in the
+//! binary cannot drift from the formulas (host-tests checks every code against f64 as well).
+
+use std::fmt::Write as _;
+use std::{env, fs, path::PathBuf};
+
+/// sRGB decoding (IEC 61966-2-1): encoded value to linear.
+fn srgb_to_linear(e: f64) -> f64 {
+    if e <= 0.04045 {
+        e / 12.92
+    } else {
+        ((e + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+fn gamma22_to_linear(e: f64) -> f64 {
+    e.powf(2.2)
+}
+
+/// For each code k in 1..=255, the smallest linear value (as a Q0.24 key) that rounds to at
+/// least k: ceil(decode((k - 0.5) / 255) · 2^24).
+fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
+    writeln!(out, "pub(crate) static {name}: [u32; 255] = [").unwrap();
+    for k in 1..=255u32 {
+        let t = decode((k as f64 - 0.5) / 255.0) * 16_777_216.0;
+        writeln!(out, "    {},", t.ceil() as u32).unwrap();
+    }
+    writeln!(out, "];").unwrap();
+}
+
+fn main() {
+    let mut out = String::new();
+    thresholds("SRGB_THRESHOLDS", srgb_to_linear, &mut out);
+    thresholds("GAMMA22_THRESHOLDS", gamma22_to_linear, &mut out);
+    let path = PathBuf::from(env::var_os("OUT_DIR").unwrap()).join("encode_tables.rs");
+    fs::write(path, out).unwrap();
+    println!("cargo::rerun-if-changed=build.rs");
+}

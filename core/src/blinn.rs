@@ -1,0 +1,85 @@
+//! The Blinn specular BRDF.
+
+use crate::brdf::exponent;
+use crate::error::{color, Error, Parameter};
+use crate::{powi, Brdf, Rgb, Scalar, Vec3};
+
+/// Blinn specular reflection: `fr = ms · clamp(n . h)^gamma` with
+/// `h = (lx + wr) / |lx + wr|`, the half vector.
+///
+/// Cheaper than Phong's reflection for a fixed viewer and closer to measured highlights.
+/// Costs one inverse square root (for `h`). When `|lx + wr|` is below the backend's
+/// [`Scalar::MIN_DISTANCE`] (light exactly opposite the viewer), `h` is undefined and the
+/// term is 0. As in the course there is no `lx . n` factor.
+///
+/// Accuracy of the power: see [`powi`].
+///
+/// ```
+/// use lightcore::{Blinn, Brdf, Vec3};
+/// let b = Blinn::<f32>::new([1.0; 3], 32).unwrap();
+/// let n = Vec3::new(0.0, 1.0, 0.0);
+/// let lx = Vec3::new(0.6, 0.8, 0.0);
+/// let wr = Vec3::new(-0.6, 0.8, 0.0); // h = n
+/// assert!((b.reflectance(lx, n, wr).g - 1.0).abs() < 1e-5);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Blinn<S> {
+    color: Rgb<S>,
+    exponent: u16,
+}
+
+impl<S: Scalar> Blinn<S> {
+    /// A Blinn BRDF with specular colour `ms` and exponent `gamma`.
+    ///
+    /// Refused: a colour component not finite, negative or too large; `gamma` outside
+    /// 1..=[`MAX_EXPONENT`](crate::MAX_EXPONENT).
+    ///
+    /// ```
+    /// use lightcore::{Blinn, Reason};
+    /// assert_eq!(Blinn::<f32>::new([1.0; 3], 2000).unwrap_err().reason, Reason::ExponentOutOfRange);
+    /// ```
+    pub fn new(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        Ok(Blinn {
+            color: color(ms, Parameter::SpecularColor)?,
+            exponent: exponent(gamma)?,
+        })
+    }
+
+    /// `ms`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Blinn::<f32>::new([0.5; 3], 4).unwrap().color().r, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// `gamma`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Blinn::<f32>::new([0.5; 3], 4).unwrap().exponent(), 4);
+    /// ```
+    pub fn exponent(&self) -> u16 {
+        self.exponent
+    }
+
+    /// The half vector `h = (lx + wr) / |lx + wr|`, or zero when it is undefined.
+    ///
+    /// ```
+    /// use lightcore::{Blinn, Vec3};
+    /// let h = Blinn::<f32>::half_vector(Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// assert!((h.x - 0.5f32.sqrt()).abs() < 1e-6);
+    /// ```
+    pub fn half_vector(lx: Vec3<S>, wr: Vec3<S>) -> Vec3<S> {
+        (lx + wr).normalize_or_zero()
+    }
+}
+
+impl<S: Scalar> Brdf<S> for Blinn<S> {
+    /// `ms · clamp(n . h)^gamma`.
+    fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> Rgb<S> {
+        let c = n.dot(Self::half_vector(lx, wr)).clamp01();
+        self.color.scale(powi(c, self.exponent))
+    }
+}

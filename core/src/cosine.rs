@@ -1,0 +1,109 @@
+//! The cosine light model: a spot whose inner cone is zero and outer cone a hemisphere.
+
+use crate::error::{color, Error, Parameter};
+use crate::spot::{aim_at, position_and_axis};
+use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
+
+/// The "cosine" light: the spot light with `c_in = 1`, `c_out = 0` and `beta = 0`.
+///
+/// `lx = (p − x) / |p − x|`, `L(l, lx) = l · clamp(lx . d)`.
+///
+/// Full on its axis, fading with the cosine of the angle to it, dark behind the light.
+/// Give the `aim` (or a target); the light stores `d = −aim/|aim|`. Points nearer to `p` than
+/// [`Scalar::MIN_DISTANCE`] receive [`Illumination::NONE`].
+///
+/// ```
+/// use lightcore::{CosineLight, LightModel, Vec3};
+/// let c = CosineLight::<f32>::new([0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
+/// assert_eq!(c.illuminate(Vec3::ZERO).intensity.r, 1.0); // on the axis
+/// let side = c.illuminate(Vec3::new(1.0, 0.0, 0.0)).intensity.r; // 45° off the axis
+/// assert!((side - 0.5f32.sqrt()).abs() < 1e-6);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct CosineLight<S> {
+    position: Vec3<S>,
+    axis: Vec3<S>,
+    color: Rgb<S>,
+}
+
+impl<S: Scalar> CosineLight<S> {
+    /// A cosine light at `position` shining in the direction `aim`.
+    ///
+    /// Refused as [`SpotLight::new`](crate::SpotLight::new).
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Vec3};
+    /// let c = CosineLight::<f32>::new([0.0; 3], [0.0, 0.0, 1.0], [1.0; 3]).unwrap();
+    /// assert_eq!(c.axis(), Vec3::new(0.0, 0.0, -1.0));
+    /// ```
+    pub fn new(position: [f32; 3], aim: [f32; 3], color_l: [f32; 3]) -> Result<Self, Error> {
+        let (position, axis) = position_and_axis(position, aim)?;
+        Ok(CosineLight {
+            position,
+            axis,
+            color: color(color_l, Parameter::LightColor)?,
+        })
+    }
+
+    /// A cosine light at `position` aimed at the point `target`.
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Vec3};
+    /// let c = CosineLight::<f32>::aimed_at([0.0, 2.0, 0.0], [0.0; 3], [1.0; 3]).unwrap();
+    /// assert_eq!(c.axis(), Vec3::new(0.0, 1.0, 0.0));
+    /// ```
+    pub fn aimed_at(
+        position: [f32; 3],
+        target: [f32; 3],
+        color_l: [f32; 3],
+    ) -> Result<Self, Error> {
+        Self::new(position, aim_at(position, target)?, color_l)
+    }
+
+    /// `p`.
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Vec3};
+    /// let c = CosineLight::<f32>::new([1.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
+    /// assert_eq!(c.position(), Vec3::new(1.0, 1.0, 1.0));
+    /// ```
+    pub fn position(&self) -> Vec3<S> {
+        self.position
+    }
+
+    /// `d`, the unit axis pointing back toward the light (minus the aim).
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Vec3};
+    /// let c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
+    /// assert_eq!(c.axis(), Vec3::new(0.0, 1.0, 0.0));
+    /// ```
+    pub fn axis(&self) -> Vec3<S> {
+        self.axis
+    }
+
+    /// `l`.
+    ///
+    /// ```
+    /// use lightcore::CosineLight;
+    /// let c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [0.5; 3]).unwrap();
+    /// assert_eq!(c.color().b, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+}
+
+impl<S: Scalar> LightModel<S> for CosineLight<S> {
+    /// `lx = (p − x)/|p − x|`, `L = l · clamp(lx . d)`.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match (self.position - x).normalize_with_inv_length() {
+            Some((direction, _)) => Illumination {
+                direction,
+                intensity: self.color.scale(direction.dot(self.axis).clamp01()),
+            },
+            None => Illumination::NONE,
+        }
+    }
+}

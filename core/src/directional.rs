@@ -1,0 +1,75 @@
+//! The directional light model: a distant source such as the sun.
+
+use crate::error::{color, direction, Error, Parameter};
+use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
+
+/// A directional light: parallel rays of constant colour, everywhere in the scene.
+///
+/// `lx = d`, `L(l, lx) = l`. The direction `d` points from the scene **toward** the light
+/// (toward the sun, not along its rays); it is normalised when the light is built.
+///
+/// ```
+/// use lightcore::{DirectionalLight, LightModel, Vec3};
+/// // The sun high in the sky, slightly to the east: d points up toward it.
+/// let sun = DirectionalLight::<f32>::new([1.0, 4.0, 0.0], [1.0, 1.0, 1.0]).unwrap();
+/// let lit = sun.illuminate(Vec3::new(100.0, 0.0, 7.0));
+/// assert!((lit.direction.y - 4.0 / 17f32.sqrt()).abs() < 1e-6);
+/// assert_eq!(lit.intensity.r, 1.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct DirectionalLight<S> {
+    direction: Vec3<S>,
+    color: Rgb<S>,
+}
+
+impl<S: Scalar> DirectionalLight<S> {
+    /// A directional light whose rays come from `toward_light` (normalised here) with
+    /// colour `l`.
+    ///
+    /// Refused: a direction that is not finite or has zero length; a colour component that
+    /// is not finite, negative, or above [`Scalar::MAX_VALUE`].
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Parameter, Reason};
+    /// let e = DirectionalLight::<f32>::new([0.0; 3], [1.0; 3]).unwrap_err();
+    /// assert_eq!((e.parameter, e.reason), (Parameter::Direction, Reason::ZeroLength));
+    /// ```
+    pub fn new(toward_light: [f32; 3], color_l: [f32; 3]) -> Result<Self, Error> {
+        Ok(DirectionalLight {
+            direction: direction(toward_light, Parameter::Direction)?,
+            color: color(color_l, Parameter::LightColor)?,
+        })
+    }
+
+    /// `d`, the unit direction toward the light.
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Vec3};
+    /// let l = DirectionalLight::<f32>::new([0.0, 0.0, 2.0], [1.0; 3]).unwrap();
+    /// assert_eq!(l.direction(), Vec3::new(0.0, 0.0, 1.0));
+    /// ```
+    pub fn direction(&self) -> Vec3<S> {
+        self.direction
+    }
+
+    /// `l`, the light colour.
+    ///
+    /// ```
+    /// let l = lightcore::DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [0.5; 3]).unwrap();
+    /// assert_eq!(l.color().g, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+}
+
+impl<S: Scalar> LightModel<S> for DirectionalLight<S> {
+    /// `lx = d`, `L = l`, whatever `x`.
+    fn illuminate(&self, _x: Vec3<S>) -> Illumination<S> {
+        Illumination {
+            direction: self.direction,
+            intensity: self.color,
+        }
+    }
+}

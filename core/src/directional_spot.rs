@@ -1,0 +1,133 @@
+//! The spot light model built on the directional light: a cone of parallel rays.
+
+use crate::error::{color, Error, Parameter};
+use crate::spot::{aim_at, position_and_axis};
+use crate::{Cone, Illumination, LightModel, Rgb, Scalar, Vec3};
+
+/// A spot light on a directional light: rays parallel to its axis, confined to a cone
+/// from `p`.
+///
+/// `lx = d`, `L(l, lx) = l · clamp((((p − x) / |p − x|) . d − c_out) / (c_in − c_out))`.
+///
+/// The lecture notes it looks like the point-based [`SpotLight`] without decay when the
+/// outer cone is narrow, and it is cheaper to light with: `lx` is the same for every point.
+/// As with [`SpotLight`], give the `aim` (or a target); the light stores `d = −aim/|aim|`.
+/// Points nearer to `p` than [`Scalar::MIN_DISTANCE`] receive [`Illumination::NONE`].
+///
+/// ```
+/// use lightcore::{Cone, DirectionalSpotLight, LightModel, Vec3};
+/// let cone = Cone::new(0.95, 0.85).unwrap();
+/// let s = DirectionalSpotLight::<f32>::aimed_at([0.0, 4.0, 0.0], [0.0; 3], [1.0; 3], cone).unwrap();
+/// let lit = s.illuminate(Vec3::new(0.5, 0.0, 0.0));
+/// assert_eq!(lit.direction, Vec3::new(0.0, 1.0, 0.0)); // always d
+/// assert_eq!(lit.intensity.r, 1.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct DirectionalSpotLight<S> {
+    position: Vec3<S>,
+    axis: Vec3<S>,
+    color: Rgb<S>,
+    cone: Cone<S>,
+}
+
+impl<S: Scalar> DirectionalSpotLight<S> {
+    /// A directional spot at `position` shining in the direction `aim`.
+    ///
+    /// Refused as [`SpotLight::new`](crate::SpotLight::new).
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
+    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [2.0, 0.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(-1.0, 0.0, 0.0));
+    /// ```
+    pub fn new(
+        position: [f32; 3],
+        aim: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<S>,
+    ) -> Result<Self, Error> {
+        let (position, axis) = position_and_axis(position, aim)?;
+        Ok(DirectionalSpotLight {
+            position,
+            axis,
+            color: color(color_l, Parameter::LightColor)?,
+            cone,
+        })
+    }
+
+    /// A directional spot at `position` aimed at the point `target`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
+    /// let s = DirectionalSpotLight::<f32>::aimed_at([0.0, 0.0, 5.0], [0.0; 3], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(0.0, 0.0, 1.0));
+    /// ```
+    pub fn aimed_at(
+        position: [f32; 3],
+        target: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<S>,
+    ) -> Result<Self, Error> {
+        Self::new(position, aim_at(position, target)?, color_l, cone)
+    }
+
+    /// `p`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
+    /// let s = DirectionalSpotLight::<f32>::new([1.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// assert_eq!(s.position(), Vec3::new(1.0, 1.0, 1.0));
+    /// ```
+    pub fn position(&self) -> Vec3<S> {
+        self.position
+    }
+
+    /// `d`, the unit axis toward the spot (minus the aim); also the light direction `lx`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
+    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(0.0, 1.0, 0.0));
+    /// ```
+    pub fn axis(&self) -> Vec3<S> {
+        self.axis
+    }
+
+    /// `l`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight};
+    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [0.5; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// assert_eq!(s.color().g, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// The cone.
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight};
+    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// assert_eq!(s.cone().inner_cosine(), 0.9);
+    /// ```
+    pub fn cone(&self) -> Cone<S> {
+        self.cone
+    }
+}
+
+impl<S: Scalar> LightModel<S> for DirectionalSpotLight<S> {
+    /// `lx = d`, `L = l · clamp(((p − x)/|p − x|) . d − c_out) / (c_in − c_out))`.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match (self.position - x).normalize_with_inv_length() {
+            Some((toward_spot, _)) => Illumination {
+                direction: self.axis,
+                intensity: self
+                    .color
+                    .scale(self.cone.factor(toward_spot.dot(self.axis))),
+            },
+            None => Illumination::NONE,
+        }
+    }
+}

@@ -1,0 +1,99 @@
+//! Output for real devices: 8-bit colour (linear, sRGB, gamma 2.2) and RGB565.
+//!
+//! Every encoder clamps to [0, 1], then rounds to the nearest code. The transfer curves are
+//! tables of the 255 thresholds between codes (generated from the f64 curves at build time):
+//! encoding is a binary search, eight comparisons, no floats, no `powf`. For fixed-point
+//! input the result is **exactly** `round(255 · encode(v))` of the f64 curve; for `f32`
+//! input, values within 2^-24 of a threshold may land on the lower code.
+
+use crate::{Rgb, Scalar};
+
+include!(concat!(env!("OUT_DIR"), "/encode_tables.rs"));
+
+/// How linear light becomes an 8-bit code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Encoding {
+    /// `round(255 · clamp(v))`: for LED drivers that apply their own curve.
+    Linear,
+    /// The sRGB transfer curve (IEC 61966-2-1): for displays and PNG files.
+    Srgb,
+    /// `round(255 · clamp(v)^(1/2.2))`: the usual gamma correction for LED strips.
+    Gamma22,
+}
+
+impl Encoding {
+    /// The 8-bit code of one linear component.
+    ///
+    /// ```
+    /// use lightcore::{Encoding, Fx, Scalar};
+    /// assert_eq!(Encoding::Linear.encode(0.5f32), 128);
+    /// assert_eq!(Encoding::Srgb.encode(0.5f32), 188);
+    /// assert_eq!(Encoding::Gamma22.encode(Fx::from_f32(0.5)), 186);
+    /// assert_eq!(Encoding::Srgb.encode(7.0f32), 255); // clamped
+    /// ```
+    pub fn encode<S: Scalar>(self, v: S) -> u8 {
+        let key = v.unit_q24();
+        match self {
+            // (key · 255 + 2^23) >> 24 rounds 255 · v to nearest, exactly, in integers.
+            Encoding::Linear => ((key as u64 * 255 + (1 << 23)) >> 24) as u8,
+            Encoding::Srgb => code(&SRGB_THRESHOLDS, key),
+            Encoding::Gamma22 => code(&GAMMA22_THRESHOLDS, key),
+        }
+    }
+}
+
+/// How many thresholds the key reaches: the code.
+fn code(thresholds: &[u32; 255], key: u32) -> u8 {
+    thresholds.partition_point(|&t| t <= key) as u8
+}
+
+/// Reduces an 8-bit code to `bits` bits by rounding: `(c · (2^bits − 1) + 127) / 255`.
+fn reduce(c: u8, bits: u32) -> u16 {
+    let max = (1u16 << bits) - 1;
+    (c as u16 * max + 127) / 255
+}
+
+impl<S: Scalar> Rgb<S> {
+    /// The colour as three 8-bit codes `[r, g, b]`.
+    ///
+    /// ```
+    /// use lightcore::{Encoding, Rgb};
+    /// assert_eq!(Rgb::new(1.0f32, 0.5, -1.0).to_rgb8(Encoding::Linear), [255, 128, 0]);
+    /// ```
+    pub fn to_rgb8(self, encoding: Encoding) -> [u8; 3] {
+        [
+            encoding.encode(self.r),
+            encoding.encode(self.g),
+            encoding.encode(self.b),
+        ]
+    }
+
+    /// The colour as RGB565 (`rrrrrggg gggbbbbb`), the 16-bit format of small TFT displays.
+    ///
+    /// Each component is encoded to 8 bits first, then rounded to 5 or 6 bits as
+    /// `(c · 31 + 127) / 255` (or `· 63`).
+    ///
+    /// ```
+    /// use lightcore::{Encoding, Rgb};
+    /// assert_eq!(Rgb::new(1.0f32, 1.0, 1.0).to_rgb565(Encoding::Srgb), 0xFFFF);
+    /// assert_eq!(Rgb::new(1.0f32, 0.0, 0.0).to_rgb565(Encoding::Srgb), 0xF800);
+    /// ```
+    pub fn to_rgb565(self, encoding: Encoding) -> u16 {
+        let [r, g, b] = self.to_rgb8(encoding);
+        (reduce(r, 5) << 11) | (reduce(g, 6) << 5) | reduce(b, 5)
+    }
+
+    /// The colour as the `rgb` crate's `RGB8`, which `smart-leds` drivers take.
+    ///
+    /// ```
+    /// use lightcore::{Encoding, Rgb};
+    /// let px = Rgb::new(1.0f32, 0.0, 0.0).to_rgb8_pixel(Encoding::Gamma22);
+    /// assert_eq!((px.r, px.g, px.b), (255, 0, 0));
+    /// ```
+    #[cfg(feature = "rgb")]
+    pub fn to_rgb8_pixel(self, encoding: Encoding) -> rgb::RGB8 {
+        let [r, g, b] = self.to_rgb8(encoding);
+        rgb::RGB8::new(r, g, b)
+    }
+}

@@ -1,0 +1,218 @@
+//! [`Error`]: why a light, material or light set was refused.
+
+use crate::scalar::Scalar;
+use core::fmt;
+
+/// A parameter of a light, material or light set that a constructor refused, and why.
+///
+/// Displays as `parameter: reason`, in CONVENTIONS.md's names:
+///
+/// ```
+/// use lightcore::{Cone, Error, Parameter, Reason};
+/// let err: Error = Cone::<f32>::new(0.5, 0.9).unwrap_err();
+/// assert_eq!(err, Error { parameter: Parameter::InnerCosine, reason: Reason::NotAboveOuterCosine });
+/// assert_eq!(
+///     format!("{err}"),
+///     "c_in (cosine of the inner half-angle): must be greater than c_out"
+/// );
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Error {
+    /// The parameter that was refused.
+    pub parameter: Parameter,
+    /// Why it was refused.
+    pub reason: Reason,
+}
+
+/// The parameter named by an [`Error`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum Parameter {
+    /// `d` of a directional light: the direction toward the light.
+    Direction,
+    /// `p`, the position of a positional light.
+    Position,
+    /// The point a spot light is aimed at.
+    Target,
+    /// The direction a spot light emits in (its aim).
+    Aim,
+    /// `l`, the light colour.
+    LightColor,
+    /// `g`, the target distance of the decay.
+    TargetDistance,
+    /// `beta`, the decay exponent.
+    Beta,
+    /// `c_in`, the cosine of the inner half-angle.
+    InnerCosine,
+    /// `c_out`, the cosine of the outer half-angle.
+    OuterCosine,
+    /// `md`, the diffuse colour.
+    DiffuseColor,
+    /// `ms`, the specular colour.
+    SpecularColor,
+    /// `gamma`, the specular exponent.
+    Exponent,
+    /// `Le`, the emitted colour.
+    Emission,
+    /// `ma`, the ambient material colour.
+    AmbientColor,
+    /// `La`, the ambient light colour.
+    AmbientLight,
+    /// The light set itself.
+    LightSet,
+}
+
+/// Why a parameter was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum Reason {
+    /// A component is NaN or infinite.
+    NotFinite,
+    /// A colour component is negative.
+    Negative,
+    /// A direction has (nearly) zero length: below the backend's smallest distance.
+    ZeroLength,
+    /// The value does not fit the backend's domain (see [`Scalar::MAX_VALUE`]).
+    OutOfRange,
+    /// The value must be greater than zero.
+    NotPositive,
+    /// `beta` must be 0, 1 or 2.
+    NotADecayExponent,
+    /// `c_in` must be greater than `c_out`.
+    NotAboveOuterCosine,
+    /// A cosine must lie in [-1, 1].
+    NotACosine,
+    /// `c_in - c_out` is too small for the backend: `1 / (c_in - c_out)` does not fit.
+    ConeTooNarrow,
+    /// The exponent must lie in 1..=[`crate::MAX_EXPONENT`].
+    ExponentOutOfRange,
+    /// The aim target is the light's own position.
+    TargetAtPosition,
+    /// The light set holds as many lights as its capacity.
+    Full,
+}
+
+impl Parameter {
+    /// The parameter's name as CONVENTIONS.md writes it, with a short gloss.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Parameter::Beta.name(), "beta (decay exponent)");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            Parameter::Direction => "d (direction toward the light)",
+            Parameter::Position => "p (light position)",
+            Parameter::Target => "target (point the spot is aimed at)",
+            Parameter::Aim => "aim (direction the spot emits in)",
+            Parameter::LightColor => "l (light colour)",
+            Parameter::TargetDistance => "g (target distance)",
+            Parameter::Beta => "beta (decay exponent)",
+            Parameter::InnerCosine => "c_in (cosine of the inner half-angle)",
+            Parameter::OuterCosine => "c_out (cosine of the outer half-angle)",
+            Parameter::DiffuseColor => "md (diffuse colour)",
+            Parameter::SpecularColor => "ms (specular colour)",
+            Parameter::Exponent => "gamma (specular exponent)",
+            Parameter::Emission => "Le (emitted colour)",
+            Parameter::AmbientColor => "ma (ambient material colour)",
+            Parameter::AmbientLight => "La (ambient light colour)",
+            Parameter::LightSet => "light set",
+        }
+    }
+}
+
+impl Reason {
+    /// What is wrong, as a phrase.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Reason::Negative.describe(), "must not be negative");
+    /// ```
+    pub const fn describe(self) -> &'static str {
+        match self {
+            Reason::NotFinite => "must be finite (got NaN or infinity)",
+            Reason::Negative => "must not be negative",
+            Reason::ZeroLength => "must not have zero length",
+            Reason::OutOfRange => "is out of range for this backend",
+            Reason::NotPositive => "must be greater than zero",
+            Reason::NotADecayExponent => "must be 0, 1 or 2",
+            Reason::NotAboveOuterCosine => "must be greater than c_out",
+            Reason::NotACosine => "must lie in [-1, 1]",
+            Reason::ConeTooNarrow => "c_in - c_out is too small for this backend",
+            Reason::ExponentOutOfRange => "must lie in 1..=1024",
+            Reason::TargetAtPosition => "must differ from the light's position",
+            Reason::Full => "is full",
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.parameter.name(), self.reason.describe())
+    }
+}
+
+impl core::error::Error for Error {}
+
+pub(crate) const fn err(parameter: Parameter, reason: Reason) -> Error {
+    Error { parameter, reason }
+}
+
+/// A finite number within ±`S::MAX_VALUE`, converted.
+pub(crate) fn number<S: Scalar>(v: f32, parameter: Parameter) -> Result<S, Error> {
+    if !v.is_finite() {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    if v.abs() > S::MAX_VALUE {
+        return Err(err(parameter, Reason::OutOfRange));
+    }
+    Ok(S::from_f32(v))
+}
+
+/// A finite point within ±`S::MAX_VALUE` per component.
+pub(crate) fn point<S: Scalar>(v: [f32; 3], parameter: Parameter) -> Result<crate::Vec3<S>, Error> {
+    Ok(crate::Vec3::new(
+        number(v[0], parameter)?,
+        number(v[1], parameter)?,
+        number(v[2], parameter)?,
+    ))
+}
+
+/// A finite direction of non-zero length, normalised in the backend's arithmetic.
+///
+/// It is scaled to a largest component of 1 first (in f32, exact for the comparison), so
+/// that a direction given in any units normalises without overflow or loss in fixed point.
+pub(crate) fn direction<S: Scalar>(
+    v: [f32; 3],
+    parameter: Parameter,
+) -> Result<crate::Vec3<S>, Error> {
+    if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
+    if largest == 0.0 {
+        return Err(err(parameter, Reason::ZeroLength));
+    }
+    let scaled = [v[0] / largest, v[1] / largest, v[2] / largest];
+    crate::Vec3::<S>::from_f32(scaled)
+        .normalize_with_inv_length()
+        .map(|(d, _)| d)
+        .ok_or(err(parameter, Reason::ZeroLength))
+}
+
+/// A colour: finite, non-negative, at most `S::MAX_VALUE` per component.
+pub(crate) fn color<S: Scalar>(c: [f32; 3], parameter: Parameter) -> Result<crate::Rgb<S>, Error> {
+    for v in c {
+        if !v.is_finite() {
+            return Err(err(parameter, Reason::NotFinite));
+        }
+        if v < 0.0 {
+            return Err(err(parameter, Reason::Negative));
+        }
+        if v > S::MAX_VALUE {
+            return Err(err(parameter, Reason::OutOfRange));
+        }
+    }
+    Ok(crate::Rgb::from_f32(c))
+}

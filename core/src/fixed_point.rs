@@ -1,0 +1,253 @@
+//! The fixed-point backend: [`Fx`], a saturating Q12.20 number on [`fixed::types::I12F20`].
+//!
+//! For cores without an FPU or a divider (Cortex-M0+, RISC-V `imc`). Every operation is
+//! integer arithmetic, so the same inputs give the same bits on every target. Nothing wraps:
+//! sums and products saturate at the ends of the range.
+//!
+//! # Why Q12.20
+//! One format serves positions, colours and unit vectors alike, so each formula is written
+//! once. Twenty fractional bits keep a cosine within a few 2^-20 of the truth, which a
+//! specular exponent of 256 amplifies to about 2^-12: well inside the 2^-9 bound. Twelve
+//! integer bits leave room for HDR colours and scenes a few thousand units across.
+//!
+//! # Domain
+//! | quantity | supported range |
+//! | --- | --- |
+//! | representable values | −2048 to 2048 − 2^-20, step 2^-20 (≈ 9.5e-7) |
+//! | coordinates | \|component\| ≤ 1024, so that every difference p − x is exact |
+//! | distance \|p − x\| | 2^-11 (≈ 0.00049) to 3547; closer points receive nothing |
+//! | colours, target distance g | 0 to 2047 (constructors refuse more) |
+//! | shaded colour | 0 to 2048 − 2^-20, saturated above |
+//!
+//! The squared distance is computed in 64-bit integers (it would overflow Q12.20 beyond a
+//! distance of 45), so it never wraps, whatever the input.
+
+use crate::scalar::Scalar;
+use core::ops::{Add, Mul, Neg, Sub};
+use fixed::types::I12F20;
+
+/// A saturating Q12.20 fixed-point number: 12 integer bits (with sign), 20 fractional bits.
+///
+/// `+`, `-`, `*` and unary `-` saturate at [`Fx::MIN`] and [`Fx::MAX`] instead of wrapping or
+/// panicking. The value is `bits / 2^20`.
+///
+/// ```
+/// use lightcore::{Fx, Scalar};
+/// let a = Fx::from_f32(1.5);
+/// assert_eq!((a * a).to_f32(), 2.25);
+/// assert_eq!(Fx::MAX + Fx::ONE, Fx::MAX); // saturates, never wraps
+/// assert_eq!(Fx::from_f32(f32::NAN), Fx::ZERO);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Fx(pub I12F20);
+
+impl Fx {
+    /// The largest value, 2048 − 2^-20.
+    pub const MAX: Fx = Fx(I12F20::MAX);
+    /// The smallest value, −2048.
+    pub const MIN: Fx = Fx(I12F20::MIN);
+    /// The number of fractional bits, 20.
+    pub const FRAC_BITS: u32 = 20;
+
+    /// The value with the given raw bits: `bits / 2^20`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Fx::from_bits(1 << 20), lightcore::Fx::from_f32(1.0));
+    /// # use lightcore::Scalar;
+    /// ```
+    pub const fn from_bits(bits: i32) -> Fx {
+        Fx(I12F20::from_bits(bits))
+    }
+
+    /// The raw bits: `value · 2^20`.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(Fx::from_f32(0.5).to_bits(), 1 << 19);
+    /// ```
+    pub const fn to_bits(self) -> i32 {
+        self.0.to_bits()
+    }
+
+    /// The exact value as `f64` (every Q12.20 number is an `f64`).
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(Fx::from_bits(1).to_f64(), 1.0 / 1048576.0);
+    /// ```
+    pub fn to_f64(self) -> f64 {
+        self.0.to_num::<f64>()
+    }
+}
+
+impl Add for Fx {
+    type Output = Fx;
+    fn add(self, rhs: Fx) -> Fx {
+        Fx(self.0.saturating_add(rhs.0))
+    }
+}
+
+impl Sub for Fx {
+    type Output = Fx;
+    fn sub(self, rhs: Fx) -> Fx {
+        Fx(self.0.saturating_sub(rhs.0))
+    }
+}
+
+impl Mul for Fx {
+    type Output = Fx;
+    /// Rounded down to the 2^-20 grid, saturated at the ends of the range.
+    fn mul(self, rhs: Fx) -> Fx {
+        Fx(self.0.saturating_mul(rhs.0))
+    }
+}
+
+impl Neg for Fx {
+    type Output = Fx;
+    fn neg(self) -> Fx {
+        Fx(self.0.saturating_neg())
+    }
+}
+
+/// Seeds for `1/sqrt(m)`, m in [1, 4), indexed by the top six bits of m in Q2.62 (16..=63),
+/// each the value at the middle of its interval in Q1.15: at most 1.6% off.
+const INV_SQRT_SEED: [u16; 48] = inv_sqrt_seeds();
+
+const fn inv_sqrt_seeds() -> [u16; 48] {
+    // 1/sqrt(m) at m = (i + 16.5) / 16, by Newton's method in f64: const fn has no sqrt.
+    let mut table = [0u16; 48];
+    let mut i = 0;
+    while i < 48 {
+        let m = (i as f64 + 16.5) / 16.0;
+        let mut y = 1.0 / m; // below 1/sqrt(m) for m > 1, so Newton converges from below
+        let mut k = 0;
+        while k < 40 {
+            y = y * (1.5 - 0.5 * m * y * y);
+            k += 1;
+        }
+        table[i] = (y * 32768.0 + 0.5) as u16;
+        i += 1;
+    }
+    table
+}
+
+/// `2^39 / sqrt(a)`: for `a` a squared length in Q26.38, its inverse length in Q12.20.
+/// Requires `a > 2^16` (a length above 2^-11), so the result is below 2^31.
+fn inv_sqrt_q38(a: u64) -> i32 {
+    // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
+    let k = a.leading_zeros() / 2;
+    let a_norm = a << (2 * k);
+    let index = ((a_norm >> 58) as usize).saturating_sub(16);
+    let seed = match INV_SQRT_SEED.get(index) {
+        Some(&s) => s as u64,
+        None => return i32::MAX,
+    };
+    let m = a_norm >> 32; // Q2.30
+    let mut y = seed << 15; // Q2.30
+                            // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
+    let mut step = 0;
+    while step < 2 {
+        let y2 = (y * y) >> 30;
+        let my2 = (m * y2) >> 30;
+        y = (y * (3u64 << 30).saturating_sub(my2)) >> 31;
+        step += 1;
+    }
+    // Result = y · 2^(k − 22) in Q12.20, rounded to nearest when shifting right.
+    let r = if k >= 22 {
+        y << (k - 22)
+    } else {
+        let s = 22 - k;
+        (y + (1 << (s - 1))) >> s
+    };
+    if r > i32::MAX as u64 {
+        i32::MAX
+    } else {
+        r as i32
+    }
+}
+
+impl Scalar for Fx {
+    const ZERO: Self = Fx(I12F20::ZERO);
+    const ONE: Self = Fx(I12F20::ONE);
+    const MAX_VALUE: f32 = 2047.0;
+    const MIN_DISTANCE: f32 = 1.0 / 2048.0;
+
+    fn from_f32(value: f32) -> Self {
+        // `as` casts saturate and map NaN to 0, so this cannot panic (unlike
+        // `fixed`'s `saturating_from_num(f32)`, which keeps a NaN panic path).
+        let scaled = value * 1_048_576.0; // exact: a power of two
+        let whole = scaled as i64; // truncated toward zero
+        let rest = scaled - whole as f32;
+        let rounded = if rest >= 0.5 {
+            whole.saturating_add(1)
+        } else if rest <= -0.5 {
+            whole.saturating_sub(1)
+        } else {
+            whole
+        };
+        let bits = rounded.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+        Fx::from_bits(bits)
+    }
+
+    fn to_f32(self) -> f32 {
+        self.0.to_num::<f32>()
+    }
+
+    fn clamp01(self) -> Self {
+        Fx(self.0.clamp(I12F20::ZERO, I12F20::ONE))
+    }
+
+    fn max0(self) -> Self {
+        Fx(self.0.max(I12F20::ZERO))
+    }
+
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
+        // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
+        // add without overflow, whatever the inputs.
+        let sq = |v: Fx| ((v.to_bits() as i64 * v.to_bits() as i64) as u64) >> 2;
+        let a = sq(x) + sq(y) + sq(z);
+        // |v| > 2^-11  ⟺  a > 2^-22 · 2^38 = 2^16.
+        if a <= 1 << 16 {
+            return None;
+        }
+        Some(Fx::from_bits(inv_sqrt_q38(a)))
+    }
+
+    fn recip(self) -> Option<Self> {
+        I12F20::ONE.checked_div(self.0).map(Fx)
+    }
+
+    fn unit_q24(self) -> u32 {
+        (self.clamp01().to_bits() as u32) << 4
+    }
+
+    fn sanitize(self) -> Self {
+        self.max0()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inv_sqrt_is_accurate_over_the_range() {
+        let mut a: u64 = (1 << 16) + 1;
+        let mut worst = 0f64;
+        while a < u64::MAX / 3 {
+            let exact = (2f64.powi(39) / (a as f64).sqrt()).round();
+            let got = inv_sqrt_q38(a) as f64;
+            let rel = (got - exact).abs() / exact;
+            if exact > 1e7 {
+                worst = worst.max(rel);
+            }
+            assert!(
+                (got - exact).abs() <= 1.0 + exact * 2f64.powi(-21),
+                "a={a} got={got} exact={exact}"
+            );
+            a = a + a / 7919 + 1;
+        }
+        std::println!("worst relative error: {worst:e} (2^{:.1})", worst.log2());
+    }
+}

@@ -1,0 +1,101 @@
+//! The `f32` backend.
+//!
+//! Plain IEEE single precision, for cores with an FPU (Cortex-M4F, desktop, wasm). On a core
+//! without one (Cortex-M0+) it runs in soft float; the fixed-point backend is the one to use there.
+//!
+//! Square roots: stable `core` has no `f32::sqrt`, and libm's `sqrtf` is software even on a
+//! Cortex-M4F, so the inverse square root starts from micromath's bit-trick estimate (about
+//! 3.5% off) and refines it with two Newton steps and a residual correction. micromath is called through its `F32`
+//! wrapper, never through a `sqrt` method, so a std host runs exactly the maths the MCU runs.
+//!
+//! Domain: colours, target distances and material colours up to 2^20; distances from 2^-20
+//! up to about 1.8e19 (where the squared length overflows). Within it no intermediate
+//! overflows; beyond it the result is saturated by [`Scalar::sanitize`].
+
+use crate::scalar::Scalar;
+
+/// `1/sqrt(x)` for finite `x > 0`: micromath's estimate (within 3.5%), two Newton steps
+/// `y ← y (1.5 − 0.5 x y²)` (to about 5e-6), then one correction `y ← y + y (1 − x y²) / 2`
+/// computed from the small residual, which lands within 1.25 ulp of the true value and on the
+/// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
+/// 2.8e5 values from 1e-6 to 1e6.
+fn inv_sqrt(x: f32) -> f32 {
+    let mut y = micromath::F32(x).invsqrt().0;
+    let half = 0.5 * x;
+    y = y * (1.5 - half * y * y);
+    y = y * (1.5 - half * y * y);
+    let residual = 1.0 - x * y * y;
+    y + 0.5 * y * residual
+}
+
+impl Scalar for f32 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    const MAX_VALUE: f32 = 1_048_576.0;
+    const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
+
+    fn from_f32(value: f32) -> Self {
+        value
+    }
+
+    fn to_f32(self) -> f32 {
+        self
+    }
+
+    fn clamp01(self) -> Self {
+        // Written so that NaN fails both comparisons and lands on 0.
+        if self > 0.0 {
+            if self < 1.0 {
+                self
+            } else {
+                1.0
+            }
+        } else {
+            0.0
+        }
+    }
+
+    fn max0(self) -> Self {
+        if self > 0.0 {
+            self
+        } else {
+            0.0
+        }
+    }
+
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
+        let d2 = x * x + y * y + z * z;
+        let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
+        // `!(..)` so that NaN is refused too.
+        if !(d2 >= min && d2 <= f32::MAX) {
+            return None;
+        }
+        Some(inv_sqrt(d2))
+    }
+
+    fn recip(self) -> Option<Self> {
+        let r = 1.0 / self;
+        if r.is_finite() {
+            Some(r)
+        } else {
+            None
+        }
+    }
+
+    fn unit_q24(self) -> u32 {
+        // Scaling by a power of two is exact; `as` saturates and maps NaN to 0.
+        (self.clamp01() * 16_777_216.0) as u32
+    }
+
+    fn sanitize(self) -> Self {
+        if self > 0.0 {
+            if self <= f32::MAX {
+                self
+            } else {
+                f32::MAX
+            }
+        } else {
+            0.0
+        }
+    }
+}

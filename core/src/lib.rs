@@ -1,0 +1,129 @@
+//! # lightcore
+//!
+//! The classic real-time light models and BRDFs, summed over a set of lights as in the
+//! scan-line form of the rendering equation,
+//!
+//! ```text
+//! L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)
+//! ```
+//!
+//! in `f32` and in fixed point, with no allocation and no panics, for microcontrollers,
+//! WebAssembly and the host alike.
+//!
+//! | light model (file) | `lx` | `L(l, lx)` |
+//! | --- | --- | --- |
+//! | [`DirectionalLight`] (`directional.rs`) | `d` | `l` |
+//! | [`PointLight`] (`point.rs`) | `(p − x)/\|p − x\|` | `l · (g/\|p − x\|)^beta` |
+//! | [`SpotLight`] (`spot.rs`) | `(p − x)/\|p − x\|` | `l · (g/\|p − x\|)^beta · clamp((lx . d − c_out)/(c_in − c_out))` |
+//! | [`DirectionalSpotLight`] (`directional_spot.rs`) | `d` | `l · clamp(((p − x)/\|p − x\| . d − c_out)/(c_in − c_out))` |
+//! | [`CosineLight`] (`cosine.rs`) | `(p − x)/\|p − x\|` | `l · clamp(lx . d)` |
+//!
+//! | BRDF (file) | `fr` |
+//! | --- | --- |
+//! | [`Lambert`] (`lambert.rs`) | `md · clamp(lx . n)` |
+//! | [`Phong`] (`phong.rs`) | `ms · clamp(wr . r)^gamma`, `r = 2 (lx . n) n − lx` |
+//! | [`Blinn`] (`blinn.rs`) | `ms · clamp(n . h)^gamma`, `h = (lx + wr)/\|lx + wr\|` |
+//!
+//! Every light direction points **toward** the light; spot lights take the direction they
+//! shine in (or a target) and store the axis the formula needs.
+//!
+//! ```
+//! use lightcore::{Cone, Decay, Encoding, Fx, LightSet, Material, PointLight, SpotLight, SurfacePoint, Vec3};
+//!
+//! fn scene<S: lightcore::Scalar>() -> Result<(LightSet<S, 4>, Material<S>), lightcore::Error> {
+//!     let mut lights = LightSet::new();
+//!     lights.push(PointLight::new([0.0, 3.0, 1.0], [2.0, 2.0, 2.0], Decay::inverse_squared(2.0)?)?)?;
+//!     lights.push(SpotLight::aimed_at([2.0, 4.0, 0.0], [0.0; 3], [1.0, 0.8, 0.5],
+//!         Cone::new(0.95, 0.85)?, Decay::CONSTANT)?)?;
+//!     let material = Material::lambert([0.6, 0.6, 0.6])?.with_blinn([0.4; 3], 32)?;
+//!     Ok((lights, material))
+//! }
+//!
+//! // The same scene in both backends.
+//! let (lights, material) = scene::<f32>().unwrap();
+//! let c = lights.shade(&material, &SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 0.6, 0.8]));
+//!
+//! let (lights_fx, material_fx) = scene::<Fx>().unwrap();
+//! let c_fx = lights_fx.shade(&material_fx, &SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 0.6, 0.8]));
+//!
+//! assert!((c.r - c_fx.r.to_f64() as f32).abs() < 1.0 / 512.0);
+//! assert_eq!(c.to_rgb8(Encoding::Srgb), c_fx.to_rgb8(Encoding::Srgb));
+//! ```
+//!
+//! ## Backends
+//! Each formula is written once, generic over [`Scalar`]:
+//! - `f32` ([`float`]): for cores with an FPU, the host and wasm.
+//! - [`Fx`] ([`fixed_point`]): saturating Q12.20 for cores without an FPU or divider; the same
+//!   bits on every target. Its domain (coordinates, distances, colours) is in [`fixed_point`].
+//!
+//! What does not depend on the shaded point is computed when a light is built (unit
+//! directions, `1/(c_in − c_out)`), so the per-point work is one inverse square root per
+//! positional light (plus one for Blinn's half vector) and no division.
+//!
+//! ## Accuracy
+//! Measured against the f64 formulas by `lightcore-host-tests`, which asserts:
+//! - `f32`: within 1e-5 of f64 (absolute for values up to 1, relative above), for cones with
+//!   `c_in − c_out ≥ 0.1` and exponents up to 64; see README for the measured figures and the
+//!   wider cases.
+//! - `Fx`: within 2^-9 (absolute up to 1, relative above) for `c_in − c_out ≥ 0.01` and
+//!   exponents up to 256;
+//! - encoded to 8 bits, `Fx` equals the f64 result in at least 99% of cases and is never more
+//!   than one code away.
+//!
+//! ## Errors and edges
+//! Constructors refuse bad parameters with an [`Error`] that names the [`Parameter`] and the
+//! [`Reason`]. Shading accepts anything and returns a finite, non-negative colour
+//! ([`shade_with`] lists the edge cases).
+//!
+//! ## Features
+//! - `defmt`: `defmt::Format` on every public type.
+//! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
+//! - `rgb`: [`Rgb::to_rgb8_pixel`], giving the `rgb` crate's `RGB8` that `smart-leds` takes.
+#![cfg_attr(not(test), no_std)]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod blinn;
+mod brdf;
+mod color;
+mod cone;
+mod cosine;
+mod decay;
+mod directional;
+mod directional_spot;
+mod encode;
+mod error;
+pub mod fixed_point;
+pub mod float;
+mod lambert;
+mod light;
+mod light_model;
+mod material;
+mod phong;
+mod point;
+mod scalar;
+mod shade;
+mod spot;
+mod vec3;
+
+pub use blinn::Blinn;
+pub use brdf::{Brdf, MAX_EXPONENT};
+pub use color::Rgb;
+pub use cone::Cone;
+pub use cosine::CosineLight;
+pub use decay::Decay;
+pub use directional::DirectionalLight;
+pub use directional_spot::DirectionalSpotLight;
+pub use encode::Encoding;
+pub use error::{Error, Parameter, Reason};
+pub use fixed_point::Fx;
+pub use lambert::Lambert;
+pub use light::{Light, LightSet};
+pub use light_model::{Illumination, LightModel};
+pub use material::{Material, Specular};
+pub use phong::Phong;
+pub use point::PointLight;
+pub use scalar::{powi, Scalar};
+pub use shade::{shade_with, SurfacePoint};
+pub use spot::SpotLight;
+pub use vec3::Vec3;

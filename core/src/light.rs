@@ -1,0 +1,194 @@
+//! [`Light`], any of the five light models, and [`LightSet`], the scene's lights.
+
+use crate::error::{color, err, Error, Parameter, Reason};
+use crate::{
+    shade_with, CosineLight, DirectionalLight, DirectionalSpotLight, Illumination, LightModel,
+    Material, PointLight, Rgb, Scalar, SpotLight, SurfacePoint, Vec3,
+};
+
+/// One light of any of the five models.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Light<S> {
+    /// [`DirectionalLight`].
+    Directional(DirectionalLight<S>),
+    /// [`PointLight`].
+    Point(PointLight<S>),
+    /// [`SpotLight`], on a point light.
+    Spot(SpotLight<S>),
+    /// [`DirectionalSpotLight`], on a directional light.
+    DirectionalSpot(DirectionalSpotLight<S>),
+    /// [`CosineLight`].
+    Cosine(CosineLight<S>),
+}
+
+impl<S: Scalar> LightModel<S> for Light<S> {
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match self {
+            Light::Directional(l) => l.illuminate(x),
+            Light::Point(l) => l.illuminate(x),
+            Light::Spot(l) => l.illuminate(x),
+            Light::DirectionalSpot(l) => l.illuminate(x),
+            Light::Cosine(l) => l.illuminate(x),
+        }
+    }
+}
+
+macro_rules! light_from {
+    ($($variant:ident($model:ident)),*) => {$(
+        impl<S> From<$model<S>> for Light<S> {
+            fn from(l: $model<S>) -> Self {
+                Light::$variant(l)
+            }
+        }
+    )*};
+}
+light_from!(
+    Directional(DirectionalLight),
+    Point(PointLight),
+    Spot(SpotLight),
+    DirectionalSpot(DirectionalSpotLight),
+    Cosine(CosineLight)
+);
+
+/// The lights of a scene, at most `N` of them, and the ambient light colour `La`.
+///
+/// Fixed capacity on [`heapless::Vec`]: no allocation. Shading sums over the lights in the
+/// order they were pushed.
+///
+/// ```
+/// use lightcore::{DirectionalLight, LightSet, Material, SurfacePoint, Vec3};
+/// let mut lights = LightSet::<f32, 4>::new();
+/// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()).unwrap();
+/// let chalk = Material::lambert([0.5; 3]).unwrap();
+/// let up = Vec3::new(0.0, 1.0, 0.0);
+/// let c = lights.shade(&chalk, &SurfacePoint::new(Vec3::ZERO, up, up));
+/// assert_eq!(c.r, 0.5);
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct LightSet<S, const N: usize> {
+    lights: heapless::Vec<Light<S>, N>,
+    ambient: Rgb<S>,
+}
+
+impl<S: Scalar, const N: usize> LightSet<S, N> {
+    /// An empty light set with black ambient light.
+    ///
+    /// ```
+    /// assert!(lightcore::LightSet::<f32, 8>::new().is_empty());
+    /// ```
+    pub fn new() -> Self {
+        LightSet {
+            lights: heapless::Vec::new(),
+            ambient: Rgb::BLACK,
+        }
+    }
+
+    /// Sets the ambient light colour `La` (multiplied by each material's `ma`).
+    ///
+    /// Refused: a component not finite, negative or above [`Scalar::MAX_VALUE`].
+    ///
+    /// ```
+    /// let mut set = lightcore::LightSet::<f32, 1>::new();
+    /// set.set_ambient([0.1; 3]).unwrap();
+    /// assert_eq!(set.ambient().r, 0.1);
+    /// ```
+    pub fn set_ambient(&mut self, la: [f32; 3]) -> Result<(), Error> {
+        self.ambient = color(la, Parameter::AmbientLight)?;
+        Ok(())
+    }
+
+    /// `La`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::LightSet::<f32, 1>::new().ambient().g, 0.0);
+    /// ```
+    pub fn ambient(&self) -> Rgb<S> {
+        self.ambient
+    }
+
+    /// Adds a light. Refused with [`Reason::Full`] when the set holds `N` lights already;
+    /// the set is then unchanged.
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, LightSet, Reason};
+    /// let sun = DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap();
+    /// let mut set = LightSet::<f32, 1>::new();
+    /// set.push(sun).unwrap();
+    /// assert_eq!(set.push(sun).unwrap_err().reason, Reason::Full);
+    /// assert_eq!(set.len(), 1);
+    /// ```
+    pub fn push(&mut self, light: impl Into<Light<S>>) -> Result<(), Error> {
+        self.lights
+            .push(light.into())
+            .map_err(|_| err(Parameter::LightSet, Reason::Full))
+    }
+
+    /// Removes every light; the ambient colour stays.
+    ///
+    /// ```
+    /// let mut set = lightcore::LightSet::<f32, 2>::new();
+    /// set.clear();
+    /// assert!(set.is_empty());
+    /// ```
+    pub fn clear(&mut self) {
+        self.lights.clear();
+    }
+
+    /// The lights, in the order pushed.
+    ///
+    /// ```
+    /// assert!(lightcore::LightSet::<f32, 2>::new().lights().is_empty());
+    /// ```
+    pub fn lights(&self) -> &[Light<S>] {
+        &self.lights
+    }
+
+    /// Mutable access to the lights, to move or recolour them between frames.
+    ///
+    /// ```
+    /// let mut set = lightcore::LightSet::<f32, 2>::new();
+    /// assert!(set.lights_mut().is_empty());
+    /// ```
+    pub fn lights_mut(&mut self) -> &mut [Light<S>] {
+        &mut self.lights
+    }
+
+    /// How many lights the set holds.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::LightSet::<f32, 2>::new().len(), 0);
+    /// ```
+    pub fn len(&self) -> usize {
+        self.lights.len()
+    }
+
+    /// Whether the set holds no light.
+    ///
+    /// ```
+    /// assert!(lightcore::LightSet::<f32, 2>::new().is_empty());
+    /// ```
+    pub fn is_empty(&self) -> bool {
+        self.lights.is_empty()
+    }
+
+    /// The rendering equation at one point:
+    /// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
+    ///
+    /// Accepts any input and returns a finite, non-negative colour; see
+    /// [`shade_with`](crate::shade_with).
+    ///
+    /// ```
+    /// use lightcore::{Decay, LightSet, Material, PointLight, SurfacePoint, Vec3};
+    /// let mut lights = LightSet::<f32, 2>::new();
+    /// lights.set_ambient([0.1; 3]).unwrap();
+    /// lights.push(PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap()).unwrap();
+    /// let m = Material::lambert([0.5; 3]).unwrap().with_ambient([1.0; 3]).unwrap();
+    /// let up = Vec3::new(0.0, 1.0, 0.0);
+    /// let c = lights.shade(&m, &SurfacePoint::new(Vec3::ZERO, up, up));
+    /// assert!((c.r - 0.6).abs() < 1e-6); // 0.1 · 1 + 4 · (1/2)^2 · 0.5
+    /// ```
+    pub fn shade(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+        shade_with(&self.lights, self.ambient, material, point)
+    }
+}

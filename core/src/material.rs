@@ -1,0 +1,169 @@
+//! [`Material`]: a diffuse and a specular BRDF, emission and an ambient colour.
+
+use crate::error::{color, Error, Parameter};
+use crate::{Blinn, Brdf, Lambert, Phong, Rgb, Scalar, Vec3};
+
+/// The specular part of a [`Material`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Specular<S> {
+    /// No specular reflection.
+    None,
+    /// [`Phong`] specular.
+    Phong(Phong<S>),
+    /// [`Blinn`] specular.
+    Blinn(Blinn<S>),
+}
+
+/// A surface's material: `fr = f_diffuse + f_specular`, plus the emitted colour `Le` and the
+/// ambient colour `ma` of the rendering equation.
+///
+/// ```
+/// use lightcore::{Brdf, Material, Vec3};
+/// let plastic = Material::<f32>::lambert([0.8, 0.1, 0.1]).unwrap()
+///     .with_blinn([0.5; 3], 32).unwrap()
+///     .with_ambient([0.8, 0.1, 0.1]).unwrap();
+/// let up = Vec3::new(0.0, 1.0, 0.0);
+/// let fr = plastic.reflectance(up, up, up);
+/// assert!((fr.r - 1.3).abs() < 1e-6); // 0.8 · 1 + 0.5 · 1^32
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Material<S> {
+    diffuse: Option<Lambert<S>>,
+    specular: Specular<S>,
+    emission: Rgb<S>,
+    ambient: Rgb<S>,
+}
+
+impl<S: Scalar> Material<S> {
+    /// A material from its parts, black emission and black ambient colour.
+    ///
+    /// ```
+    /// use lightcore::{Lambert, Material, Phong, Specular};
+    /// let m = Material::<f32>::new(Some(Lambert::new([0.5; 3]).unwrap()), Specular::Phong(Phong::new([1.0; 3], 16).unwrap()));
+    /// assert!(m.diffuse().is_some());
+    /// ```
+    pub fn new(diffuse: Option<Lambert<S>>, specular: Specular<S>) -> Self {
+        Material {
+            diffuse,
+            specular,
+            emission: Rgb::BLACK,
+            ambient: Rgb::BLACK,
+        }
+    }
+
+    /// A Lambert material of diffuse colour `md`, with no specular part.
+    ///
+    /// ```
+    /// assert!(lightcore::Material::<f32>::lambert([2.0, 0.0, 0.0]).is_ok());
+    /// ```
+    pub fn lambert(md: [f32; 3]) -> Result<Self, Error> {
+        Ok(Self::new(Some(Lambert::new(md)?), Specular::None))
+    }
+
+    /// This material with a [`Phong`] specular part (`ms`, `gamma`), replacing any other.
+    ///
+    /// ```
+    /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().with_phong([1.0; 3], 8).unwrap();
+    /// assert!(matches!(m.specular(), lightcore::Specular::Phong(_)));
+    /// ```
+    pub fn with_phong(self, ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        Ok(Material {
+            specular: Specular::Phong(Phong::new(ms, gamma)?),
+            ..self
+        })
+    }
+
+    /// This material with a [`Blinn`] specular part (`ms`, `gamma`), replacing any other.
+    ///
+    /// ```
+    /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().with_blinn([1.0; 3], 8).unwrap();
+    /// assert!(matches!(m.specular(), lightcore::Specular::Blinn(_)));
+    /// ```
+    pub fn with_blinn(self, ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        Ok(Material {
+            specular: Specular::Blinn(Blinn::new(ms, gamma)?),
+            ..self
+        })
+    }
+
+    /// This material emitting `Le` (added to every shaded point, whatever the lights).
+    ///
+    /// ```
+    /// let m = lightcore::Material::<f32>::lambert([0.0; 3]).unwrap().with_emission([0.0, 1.0, 0.0]).unwrap();
+    /// assert_eq!(m.emission().g, 1.0);
+    /// ```
+    pub fn with_emission(self, le: [f32; 3]) -> Result<Self, Error> {
+        Ok(Material {
+            emission: color(le, Parameter::Emission)?,
+            ..self
+        })
+    }
+
+    /// This material with ambient colour `ma` (multiplied by the light set's ambient `La`).
+    ///
+    /// ```
+    /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().with_ambient([0.5; 3]).unwrap();
+    /// assert_eq!(m.ambient().r, 0.5);
+    /// ```
+    pub fn with_ambient(self, ma: [f32; 3]) -> Result<Self, Error> {
+        Ok(Material {
+            ambient: color(ma, Parameter::AmbientColor)?,
+            ..self
+        })
+    }
+
+    /// The diffuse part.
+    ///
+    /// ```
+    /// assert!(lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().diffuse().is_some());
+    /// ```
+    pub fn diffuse(&self) -> Option<Lambert<S>> {
+        self.diffuse
+    }
+
+    /// The specular part.
+    ///
+    /// ```
+    /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap();
+    /// assert_eq!(m.specular(), lightcore::Specular::None);
+    /// ```
+    pub fn specular(&self) -> Specular<S> {
+        self.specular
+    }
+
+    /// `Le`, the emitted colour.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().emission().r, 0.0);
+    /// ```
+    pub fn emission(&self) -> Rgb<S> {
+        self.emission
+    }
+
+    /// `ma`, the ambient colour.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().ambient().r, 0.0);
+    /// ```
+    pub fn ambient(&self) -> Rgb<S> {
+        self.ambient
+    }
+}
+
+impl<S: Scalar> Brdf<S> for Material<S> {
+    /// `f_diffuse + f_specular`.
+    fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> Rgb<S> {
+        let diffuse = match &self.diffuse {
+            Some(d) => d.reflectance(lx, n, wr),
+            None => Rgb::BLACK,
+        };
+        let specular = match &self.specular {
+            Specular::None => Rgb::BLACK,
+            Specular::Phong(p) => p.reflectance(lx, n, wr),
+            Specular::Blinn(b) => b.reflectance(lx, n, wr),
+        };
+        diffuse + specular
+    }
+}

@@ -1,0 +1,86 @@
+//! The Phong specular BRDF.
+
+use crate::brdf::exponent;
+use crate::error::{color, Error, Parameter};
+use crate::{powi, Brdf, Rgb, Scalar, Vec3};
+
+/// Phong specular reflection: `fr = ms · clamp(wr . r)^gamma` with `r = 2 (lx . n) n − lx`.
+///
+/// `r` is the mirror reflection of the light direction about the normal; the highlight is
+/// brightest when the viewer looks along it, and `gamma` sets how tight it is. As in the
+/// course, there is no `lx . n` factor: pair it with [`Lambert`](crate::Lambert) in a
+/// [`Material`](crate::Material). With a zero normal, `r = −lx`.
+///
+/// Accuracy of the power: see [`powi`].
+///
+/// ```
+/// use lightcore::{Brdf, Phong, Vec3};
+/// let shiny = Phong::<f32>::new([1.0; 3], 8).unwrap();
+/// let n = Vec3::new(0.0, 1.0, 0.0);
+/// let lx = Vec3::new(0.6, 0.8, 0.0);
+/// let mirror = Vec3::new(-0.6, 0.8, 0.0);
+/// assert!((shiny.reflectance(lx, n, mirror).r - 1.0).abs() < 1e-5);
+/// assert!(shiny.reflectance(lx, n, n).r < 0.2); // 0.8^8
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Phong<S> {
+    color: Rgb<S>,
+    exponent: u16,
+}
+
+impl<S: Scalar> Phong<S> {
+    /// A Phong BRDF with specular colour `ms` and exponent `gamma`.
+    ///
+    /// Refused: a colour component not finite, negative or too large; `gamma` outside
+    /// 1..=[`MAX_EXPONENT`](crate::MAX_EXPONENT).
+    ///
+    /// ```
+    /// use lightcore::{Parameter, Phong};
+    /// assert_eq!(Phong::<f32>::new([1.0; 3], 0).unwrap_err().parameter, Parameter::Exponent);
+    /// ```
+    pub fn new(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        Ok(Phong {
+            color: color(ms, Parameter::SpecularColor)?,
+            exponent: exponent(gamma)?,
+        })
+    }
+
+    /// `ms`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Phong::<f32>::new([0.5; 3], 4).unwrap().color().r, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// `gamma`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Phong::<f32>::new([0.5; 3], 4).unwrap().exponent(), 4);
+    /// ```
+    pub fn exponent(&self) -> u16 {
+        self.exponent
+    }
+
+    /// The reflection of `lx` about `n`: `r = 2 (lx . n) n − lx`.
+    ///
+    /// ```
+    /// use lightcore::{Phong, Vec3};
+    /// let r = Phong::<f32>::reflect(Vec3::new(0.6, 0.8, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// assert!((r.x + 0.6).abs() < 1e-6 && (r.y - 0.8).abs() < 1e-6);
+    /// ```
+    pub fn reflect(lx: Vec3<S>, n: Vec3<S>) -> Vec3<S> {
+        let c = lx.dot(n);
+        n.scale(c + c) - lx
+    }
+}
+
+impl<S: Scalar> Brdf<S> for Phong<S> {
+    /// `ms · clamp(wr . r)^gamma`.
+    fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> Rgb<S> {
+        let c = wr.dot(Self::reflect(lx, n)).clamp01();
+        self.color.scale(powi(c, self.exponent))
+    }
+}

@@ -1,0 +1,93 @@
+//! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
+
+use crate::error::{color, point, Error, Parameter};
+use crate::{Decay, Illumination, LightModel, Rgb, Scalar, Vec3};
+
+/// A point light at `p` with colour `l` and a [`Decay`].
+///
+/// `lx = (p − x) / |p − x|`, `L(l, lx) = l · (g / |p − x|)^beta`.
+///
+/// Per point: one inverse square root (for both `lx` and the decay), no division. A point
+/// nearer to `p` than the backend's [`Scalar::MIN_DISTANCE`] receives
+/// [`Illumination::NONE`]: its direction toward the light is undefined.
+///
+/// ```
+/// use lightcore::{Decay, LightModel, PointLight, Vec3};
+/// let bulb = PointLight::<f32>::new([0.0, 2.0, 0.0], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
+/// let lit = bulb.illuminate(Vec3::new(0.0, 0.0, 0.0));
+/// assert_eq!(lit.direction, Vec3::new(0.0, 1.0, 0.0));
+/// assert!((lit.intensity.r - 0.25).abs() < 1e-6); // (1/2)^2
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct PointLight<S> {
+    position: Vec3<S>,
+    color: Rgb<S>,
+    decay: Decay<S>,
+}
+
+impl<S: Scalar> PointLight<S> {
+    /// A point light at `position` with colour `l` and the given decay.
+    ///
+    /// Refused: a position component that is not finite or above [`Scalar::MAX_VALUE`] in
+    /// magnitude; a colour that is not finite, negative or too large.
+    ///
+    /// ```
+    /// use lightcore::{Decay, Parameter, PointLight, Reason};
+    /// let e = PointLight::<f32>::new([0.0; 3], [-1.0, 0.0, 0.0], Decay::CONSTANT).unwrap_err();
+    /// assert_eq!((e.parameter, e.reason), (Parameter::LightColor, Reason::Negative));
+    /// ```
+    pub fn new(position: [f32; 3], color_l: [f32; 3], decay: Decay<S>) -> Result<Self, Error> {
+        Ok(PointLight {
+            position: point(position, Parameter::Position)?,
+            color: color(color_l, Parameter::LightColor)?,
+            decay,
+        })
+    }
+
+    /// `p`.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, Vec3};
+    /// let l = PointLight::<f32>::new([1.0, 2.0, 3.0], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// assert_eq!(l.position(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub fn position(&self) -> Vec3<S> {
+        self.position
+    }
+
+    /// `l`.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight};
+    /// let l = PointLight::<f32>::new([0.0; 3], [0.25; 3], Decay::CONSTANT).unwrap();
+    /// assert_eq!(l.color().b, 0.25);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// The decay.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight};
+    /// let l = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_linear(2.0).unwrap()).unwrap();
+    /// assert_eq!(l.decay().beta(), 1);
+    /// ```
+    pub fn decay(&self) -> Decay<S> {
+        self.decay
+    }
+}
+
+impl<S: Scalar> LightModel<S> for PointLight<S> {
+    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta`.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match (self.position - x).normalize_with_inv_length() {
+            Some((direction, inv_distance)) => Illumination {
+                direction,
+                intensity: self.color.scale(self.decay.factor(inv_distance)),
+            },
+            None => Illumination::NONE,
+        }
+    }
+}

@@ -1,0 +1,102 @@
+//! The number type every formula is written over.
+//!
+//! Each light model and BRDF is written once, generic over [`Scalar`]; the two backends are the
+//! implementations of this trait: [`f32`] (see [`crate::float`]) and [`Fx`](crate::Fx)
+//! (see [`crate::fixed_point`]).
+
+use core::fmt::Debug;
+use core::ops::{Add, Mul, Neg, Sub};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for crate::Fx {}
+}
+
+/// A number type lightcore can shade with: `f32` or the fixed-point [`Fx`](crate::Fx).
+///
+/// The operators never panic. On `f32` they are IEEE arithmetic; on `Fx` they saturate at the
+/// ends of the range instead of wrapping. The trait is sealed: the shading code relies on the
+/// domain limits below, which are proved for these two types only.
+pub trait Scalar:
+    sealed::Sealed
+    + Copy
+    + Default
+    + Debug
+    + PartialEq
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// The largest colour component, target distance or light-set-wide value a constructor
+    /// accepts for this backend (`f32`: 2^20; `Fx`: 2047).
+    const MAX_VALUE: f32;
+    /// The smallest distance |p - x| at which a positional light still lights x
+    /// (`f32`: 2^-20; `Fx`: 2^-11). Closer points receive nothing from that light.
+    const MIN_DISTANCE: f32;
+
+    /// Converts from `f32`, rounding to nearest and saturating at the ends of the range;
+    /// NaN becomes 0. Never panics.
+    fn from_f32(value: f32) -> Self;
+
+    /// Converts to `f32` (exact for `Fx` values whose magnitude is below 16).
+    fn to_f32(self) -> f32;
+
+    /// `clamp(y)` of CONVENTIONS.md: 0 below 0, y on [0, 1], 1 above 1. NaN gives 0.
+    fn clamp01(self) -> Self;
+
+    /// `max(y, 0)`, with NaN giving 0.
+    fn max0(self) -> Self;
+
+    /// `1 / sqrt(x² + y² + z²)`, or `None` when the length is below [`Self::MIN_DISTANCE`]
+    /// or not finite. This is the one inverse square root of the per-point path.
+    ///
+    /// Accuracy: `f32`, within 1.25 ulp (micromath's 3.5% seed, two Newton steps and a
+    /// residual correction); `Fx`, within 1 ulp plus 2^-22 relative (a 48-entry seed table and two
+    /// Newton steps in 32-bit integers).
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self>;
+
+    /// `1 / self`, or `None` when the result is not finite or does not fit. Only constructors
+    /// call it, so the per-point path needs no division.
+    fn recip(self) -> Option<Self>;
+
+    /// The value clamped to [0, 1] as an unsigned fixed-point number with 24 fractional bits
+    /// (rounded down; exact for `Fx`). The output encoders look this key up in their tables.
+    fn unit_q24(self) -> u32;
+
+    /// Makes a shaded colour component finite and non-negative: NaN gives 0, values above
+    /// the type's largest finite value give that value. The identity on `Fx`.
+    fn sanitize(self) -> Self;
+}
+
+/// `base^exponent` by repeated squaring: at most 2·16 multiplications, no table, no panic.
+///
+/// For `base` in [0, 1] the result stays in [0, 1]. Accuracy: each squaring doubles the
+/// relative error of its input, so the result carries about `exponent` times the rounding
+/// error of one multiplication (`f32`: 2^-24 each; `Fx`: 2^-20 absolute each).
+///
+/// ```
+/// assert_eq!(lightcore::powi(0.5f32, 3), 0.125);
+/// assert_eq!(lightcore::powi(0.5f32, 0), 1.0);
+/// ```
+pub fn powi<S: Scalar>(base: S, exponent: u16) -> S {
+    let mut result = S::ONE;
+    let mut square = base;
+    let mut e = exponent;
+    while e != 0 {
+        if e & 1 == 1 {
+            result = result * square;
+        }
+        e >>= 1;
+        if e != 0 {
+            square = square * square;
+        }
+    }
+    result
+}

@@ -1,0 +1,185 @@
+//! The spot light model built on the point light: a projector at `p` lighting a cone.
+
+use crate::error::{color, direction, err, point, Error, Parameter, Reason};
+use crate::{Cone, Decay, Illumination, LightModel, Rgb, Scalar, Vec3};
+
+/// A spot's position and its axis `d`, which points from the lit area back toward the spot
+/// (minus the aim), as the lecture's `cos a = lx . d` needs.
+pub(crate) fn position_and_axis<S: Scalar>(
+    position: [f32; 3],
+    aim: [f32; 3],
+) -> Result<(Vec3<S>, Vec3<S>), Error> {
+    let p = point(position, Parameter::Position)?;
+    let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
+    Ok((p, -aim))
+}
+
+/// The aim from `position` to `target`, refused if they coincide.
+pub(crate) fn aim_at(position: [f32; 3], target: [f32; 3]) -> Result<[f32; 3], Error> {
+    for v in target {
+        if !v.is_finite() {
+            return Err(err(Parameter::Target, Reason::NotFinite));
+        }
+    }
+    let aim = [
+        target[0] - position[0],
+        target[1] - position[1],
+        target[2] - position[2],
+    ];
+    if aim == [0.0; 3] {
+        return Err(err(Parameter::Target, Reason::TargetAtPosition));
+    }
+    Ok(aim)
+}
+
+/// A spot light on a point light: position `p`, colour `l`, [`Decay`] and [`Cone`].
+///
+/// `lx = (p − x) / |p − x|`,
+/// `L(l, lx) = l · (g / |p − x|)^beta · clamp((lx . d − c_out) / (c_in − c_out))`.
+///
+/// **The axis sign is handled for you.** Give the direction the spot *shines in* (`aim`),
+/// or the point it is aimed at ([`SpotLight::aimed_at`]); the light stores
+/// `d = −aim / |aim|`, the axis pointing back toward the spot that the formula needs.
+///
+/// Per point: one inverse square root, no division. Points nearer than
+/// [`Scalar::MIN_DISTANCE`] receive [`Illumination::NONE`].
+///
+/// ```
+/// use lightcore::{Cone, Decay, LightModel, SpotLight, Vec3};
+/// // A spot 4 units up, shining straight down.
+/// let cone = Cone::new(0.95, 0.85).unwrap();
+/// let spot = SpotLight::<f32>::new([0.0, 4.0, 0.0], [0.0, -1.0, 0.0], [1.0; 3], cone, Decay::CONSTANT).unwrap();
+/// assert_eq!(spot.illuminate(Vec3::new(0.0, 0.0, 0.0)).intensity.r, 1.0); // on the axis
+/// assert_eq!(spot.illuminate(Vec3::new(4.0, 0.0, 0.0)).intensity.r, 0.0); // 45°: outside
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct SpotLight<S> {
+    position: Vec3<S>,
+    axis: Vec3<S>,
+    color: Rgb<S>,
+    cone: Cone<S>,
+    decay: Decay<S>,
+}
+
+impl<S: Scalar> SpotLight<S> {
+    /// A spot at `position` shining in the direction `aim` (normalised here).
+    ///
+    /// Refused: position or aim not finite, position too large, aim of zero length, colour
+    /// not finite, negative or too large.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
+    /// let cone = Cone::new(0.9, 0.8).unwrap();
+    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, 0.0, -3.0], [1.0; 3], cone, Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(0.0, 0.0, 1.0)); // back toward the spot
+    /// ```
+    pub fn new(
+        position: [f32; 3],
+        aim: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<S>,
+        decay: Decay<S>,
+    ) -> Result<Self, Error> {
+        let (position, axis) = position_and_axis(position, aim)?;
+        Ok(SpotLight {
+            position,
+            axis,
+            color: color(color_l, Parameter::LightColor)?,
+            cone,
+            decay,
+        })
+    }
+
+    /// A spot at `position` aimed at the point `target`.
+    ///
+    /// Refused as [`SpotLight::new`], and when `target` is not finite or equals `position`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, LightModel, SpotLight, Vec3};
+    /// let cone = Cone::new(0.9, 0.8).unwrap();
+    /// let s = SpotLight::<f32>::aimed_at([0.0, 3.0, 0.0], [0.0; 3], [1.0; 3], cone, Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.illuminate(Vec3::ZERO).intensity.g, 1.0);
+    /// ```
+    pub fn aimed_at(
+        position: [f32; 3],
+        target: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<S>,
+        decay: Decay<S>,
+    ) -> Result<Self, Error> {
+        Self::new(position, aim_at(position, target)?, color_l, cone, decay)
+    }
+
+    /// `p`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
+    /// let s = SpotLight::<f32>::new([1.0, 2.0, 3.0], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.position(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub fn position(&self) -> Vec3<S> {
+        self.position
+    }
+
+    /// `d`, the unit axis pointing from the lit area back toward the spot (minus the aim).
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
+    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(0.0, 1.0, 0.0));
+    /// ```
+    pub fn axis(&self) -> Vec3<S> {
+        self.axis
+    }
+
+    /// `l`.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight};
+    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [0.5; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.color().r, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// The cone.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight};
+    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.cone().outer_cosine(), 0.8);
+    /// ```
+    pub fn cone(&self) -> Cone<S> {
+        self.cone
+    }
+
+    /// The decay.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight};
+    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// assert_eq!(s.decay().beta(), 0);
+    /// ```
+    pub fn decay(&self) -> Decay<S> {
+        self.decay
+    }
+}
+
+impl<S: Scalar> LightModel<S> for SpotLight<S> {
+    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta · clamp((lx . d − c_out)/(c_in − c_out))`.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match (self.position - x).normalize_with_inv_length() {
+            Some((direction, inv_distance)) => {
+                let factor =
+                    self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
+                Illumination {
+                    direction,
+                    intensity: self.color.scale(factor),
+                }
+            }
+            None => Illumination::NONE,
+        }
+    }
+}
