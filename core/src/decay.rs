@@ -93,7 +93,8 @@ impl<S: Scalar> Decay<S> {
         self.target_distance
     }
 
-    /// `(g · inv_distance)^beta`, where `inv_distance = 1 / |p − x|`.
+    /// `(g · inv_distance)^beta`, where `inv_distance = 1 / |p − x|` (as
+    /// [`Scalar::inv_length`] gives it).
     ///
     /// In fixed point the factor saturates at [`Fx::MAX`](crate::Fx::MAX) (points nearer than
     /// `g / 45` with `beta = 2`).
@@ -102,8 +103,8 @@ impl<S: Scalar> Decay<S> {
     /// let d = lightcore::Decay::<f32>::inverse_linear(3.0).unwrap();
     /// assert_eq!(d.factor(0.5), 1.5);
     /// ```
-    pub fn factor(&self, inv_distance: S) -> S {
-        let ratio = self.target_distance * inv_distance;
+    pub fn factor(&self, inv_distance: S::InvLength) -> S {
+        let ratio = self.target_distance.mul_inv_length(inv_distance);
         match self.beta {
             0 => S::ONE,
             1 => ratio,

@@ -70,15 +70,6 @@ impl Fx {
         self.0.to_bits()
     }
 
-    /// The exact value as `f64` (every Q12.20 number is an `f64`).
-    ///
-    /// ```
-    /// use lightcore::{Fx, Scalar};
-    /// assert_eq!(Fx::from_bits(1).to_f64(), 1.0 / 1048576.0);
-    /// ```
-    pub fn to_f64(self) -> f64 {
-        self.0.to_num::<f64>()
-    }
 }
 
 impl Add for Fx {
@@ -132,20 +123,46 @@ const fn inv_sqrt_seeds() -> [u16; 48] {
     table
 }
 
-/// `2^39 / sqrt(a)`: for `a` a squared length in Q26.38, its inverse length in Q12.20.
-/// Requires `a > 2^16` (a length above 2^-11), so the result is below 2^31.
-fn inv_sqrt_q38(a: u64) -> i32 {
+/// An inverse length `1/|v|` at full precision: `mantissa · 2^(-shift)` in Q12.20 units
+/// per unit of the scaled value, i.e. `x · (1/|v|)` has bits `(x_bits · mantissa) >> shift`.
+///
+/// A plain Q12.20 `1/|v|` would keep only 11 significant bits at a distance of 500; this
+/// keeps 30 at every distance. Made by [`Scalar::inv_length`], used by
+/// [`Scalar::mul_inv_length`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct InvLength {
+    mantissa: u32,
+    shift: u32,
+}
+
+impl InvLength {
+    /// The value as a (rounded, saturated) Q12.20 number.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// let inv = Fx::inv_length(Fx::from_f32(3.0), Fx::from_f32(4.0), Fx::ZERO).unwrap();
+    /// assert_eq!(inv.to_fx(), Fx::from_f32(0.2));
+    /// ```
+    pub fn to_fx(self) -> Fx {
+        Fx::ONE.mul_inv_length(self)
+    }
+}
+
+/// `1 / sqrt(a)` for `a` a squared length in Q26.38, as a mantissa y in Q2.30 of `1/sqrt(m)`
+/// and the even normalising shift k: the inverse length in Q12.20 is `y · 2^(k − 22)`.
+fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
     let k = a.leading_zeros() / 2;
     let a_norm = a << (2 * k);
     let index = ((a_norm >> 58) as usize).saturating_sub(16);
     let seed = match INV_SQRT_SEED.get(index) {
         Some(&s) => s as u64,
-        None => return i32::MAX,
+        None => 1 << 14, // unreachable for a > 0: the top bits of a' are 16..=63
     };
     let m = a_norm >> 32; // Q2.30
     let mut y = seed << 15; // Q2.30
-                            // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
+    // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
     let mut step = 0;
     while step < 2 {
         let y2 = (y * y) >> 30;
@@ -153,18 +170,7 @@ fn inv_sqrt_q38(a: u64) -> i32 {
         y = (y * (3u64 << 30).saturating_sub(my2)) >> 31;
         step += 1;
     }
-    // Result = y · 2^(k − 22) in Q12.20, rounded to nearest when shifting right.
-    let r = if k >= 22 {
-        y << (k - 22)
-    } else {
-        let s = 22 - k;
-        (y + (1 << (s - 1))) >> s
-    };
-    if r > i32::MAX as u64 {
-        i32::MAX
-    } else {
-        r as i32
-    }
+    (y, k)
 }
 
 impl Scalar for Fx {
@@ -194,6 +200,11 @@ impl Scalar for Fx {
         self.0.to_num::<f32>()
     }
 
+    /// Exact: every Q12.20 number is an `f64`.
+    fn to_f64(self) -> f64 {
+        self.0.to_num::<f64>()
+    }
+
     fn clamp01(self) -> Self {
         Fx(self.0.clamp(I12F20::ZERO, I12F20::ONE))
     }
@@ -202,7 +213,9 @@ impl Scalar for Fx {
         Fx(self.0.max(I12F20::ZERO))
     }
 
-    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
+    type InvLength = InvLength;
+
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<InvLength> {
         // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
         // add without overflow, whatever the inputs.
         let sq = |v: Fx| ((v.to_bits() as i64 * v.to_bits() as i64) as u64) >> 2;
@@ -211,7 +224,20 @@ impl Scalar for Fx {
         if a <= 1 << 16 {
             return None;
         }
-        Some(Fx::from_bits(inv_sqrt_q38(a)))
+        let (y, k) = inv_sqrt_q38(a);
+        // x · (1/|v|) has bits x_bits · y · 2^(k − 22) / 2^20 = (x_bits · y) >> (42 − k).
+        Some(InvLength {
+            mantissa: y as u32,
+            shift: 42 - k,
+        })
+    }
+
+    fn mul_inv_length(self, inv: InvLength) -> Self {
+        // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
+        let product = self.to_bits() as i64 * inv.mantissa as i64;
+        let half = 1i64 << (inv.shift - 1);
+        let bits = (product + half) >> inv.shift;
+        Fx::from_bits(bits.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
     }
 
     fn recip(self) -> Option<Self> {
@@ -237,7 +263,12 @@ mod tests {
         let mut worst = 0f64;
         while a < u64::MAX / 3 {
             let exact = (2f64.powi(39) / (a as f64).sqrt()).round();
-            let got = inv_sqrt_q38(a) as f64;
+            if exact >= 2f64.powi(31) {
+                a = a + a / 7919 + 1;
+                continue;
+            }
+            let (y, k) = inv_sqrt_q38(a);
+            let got = (y as f64 * 2f64.powi(k as i32 - 22)).round();
             let rel = (got - exact).abs() / exact;
             if exact > 1e7 {
                 worst = worst.max(rel);

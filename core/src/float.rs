@@ -42,6 +42,10 @@ impl Scalar for f32 {
         self
     }
 
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+
     fn clamp01(self) -> Self {
         // Written so that NaN fails both comparisons and lands on 0.
         if self > 0.0 {
@@ -63,6 +67,8 @@ impl Scalar for f32 {
         }
     }
 
+    type InvLength = f32;
+
     fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
         let d2 = x * x + y * y + z * z;
         let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
@@ -71,6 +77,10 @@ impl Scalar for f32 {
             return None;
         }
         Some(inv_sqrt(d2))
+    }
+
+    fn mul_inv_length(self, inv: f32) -> Self {
+        self * inv
     }
 
     fn recip(self) -> Option<Self> {

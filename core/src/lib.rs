@@ -28,7 +28,7 @@
 //! shine in (or a target) and store the axis the formula needs.
 //!
 //! ```
-//! use lightcore::{Cone, Decay, Encoding, Fx, LightSet, Material, PointLight, SpotLight, SurfacePoint, Vec3};
+//! use lightcore::{Cone, Decay, Encoding, Fx, LightSet, Material, PointLight, Scalar, SpotLight, SurfacePoint};
 //!
 //! fn scene<S: lightcore::Scalar>() -> Result<(LightSet<S, 4>, Material<S>), lightcore::Error> {
 //!     let mut lights = LightSet::new();

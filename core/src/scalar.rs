@@ -48,19 +48,31 @@ pub trait Scalar:
     /// Converts to `f32` (exact for `Fx` values whose magnitude is below 16).
     fn to_f32(self) -> f32;
 
+    /// Converts to `f64`, exactly. For checking results; shading never calls it.
+    fn to_f64(self) -> f64;
+
     /// `clamp(y)` of CONVENTIONS.md: 0 below 0, y on [0, 1], 1 above 1. NaN gives 0.
     fn clamp01(self) -> Self;
 
     /// `max(y, 0)`, with NaN giving 0.
     fn max0(self) -> Self;
 
+    /// An inverse length `1/|v|`, held at the backend's full precision: `f32` itself, or
+    /// for `Fx` a 30-bit mantissa and a shift ([`fixed_point::InvLength`](crate::fixed_point::InvLength)),
+    /// so that a direction far from the light keeps all its bits.
+    type InvLength: Copy + Debug;
+
     /// `1 / sqrt(x² + y² + z²)`, or `None` when the length is below [`Self::MIN_DISTANCE`]
     /// or not finite. This is the one inverse square root of the per-point path.
     ///
     /// Accuracy: `f32`, within 1.25 ulp (micromath's 3.5% seed, two Newton steps and a
-    /// residual correction); `Fx`, within 1 ulp plus 2^-22 relative (a 48-entry seed table and two
+    /// residual correction); `Fx`, within 2^-22 relative (a 48-entry seed table and two
     /// Newton steps in 32-bit integers).
-    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self>;
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self::InvLength>;
+
+    /// `self · inv`: a value scaled by an inverse length, rounded once (to nearest for `Fx`,
+    /// saturated).
+    fn mul_inv_length(self, inv: Self::InvLength) -> Self;
 
     /// `1 / self`, or `None` when the result is not finite or does not fit. Only constructors
     /// call it, so the per-point path needs no division.

@@ -80,7 +80,8 @@ impl<S: Scalar> Vec3<S> {
     }
 
     /// `v / |v|` and `1 / |v|`, or `None` when `|v|` is below the backend's
-    /// [`Scalar::MIN_DISTANCE`] or not finite. One inverse square root, no division.
+    /// [`Scalar::MIN_DISTANCE`] or not finite. One inverse square root, no division; each
+    /// component is rounded once.
     ///
     /// ```
     /// use lightcore::Vec3;
@@ -88,9 +89,14 @@ impl<S: Scalar> Vec3<S> {
     /// assert!((dir.y - 0.6).abs() < 1e-7 && (inv_len - 0.2).abs() < 1e-7);
     /// assert!(Vec3::<f32>::ZERO.normalize_with_inv_length().is_none());
     /// ```
-    pub fn normalize_with_inv_length(self) -> Option<(Self, S)> {
+    pub fn normalize_with_inv_length(self) -> Option<(Self, S::InvLength)> {
         let inv = S::inv_length(self.x, self.y, self.z)?;
-        Some((self.scale(inv), inv))
+        let dir = Vec3::new(
+            self.x.mul_inv_length(inv),
+            self.y.mul_inv_length(inv),
+            self.z.mul_inv_length(inv),
+        );
+        Some((dir, inv))
     }
 
     /// `v / |v|`, or the zero vector when `|v|` is below [`Scalar::MIN_DISTANCE`] or not finite.

@@ -1,0 +1,153 @@
+//! Runs one case through lightcore in a backend and through the reference, and measures
+//! how far apart they are.
+
+use crate::domain::ShadeCase;
+use crate::params::{LightParams, MaterialParams};
+use crate::reference::{self, wide, V3};
+use lightcore::{Brdf, LightModel, LightSet, Rgb, Scalar, SurfacePoint, Vec3};
+
+/// The error measure of every bound: absolute for values up to 1, relative above,
+/// `|got − want| / max(1, |want|)`.
+pub fn error(got: f64, want: f64) -> f64 {
+    (got - want).abs() / want.abs().max(1.0)
+}
+
+/// The largest [`error`] over three components.
+pub fn error3(got: V3, want: V3) -> f64 {
+    (0..3).map(|i| error(got[i], want[i])).fold(0.0, f64::max)
+}
+
+fn vec64<S: Scalar>(v: Vec3<S>) -> V3 {
+    [v.x.to_f64(), v.y.to_f64(), v.z.to_f64()]
+}
+
+/// A colour as f64.
+pub fn rgb64<S: Scalar>(c: Rgb<S>) -> V3 {
+    [c.r.to_f64(), c.g.to_f64(), c.b.to_f64()]
+}
+
+/// A light model's direction and intensity at `x`: lightcore's in `S`, and the reference's.
+pub struct LightValues {
+    /// lightcore's direction.
+    pub direction: V3,
+    /// The reference direction.
+    pub want_direction: V3,
+    /// lightcore's intensity.
+    pub intensity: V3,
+    /// The reference intensity.
+    pub want_intensity: V3,
+}
+
+/// Runs a light through lightcore in `S` and through the reference.
+pub fn light_values<S: Scalar>(light: &LightParams, x: [f32; 3]) -> LightValues {
+    let core = light.build::<S>().expect("domain lights are valid");
+    let got = core.illuminate(Vec3::from_f32(x));
+    let want = reference::illuminate(light, wide(x));
+    LightValues {
+        direction: vec64(got.direction),
+        want_direction: want.direction,
+        intensity: rgb64(got.intensity),
+        want_intensity: want.intensity,
+    }
+}
+
+/// A material's reflectance: lightcore's in `S`, and the reference's.
+pub fn brdf_values<S: Scalar>(
+    m: &MaterialParams,
+    lx: [f32; 3],
+    n: [f32; 3],
+    wr: [f32; 3],
+) -> (V3, V3) {
+    let core = m.build::<S>().expect("domain materials are valid");
+    let got = core.reflectance(Vec3::from_f32(lx), Vec3::from_f32(n), Vec3::from_f32(wr));
+    (
+        rgb64(got),
+        reference::reflectance(m, wide(lx), wide(n), wide(wr)),
+    )
+}
+
+/// A bound of the form `|got − want| ≤ base · max(1, |want|) + per_unit · A`, where `A` is
+/// the case's amplification (see [`crate::reference::amplification`]): how much the formula
+/// magnifies the rounding of a cosine. With `per_unit = 0` it is the plain bound.
+#[derive(Clone, Copy, Debug)]
+pub struct Bound {
+    /// The plain part, absolute up to 1 and relative above.
+    pub base: f64,
+    /// The allowance per unit of amplification.
+    pub per_unit: f64,
+}
+
+impl Bound {
+    /// How much of the bound the worst component uses: at most 1 passes.
+    pub fn ratio(&self, got: V3, want: V3, amplification: f64) -> f64 {
+        (0..3)
+            .map(|i| {
+                let allowed = self.base * want[i].abs().max(1.0) + self.per_unit * amplification;
+                (got[i] - want[i]).abs() / allowed
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// A whole case shaded by lightcore in `S` (with capacity 16) and by the reference.
+pub fn shade_both<S: Scalar>(case: &ShadeCase) -> (Rgb<S>, V3) {
+    let mut set = LightSet::<S, 16>::new();
+    for l in &case.lights {
+        set.push(l.build::<S>().expect("domain lights are valid"))
+            .expect("at most 16 lights");
+    }
+    set.set_ambient(case.ambient_light).expect("valid ambient");
+    let material = case.material.build::<S>().expect("valid material");
+    let got = set.shade(
+        &material,
+        &SurfacePoint::from_f32(case.position, case.normal, case.view),
+    );
+    let want = reference::shade(
+        &case.lights,
+        case.ambient_light,
+        &case.material,
+        wide(case.position),
+        wide(case.normal),
+        wide(case.view),
+    );
+    (got, want)
+}
+
+/// Sorted errors, summarised.
+#[derive(Clone, Debug, Default)]
+pub struct Stats {
+    errors: Vec<f64>,
+}
+
+impl Stats {
+    /// Adds one error.
+    pub fn push(&mut self, e: f64) {
+        self.errors.push(e);
+    }
+
+    /// How many errors.
+    pub fn len(&self) -> usize {
+        self.errors.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.errors.is_empty()
+    }
+
+    /// The largest.
+    pub fn max(&self) -> f64 {
+        self.errors.iter().copied().fold(0.0, f64::max)
+    }
+
+    /// The q-quantile (0.999 for the 99.9th percentile), nearest rank.
+    pub fn quantile(&self, q: f64) -> f64 {
+        if self.errors.is_empty() {
+            return 0.0;
+        }
+        let mut v = self.errors.clone();
+        v.sort_by(f64::total_cmp);
+        let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
+        v[rank - 1]
+    }
+}

@@ -1,0 +1,176 @@
+//! The parameters of lights and materials as a user writes them (`f32`), and their
+//! conversion into lightcore's types. These are the types at the boundary: the reference
+//! reads them too.
+
+use lightcore::{
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, Material,
+    PointLight, Scalar, SpotLight,
+};
+
+/// One light's parameters, named as in CONVENTIONS.md.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LightParams {
+    /// Directional light toward `toward`.
+    Directional {
+        /// `d`, toward the light (any length).
+        toward: [f32; 3],
+        /// `l`.
+        color: [f32; 3],
+    },
+    /// Point light.
+    Point {
+        /// `p`.
+        position: [f32; 3],
+        /// `l`.
+        color: [f32; 3],
+        /// `beta`.
+        beta: u8,
+        /// `g`.
+        g: f32,
+    },
+    /// Spot light on a point light.
+    Spot {
+        /// `p`.
+        position: [f32; 3],
+        /// The direction it shines in (the axis `d` is minus this, normalised).
+        aim: [f32; 3],
+        /// `l`.
+        color: [f32; 3],
+        /// `c_in`.
+        c_in: f32,
+        /// `c_out`.
+        c_out: f32,
+        /// `beta`.
+        beta: u8,
+        /// `g`.
+        g: f32,
+    },
+    /// Spot light on a directional light.
+    DirectionalSpot {
+        /// `p`.
+        position: [f32; 3],
+        /// The direction it shines in.
+        aim: [f32; 3],
+        /// `l`.
+        color: [f32; 3],
+        /// `c_in`.
+        c_in: f32,
+        /// `c_out`.
+        c_out: f32,
+    },
+    /// Cosine light.
+    Cosine {
+        /// `p`.
+        position: [f32; 3],
+        /// The direction it shines in.
+        aim: [f32; 3],
+        /// `l`.
+        color: [f32; 3],
+    },
+}
+
+impl LightParams {
+    /// The light model's name, as the error report prints it.
+    pub fn model_name(&self) -> &'static str {
+        match self {
+            LightParams::Directional { .. } => "directional",
+            LightParams::Point { .. } => "point",
+            LightParams::Spot { .. } => "spot",
+            LightParams::DirectionalSpot { .. } => "directional spot",
+            LightParams::Cosine { .. } => "cosine",
+        }
+    }
+
+    /// The lightcore light, in backend `S`.
+    pub fn build<S: Scalar>(&self) -> Result<Light<S>, Error> {
+        Ok(match *self {
+            LightParams::Directional { toward, color } => {
+                DirectionalLight::new(toward, color)?.into()
+            }
+            LightParams::Point {
+                position,
+                color,
+                beta,
+                g,
+            } => PointLight::new(position, color, Decay::new(beta, g)?)?.into(),
+            LightParams::Spot {
+                position,
+                aim,
+                color,
+                c_in,
+                c_out,
+                beta,
+                g,
+            } => SpotLight::new(
+                position,
+                aim,
+                color,
+                Cone::new(c_in, c_out)?,
+                Decay::new(beta, g)?,
+            )?
+            .into(),
+            LightParams::DirectionalSpot {
+                position,
+                aim,
+                color,
+                c_in,
+                c_out,
+            } => DirectionalSpotLight::new(position, aim, color, Cone::new(c_in, c_out)?)?.into(),
+            LightParams::Cosine {
+                position,
+                aim,
+                color,
+            } => CosineLight::new(position, aim, color)?.into(),
+        })
+    }
+}
+
+/// The specular part of a material.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpecularParams {
+    /// None.
+    None,
+    /// Phong with `ms` and `gamma`.
+    Phong {
+        /// `ms`.
+        ms: [f32; 3],
+        /// `gamma`.
+        gamma: u16,
+    },
+    /// Blinn with `ms` and `gamma`.
+    Blinn {
+        /// `ms`.
+        ms: [f32; 3],
+        /// `gamma`.
+        gamma: u16,
+    },
+}
+
+/// A material's parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialParams {
+    /// `md`, if there is a Lambert part.
+    pub diffuse: Option<[f32; 3]>,
+    /// The specular part.
+    pub specular: SpecularParams,
+    /// `Le`.
+    pub emission: [f32; 3],
+    /// `ma`.
+    pub ambient: [f32; 3],
+}
+
+impl MaterialParams {
+    /// The lightcore material, in backend `S`.
+    pub fn build<S: Scalar>(&self) -> Result<Material<S>, Error> {
+        let base = match self.diffuse {
+            Some(md) => Material::lambert(md)?,
+            None => Material::new(None, lightcore::Specular::None),
+        };
+        let m = match self.specular {
+            SpecularParams::None => base,
+            SpecularParams::Phong { ms, gamma } => base.with_phong(ms, gamma)?,
+            SpecularParams::Blinn { ms, gamma } => base.with_blinn(ms, gamma)?,
+        };
+        m.with_emission(self.emission)?.with_ambient(self.ambient)
+    }
+}

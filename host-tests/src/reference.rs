@@ -1,0 +1,314 @@
+//! The f64 reference: CONVENTIONS.md's formulas, written again from the text, sharing no code
+//! with `lightcore`. Parameters arrive as the same `f32` numbers lightcore gets, widened
+//! exactly to `f64`.
+
+use crate::params::{LightParams, MaterialParams, SpecularParams};
+
+/// A vector or colour in f64.
+pub type V3 = [f64; 3];
+
+/// `[f32; 3]` widened (exactly) to f64.
+pub fn wide(v: [f32; 3]) -> V3 {
+    [v[0] as f64, v[1] as f64, v[2] as f64]
+}
+
+/// `a . b`.
+pub fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn scale(a: V3, k: f64) -> V3 {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+
+fn mul(a: V3, b: V3) -> V3 {
+    [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
+}
+
+/// `|a|`.
+pub fn length(a: V3) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// `a / |a|`, or `None` for the zero vector.
+pub fn normalize(a: V3) -> Option<V3> {
+    let l = length(a);
+    (l > 0.0).then(|| scale(a, 1.0 / l))
+}
+
+/// `clamp(y)`: 0 below 0, y on [0, 1], 1 above 1.
+pub fn clamp(y: f64) -> f64 {
+    y.clamp(0.0, 1.0)
+}
+
+/// A light model's output: `lx` and `L(l, lx)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Illumination {
+    /// `lx`.
+    pub direction: V3,
+    /// `L(l, lx)`.
+    pub intensity: V3,
+}
+
+const NONE: Illumination = Illumination {
+    direction: [0.0; 3],
+    intensity: [0.0; 3],
+};
+
+fn decay(beta: u8, g: f64, distance: f64) -> f64 {
+    (g / distance).powi(beta as i32)
+}
+
+fn cone(cos_a: f64, c_in: f64, c_out: f64) -> f64 {
+    clamp((cos_a - c_out) / (c_in - c_out))
+}
+
+/// The light model at `x`. A point exactly at a positional light gets no light.
+pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
+    match *light {
+        LightParams::Directional { toward, color } => Illumination {
+            direction: normalize(wide(toward)).unwrap_or([0.0; 3]),
+            intensity: wide(color),
+        },
+        LightParams::Point {
+            position,
+            color,
+            beta,
+            g,
+        } => {
+            let v = sub(wide(position), x);
+            let d = length(v);
+            if d == 0.0 {
+                return NONE;
+            }
+            Illumination {
+                direction: scale(v, 1.0 / d),
+                intensity: scale(wide(color), decay(beta, g as f64, d)),
+            }
+        }
+        LightParams::Spot {
+            position,
+            aim,
+            color,
+            c_in,
+            c_out,
+            beta,
+            g,
+        } => {
+            let axis = scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0);
+            let v = sub(wide(position), x);
+            let d = length(v);
+            if d == 0.0 {
+                return NONE;
+            }
+            let lx = scale(v, 1.0 / d);
+            let k = decay(beta, g as f64, d) * cone(dot(lx, axis), c_in as f64, c_out as f64);
+            Illumination {
+                direction: lx,
+                intensity: scale(wide(color), k),
+            }
+        }
+        LightParams::DirectionalSpot {
+            position,
+            aim,
+            color,
+            c_in,
+            c_out,
+        } => {
+            let axis = scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0);
+            let v = sub(wide(position), x);
+            let d = length(v);
+            if d == 0.0 {
+                return NONE;
+            }
+            let k = cone(dot(scale(v, 1.0 / d), axis), c_in as f64, c_out as f64);
+            Illumination {
+                direction: axis,
+                intensity: scale(wide(color), k),
+            }
+        }
+        LightParams::Cosine {
+            position,
+            aim,
+            color,
+        } => {
+            let axis = scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0);
+            let v = sub(wide(position), x);
+            let d = length(v);
+            if d == 0.0 {
+                return NONE;
+            }
+            let lx = scale(v, 1.0 / d);
+            Illumination {
+                direction: lx,
+                intensity: scale(wide(color), clamp(dot(lx, axis))),
+            }
+        }
+    }
+}
+
+/// Lambert: `md · clamp(lx . n)`.
+pub fn lambert(md: V3, lx: V3, n: V3) -> V3 {
+    scale(md, clamp(dot(lx, n)))
+}
+
+/// Phong: `ms · clamp(wr . r)^gamma`, `r = 2 (lx . n) n − lx`.
+pub fn phong(ms: V3, gamma: u16, lx: V3, n: V3, wr: V3) -> V3 {
+    let r = sub(scale(n, 2.0 * dot(lx, n)), lx);
+    scale(ms, clamp(dot(wr, r)).powi(gamma as i32))
+}
+
+/// Blinn: `ms · clamp(n . h)^gamma`, `h = (lx + wr)/|lx + wr|` (0 where h is undefined).
+pub fn blinn(ms: V3, gamma: u16, lx: V3, n: V3, wr: V3) -> V3 {
+    match normalize(add(lx, wr)) {
+        Some(h) => scale(ms, clamp(dot(n, h)).powi(gamma as i32)),
+        None => [0.0; 3],
+    }
+}
+
+/// `fr = f_diffuse + f_specular`.
+pub fn reflectance(m: &MaterialParams, lx: V3, n: V3, wr: V3) -> V3 {
+    let diffuse = m.diffuse.map_or([0.0; 3], |md| lambert(wide(md), lx, n));
+    let specular = match m.specular {
+        SpecularParams::None => [0.0; 3],
+        SpecularParams::Phong { ms, gamma } => phong(wide(ms), gamma, lx, n, wr),
+        SpecularParams::Blinn { ms, gamma } => blinn(wide(ms), gamma, lx, n, wr),
+    };
+    add(diffuse, specular)
+}
+
+/// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
+pub fn shade(
+    lights: &[LightParams],
+    ambient_light: [f32; 3],
+    m: &MaterialParams,
+    x: V3,
+    n: V3,
+    wr: V3,
+) -> V3 {
+    let mut sum = add(wide(m.emission), mul(wide(ambient_light), wide(m.ambient)));
+    for light in lights {
+        let lit = illuminate(light, x);
+        sum = add(
+            sum,
+            mul(lit.intensity, reflectance(m, lit.direction, n, wr)),
+        );
+    }
+    sum
+}
+
+/// sRGB encoding of a linear value (IEC 61966-2-1), after clamping.
+pub fn srgb_encode(v: f64) -> f64 {
+    let v = clamp(v);
+    if v <= 0.0031308 {
+        12.92 * v
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// Gamma 2.2 encoding after clamping.
+pub fn gamma22_encode(v: f64) -> f64 {
+    clamp(v).powf(1.0 / 2.2)
+}
+
+/// `round(255 · e)`.
+pub fn to_code(e: f64) -> u8 {
+    (255.0 * e).round() as u8
+}
+
+/// The unclamped light reaching `x` before any cone, `l · (g/|p − x|)^beta`, largest channel.
+fn unconed(light: &LightParams, x: V3) -> f64 {
+    let (color, decay_factor) = match *light {
+        LightParams::Directional { color, .. }
+        | LightParams::DirectionalSpot { color, .. }
+        | LightParams::Cosine { color, .. } => (color, 1.0),
+        LightParams::Point {
+            position,
+            color,
+            beta,
+            g,
+        }
+        | LightParams::Spot {
+            position,
+            color,
+            beta,
+            g,
+            ..
+        } => (color, decay(beta, g as f64, length(sub(wide(position), x)))),
+    };
+    wide(color).iter().fold(0.0, |a: f64, &b| a.max(b)) * decay_factor
+}
+
+/// How steeply a light's intensity depends on a cosine: `1/(c_in − c_out)` for the spots,
+/// 1 for the cosine light, 0 for lights without a cone.
+fn cone_slope(light: &LightParams) -> f64 {
+    match *light {
+        LightParams::Spot { c_in, c_out, .. }
+        | LightParams::DirectionalSpot { c_in, c_out, .. } => 1.0 / (c_in as f64 - c_out as f64),
+        LightParams::Cosine { .. } => 1.0,
+        _ => 0.0,
+    }
+}
+
+/// How steeply a material's reflectance depends on a cosine: `gamma · max(ms)` for the
+/// specular part, plus `max(md)` for the diffuse part.
+fn brdf_slope(m: &MaterialParams) -> f64 {
+    let max = |c: [f32; 3]| c.iter().fold(0.0f64, |a, &b| a.max(b as f64));
+    let diffuse = m.diffuse.map_or(0.0, max);
+    let specular = match m.specular {
+        SpecularParams::None => 0.0,
+        SpecularParams::Phong { ms, gamma } | SpecularParams::Blinn { ms, gamma } => {
+            gamma as f64 * max(ms)
+        }
+    };
+    diffuse + specular
+}
+
+/// The amplification `A` of the error bounds: how much a result moves when a cosine
+/// it depends on moves by 1. A cosine computed in a backend carries a few units of its
+/// rounding `u` (2^-24 in f32, 2^-20 in fixed point), so the result carries about `u · A`.
+///
+/// - a light model: `l · (g/|p − x|)^beta / (c_in − c_out)` for the spots, `l` for the cosine
+///   light, 0 for the directional and point lights (their intensity does not depend on a
+///   cosine);
+/// - a BRDF: `gamma · ms` for Phong and Blinn, `md` for Lambert;
+/// - a shaded point: the sum over lights of `l · (g/|p − x|)^beta · (slope of the cone · fr_max
+///   + slope of the BRDF)`.
+pub fn amplification(case: Amplified<'_>) -> f64 {
+    match case {
+        Amplified::Light(light, x) => unconed(light, wide(x)) * cone_slope(light),
+        Amplified::Brdf(m) => brdf_slope(m),
+        Amplified::Shade(lights, m, x) => {
+            let max = |c: [f32; 3]| c.iter().fold(0.0f64, |a, &b| a.max(b as f64));
+            let fr_max = m.diffuse.map_or(0.0, max)
+                + match m.specular {
+                    SpecularParams::None => 0.0,
+                    SpecularParams::Phong { ms, .. } | SpecularParams::Blinn { ms, .. } => max(ms),
+                };
+            lights
+                .iter()
+                .map(|l| unconed(l, wide(x)) * (cone_slope(l) * fr_max + brdf_slope(m)))
+                .sum()
+        }
+    }
+}
+
+/// What [`amplification`] is asked about.
+#[derive(Clone, Copy, Debug)]
+pub enum Amplified<'a> {
+    /// A light model at a point.
+    Light(&'a LightParams, [f32; 3]),
+    /// A material's reflectance.
+    Brdf(&'a MaterialParams),
+    /// A whole shaded point.
+    Shade(&'a [LightParams], &'a MaterialParams, [f32; 3]),
+}
