@@ -97,11 +97,12 @@ fn to_f32(v: [f64; 3]) -> [f32; 3] {
     [v[0] as f32, v[1] as f32, v[2] as f32]
 }
 
-/// A unit vector in f64, uniform on the sphere.
+/// A unit vector in f64, uniform on the sphere (Archimedes: z uniform, azimuth uniform; no
+/// rejection, so long runs never run out of draws).
 pub fn unit64() -> impl Strategy<Value = [f64; 3]> {
-    [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0].prop_filter_map("outside the ball", |v| {
-        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        (l > 0.05 && l <= 1.0).then(|| [v[0] / l, v[1] / l, v[2] / l])
+    (-1.0f64..=1.0, 0.0f64..std::f64::consts::TAU).prop_map(|(z, phi)| {
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
     })
 }
 
@@ -133,8 +134,15 @@ pub fn cone() -> impl Strategy<Value = (f32, f32)> {
 }
 
 /// `g`, lowered where needed so that the light reaching `x` before any cone,
-/// `l · (g / |p − x|)^beta`, is at most [`MAX_INTENSITY`] in every channel.
-fn cap_target_distance(x: [f32; 3], p: [f32; 3], color: [f32; 3], beta: u8, g: f32) -> f32 {
+/// `l · (g / |p − x|)^beta`, is at most `max_intensity` in every channel.
+fn cap_target_distance(
+    x: [f32; 3],
+    p: [f32; 3],
+    color: [f32; 3],
+    beta: u8,
+    g: f32,
+    max_intensity: f64,
+) -> f32 {
     if beta == 0 {
         return g;
     }
@@ -143,7 +151,7 @@ fn cap_target_distance(x: [f32; 3], p: [f32; 3], color: [f32; 3], beta: u8, g: f
         + (p[2] as f64 - x[2] as f64).powi(2))
     .sqrt();
     let l = color.iter().fold(1e-3f32, |a, &b| a.max(b)) as f64;
-    let g_max = d * (MAX_INTENSITY / l).powf(1.0 / beta as f64) * 0.999;
+    let g_max = d * (max_intensity / l).powf(1.0 / beta as f64) * 0.999;
     (g as f64).min(g_max) as f32
 }
 
@@ -178,27 +186,38 @@ fn aim_near(p: [f32; 3], x: [f32; 3]) -> impl Strategy<Value = [f32; 3]> {
 
 /// A light of the given model and a shaded point `x`, within the domain.
 pub fn light_case(model: Model) -> BoxedStrategy<(LightParams, [f32; 3])> {
+    light_case_with(model, MAX_INTENSITY)
+}
+
+/// As [`light_case`], with lights reaching at most `max_intensity` before any cone (and light
+/// colours up to it).
+pub fn light_case_with(model: Model, max_intensity: f64) -> BoxedStrategy<(LightParams, [f32; 3])> {
     point()
-        .prop_flat_map(move |x| (light_near(model, x), Just(x)))
+        .prop_flat_map(move |x| (light_near_with(model, x, max_intensity), Just(x)))
         .boxed()
 }
 
 /// A light of the given model placed at a domain distance from `x`, aimed near it.
 pub fn light_near(model: Model, x: [f32; 3]) -> BoxedStrategy<LightParams> {
+    light_near_with(model, x, MAX_INTENSITY)
+}
+
+fn light_near_with(model: Model, x: [f32; 3], max_intensity: f64) -> BoxedStrategy<LightParams> {
     let g = || log_uniform(0.1, 100.0).prop_map(|g| g as f32);
+    let color = move |_: f32| color(max_intensity.min(10.0) as f32);
     match model {
-        Model::Directional => (unit(), color(10.0))
+        Model::Directional => (unit(), color(0.0))
             .prop_map(|(toward, color)| LightParams::Directional { toward, color })
             .boxed(),
-        Model::Point(beta) => (position_near(x), color(10.0), g())
+        Model::Point(beta) => (position_near(x), color(0.0), g())
             .prop_map(move |(position, color, g)| LightParams::Point {
                 position,
                 color,
                 beta,
-                g: cap_target_distance(x, position, color, beta, g),
+                g: cap_target_distance(x, position, color, beta, g, max_intensity),
             })
             .boxed(),
-        Model::Spot => (position_near(x), color(10.0), cone(), 0u8..=2, g())
+        Model::Spot => (position_near(x), color(0.0), cone(), 0u8..=2, g())
             .prop_flat_map(move |(position, color, (c_in, c_out), beta, g)| {
                 aim_near(position, x).prop_map(move |aim| LightParams::Spot {
                     position,
@@ -207,11 +226,11 @@ pub fn light_near(model: Model, x: [f32; 3]) -> BoxedStrategy<LightParams> {
                     c_in,
                     c_out,
                     beta,
-                    g: cap_target_distance(x, position, color, beta, g),
+                    g: cap_target_distance(x, position, color, beta, g, max_intensity),
                 })
             })
             .boxed(),
-        Model::DirectionalSpot => (position_near(x), color(10.0), cone())
+        Model::DirectionalSpot => (position_near(x), color(0.0), cone())
             .prop_flat_map(move |(position, color, (c_in, c_out))| {
                 aim_near(position, x).prop_map(move |aim| LightParams::DirectionalSpot {
                     position,
@@ -222,7 +241,7 @@ pub fn light_near(model: Model, x: [f32; 3]) -> BoxedStrategy<LightParams> {
                 })
             })
             .boxed(),
-        Model::Cosine => (position_near(x), color(10.0))
+        Model::Cosine => (position_near(x), color(0.0))
             .prop_flat_map(move |(position, color)| {
                 aim_near(position, x).prop_map(move |aim| LightParams::Cosine {
                     position,
@@ -236,8 +255,16 @@ pub fn light_near(model: Model, x: [f32; 3]) -> BoxedStrategy<LightParams> {
 
 /// A BRDF case: a one-part material and `(lx, n, wr)`, unit vectors rounded to f32. Half the
 /// cases put the viewer near the mirror direction, where highlights are and errors are largest.
-pub fn brdf_case(kind: BrdfKind) -> BoxedStrategy<(MaterialParams, [f32; 3], [f32; 3], [f32; 3])> {
-    let material = (color(1.0), 1u16..=MAX_EXPONENT).prop_map(move |(c, gamma)| {
+pub fn brdf_case(kind: BrdfKind) -> BoxedStrategy<BrdfCase> {
+    brdf_case_with(kind, 1, MAX_EXPONENT)
+}
+
+/// A material and `(lx, n, wr)`.
+pub type BrdfCase = (MaterialParams, [f32; 3], [f32; 3], [f32; 3]);
+
+/// As [`brdf_case`], with exponents from `min_gamma` to `max_gamma`.
+pub fn brdf_case_with(kind: BrdfKind, min_gamma: u16, max_gamma: u16) -> BoxedStrategy<BrdfCase> {
+    let material = (color(1.0), min_gamma..=max_gamma).prop_map(move |(c, gamma)| {
         let (diffuse, specular) = match kind {
             BrdfKind::Lambert => (Some(c), SpecularParams::None),
             BrdfKind::Phong => (None, SpecularParams::Phong { ms: c, gamma }),

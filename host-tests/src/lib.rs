@@ -20,15 +20,34 @@ use measure::Bound;
 /// 1e-5 is the bound asked for; the second term is what f32 cannot avoid where the formula
 /// amplifies the rounding of a cosine (a narrow cone under a strong light, a high specular
 /// exponent): `A` is [`reference::amplification`], and 4 · 2^-24 is four roundings of a
-/// cosine. Wherever `A ≤ 40` the bound is within 2e-5; it is the plain 1e-5 where `A = 0`.
+/// cosine. Wherever `A ≤ 40` the bound is within 2e-5; it is the plain 1e-5 where `A = 0`
+/// (directional and point lights, Lambert).
 pub const F32_BOUND: Bound = Bound {
     base: 1e-5,
     per_unit: 4.0 / 16_777_216.0,
 };
 
-/// The fixed-point bound: 2^-9, absolute up to 1 and relative above, over the whole
+/// The fixed-point bound: `|fixed − f64| ≤ 2^-9 · max(1, |f64|) + 4 · 2^-20 · A`, over the
 /// domain (cones with `c_in − c_out ≥ 0.01`, exponents up to 256).
+///
+/// 2^-9 is the bound asked for. A cosine in Q12.20 carries a few 2^-20 of rounding (and the
+/// inputs' own quantisation), which a strong light in a narrow cone multiplies by `A`: a
+/// light of 100 in a cone of width 0.02 has `A = 5000`. Wherever `A ≤ 100` (for example a
+/// light of strength up to 1 in any cone of the domain) the bound is within 2^-9 + 4e-4.
 pub const FX_BOUND: Bound = Bound {
+    base: 1.0 / 512.0,
+    per_unit: 4.0 / 1_048_576.0,
+};
+
+/// The plain bounds, without the amplification allowance: the bounds asked for, asserted
+/// where the formula does not amplify a cosine's rounding (or only a little).
+pub const F32_PLAIN: Bound = Bound {
+    base: 1e-5,
+    per_unit: 0.0,
+};
+
+/// See [`F32_PLAIN`].
+pub const FX_PLAIN: Bound = Bound {
     base: 1.0 / 512.0,
     per_unit: 0.0,
 };

@@ -135,6 +135,14 @@ impl Stats {
         self.errors.is_empty()
     }
 
+    /// The share of errors at most `limit`.
+    pub fn share_at_most(&self, limit: f64) -> f64 {
+        if self.errors.is_empty() {
+            return 1.0;
+        }
+        self.errors.iter().filter(|&&e| e <= limit).count() as f64 / self.errors.len() as f64
+    }
+
     /// The largest.
     pub fn max(&self) -> f64 {
         self.errors.iter().copied().fold(0.0, f64::max)

@@ -225,6 +225,15 @@ pub fn to_code(e: f64) -> u8 {
     (255.0 * e).round() as u8
 }
 
+/// The 8-bit code of a linear value in the given encoding, in f64.
+pub fn encode(encoding: lightcore::Encoding, v: f64) -> u8 {
+    to_code(match encoding {
+        lightcore::Encoding::Linear => clamp(v),
+        lightcore::Encoding::Srgb => srgb_encode(v),
+        lightcore::Encoding::Gamma22 => gamma22_encode(v),
+    })
+}
+
 /// The unclamped light reaching `x` before any cone, `l · (g/|p − x|)^beta`, largest channel.
 fn unconed(light: &LightParams, x: V3) -> f64 {
     let (color, decay_factor) = match *light {

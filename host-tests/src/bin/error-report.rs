@@ -9,9 +9,9 @@ use lightcore_host_tests::domain::{brdf_case, light_case, shade_case, BrdfKind, 
 use lightcore_host_tests::measure::{
     brdf_values, error3, light_values, rgb64, shade_both, Bound, Stats,
 };
-use lightcore_host_tests::reference::{
-    amplification, gamma22_encode, srgb_encode, to_code, Amplified,
-};
+use lightcore_host_tests::reference::{amplification, encode, Amplified};
+
+const ENCODINGS: [Encoding; 3] = [Encoding::Linear, Encoding::Srgb, Encoding::Gamma22];
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
@@ -20,16 +20,23 @@ fn sample<T: std::fmt::Debug>(s: &impl Strategy<Value = T>, runner: &mut TestRun
     s.new_tree(runner).expect("strategy draws").current()
 }
 
-/// One table row: the plain errors, and the largest share of the bound used.
+/// One table row: the plain errors, the share of samples within the plain bound, and the
+/// largest share of the asserted bound used.
 fn row(what: &str, backend: &str, errors: &Stats, ratios: &Stats) {
     let used = ratios.max();
+    let plain = if backend == "f32" {
+        F32_BOUND.base
+    } else {
+        FX_BOUND.base
+    };
     println!(
-        "| {what} | {backend} | {} | {:.2e} | {:.2e} | {:.2} | {} |",
+        "| {what} | {backend} | {} | {:.2e} | {:.2e} | {:.3}% | {:.2}{} |",
         errors.len(),
         errors.max(),
         errors.quantile(0.999),
+        100.0 * errors.share_at_most(plain),
         used,
-        if used <= 1.0 { "within" } else { "EXCEEDS" }
+        if used <= 1.0 { "" } else { " EXCEEDS" }
     );
 }
 
@@ -97,15 +104,10 @@ fn shade_rows<S: Scalar>(backend: &str, bound: Bound, cases: usize) -> [(f64, i3
         ));
         stats.push(error3(rgb64(got), want));
         ratios.push(bound.ratio(rgb64(got), want, a));
-        let encodings: [(Encoding, fn(f64) -> f64); 3] = [
-            (Encoding::Linear, |v| v.clamp(0.0, 1.0)),
-            (Encoding::Srgb, srgb_encode),
-            (Encoding::Gamma22, gamma22_encode),
-        ];
-        for (k, (enc, f)) in encodings.iter().enumerate() {
+        for (k, enc) in ENCODINGS.iter().enumerate() {
             let codes = got.to_rgb8(*enc);
             for c in 0..3 {
-                let diff = (codes[c] as i32 - to_code(f(want[c])) as i32).abs();
+                let diff = (codes[c] as i32 - encode(*enc, want[c]) as i32).abs();
                 equal[k] += (diff == 0) as usize;
                 worst[k] = worst[k].max(diff);
             }
@@ -125,10 +127,14 @@ fn main() {
         .nth(1)
         .map(|a| a.parse().expect("CASES is a whole number"))
         .unwrap_or(100_000);
-    println!("error = |lightcore - f64| / max(1, |f64|); bound used = the largest share of the asserted bound");
-    println!("(f32: 1e-5 * max(1, |f64|) + 4 * 2^-24 * A; fixed: 2^-9 * max(1, |f64|)); {cases} samples per row, {} for shade", cases / 4);
+    println!(
+        "error = |lightcore - f64| / max(1, |f64|); {cases} samples per row, {} for shade.",
+        cases / 4
+    );
+    println!("plain bound: f32 1e-5, fixed 2^-9. asserted bound: f32 1e-5 * max(1, |f64|) + 4 * 2^-24 * A,");
+    println!("fixed 2^-9 * max(1, |f64|) + 4 * 2^-20 * A, where A is the case's amplification of a cosine's rounding.");
     println!();
-    println!("| case | backend | samples | max error | 99.9th percentile | bound used | |");
+    println!("| case | backend | samples | max error | 99.9th percentile | within plain bound | asserted bound used |");
     println!("| --- | --- | --- | --- | --- | --- | --- |");
     light_rows::<f32>("f32", F32_BOUND, cases);
     light_rows::<Fx>("fixed", FX_BOUND, cases);

@@ -1,0 +1,106 @@
+//! The whole rendering equation, 1 to 8 lights of every model, against the f64 reference;
+//! and the 8-bit criteria.
+
+use lightcore::{Encoding, Fx, Scalar};
+use lightcore_host_tests::domain::shade_case;
+use lightcore_host_tests::measure::{rgb64, shade_both, Bound};
+use lightcore_host_tests::reference::{amplification, encode, Amplified};
+use lightcore_host_tests::{F32_BOUND, FX_BOUND};
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::{Config, TestRunner};
+
+fn check<S: Scalar>(max_lights: usize, bound: Bound) {
+    let mut runner = TestRunner::new(Config {
+        cases: 3000,
+        ..Config::default()
+    });
+    runner
+        .run(&shade_case(max_lights), |case| {
+            let (got, want) = shade_both::<S>(&case);
+            let got = rgb64(got);
+            let a = amplification(Amplified::Shade(
+                &case.lights,
+                &case.material,
+                case.position,
+            ));
+            let used = bound.ratio(got, want, a);
+            prop_assert!(
+                used <= 1.0,
+                "{got:?} vs f64 {want:?}: {used:.2} of the bound"
+            );
+            prop_assert!(got.iter().all(|c| c.is_finite() && *c >= 0.0));
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn shade_f32() {
+    check::<f32>(8, F32_BOUND);
+}
+
+#[test]
+fn shade_fixed() {
+    check::<Fx>(8, FX_BOUND);
+}
+
+#[test]
+fn many_lights_at_once_f32() {
+    check::<f32>(16, F32_BOUND);
+}
+
+#[test]
+fn many_lights_at_once_fixed() {
+    check::<Fx>(16, FX_BOUND);
+}
+
+/// Encoded to 8 bits, fixed point equals the f64 result in at least 99% of components and is
+/// never more than one code away, in every encoding.
+#[test]
+fn fixed_8_bit_codes_match_f64() {
+    let strategy = shade_case(8);
+    let mut runner = TestRunner::deterministic();
+    let encodings = [Encoding::Linear, Encoding::Srgb, Encoding::Gamma22];
+    let mut equal = [0usize; 3];
+    let mut total = 0usize;
+    for _ in 0..20_000 {
+        let case = strategy.new_tree(&mut runner).unwrap().current();
+        let (got, want) = shade_both::<Fx>(&case);
+        for (k, enc) in encodings.iter().enumerate() {
+            let codes = got.to_rgb8(*enc);
+            for c in 0..3 {
+                let expected = encode(*enc, want[c]);
+                let diff = (codes[c] as i32 - expected as i32).abs();
+                assert!(
+                    diff <= 1,
+                    "{enc:?}: code {} vs f64 {expected} for {case:?}",
+                    codes[c]
+                );
+                equal[k] += (diff == 0) as usize;
+            }
+        }
+        total += 3;
+    }
+    for (k, enc) in encodings.iter().enumerate() {
+        let share = equal[k] as f64 / total as f64;
+        assert!(share >= 0.99, "{enc:?}: only {:.3}% equal", 100.0 * share);
+    }
+}
+
+/// The batch of lights order does not matter beyond rounding: shading is a plain sum.
+#[test]
+fn light_order_changes_fixed_result_by_rounding_only() {
+    let strategy = shade_case(8);
+    let mut runner = TestRunner::deterministic();
+    for _ in 0..2000 {
+        let mut case = strategy.new_tree(&mut runner).unwrap().current();
+        let (a, _) = shade_both::<Fx>(&case);
+        case.lights.reverse();
+        let (b, _) = shade_both::<Fx>(&case);
+        for (x, y) in rgb64(a).iter().zip(rgb64(b)) {
+            // Saturating sums are exact below the range: reordering changes nothing.
+            assert_eq!(*x, y);
+        }
+    }
+}
