@@ -9,9 +9,9 @@ use crate::{Cone, Illumination, LightModel, Rgb, Scalar, Vec3};
 ///
 /// `lx = d`, `L(l, lx) = l · clamp((((p − x) / |p − x|) . d − c_out) / (c_in − c_out))`.
 ///
-/// The lecture notes it looks like the point-based [`SpotLight`] without decay when the
+/// The lecture notes it looks like the point-based [`SpotLight`](crate::SpotLight) without decay when the
 /// outer cone is narrow, and it is cheaper to light with: `lx` is the same for every point.
-/// As with [`SpotLight`], give the `aim` (or a target); the light stores `d = −aim/|aim|`.
+/// As with [`SpotLight`](crate::SpotLight), give the `aim` (or a target); the light stores `d = −aim/|aim|`.
 /// Points nearer to `p` than [`Scalar::MIN_DISTANCE`] receive [`Illumination::NONE`].
 ///
 /// ```

@@ -20,7 +20,26 @@
 //! | shaded colour | 0 to 2048 − 2^-20, saturated above |
 //!
 //! The squared distance is computed in 64-bit integers (it would overflow Q12.20 beyond a
-//! distance of 45), so it never wraps, whatever the input.
+//! distance of 45), so it never wraps, whatever the input, and the inverse length keeps a
+//! 30-bit mantissa ([`InvLength`]) so that directions far from a light keep every bit.
+//!
+//! # Accuracy against the f64 formulas
+//! Asserted by `lightcore-host-tests` over its domain (coordinates within ±100, distances
+//! 0.1 to 500, up to 100 units of light, cones with `c_in − c_out ≥ 0.01`, exponents up to
+//! 256):
+//!
+//! `|fixed − f64| ≤ 2^-9 · max(1, |f64|) + 4 · 2^-20 · A`
+//!
+//! where `A` is the amplification of a cosine's rounding (see [`crate::float`]). The plain
+//! 2^-9 holds for every BRDF, for the directional, point and cosine lights, and for spot
+//! lights of strength up to 1; encoded to 8 bits, results equal the f64 result in at least
+//! 99.9% of cases and are never more than one code away. Directions are within 2e-5 per
+//! component.
+//! Exponents 257 to 512 stay within 2^-8.
+//!
+//! # Determinism
+//! Everything after the `f32` conversion of the inputs is integer arithmetic: the same
+//! inputs give the same bits on every target.
 
 use crate::scalar::Scalar;
 use core::ops::{Add, Mul, Neg, Sub};
@@ -69,7 +88,6 @@ impl Fx {
     pub const fn to_bits(self) -> i32 {
         self.0.to_bits()
     }
-
 }
 
 impl Add for Fx {
@@ -162,7 +180,7 @@ fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     };
     let m = a_norm >> 32; // Q2.30
     let mut y = seed << 15; // Q2.30
-    // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
+                            // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
     let mut step = 0;
     while step < 2 {
         let y2 = (y * y) >> 30;

@@ -8,9 +8,22 @@
 //! 3.5% off) and refines it with two Newton steps and a residual correction. micromath is called through its `F32`
 //! wrapper, never through a `sqrt` method, so a std host runs exactly the maths the MCU runs.
 //!
-//! Domain: colours, target distances and material colours up to 2^20; distances from 2^-20
-//! up to about 1.8e19 (where the squared length overflows). Within it no intermediate
-//! overflows; beyond it the result is saturated by [`Scalar::sanitize`].
+//! # Domain
+//! Colours, target distances and material colours up to 2^20; distances from 2^-20 up to
+//! about 1.8e19 (where the squared length overflows; farther points receive nothing). Within
+//! it no intermediate overflows; sums beyond `f32::MAX` saturate ([`Scalar::sanitize`]).
+//!
+//! # Accuracy against the f64 formulas
+//! Asserted by `lightcore-host-tests` over its domain (coordinates within ±100, distances
+//! 0.1 to 500, up to 100 units of light, cones with `c_in − c_out ≥ 0.01`, exponents up to
+//! 256, and up to 1024 for the high-exponent tests):
+//!
+//! `|f32 − f64| ≤ 1e-5 · max(1, |f64|) + 4 · 2^-24 · A`
+//!
+//! where `A` measures how much the formula amplifies the rounding of a cosine: 0 for the
+//! directional and point lights and Lambert (the plain 1e-5 holds), `l · (g/d)^beta /
+//! (c_in − c_out)` for the spot lights, `gamma · ms` for Phong and Blinn. Directions are
+//! within 5e-7 per component. README quotes the measured figures.
 
 use crate::scalar::Scalar;
 

@@ -61,14 +61,17 @@
 //! positional light (plus one for Blinn's half vector) and no division.
 //!
 //! ## Accuracy
-//! Measured against the f64 formulas by `lightcore-host-tests`, which asserts:
-//! - `f32`: within 1e-5 of f64 (absolute for values up to 1, relative above), for cones with
-//!   `c_in − c_out ≥ 0.1` and exponents up to 64; see README for the measured figures and the
-//!   wider cases.
-//! - `Fx`: within 2^-9 (absolute up to 1, relative above) for `c_in − c_out ≥ 0.01` and
-//!   exponents up to 256;
+//! Measured against the f64 formulas by `lightcore-host-tests`, which asserts, absolute for
+//! values up to 1 and relative above:
+//! - `f32`: within 1e-5, plus `4 · 2^-24 · A` where the formula amplifies the rounding of a
+//!   cosine by `A` (a strong light in a narrow cone, a high specular exponent);
+//! - `Fx`: within 2^-9, plus `4 · 2^-20 · A`, for `c_in − c_out ≥ 0.01` and exponents up to 256;
+//!   the plain 2^-9 holds for every BRDF and for every light up to strength 1;
 //! - encoded to 8 bits, `Fx` equals the f64 result in at least 99% of cases and is never more
 //!   than one code away.
+//!
+//! The backends' pages ([`float`], [`fixed_point`]) give the domains and the details; README
+//! gives the measured figures.
 //!
 //! ## Errors and edges
 //! Constructors refuse bad parameters with an [`Error`] that names the [`Parameter`] and the
@@ -82,6 +85,11 @@
 #![cfg_attr(not(test), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+/// README's example, compiled and run as a doc test.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeDoctests;
 
 mod blinn;
 mod brdf;

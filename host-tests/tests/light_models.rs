@@ -10,7 +10,18 @@ use proptest::test_runner::Config;
 
 const CASES: u32 = 4000;
 
-fn check<S: Scalar>(model: Model, bound: Bound) {
+/// Directions are held to a tighter bound than intensities, per component.
+const F32_DIRECTION: Bound = Bound {
+    base: 5e-7,
+    per_unit: 0.0,
+};
+/// See [`F32_DIRECTION`].
+const FX_DIRECTION: Bound = Bound {
+    base: 2e-5,
+    per_unit: 0.0,
+};
+
+fn check<S: Scalar>(model: Model, bound: Bound, direction_bound: Bound) {
     let mut runner = proptest::test_runner::TestRunner::new(Config {
         cases: CASES,
         ..Config::default()
@@ -26,7 +37,7 @@ fn check<S: Scalar>(model: Model, bound: Bound) {
                 v.intensity,
                 v.want_intensity
             );
-            let used = bound.ratio(v.direction, v.want_direction, 0.0);
+            let used = direction_bound.ratio(v.direction, v.want_direction, 0.0);
             prop_assert!(
                 used <= 1.0,
                 "direction {:?} vs f64 {:?}: {used:.2} of the bound",
@@ -43,29 +54,29 @@ fn check<S: Scalar>(model: Model, bound: Bound) {
 }
 
 macro_rules! light_tests {
-    ($($name:ident: $model:expr, $backend:ty, $bound:expr;)*) => {$(
+    ($($name:ident: $model:expr, $backend:ty, $bound:expr, $direction:expr;)*) => {$(
         #[test]
         fn $name() {
-            check::<$backend>($model, $bound);
+            check::<$backend>($model, $bound, $direction);
         }
     )*};
 }
 
 light_tests! {
-    directional_f32: Model::Directional, f32, F32_BOUND;
-    directional_fixed: Model::Directional, Fx, FX_BOUND;
-    point_constant_f32: Model::Point(0), f32, F32_BOUND;
-    point_constant_fixed: Model::Point(0), Fx, FX_BOUND;
-    point_inverse_linear_f32: Model::Point(1), f32, F32_BOUND;
-    point_inverse_linear_fixed: Model::Point(1), Fx, FX_BOUND;
-    point_inverse_squared_f32: Model::Point(2), f32, F32_BOUND;
-    point_inverse_squared_fixed: Model::Point(2), Fx, FX_BOUND;
-    spot_f32: Model::Spot, f32, F32_BOUND;
-    spot_fixed: Model::Spot, Fx, FX_BOUND;
-    directional_spot_f32: Model::DirectionalSpot, f32, F32_BOUND;
-    directional_spot_fixed: Model::DirectionalSpot, Fx, FX_BOUND;
-    cosine_f32: Model::Cosine, f32, F32_BOUND;
-    cosine_fixed: Model::Cosine, Fx, FX_BOUND;
+    directional_f32: Model::Directional, f32, F32_BOUND, F32_DIRECTION;
+    directional_fixed: Model::Directional, Fx, FX_BOUND, FX_DIRECTION;
+    point_constant_f32: Model::Point(0), f32, F32_BOUND, F32_DIRECTION;
+    point_constant_fixed: Model::Point(0), Fx, FX_BOUND, FX_DIRECTION;
+    point_inverse_linear_f32: Model::Point(1), f32, F32_BOUND, F32_DIRECTION;
+    point_inverse_linear_fixed: Model::Point(1), Fx, FX_BOUND, FX_DIRECTION;
+    point_inverse_squared_f32: Model::Point(2), f32, F32_BOUND, F32_DIRECTION;
+    point_inverse_squared_fixed: Model::Point(2), Fx, FX_BOUND, FX_DIRECTION;
+    spot_f32: Model::Spot, f32, F32_BOUND, F32_DIRECTION;
+    spot_fixed: Model::Spot, Fx, FX_BOUND, FX_DIRECTION;
+    directional_spot_f32: Model::DirectionalSpot, f32, F32_BOUND, F32_DIRECTION;
+    directional_spot_fixed: Model::DirectionalSpot, Fx, FX_BOUND, FX_DIRECTION;
+    cosine_f32: Model::Cosine, f32, F32_BOUND, F32_DIRECTION;
+    cosine_fixed: Model::Cosine, Fx, FX_BOUND, FX_DIRECTION;
 }
 
 /// The plain f32 bound, without the amplification allowance, holds for every light whose

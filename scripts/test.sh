@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The test command (README): everything lightcore promises, checked from a clean clone.
+# Installs what it needs itself: the toolchain's targets and components come from
+# rust-toolchain.toml through rustup.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "toolchain, targets and components from rust-toolchain.toml"
+rustup toolchain install
+rustc --version
+
+step "format"
+cargo fmt --all --check
+
+step "clippy"
+cargo clippy --workspace --all-targets -- -D warnings
+cargo clippy -p lightcore --all-targets --all-features -- -D warnings
+
+step "docs (broken links fail)"
+RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features
+
+step "lightcore builds for every target, default and all features"
+for target in thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-elf wasm32-unknown-unknown; do
+    echo "-- $target"
+    cargo build -p lightcore --target "$target"
+    cargo build -p lightcore --target "$target" --release --all-features
+done
+
+step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
+cargo test --workspace --all-features
+
+step "measured errors against f64 (the figures README quotes; 20000 samples per row here)"
+cargo run -p lightcore-host-tests --release --bin error-report 20000
+
+echo
+echo "All checks passed."
