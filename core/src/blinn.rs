@@ -74,12 +74,23 @@ impl<S: Scalar> Blinn<S> {
     pub fn half_vector(lx: Vec3<S>, wr: Vec3<S>) -> Vec3<S> {
         (lx + wr).normalize_or_zero()
     }
+
+    /// The scalar part `clamp(n . h)^gamma`, so that `fr = ms · factor`.
+    ///
+    /// ```
+    /// use lightcore::{Blinn, Vec3};
+    /// let b = Blinn::<f32>::new([1.0; 3], 2).unwrap();
+    /// let up = Vec3::new(0.0, 1.0, 0.0);
+    /// assert_eq!(b.factor(up, up, up), 1.0);
+    /// ```
+    pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+        powi(n.dot(Self::half_vector(lx, wr)).clamp01(), self.exponent)
+    }
 }
 
 impl<S: Scalar> Brdf<S> for Blinn<S> {
     /// `ms · clamp(n . h)^gamma`.
     fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> Rgb<S> {
-        let c = n.dot(Self::half_vector(lx, wr)).clamp01();
-        self.color.scale(powi(c, self.exponent))
+        self.color.scale(self.factor(lx, n, wr))
     }
 }

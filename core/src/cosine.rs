@@ -95,15 +95,17 @@ impl<S: Scalar> CosineLight<S> {
     }
 }
 
+impl<S: Scalar> CosineLight<S> {
+    /// `lx` and the factor `clamp(lx . d)` that scales `l`.
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+        let (direction, _) = (self.position - x).normalize_with_inv_length()?;
+        Some((direction, direction.dot(self.axis).clamp01()))
+    }
+}
+
 impl<S: Scalar> LightModel<S> for CosineLight<S> {
     /// `lx = (p − x)/|p − x|`, `L = l · clamp(lx . d)`.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match (self.position - x).normalize_with_inv_length() {
-            Some((direction, _)) => Illumination {
-                direction,
-                intensity: self.color.scale(direction.dot(self.axis).clamp01()),
-            },
-            None => Illumination::NONE,
-        }
+        Illumination::from_factor(self.color, self.toward(x))
     }
 }

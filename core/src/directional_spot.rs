@@ -117,17 +117,17 @@ impl<S: Scalar> DirectionalSpotLight<S> {
     }
 }
 
+impl<S: Scalar> DirectionalSpotLight<S> {
+    /// `lx = d` and the cone factor that scales `l`.
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+        let (toward_spot, _) = (self.position - x).normalize_with_inv_length()?;
+        Some((self.axis, self.cone.factor(toward_spot.dot(self.axis))))
+    }
+}
+
 impl<S: Scalar> LightModel<S> for DirectionalSpotLight<S> {
     /// `lx = d`, `L = l · clamp(((p − x)/|p − x|) . d − c_out) / (c_in − c_out))`.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match (self.position - x).normalize_with_inv_length() {
-            Some((toward_spot, _)) => Illumination {
-                direction: self.axis,
-                intensity: self
-                    .color
-                    .scale(self.cone.factor(toward_spot.dot(self.axis))),
-            },
-            None => Illumination::NONE,
-        }
+        Illumination::from_factor(self.color, self.toward(x))
     }
 }

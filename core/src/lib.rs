@@ -58,7 +58,11 @@
 //!
 //! What does not depend on the shaded point is computed when a light is built (unit
 //! directions, `1/(c_in − c_out)`), so the per-point work is one inverse square root per
-//! positional light (plus one for Blinn's half vector) and no division.
+//! positional light (plus one for Blinn's half vector) and no division. To shade many points
+//! with one material, [`Shader`] also computes the colour products `l * md`, `l * ms` and the
+//! constant `Le + La * ma` once. The decay is computed per point as `(g · (1/|p − x|))^beta`
+//! rather than from a precomputed `g^beta`: in fixed point `g^beta` overflows for `g > 45` and
+//! `(1/d)^2` loses its bits far from the light, while the inverse length is there anyway.
 //!
 //! ## Accuracy
 //! Measured against the f64 formulas by `lightcore-host-tests`, which asserts, absolute for
@@ -111,6 +115,7 @@ mod phong;
 mod point;
 mod scalar;
 mod shade;
+mod shader;
 mod spot;
 mod vec3;
 
@@ -133,5 +138,6 @@ pub use phong::Phong;
 pub use point::PointLight;
 pub use scalar::{powi, Scalar};
 pub use shade::{shade_with, SurfacePoint};
+pub use shader::Shader;
 pub use spot::SpotLight;
 pub use vec3::Vec3;

@@ -22,6 +22,38 @@ pub enum Light<S> {
     Cosine(CosineLight<S>),
 }
 
+impl<S: Scalar> Light<S> {
+    /// `l`, the light's colour.
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Light};
+    /// let l: Light<f32> = DirectionalLight::new([0.0, 1.0, 0.0], [0.5; 3]).unwrap().into();
+    /// assert_eq!(l.color().r, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        match self {
+            Light::Directional(l) => l.color(),
+            Light::Point(l) => l.color(),
+            Light::Spot(l) => l.color(),
+            Light::DirectionalSpot(l) => l.color(),
+            Light::Cosine(l) => l.color(),
+        }
+    }
+
+    /// `lx` and the scalar factor `k` with `L(l, lx) = l · k`: every model here scales its
+    /// colour by one number (decay, cone), which lets [`Shader`](crate::Shader) use colour
+    /// products computed in advance. `None` where the light gives nothing.
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+        match self {
+            Light::Directional(l) => Some((l.direction(), S::ONE)),
+            Light::Point(l) => l.toward(x),
+            Light::Spot(l) => l.toward(x),
+            Light::DirectionalSpot(l) => l.toward(x),
+            Light::Cosine(l) => l.toward(x),
+        }
+    }
+}
+
 impl<S: Scalar> LightModel<S> for Light<S> {
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         match self {
@@ -66,6 +98,7 @@ light_from!(
 /// assert_eq!(c.r, 0.5);
 /// ```
 #[derive(Clone, Debug, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct LightSet<S, const N: usize> {
     lights: heapless::Vec<Light<S>, N>,
     ambient: Rgb<S>,

@@ -22,6 +22,18 @@ impl<S: Scalar> Illumination<S> {
         direction: Vec3::ZERO,
         intensity: Rgb::BLACK,
     };
+
+    /// The illumination of a light of colour `l` whose model gave a direction and a scalar
+    /// factor (`None`: no light).
+    pub(crate) fn from_factor(color: Rgb<S>, toward: Option<(Vec3<S>, S)>) -> Self {
+        match toward {
+            Some((direction, factor)) => Illumination {
+                direction,
+                intensity: color.scale(factor),
+            },
+            None => Illumination::NONE,
+        }
+    }
 }
 
 /// A light model: given the shaded point `x`, the direction toward the light and the light

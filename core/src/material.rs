@@ -15,6 +15,37 @@ pub enum Specular<S> {
     Blinn(Blinn<S>),
 }
 
+impl<S: Scalar> Specular<S> {
+    /// `ms`, black for [`Specular::None`].
+    ///
+    /// ```
+    /// use lightcore::{Phong, Specular};
+    /// assert_eq!(Specular::Phong(Phong::<f32>::new([0.5; 3], 8).unwrap()).color().g, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        match self {
+            Specular::None => Rgb::BLACK,
+            Specular::Phong(p) => p.color(),
+            Specular::Blinn(b) => b.color(),
+        }
+    }
+
+    /// The scalar part of the specular BRDF (`fr = ms · factor`), 0 for [`Specular::None`].
+    ///
+    /// ```
+    /// use lightcore::{Specular, Vec3};
+    /// let up = Vec3::new(0.0f32, 1.0, 0.0);
+    /// assert_eq!(Specular::None.factor(up, up, up), 0.0);
+    /// ```
+    pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+        match self {
+            Specular::None => S::ZERO,
+            Specular::Phong(p) => p.factor(lx, n, wr),
+            Specular::Blinn(b) => b.factor(lx, n, wr),
+        }
+    }
+}
+
 /// A surface's material: `fr = f_diffuse + f_specular`, plus the emitted colour `Le` and the
 /// ambient colour `ma` of the rendering equation.
 ///
@@ -159,11 +190,6 @@ impl<S: Scalar> Brdf<S> for Material<S> {
             Some(d) => d.reflectance(lx, n, wr),
             None => Rgb::BLACK,
         };
-        let specular = match &self.specular {
-            Specular::None => Rgb::BLACK,
-            Specular::Phong(p) => p.reflectance(lx, n, wr),
-            Specular::Blinn(b) => b.reflectance(lx, n, wr),
-        };
-        diffuse + specular
+        diffuse + self.specular.color().scale(self.specular.factor(lx, n, wr))
     }
 }

@@ -75,12 +75,23 @@ impl<S: Scalar> Phong<S> {
         let c = lx.dot(n);
         n.scale(c + c) - lx
     }
+
+    /// The scalar part `clamp(wr . r)^gamma`, so that `fr = ms · factor`.
+    ///
+    /// ```
+    /// use lightcore::{Phong, Vec3};
+    /// let p = Phong::<f32>::new([1.0; 3], 2).unwrap();
+    /// let up = Vec3::new(0.0, 1.0, 0.0);
+    /// assert_eq!(p.factor(up, up, up), 1.0);
+    /// ```
+    pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+        powi(wr.dot(Self::reflect(lx, n)).clamp01(), self.exponent)
+    }
 }
 
 impl<S: Scalar> Brdf<S> for Phong<S> {
     /// `ms · clamp(wr . r)^gamma`.
     fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> Rgb<S> {
-        let c = wr.dot(Self::reflect(lx, n)).clamp01();
-        self.color.scale(powi(c, self.exponent))
+        self.color.scale(self.factor(lx, n, wr))
     }
 }

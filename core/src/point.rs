@@ -79,15 +79,17 @@ impl<S: Scalar> PointLight<S> {
     }
 }
 
+impl<S: Scalar> PointLight<S> {
+    /// `lx` and the factor `(g/|p − x|)^beta` that scales `l`.
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+        let (direction, inv_distance) = (self.position - x).normalize_with_inv_length()?;
+        Some((direction, self.decay.factor(inv_distance)))
+    }
+}
+
 impl<S: Scalar> LightModel<S> for PointLight<S> {
     /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta`.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match (self.position - x).normalize_with_inv_length() {
-            Some((direction, inv_distance)) => Illumination {
-                direction,
-                intensity: self.color.scale(self.decay.factor(inv_distance)),
-            },
-            None => Illumination::NONE,
-        }
+        Illumination::from_factor(self.color, self.toward(x))
     }
 }

@@ -167,19 +167,18 @@ impl<S: Scalar> SpotLight<S> {
     }
 }
 
+impl<S: Scalar> SpotLight<S> {
+    /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+        let (direction, inv_distance) = (self.position - x).normalize_with_inv_length()?;
+        let factor = self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
+        Some((direction, factor))
+    }
+}
+
 impl<S: Scalar> LightModel<S> for SpotLight<S> {
     /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta · clamp((lx . d − c_out)/(c_in − c_out))`.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match (self.position - x).normalize_with_inv_length() {
-            Some((direction, inv_distance)) => {
-                let factor =
-                    self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
-                Illumination {
-                    direction,
-                    intensity: self.color.scale(factor),
-                }
-            }
-            None => Illumination::NONE,
-        }
+        Illumination::from_factor(self.color, self.toward(x))
     }
 }

@@ -89,8 +89,22 @@ impl Bound {
     }
 }
 
-/// A whole case shaded by lightcore in `S` (with capacity 16) and by the reference.
+/// How lightcore shades a case.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    /// [`LightSet::shade`], the rendering equation as written.
+    LightSet,
+    /// [`lightcore::Shader`], with colour products computed in advance.
+    Shader,
+}
+
+/// A whole case shaded by lightcore in `S` (light set of capacity 16) and by the reference.
 pub fn shade_both<S: Scalar>(case: &ShadeCase) -> (Rgb<S>, V3) {
+    shade_by::<S>(case, Path::LightSet)
+}
+
+/// As [`shade_both`], along the given path.
+pub fn shade_by<S: Scalar>(case: &ShadeCase, path: Path) -> (Rgb<S>, V3) {
     let mut set = LightSet::<S, 16>::new();
     for l in &case.lights {
         set.push(l.build::<S>().expect("domain lights are valid"))
@@ -98,10 +112,13 @@ pub fn shade_both<S: Scalar>(case: &ShadeCase) -> (Rgb<S>, V3) {
     }
     set.set_ambient(case.ambient_light).expect("valid ambient");
     let material = case.material.build::<S>().expect("valid material");
-    let got = set.shade(
-        &material,
-        &SurfacePoint::from_f32(case.position, case.normal, case.view),
-    );
+    let point = SurfacePoint::from_f32(case.position, case.normal, case.view);
+    let got = match path {
+        Path::LightSet => set.shade(&material, &point),
+        Path::Shader => lightcore::Shader::new(&set, &material)
+            .expect("domain colour products are in range")
+            .shade(&point),
+    };
     let want = reference::shade(
         &case.lights,
         case.ambient_light,

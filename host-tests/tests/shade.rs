@@ -3,7 +3,7 @@
 
 use lightcore::{Encoding, Fx, Scalar};
 use lightcore_host_tests::domain::shade_case;
-use lightcore_host_tests::measure::{rgb64, shade_both, Bound};
+use lightcore_host_tests::measure::{rgb64, shade_both, shade_by, Bound, Path};
 use lightcore_host_tests::reference::{amplification, encode, Amplified};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::prelude::*;
@@ -11,13 +11,17 @@ use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, TestRunner};
 
 fn check<S: Scalar>(max_lights: usize, bound: Bound) {
+    check_path::<S>(max_lights, bound, Path::LightSet);
+}
+
+fn check_path<S: Scalar>(max_lights: usize, bound: Bound, path: Path) {
     let mut runner = TestRunner::new(Config {
         cases: 3000,
         ..Config::default()
     });
     runner
         .run(&shade_case(max_lights), |case| {
-            let (got, want) = shade_both::<S>(&case);
+            let (got, want) = shade_by::<S>(&case, path);
             let got = rgb64(got);
             let a = amplification(Amplified::Shade(
                 &case.lights,
@@ -53,6 +57,42 @@ fn many_lights_at_once_f32() {
 #[test]
 fn many_lights_at_once_fixed() {
     check::<Fx>(16, FX_BOUND);
+}
+
+#[test]
+fn shader_f32() {
+    check_path::<f32>(8, F32_BOUND, Path::Shader);
+}
+
+#[test]
+fn shader_fixed() {
+    check_path::<Fx>(8, FX_BOUND, Path::Shader);
+}
+
+/// The prepared shader and the light set agree up to rounding: in f32 within 1e-6, in fixed
+/// point within 2^-11 (a quarter of its bound; the two round in different places, and a
+/// light's factor `k` up to 100 multiplies a rounding of the colour in one and of the cosine
+/// in the other). Both are checked against f64 above.
+#[test]
+fn shader_matches_light_set() {
+    let strategy = shade_case(8);
+    let mut runner = TestRunner::deterministic();
+    for _ in 0..5000 {
+        let case = strategy.new_tree(&mut runner).unwrap().current();
+        let (a, _) = shade_by::<f32>(&case, Path::LightSet);
+        let (b, _) = shade_by::<f32>(&case, Path::Shader);
+        for (x, y) in rgb64(a).iter().zip(rgb64(b)) {
+            assert!((x - y).abs() <= 1e-6 * x.abs().max(1.0), "f32 {x} vs {y}");
+        }
+        let (a, _) = shade_by::<Fx>(&case, Path::LightSet);
+        let (b, _) = shade_by::<Fx>(&case, Path::Shader);
+        for (x, y) in rgb64(a).iter().zip(rgb64(b)) {
+            assert!(
+                (x - y).abs() <= x.abs().max(1.0) / 2048.0,
+                "fixed {x} vs {y}"
+            );
+        }
+    }
 }
 
 /// Encoded to 8 bits, fixed point equals the f64 result in at least 99% of components and is

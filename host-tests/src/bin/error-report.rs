@@ -7,7 +7,7 @@
 use lightcore::{Encoding, Fx, Scalar};
 use lightcore_host_tests::domain::{brdf_case, light_case, shade_case, BrdfKind, Model};
 use lightcore_host_tests::measure::{
-    brdf_values, error3, light_values, rgb64, shade_both, Bound, Stats,
+    brdf_values, error3, light_values, rgb64, shade_by, Bound, Path, Stats,
 };
 use lightcore_host_tests::reference::{amplification, encode, Amplified};
 
@@ -87,7 +87,7 @@ fn brdf_rows<S: Scalar>(backend: &str, bound: Bound, cases: usize) {
 
 /// Shade errors, and for each encoding the share of 8-bit codes equal to f64's and the
 /// largest code difference.
-fn shade_rows<S: Scalar>(backend: &str, bound: Bound, cases: usize) -> [(f64, i32); 3] {
+fn shade_rows<S: Scalar>(backend: &str, bound: Bound, cases: usize, path: Path) -> [(f64, i32); 3] {
     let strategy = shade_case(8);
     let mut runner = TestRunner::deterministic();
     let (mut stats, mut ratios) = (Stats::default(), Stats::default());
@@ -96,7 +96,7 @@ fn shade_rows<S: Scalar>(backend: &str, bound: Bound, cases: usize) -> [(f64, i3
     let mut total = 0usize;
     for _ in 0..cases {
         let case = sample(&strategy, &mut runner);
-        let (got, want) = shade_both::<S>(&case);
+        let (got, want) = shade_by::<S>(&case, path);
         let a = amplification(Amplified::Shade(
             &case.lights,
             &case.material,
@@ -114,7 +114,11 @@ fn shade_rows<S: Scalar>(backend: &str, bound: Bound, cases: usize) -> [(f64, i3
         }
         total += 3;
     }
-    row("shade, 1 to 8 lights", backend, &stats, &ratios);
+    let what = match path {
+        Path::LightSet => "shade, 1 to 8 lights (LightSet::shade)",
+        Path::Shader => "shade, 1 to 8 lights (Shader)",
+    };
+    row(what, backend, &stats, &ratios);
     let mut out = [(0.0, 0); 3];
     for k in 0..3 {
         out[k] = (100.0 * equal[k] as f64 / total as f64, worst[k]);
@@ -140,8 +144,10 @@ fn main() {
     light_rows::<Fx>("fixed", FX_BOUND, cases);
     brdf_rows::<f32>("f32", F32_BOUND, cases);
     brdf_rows::<Fx>("fixed", FX_BOUND, cases);
-    let f32_codes = shade_rows::<f32>("f32", F32_BOUND, cases / 4);
-    let fx_codes = shade_rows::<Fx>("fixed", FX_BOUND, cases / 4);
+    let f32_codes = shade_rows::<f32>("f32", F32_BOUND, cases / 4, Path::LightSet);
+    let fx_codes = shade_rows::<Fx>("fixed", FX_BOUND, cases / 4, Path::LightSet);
+    shade_rows::<f32>("f32", F32_BOUND, cases / 4, Path::Shader);
+    shade_rows::<Fx>("fixed", FX_BOUND, cases / 4, Path::Shader);
     println!();
     println!(
         "| 8-bit encoding of the shaded colour | backend | equal to f64 | largest difference |"

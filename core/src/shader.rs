@@ -1,0 +1,107 @@
+//! [`Shader`]: a material under a light set, prepared for shading many points.
+
+use crate::error::{err, Error, Parameter, Reason};
+use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, SurfacePoint};
+
+/// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
+/// as [`LightSet::shade`], with everything that does not depend on the point computed once.
+///
+/// ```text
+/// L(x, wr) = C + Σ_l (l * md) · (k_l · clamp(lx . n)) + (l * ms) · (k_l · f_s)
+/// ```
+///
+/// where `C = Le + La * ma`, `l * md` and `l * ms` are the colour products, `k_l` is the light
+/// model's scalar factor (decay, cone: `L(l, lx) = l · k_l`) and `f_s` the scalar part of the
+/// specular BRDF. Per light and point that is two scalar products and six colour products,
+/// instead of the nine colour products of the general form.
+///
+/// Results equal [`LightSet::shade`]'s up to rounding (tested in `host-tests`).
+///
+/// ```
+/// use lightcore::{Decay, LightSet, Material, PointLight, Shader, SurfacePoint, Vec3};
+/// let mut lights = LightSet::<f32, 2>::new();
+/// lights.push(PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap()).unwrap();
+/// let m = Material::lambert([0.5; 3]).unwrap();
+/// let shader = Shader::new(&lights, &m).unwrap();
+/// let up = Vec3::new(0.0, 1.0, 0.0);
+/// let p = SurfacePoint::new(Vec3::ZERO, up, up);
+/// assert_eq!(shader.shade(&p), lights.shade(&m, &p));
+/// ```
+#[derive(Clone, Debug)]
+pub struct Shader<'a, S, const N: usize> {
+    lights: &'a [Light<S>],
+    /// `(l * md, l * ms)` for each light.
+    products: heapless::Vec<(Rgb<S>, Rgb<S>), N>,
+    constant: Rgb<S>,
+    material: Material<S>,
+}
+
+impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
+    /// Prepares `material` under `lights`.
+    ///
+    /// Refused with [`Reason::OutOfRange`] on [`Parameter::LightColor`] when a colour product
+    /// `l * md` or `l * ms` exceeds [`Scalar::MAX_VALUE`] (in fixed point it would saturate
+    /// where the general form would not).
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Fx, LightSet, Material, Reason, Shader};
+    /// let mut lights = LightSet::<Fx, 1>::new();
+    /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [2000.0; 3]).unwrap()).unwrap();
+    /// let m = Material::lambert([2.0; 3]).unwrap();
+    /// assert_eq!(Shader::new(&lights, &m).unwrap_err().reason, Reason::OutOfRange);
+    /// ```
+    pub fn new(lights: &'a LightSet<S, N>, material: &Material<S>) -> Result<Self, Error> {
+        let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
+        let ms = material.specular().color();
+        let mut products = heapless::Vec::new();
+        for light in lights.lights() {
+            let l = light.color();
+            for (a, b) in [
+                (l.r, md.r),
+                (l.g, md.g),
+                (l.b, md.b),
+                (l.r, ms.r),
+                (l.g, ms.g),
+                (l.b, ms.b),
+            ] {
+                if a.to_f64() * b.to_f64() > S::MAX_VALUE as f64 {
+                    return Err(err(Parameter::LightColor, Reason::OutOfRange));
+                }
+            }
+            // Cannot fail: the light set holds at most N lights.
+            let _ = products.push((l * md, l * ms));
+        }
+        Ok(Shader {
+            lights: lights.lights(),
+            products,
+            constant: material.emission() + lights.ambient() * material.ambient(),
+            material: *material,
+        })
+    }
+
+    /// The rendering equation at one point; see [`LightSet::shade`] for what it accepts and
+    /// returns (any input; a finite, non-negative colour).
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, LightSet, Material, Shader, SurfacePoint, Vec3};
+    /// let mut lights = LightSet::<f32, 1>::new();
+    /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()).unwrap();
+    /// let m = Material::lambert([0.25; 3]).unwrap();
+    /// let up = Vec3::new(0.0, 1.0, 0.0);
+    /// let c = Shader::new(&lights, &m).unwrap().shade(&SurfacePoint::new(Vec3::ZERO, up, up));
+    /// assert_eq!(c.g, 0.25);
+    /// ```
+    pub fn shade(&self, point: &SurfacePoint<S>) -> Rgb<S> {
+        let (n, wr) = (point.normal, point.view);
+        let specular = self.material.specular();
+        let mut sum = self.constant;
+        for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
+            if let Some((lx, k)) = light.toward(point.position) {
+                let diffuse = k * Lambert::cosine(lx, n);
+                let highlight = k * specular.factor(lx, n, wr);
+                sum = sum + lmd.scale(diffuse) + lms.scale(highlight);
+            }
+        }
+        sum.sanitize()
+    }
+}
