@@ -50,8 +50,12 @@ impl<S: Scalar> Cone<S> {
         };
         let c_in = check(inner_cosine, Parameter::InnerCosine)?;
         let c_out = check(outer_cosine, Parameter::OuterCosine)?;
-        if inner_cosine <= outer_cosine || c_in <= c_out {
+        if inner_cosine <= outer_cosine {
             return Err(err(Parameter::InnerCosine, Reason::NotAboveOuterCosine));
+        }
+        // Distinct in f32 but equal in the backend: too narrow for it.
+        if c_in <= c_out {
+            return Err(err(Parameter::InnerCosine, Reason::ConeTooNarrow));
         }
         let scale = (c_in - c_out)
             .recip()

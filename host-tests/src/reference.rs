@@ -71,29 +71,37 @@ fn cone(cos_a: f64, c_in: f64, c_out: f64) -> f64 {
     clamp((cos_a - c_out) / (c_in - c_out))
 }
 
+/// The unit vector from `x` toward `position` and the distance, or `None` at the position.
+fn toward(position: [f32; 3], x: V3) -> Option<(V3, f64)> {
+    let v = sub(wide(position), x);
+    let d = length(v);
+    (d > 0.0).then(|| (scale(v, 1.0 / d), d))
+}
+
+/// A spot's axis `d`: minus its aim, normalised.
+fn axis(aim: [f32; 3]) -> V3 {
+    scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0)
+}
+
 /// The light model at `x`. A point exactly at a positional light gets no light.
 pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
+    let lit = |direction: V3, color: [f32; 3], k: f64| Illumination {
+        direction,
+        intensity: scale(wide(color), k),
+    };
     match *light {
-        LightParams::Directional { toward, color } => Illumination {
-            direction: normalize(wide(toward)).unwrap_or([0.0; 3]),
-            intensity: wide(color),
-        },
+        LightParams::Directional { toward, color } => {
+            lit(normalize(wide(toward)).unwrap_or([0.0; 3]), color, 1.0)
+        }
         LightParams::Point {
             position,
             color,
             beta,
             g,
-        } => {
-            let v = sub(wide(position), x);
-            let d = length(v);
-            if d == 0.0 {
-                return NONE;
-            }
-            Illumination {
-                direction: scale(v, 1.0 / d),
-                intensity: scale(wide(color), decay(beta, g as f64, d)),
-            }
-        }
+        } => match toward(position, x) {
+            Some((lx, d)) => lit(lx, color, decay(beta, g as f64, d)),
+            None => NONE,
+        },
         LightParams::Spot {
             position,
             aim,
@@ -102,56 +110,34 @@ pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
             c_out,
             beta,
             g,
-        } => {
-            let axis = scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0);
-            let v = sub(wide(position), x);
-            let d = length(v);
-            if d == 0.0 {
-                return NONE;
+        } => match toward(position, x) {
+            Some((lx, d)) => {
+                let dimming = cone(dot(lx, axis(aim)), c_in as f64, c_out as f64);
+                lit(lx, color, decay(beta, g as f64, d) * dimming)
             }
-            let lx = scale(v, 1.0 / d);
-            let k = decay(beta, g as f64, d) * cone(dot(lx, axis), c_in as f64, c_out as f64);
-            Illumination {
-                direction: lx,
-                intensity: scale(wide(color), k),
-            }
-        }
+            None => NONE,
+        },
         LightParams::DirectionalSpot {
             position,
             aim,
             color,
             c_in,
             c_out,
-        } => {
-            let axis = scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0);
-            let v = sub(wide(position), x);
-            let d = length(v);
-            if d == 0.0 {
-                return NONE;
+        } => match toward(position, x) {
+            Some((v, _)) => {
+                let d = axis(aim);
+                lit(d, color, cone(dot(v, d), c_in as f64, c_out as f64))
             }
-            let k = cone(dot(scale(v, 1.0 / d), axis), c_in as f64, c_out as f64);
-            Illumination {
-                direction: axis,
-                intensity: scale(wide(color), k),
-            }
-        }
+            None => NONE,
+        },
         LightParams::Cosine {
             position,
             aim,
             color,
-        } => {
-            let axis = scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0);
-            let v = sub(wide(position), x);
-            let d = length(v);
-            if d == 0.0 {
-                return NONE;
-            }
-            let lx = scale(v, 1.0 / d);
-            Illumination {
-                direction: lx,
-                intensity: scale(wide(color), clamp(dot(lx, axis))),
-            }
-        }
+        } => match toward(position, x) {
+            Some((lx, _)) => lit(lx, color, clamp(dot(lx, axis(aim)))),
+            None => NONE,
+        },
     }
 }
 
