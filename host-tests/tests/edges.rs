@@ -224,6 +224,12 @@ fn fixed_point_range_is_enforced() {
         Parameter::InnerCosine,
         Reason::ConeTooNarrow,
     );
+    // Distinct as f32 numbers, equal once rounded to Q12.20.
+    refused(
+        Cone::<Fx>::new(0.900_000_1, 0.9),
+        Parameter::InnerCosine,
+        Reason::ConeTooNarrow,
+    );
     // f32 takes them.
     assert!(PointLight::<f32>::new([3000.0, 0.0, 0.0], [1.0; 3], Decay::CONSTANT).is_ok());
     assert!(Cone::<f32>::new(0.9, 0.8999).is_ok());
