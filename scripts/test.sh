@@ -31,6 +31,11 @@ done
 step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
 cargo test --workspace --all-features
 
+step "README's main command: the gallery, which must match the image README shows"
+gallery="$(mktemp -d)/gallery.png"
+cargo run --release -p lightcore-preview -- render -o "$gallery"
+cmp "$gallery" docs/gallery.png || { echo "docs/gallery.png is not what the command writes: regenerate it"; exit 1; }
+
 step "measured errors against f64 (the figures README quotes; 20000 samples per row here)"
 cargo run -p lightcore-host-tests --release --bin error-report 20000
 

@@ -1,0 +1,459 @@
+//! The scene file: JSON with the parameter names of CONVENTIONS.md, read with serde.
+//!
+//! Unknown fields are refused; every error carries the JSON path of the value at fault.
+
+use lightcore::{Error as CoreError, Fx, Parameter, Scalar};
+use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
+use serde::Deserialize;
+use std::fmt;
+
+/// The largest number of lights a scene may have (the capacity of the light sets built).
+pub const MAX_LIGHTS: usize = 16;
+
+/// A scene as written in the file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// `La`, the ambient light colour.
+    #[serde(rename = "La", default)]
+    pub ambient_light: [f32; 3],
+    /// The lights.
+    pub lights: Vec<LightFile>,
+    /// The material of every surface that names none of its own.
+    pub material: MaterialFile,
+    /// The pinhole camera.
+    pub camera: Camera,
+    /// The analytic surfaces.
+    pub surfaces: Vec<Surface>,
+}
+
+/// One light, tagged by its model.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum LightFile {
+    /// `lx = d`, `L = l`.
+    Directional {
+        /// Toward the light.
+        d: [f32; 3],
+        /// Colour.
+        l: [f32; 3],
+    },
+    /// `L = l (g/|p − x|)^beta`.
+    Point {
+        /// Position.
+        p: [f32; 3],
+        /// Colour.
+        l: [f32; 3],
+        /// Decay exponent, 0, 1 or 2.
+        #[serde(default)]
+        beta: u8,
+        /// Target distance.
+        #[serde(default = "one")]
+        g: f32,
+    },
+    /// Spot on a point light.
+    Spot {
+        /// Position.
+        p: [f32; 3],
+        /// The direction it shines in (give this or `target`).
+        aim: Option<[f32; 3]>,
+        /// The point it is aimed at (give this or `aim`).
+        target: Option<[f32; 3]>,
+        /// Colour.
+        l: [f32; 3],
+        /// Cosine of the inner half-angle.
+        c_in: f32,
+        /// Cosine of the outer half-angle.
+        c_out: f32,
+        /// Decay exponent.
+        #[serde(default)]
+        beta: u8,
+        /// Target distance.
+        #[serde(default = "one")]
+        g: f32,
+    },
+    /// Spot on a directional light.
+    DirectionalSpot {
+        /// Position.
+        p: [f32; 3],
+        /// The direction it shines in.
+        aim: Option<[f32; 3]>,
+        /// The point it is aimed at.
+        target: Option<[f32; 3]>,
+        /// Colour.
+        l: [f32; 3],
+        /// Cosine of the inner half-angle.
+        c_in: f32,
+        /// Cosine of the outer half-angle.
+        c_out: f32,
+    },
+    /// The cosine light.
+    Cosine {
+        /// Position.
+        p: [f32; 3],
+        /// The direction it shines in.
+        aim: Option<[f32; 3]>,
+        /// The point it is aimed at.
+        target: Option<[f32; 3]>,
+        /// Colour.
+        l: [f32; 3],
+    },
+}
+
+fn one() -> f32 {
+    1.0
+}
+
+/// The specular BRDF of a material.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum SpecularModel {
+    /// None.
+    #[default]
+    None,
+    /// Phong.
+    Phong,
+    /// Blinn.
+    Blinn,
+}
+
+/// A material as written in the file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialFile {
+    /// Lambert diffuse colour; absent: no diffuse part.
+    pub md: Option<[f32; 3]>,
+    /// The specular BRDF.
+    #[serde(default)]
+    pub specular: SpecularModel,
+    /// Specular colour.
+    #[serde(default)]
+    pub ms: [f32; 3],
+    /// Specular exponent.
+    #[serde(default = "default_gamma")]
+    pub gamma: u16,
+    /// Emitted colour.
+    #[serde(rename = "Le", default)]
+    pub emission: [f32; 3],
+    /// Ambient colour.
+    #[serde(default)]
+    pub ma: [f32; 3],
+}
+
+fn default_gamma() -> u16 {
+    32
+}
+
+/// A pinhole camera.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    /// The eye.
+    pub position: [f32; 3],
+    /// The point looked at.
+    pub target: [f32; 3],
+    /// Vertical field of view in degrees.
+    #[serde(default = "default_fov")]
+    pub fov_y_degrees: f32,
+}
+
+fn default_fov() -> f32 {
+    40.0
+}
+
+/// An analytic surface.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Surface {
+    /// The plane through `point` with normal `normal`.
+    Plane {
+        /// A point on the plane.
+        point: [f32; 3],
+        /// Its normal (any length).
+        normal: [f32; 3],
+        /// Its own material.
+        material: Option<MaterialFile>,
+    },
+    /// A sphere.
+    Sphere {
+        /// Centre.
+        center: [f32; 3],
+        /// Radius, > 0.
+        radius: f32,
+        /// Its own material.
+        material: Option<MaterialFile>,
+    },
+}
+
+impl Surface {
+    /// The surface's own material, if it names one.
+    pub fn material(&self) -> Option<&MaterialFile> {
+        match self {
+            Surface::Plane { material, .. } | Surface::Sphere { material, .. } => material.as_ref(),
+        }
+    }
+}
+
+/// A scene file that was refused: where, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    /// The JSON path of the value at fault (`lights[2].c_in`), or empty for the whole file.
+    pub path: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.path.is_empty() || self.path == "." {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "{}: {}", self.path, self.message)
+        }
+    }
+}
+
+fn refused(path: impl Into<String>, message: impl Into<String>) -> SceneError {
+    SceneError {
+        path: path.into(),
+        message: message.into(),
+    }
+}
+
+/// Parses JSON text into `T`, with the JSON path in the error.
+pub fn parse<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T, SceneError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        // serde_json's message ends with "at line L column C": keep it, it helps.
+        refused(path, inner.to_string())
+    })
+}
+
+/// The JSON field that holds a lightcore parameter.
+fn field(p: Parameter) -> &'static str {
+    match p {
+        Parameter::Direction => "d",
+        Parameter::Position => "p",
+        Parameter::Target => "target",
+        Parameter::Aim => "aim",
+        Parameter::LightColor => "l",
+        Parameter::TargetDistance => "g",
+        Parameter::Beta => "beta",
+        Parameter::InnerCosine => "c_in",
+        Parameter::OuterCosine => "c_out",
+        Parameter::DiffuseColor => "md",
+        Parameter::SpecularColor => "ms",
+        Parameter::Exponent => "gamma",
+        Parameter::Emission => "Le",
+        Parameter::AmbientColor => "ma",
+        Parameter::AmbientLight => "La",
+        _ => "",
+    }
+}
+
+fn core_error(base: &str, e: CoreError) -> SceneError {
+    let name = field(e.parameter);
+    let path = if name.is_empty() || base.is_empty() {
+        format!("{base}{name}")
+    } else {
+        format!("{base}.{name}")
+    };
+    refused(path, e.reason.describe())
+}
+
+/// A scene, checked: the parameters of every light and material, ready for any backend.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// `La`.
+    pub ambient_light: [f32; 3],
+    /// The lights.
+    pub lights: Vec<LightParams>,
+    /// The scene's material (used by `shade`, and by surfaces that name none).
+    pub material: MaterialParams,
+    /// The surfaces with their materials.
+    pub surfaces: Vec<(Surface, MaterialParams)>,
+    /// The camera.
+    pub camera: Camera,
+}
+
+fn aim_of(
+    p: [f32; 3],
+    aim: Option<[f32; 3]>,
+    target: Option<[f32; 3]>,
+    path: &str,
+) -> Result<[f32; 3], SceneError> {
+    match (aim, target) {
+        (Some(a), None) => Ok(a),
+        (None, Some(t)) => Ok([t[0] - p[0], t[1] - p[1], t[2] - p[2]]),
+        (None, None) => Err(refused(path, "give `aim` or `target`")),
+        (Some(_), Some(_)) => Err(refused(path, "give `aim` or `target`, not both")),
+    }
+}
+
+fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError> {
+    Ok(match *light {
+        LightFile::Directional { d, l } => LightParams::Directional {
+            toward: d,
+            color: l,
+        },
+        LightFile::Point { p, l, beta, g } => LightParams::Point {
+            position: p,
+            color: l,
+            beta,
+            g,
+        },
+        LightFile::Spot {
+            p,
+            aim,
+            target,
+            l,
+            c_in,
+            c_out,
+            beta,
+            g,
+        } => LightParams::Spot {
+            position: p,
+            aim: aim_of(p, aim, target, path)?,
+            color: l,
+            c_in,
+            c_out,
+            beta,
+            g,
+        },
+        LightFile::DirectionalSpot {
+            p,
+            aim,
+            target,
+            l,
+            c_in,
+            c_out,
+        } => LightParams::DirectionalSpot {
+            position: p,
+            aim: aim_of(p, aim, target, path)?,
+            color: l,
+            c_in,
+            c_out,
+        },
+        LightFile::Cosine { p, aim, target, l } => LightParams::Cosine {
+            position: p,
+            aim: aim_of(p, aim, target, path)?,
+            color: l,
+        },
+    })
+}
+
+fn material_params(m: &MaterialFile) -> MaterialParams {
+    MaterialParams {
+        diffuse: m.md,
+        specular: match m.specular {
+            SpecularModel::None => SpecularParams::None,
+            SpecularModel::Phong => SpecularParams::Phong {
+                ms: m.ms,
+                gamma: m.gamma,
+            },
+            SpecularModel::Blinn => SpecularParams::Blinn {
+                ms: m.ms,
+                gamma: m.gamma,
+            },
+        },
+        emission: m.emission,
+        ambient: m.ma,
+    }
+}
+
+/// Checks a parsed scene: every value lightcore would refuse, in either backend, is refused
+/// here with its JSON path.
+pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
+    if file.lights.len() > MAX_LIGHTS {
+        return Err(refused(
+            "lights",
+            format!("at most {MAX_LIGHTS} lights, got {}", file.lights.len()),
+        ));
+    }
+    // Validate through lightcore itself, in both backends: fixed point has the smaller domain.
+    fn validate<S: Scalar>(
+        file: &SceneFile,
+        lights: &[LightParams],
+        materials: &[(String, MaterialParams)],
+    ) -> Result<(), SceneError> {
+        let mut set = lightcore::LightSet::<S, MAX_LIGHTS>::new();
+        set.set_ambient(file.ambient_light)
+            .map_err(|e| core_error("", e))?;
+        for (i, l) in lights.iter().enumerate() {
+            let light = l
+                .build::<S>()
+                .map_err(|e| core_error(&format!("lights[{i}]"), e))?;
+            let _ = set.push(light);
+        }
+        for (path, m) in materials {
+            m.build::<S>().map_err(|e| core_error(path, e))?;
+        }
+        Ok(())
+    }
+    let mut lights = Vec::new();
+    for (i, l) in file.lights.iter().enumerate() {
+        lights.push(light_params(l, &format!("lights[{i}]"))?);
+    }
+    let mut materials = vec![("material".to_string(), material_params(&file.material))];
+    for (i, s) in file.surfaces.iter().enumerate() {
+        if let Some(m) = s.material() {
+            materials.push((format!("surfaces[{i}].material"), material_params(m)));
+        }
+        let bad = match s {
+            Surface::Plane { normal, .. } => (!normal.iter().all(|v| v.is_finite())
+                || normal == &[0.0; 3])
+                .then_some(("normal", "must be finite and non-zero")),
+            Surface::Sphere { radius, .. } => (!(radius.is_finite() && *radius > 0.0))
+                .then_some(("radius", "must be greater than zero")),
+        };
+        if let Some((name, why)) = bad {
+            return Err(refused(format!("surfaces[{i}].{name}"), why));
+        }
+    }
+    let c = &file.camera;
+    if c.position == c.target {
+        return Err(refused("camera.target", "must differ from camera.position"));
+    }
+    if !(c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {
+        return Err(refused("camera.fov_y_degrees", "must lie in (0, 180)"));
+    }
+    validate::<f32>(&file, &lights, &materials)?;
+    validate::<Fx>(&file, &lights, &materials)?;
+    let default_material = materials[0].1;
+    let surfaces = file
+        .surfaces
+        .iter()
+        .map(|s| {
+            (
+                s.clone(),
+                s.material().map_or(default_material, material_params),
+            )
+        })
+        .collect();
+    Ok(Scene {
+        ambient_light: file.ambient_light,
+        lights,
+        material: default_material,
+        surfaces,
+        camera: file.camera,
+    })
+}
+
+/// Reads and checks a scene from JSON text.
+pub fn from_json(text: &str) -> Result<Scene, SceneError> {
+    check(parse::<SceneFile>(text)?)
+}
+
+/// One point of a `--points` file.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadePoint {
+    /// The position `x`.
+    pub x: [f32; 3],
+    /// The unit normal `n`.
+    pub n: [f32; 3],
+    /// The unit direction toward the viewer `wr`.
+    pub wr: [f32; 3],
+}

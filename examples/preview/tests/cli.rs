@@ -1,0 +1,536 @@
+//! Runs the `lightcore` binary: renders, `shade` against the f64 reference, and bad files.
+
+use assert_cmd::Command;
+use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
+use lightcore_host_tests::reference::{self, amplification, Amplified};
+use lightcore_host_tests::{F32_BOUND, FX_BOUND};
+use std::path::{Path, PathBuf};
+
+fn lightcore() -> Command {
+    Command::cargo_bin("lightcore").unwrap()
+}
+
+fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes")
+}
+
+struct Png {
+    width: u32,
+    height: u32,
+    rgb: Vec<u8>,
+}
+
+impl Png {
+    fn read(path: &Path) -> Png {
+        let decoder =
+            png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        buf.truncate(info.buffer_size());
+        Png {
+            width: info.width,
+            height: info.height,
+            rgb: buf,
+        }
+    }
+
+    fn at(&self, x: u32, y: u32) -> [u8; 3] {
+        let i = ((y * self.width + x) * 3) as usize;
+        [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
+    }
+
+    /// Mean of the three channels over a small square.
+    fn brightness(&self, x: u32, y: u32) -> f64 {
+        let mut sum = 0.0;
+        for j in y..y + 3 {
+            for i in x..x + 3 {
+                sum += self.at(i, j).iter().map(|&c| c as f64).sum::<f64>() / 3.0;
+            }
+        }
+        sum / 9.0
+    }
+}
+
+/// No file but `keep` in the directory: nothing half-written, no temporary left behind.
+fn only_files(dir: &Path, keep: &[&str]) {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    let mut expected: Vec<String> = keep.iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert_eq!(names, expected);
+}
+
+#[test]
+fn gallery_renders_every_model_and_the_physics_shows() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("gallery.png");
+    let assert = lightcore()
+        .args(["render", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    // Not a terminal: no progress bar on stderr.
+    assert!(assert.get_output().stderr.is_empty());
+    let png = Png::read(&out);
+    // Ten panels of 240x180 (plus a 14-pixel label) in five columns.
+    assert_eq!((png.width, png.height), (5 * 240, 2 * (180 + 14)));
+    let panel = |k: u32| ((k % 5) * 240, (k / 5) * 194 + 14);
+    // Inverse-squared decay falls off faster with distance than no decay: compare the floor
+    // far from the light (just below the horizon) with the floor near it (bottom of the panel).
+    let falloff = |k: u32| {
+        let (x0, y0) = panel(k);
+        png.brightness(x0 + 20, y0 + 25) / png.brightness(x0 + 20, y0 + 174)
+    };
+    let (beta0, beta1, beta2) = (falloff(1), falloff(2), falloff(3));
+    assert!(
+        beta2 < beta1 && beta1 < beta0,
+        "far/near: beta 0 {beta0}, 1 {beta1}, 2 {beta2}"
+    );
+    assert!(beta2 < 0.5 * beta0);
+    // The spot panels are black outside the cone (the bottom corners of the floor) and
+    // bright inside it.
+    for k in [4, 5] {
+        let (x0, y0) = panel(k);
+        for corner in [
+            png.at(x0 + 1, y0 + 178),
+            png.at(x0 + 238, y0 + 178),
+            png.at(x0 + 1, y0 + 20),
+        ] {
+            assert!(
+                corner.iter().all(|&c| c <= 2),
+                "panel {k}: {corner:?} outside the cone"
+            );
+        }
+        let brightest = (0..180)
+            .flat_map(|y| (0..240).map(move |x| (x, y)))
+            .map(|(x, y)| png.at(x0 + x, y0 + y)[0])
+            .max();
+        assert!(brightest.unwrap() > 200);
+    }
+    // Every panel differs from every other.
+    let panels: Vec<Vec<[u8; 3]>> = (0..10)
+        .map(|k| {
+            let (x0, y0) = panel(k);
+            (0..180)
+                .flat_map(|y| (0..240).map(move |x| (x, y)))
+                .map(|(x, y)| png.at(x0 + x, y0 + y))
+                .collect()
+        })
+        .collect();
+    for a in 0..10 {
+        for b in a + 1..10 {
+            assert_ne!(panels[a], panels[b], "panels {a} and {b} are the same");
+        }
+    }
+}
+
+#[test]
+fn gallery_with_every_backend_and_heat_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("all.png");
+    let assert = lightcore()
+        .args(["render", "--backend", "all", "--size", "64x48", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    assert!(stdout.contains("heat map white"), "{stdout}");
+    let png = Png::read(&out);
+    assert_eq!((png.width, png.height), (4 * 64, 10 * (48 + 14)));
+}
+
+#[test]
+fn every_example_scene_renders() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut count = 0;
+    for entry in std::fs::read_dir(scenes_dir()).unwrap() {
+        let scene = entry.unwrap().path();
+        for (backend, panels) in [("f64", 1), ("f32", 1), ("fixed", 1), ("all", 4)] {
+            let out = dir.path().join(format!(
+                "{}-{backend}.png",
+                scene.file_stem().unwrap().to_str().unwrap()
+            ));
+            lightcore()
+                .arg("render")
+                .arg(&scene)
+                .args(["--backend", backend, "--size", "100x80", "-o"])
+                .arg(&out)
+                .assert()
+                .success();
+            let png = Png::read(&out);
+            assert_eq!(
+                (png.width, png.height),
+                (panels * 100, 80 + 14),
+                "{}",
+                scene.display()
+            );
+        }
+        count += 1;
+    }
+    assert!(count >= 3, "examples/scenes holds {count} scenes");
+}
+
+/// The scene `shade_matches_the_f64_reference` writes, and its parameters for the reference.
+fn reference_scene() -> (String, Vec<LightParams>, [f32; 3], MaterialParams) {
+    let lights = vec![
+        LightParams::Directional {
+            toward: [0.3, 1.0, 0.2],
+            color: [0.8, 0.7, 0.6],
+        },
+        LightParams::Point {
+            position: [1.0, 2.0, 1.5],
+            color: [3.0, 3.0, 2.0],
+            beta: 2,
+            g: 2.0,
+        },
+        LightParams::Spot {
+            position: [-1.0, 3.0, 0.5],
+            aim: [0.3, -1.0, -0.1],
+            color: [2.0, 1.0, 0.5],
+            c_in: 0.95,
+            c_out: 0.8,
+            beta: 1,
+            g: 3.0,
+        },
+        LightParams::DirectionalSpot {
+            position: [0.0, 4.0, 0.0],
+            aim: [0.0, -1.0, 0.0],
+            color: [0.5, 0.5, 1.0],
+            c_in: 0.9,
+            c_out: 0.7,
+        },
+        LightParams::Cosine {
+            position: [2.0, 1.0, -1.0],
+            aim: [-1.0, -0.5, 0.5],
+            color: [1.0, 0.2, 0.2],
+        },
+    ];
+    let la = [0.05, 0.05, 0.06];
+    let material = MaterialParams {
+        diffuse: Some([0.6, 0.5, 0.4]),
+        specular: SpecularParams::Blinn {
+            ms: [0.5, 0.5, 0.5],
+            gamma: 40,
+        },
+        emission: [0.01, 0.0, 0.0],
+        ambient: [0.6, 0.5, 0.4],
+    };
+    let json = r#"{
+        "La": [0.05, 0.05, 0.06],
+        "lights": [
+            { "type": "directional", "d": [0.3, 1.0, 0.2], "l": [0.8, 0.7, 0.6] },
+            { "type": "point", "p": [1.0, 2.0, 1.5], "l": [3.0, 3.0, 2.0], "beta": 2, "g": 2.0 },
+            { "type": "spot", "p": [-1.0, 3.0, 0.5], "aim": [0.3, -1.0, -0.1], "l": [2.0, 1.0, 0.5],
+              "c_in": 0.95, "c_out": 0.8, "beta": 1, "g": 3.0 },
+            { "type": "directional_spot", "p": [0.0, 4.0, 0.0], "aim": [0.0, -1.0, 0.0], "l": [0.5, 0.5, 1.0],
+              "c_in": 0.9, "c_out": 0.7 },
+            { "type": "cosine", "p": [2.0, 1.0, -1.0], "aim": [-1.0, -0.5, 0.5], "l": [1.0, 0.2, 0.2] }
+        ],
+        "material": { "md": [0.6, 0.5, 0.4], "specular": "blinn", "ms": [0.5, 0.5, 0.5], "gamma": 40,
+                      "Le": [0.01, 0.0, 0.0], "ma": [0.6, 0.5, 0.4] },
+        "camera": { "position": [0.0, 1.0, 5.0], "target": [0.0, 0.0, 0.0] },
+        "surfaces": []
+    }"#;
+    (json.to_string(), lights, la, material)
+}
+
+/// Random unit vectors and points from a fixed-seed generator.
+fn random_points(count: usize) -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let unit = move |next: &mut dyn FnMut() -> f64| {
+        let z = next() * 2.0 - 1.0;
+        let phi = next() * std::f64::consts::TAU;
+        let r = (1.0 - z * z).sqrt();
+        [(r * phi.cos()) as f32, (r * phi.sin()) as f32, z as f32]
+    };
+    (0..count)
+        .map(|_| {
+            let x = [
+                (next() * 6.0 - 3.0) as f32,
+                (next() * 2.0 - 1.0) as f32,
+                (next() * 6.0 - 3.0) as f32,
+            ];
+            (x, unit(&mut next), unit(&mut next))
+        })
+        .collect()
+}
+
+#[test]
+fn shade_matches_the_f64_reference() {
+    let dir = tempfile::tempdir().unwrap();
+    let (json, lights, la, material) = reference_scene();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, json).unwrap();
+    let points = random_points(500);
+    let points_json: Vec<_> = points
+        .iter()
+        .map(|(x, n, wr)| serde_json::json!({ "x": x, "n": n, "wr": wr }))
+        .collect();
+    let points_file = dir.path().join("points.json");
+    std::fs::write(&points_file, serde_json::to_string(&points_json).unwrap()).unwrap();
+    for backend in ["f64", "f32", "fixed"] {
+        let out = lightcore()
+            .arg("shade")
+            .arg(&scene)
+            .arg("--points")
+            .arg(&points_file)
+            .args(["--backend", backend])
+            .assert()
+            .success();
+        let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+        let lines: Vec<&str> = stdout.lines().collect();
+        assert_eq!(lines.len(), points.len());
+        for (line, (x, n, wr)) in lines.iter().zip(&points) {
+            let v: serde_json::Value = serde_json::from_str(line).unwrap();
+            let rgb: [f64; 3] = serde_json::from_value(v["rgb"].clone()).unwrap();
+            assert_eq!(
+                serde_json::from_value::<[f32; 3]>(v["x"].clone()).unwrap(),
+                *x
+            );
+            let want = reference::shade(
+                &lights,
+                la,
+                &material,
+                reference::wide(*x),
+                reference::wide(*n),
+                reference::wide(*wr),
+            );
+            let a = amplification(Amplified::Shade(&lights, &material, *x));
+            match backend {
+                "f64" => assert_eq!(rgb, want),
+                "f32" => assert!(
+                    F32_BOUND.ratio(rgb, want, a) <= 1.0,
+                    "f32 {rgb:?} vs {want:?}"
+                ),
+                _ => assert!(
+                    FX_BOUND.ratio(rgb, want, a) <= 1.0,
+                    "fixed {rgb:?} vs {want:?}"
+                ),
+            }
+        }
+    }
+}
+
+const GOOD: &str = r#"{
+    "lights": [ { "type": "spot", "p": [0, 3, 0], "target": [0, 0, 0], "l": [1, 1, 1], "c_in": 0.9, "c_out": 0.8 } ],
+    "material": { "md": [0.5, 0.5, 0.5] },
+    "camera": { "position": [0, 2, 5], "target": [0, 0, 0] },
+    "surfaces": [ { "type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0] } ]
+}"#;
+
+/// Each class of bad scene: exit code 2, a message naming the path and the reason, and no
+/// output file (an existing one is left as it was).
+#[test]
+fn bad_scene_files_are_refused_and_nothing_is_written() {
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "syntax error",
+            GOOD.replace("\"lights\":", "\"lights\"").to_string(),
+            "line",
+        ),
+        (
+            "missing field",
+            GOOD.replace("\"c_in\": 0.9, ", ""),
+            "lights[0]: missing field `c_in`",
+        ),
+        (
+            "unknown field",
+            GOOD.replace("\"md\"", "\"diffuse\""),
+            "material.diffuse: unknown field `diffuse`",
+        ),
+        (
+            "unknown light model",
+            GOOD.replace("\"spot\"", "\"laser\""),
+            "lights[0].type: unknown variant `laser`",
+        ),
+        (
+            "wrong type",
+            GOOD.replace("\"c_in\": 0.9", "\"c_in\": \"wide\""),
+            "lights[0]",
+        ),
+        (
+            "c_in <= c_out",
+            GOOD.replace("\"c_in\": 0.9", "\"c_in\": 0.7"),
+            "lights[0].c_in: must be greater than c_out",
+        ),
+        (
+            "beta out of range",
+            GOOD.replace("\"c_out\": 0.8", "\"c_out\": 0.8, \"beta\": 3"),
+            "lights[0].beta: must be 0, 1 or 2",
+        ),
+        (
+            "negative colour",
+            GOOD.replace("\"l\": [1, 1, 1]", "\"l\": [1, -1, 1]"),
+            "lights[0].l: must not be negative",
+        ),
+        (
+            "aim and target",
+            GOOD.replace(
+                "\"target\": [0, 0, 0], \"l\"",
+                "\"target\": [0, 0, 0], \"aim\": [0, -1, 0], \"l\"",
+            ),
+            "lights[0]: give `aim` or `target`, not both",
+        ),
+        (
+            "zero radius",
+            GOOD.replace(
+                "\"surfaces\": [",
+                "\"surfaces\": [ { \"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 0 },",
+            ),
+            "surfaces[0].radius",
+        ),
+        (
+            "too wide for fixed point",
+            GOOD.replace("\"l\": [1, 1, 1]", "\"l\": [3000, 1, 1]"),
+            "lights[0].l: is out of range for this backend",
+        ),
+        (
+            "exponent",
+            GOOD.replace(
+                "\"md\": [0.5, 0.5, 0.5]",
+                "\"md\": [0.5, 0.5, 0.5], \"specular\": \"phong\", \"gamma\": 0",
+            ),
+            "material.gamma: must lie in 1..=1024",
+        ),
+        ("empty file", String::new(), "line 1"),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for (what, text, expected) in cases {
+        let scene = dir.path().join("bad.json");
+        std::fs::write(&scene, &text).unwrap();
+        let out = dir.path().join("out.png");
+        let assert = lightcore()
+            .arg("render")
+            .arg(&scene)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(
+            stderr.contains("bad.json") && stderr.contains(expected),
+            "{what}: {stderr}"
+        );
+        assert!(!out.exists(), "{what}: an output file was left");
+        only_files(dir.path(), &["bad.json"]);
+        // An existing image is not touched by a failed run.
+        std::fs::write(&out, b"previous").unwrap();
+        lightcore()
+            .arg("render")
+            .arg(&scene)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .code(2);
+        assert_eq!(std::fs::read(&out).unwrap(), b"previous");
+        std::fs::remove_file(&out).unwrap();
+    }
+    // A file that does not exist.
+    let missing = dir.path().join("missing.json");
+    let assert = lightcore()
+        .arg("render")
+        .arg(&missing)
+        .arg("-o")
+        .arg(dir.path().join("x.png"))
+        .assert()
+        .code(2);
+    assert!(String::from_utf8_lossy(&assert.get_output().stderr).contains("missing.json"));
+    only_files(dir.path(), &["bad.json"]);
+}
+
+#[test]
+fn bad_points_files_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, GOOD).unwrap();
+    for (text, expected) in [
+        (
+            r#"[{"x": [0, 0, 0], "n": [0, 1, 0]}]"#,
+            "[0]: missing field `wr`",
+        ),
+        (
+            r#"[{"x": [0, 0, 0], "n": [0, 1, 0], "wr": [0, 1, 0], "w": 1}]"#,
+            "[0].w: unknown field `w`",
+        ),
+        (r#"{"x": [0, 0, 0]}"#, "invalid type"),
+        (
+            r#"[{"x": [0, 0], "n": [0, 1, 0], "wr": [0, 1, 0]}]"#,
+            "[0].x",
+        ),
+    ] {
+        let points = dir.path().join("points.json");
+        std::fs::write(&points, text).unwrap();
+        let assert = lightcore()
+            .arg("shade")
+            .arg(&scene)
+            .arg("--points")
+            .arg(&points)
+            .args(["--backend", "f32"])
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(
+            stderr.contains("points.json") && stderr.contains(expected),
+            "{text}: {stderr}"
+        );
+        assert!(assert.get_output().stdout.is_empty());
+    }
+}
+
+#[test]
+fn bad_arguments_are_refused() {
+    lightcore()
+        .args(["render", "--size", "10", "-o", "x.png"])
+        .assert()
+        .code(2);
+    lightcore()
+        .args(["render", "--size", "0x10", "-o", "x.png"])
+        .assert()
+        .code(2);
+    lightcore()
+        .args(["render", "--backend", "f16", "-o", "x.png"])
+        .assert()
+        .code(2);
+    assert!(!Path::new("x.png").exists());
+}
+
+/// On a terminal, a render that takes more than a second shows progress. `script` (util-linux,
+/// essential on Debian) runs the tool with its output on a pseudo-terminal.
+#[test]
+fn progress_shows_on_a_terminal_for_long_renders() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("big.png");
+    let bin = assert_cmd::cargo::cargo_bin("lightcore");
+    let scene = scenes_dir().join("studio.json");
+    // Big enough to take well over a second in either build profile.
+    let (w, h) = if cfg!(debug_assertions) {
+        (1200, 900)
+    } else {
+        (4000, 3000)
+    };
+    let command = format!(
+        "{} render {} --backend all --size {w}x{h} -o {}",
+        bin.display(),
+        scene.display(),
+        out.display()
+    );
+    let output = std::process::Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .output()
+        .expect("`script` runs (package bsdutils)");
+    assert!(output.status.success());
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(text.contains("rendering"), "no progress shown: {text}");
+    assert_eq!(Png::read(&out).width, 4 * w);
+}
