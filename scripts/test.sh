@@ -36,6 +36,16 @@ gallery="$(mktemp -d)/gallery.png"
 cargo run --release -p lightcore-preview -- render -o "$gallery"
 cmp "$gallery" docs/gallery.png || { echo "docs/gallery.png is not what the command writes: regenerate it"; exit 1; }
 
+step "the examples' images in docs/ are what their commands write"
+tmp="$(mktemp -d)"
+cargo run -q --release -p lightcore-led-strip --example strip-png -- "$tmp/led-strip.png"
+cmp "$tmp/led-strip.png" docs/led-strip.png || { echo "docs/led-strip.png is stale: regenerate it"; exit 1; }
+cargo run -q --release -p lightcore-display --example sphere-png -- "$tmp/display.png"
+cmp "$tmp/display.png" docs/display.png || { echo "docs/display.png is stale: regenerate it"; exit 1; }
+
+step "on the metal: golden cases under QEMU, the no-panic link proof, the examples, sizes"
+bash scripts/firmware.sh
+
 step "measured errors against f64 (the figures README quotes; 20000 samples per row here)"
 cargo run -p lightcore-host-tests --release --bin error-report 20000
 

@@ -141,3 +141,8 @@ pub use shade::{shade_with, SurfacePoint};
 pub use shader::Shader;
 pub use spot::SpotLight;
 pub use vec3::Vec3;
+
+/// The `rgb` crate (feature `rgb`), whose `RGB8` [`Rgb::to_rgb8_pixel`] returns: re-exported so
+/// that a firmware names the same version lightcore uses.
+#[cfg(feature = "rgb")]
+pub use rgb;

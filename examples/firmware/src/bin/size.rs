@@ -1,0 +1,40 @@
+//! The size probe: built with `--features probe-fixed` (or `probe-float`) it links what a
+//! typical firmware uses of lightcore; built without, the same program minus lightcore. The
+//! difference of the two is lightcore's share of flash and RAM.
+#![no_std]
+#![no_main]
+
+use lightcore_firmware::{exit, print_u32};
+
+/// Inputs read with volatile loads, so the compiler cannot fold the shading away.
+static INPUTS: [f32; 16] = [
+    0.0, 3.0, 0.0, 1.0, 0.9, 0.8, 0.95, 0.85, 2.0, 0.1, 0.0, 0.2, 0.0, 1.0, 0.0, 0.6,
+];
+
+fn run() -> u32 {
+    let mut inputs = [0f32; 16];
+    for (i, slot) in inputs.iter_mut().enumerate() {
+        // SAFETY: reading an element of a static array.
+        *slot = unsafe { core::ptr::read_volatile(INPUTS.as_ptr().add(i)) };
+    }
+    let acc = inputs[0].to_bits();
+    #[cfg(feature = "probe-fixed")]
+    let acc = acc ^ lightcore_firmware::size_probe::<lightcore::Fx>(&inputs);
+    #[cfg(feature = "probe-float")]
+    let acc = acc ^ lightcore_firmware::size_probe::<f32>(&inputs);
+    acc
+}
+
+#[cfg(target_arch = "arm")]
+#[cortex_m_rt::entry]
+fn main() -> ! {
+    print_u32(run());
+    exit(true)
+}
+
+#[cfg(target_arch = "riscv32")]
+#[riscv_rt::entry]
+fn main() -> ! {
+    print_u32(run());
+    exit(true)
+}

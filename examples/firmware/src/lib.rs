@@ -1,0 +1,312 @@
+//! lightcore on bare metal: the golden cases, what the firmware binaries share, and a panic
+//! handler that turns any reachable panic into a link error.
+#![no_std]
+
+// The critical section (defmt's logger takes one) for single-core Cortex-M.
+#[cfg(target_arch = "arm")]
+use cortex_m as _;
+
+use lightcore::{
+    Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
+    Fx, Lambert, Light, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader,
+    SpotLight, SurfacePoint, Vec3,
+};
+
+/// A light, as the golden cases describe it (CONVENTIONS.md's parameters).
+pub enum Desc {
+    /// Directional.
+    Directional { d: [f32; 3], l: [f32; 3] },
+    /// Point.
+    Point {
+        p: [f32; 3],
+        l: [f32; 3],
+        beta: u8,
+        g: f32,
+    },
+    /// Spot on a point light.
+    Spot {
+        p: [f32; 3],
+        aim: [f32; 3],
+        l: [f32; 3],
+        c_in: f32,
+        c_out: f32,
+        beta: u8,
+        g: f32,
+    },
+    /// Spot on a directional light.
+    DirectionalSpot {
+        p: [f32; 3],
+        aim: [f32; 3],
+        l: [f32; 3],
+        c_in: f32,
+        c_out: f32,
+    },
+    /// Cosine light.
+    Cosine {
+        p: [f32; 3],
+        aim: [f32; 3],
+        l: [f32; 3],
+    },
+}
+
+/// The specular part of a golden material.
+pub enum Spec {
+    /// None.
+    None,
+    /// Phong (`ms`, `gamma`).
+    Phong([f32; 3], u16),
+    /// Blinn (`ms`, `gamma`).
+    Blinn([f32; 3], u16),
+}
+
+/// A golden material.
+pub struct Mat {
+    /// `md`.
+    pub md: Option<[f32; 3]>,
+    /// The specular part.
+    pub spec: Spec,
+    /// `Le`.
+    pub le: [f32; 3],
+    /// `ma`.
+    pub ma: [f32; 3],
+}
+
+/// One golden case: a scene, a point, and what the host computed for it.
+pub struct Case {
+    /// The lights.
+    pub lights: &'static [Desc],
+    /// `La`.
+    pub la: [f32; 3],
+    /// The material.
+    pub material: Mat,
+    /// `x`.
+    pub x: [f32; 3],
+    /// `n`.
+    pub n: [f32; 3],
+    /// `wr`.
+    pub wr: [f32; 3],
+    /// The host's fixed-point result, as raw Q12.20 bits.
+    pub fixed: [i32; 3],
+    /// The f64 reference.
+    pub want: [f64; 3],
+    /// The f32 bound for this case, per channel.
+    pub tol: [f64; 3],
+    /// Whether the case lies in the domain the f32 bound covers (edge cases check only that
+    /// f32 gives a finite, non-negative colour).
+    pub in_domain: bool,
+}
+
+include!(concat!(env!("OUT_DIR"), "/golden.rs"));
+
+/// The most lights a golden case has.
+pub const MAX_LIGHTS: usize = 8;
+
+fn light<S: Scalar>(d: &Desc) -> Result<Light<S>, Error> {
+    Ok(match *d {
+        Desc::Directional { d, l } => DirectionalLight::new(d, l)?.into(),
+        Desc::Point { p, l, beta, g } => PointLight::new(p, l, Decay::new(beta, g)?)?.into(),
+        Desc::Spot {
+            p,
+            aim,
+            l,
+            c_in,
+            c_out,
+            beta,
+            g,
+        } => SpotLight::new(p, aim, l, Cone::new(c_in, c_out)?, Decay::new(beta, g)?)?.into(),
+        Desc::DirectionalSpot {
+            p,
+            aim,
+            l,
+            c_in,
+            c_out,
+        } => DirectionalSpotLight::new(p, aim, l, Cone::new(c_in, c_out)?)?.into(),
+        Desc::Cosine { p, aim, l } => CosineLight::new(p, aim, l)?.into(),
+    })
+}
+
+fn material<S: Scalar>(m: &Mat) -> Result<Material<S>, Error> {
+    let base = match m.md {
+        Some(md) => Material::lambert(md)?,
+        None => Material::new(None, lightcore::Specular::None),
+    };
+    let with_spec = match m.spec {
+        Spec::None => base,
+        Spec::Phong(ms, g) => base.with_phong(ms, g)?,
+        Spec::Blinn(ms, g) => base.with_blinn(ms, g)?,
+    };
+    with_spec.with_emission(m.le)?.with_ambient(m.ma)
+}
+
+/// A case's lights and material in backend `S`.
+pub fn scene<S: Scalar>(case: &Case) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Error> {
+    let mut set = LightSet::new();
+    set.set_ambient(case.la)?;
+    for d in case.lights {
+        set.push(light::<S>(d)?)?;
+    }
+    Ok((set, material(&case.material)?))
+}
+
+/// Every public shading entry point, light model, BRDF and encoder, on one case in `S`,
+/// folded into a number so that none of it is optimised away.
+pub fn exercise<S: Scalar>(case: &Case) -> u32 {
+    let Ok((set, m)) = scene::<S>(case) else {
+        return 0;
+    };
+    let p = SurfacePoint::<S>::from_f32(case.x, case.n, case.wr);
+    let mut acc = 0u32;
+    let mut fold = |c: Rgb<S>| {
+        for e in [Encoding::Linear, Encoding::Srgb, Encoding::Gamma22] {
+            let [r, g, b] = c.to_rgb8(e);
+            acc = acc.rotate_left(5) ^ (r as u32) ^ ((g as u32) << 8) ^ ((b as u32) << 16);
+        }
+        acc = acc.wrapping_add(c.to_rgb565(Encoding::Srgb) as u32);
+    };
+    fold(set.shade(&m, &p));
+    fold(lightcore::shade_with(set.lights(), set.ambient(), &m, &p));
+    if let Ok(shader) = Shader::new(&set, &m) {
+        fold(shader.shade(&p));
+    }
+    for l in set.lights() {
+        let lit = l.illuminate(p.position);
+        fold(lit.intensity);
+        fold(m.reflectance(lit.direction, p.normal, p.view));
+        if let Ok(b) = Lambert::<S>::new([0.5; 3]) {
+            fold(b.reflectance(lit.direction, p.normal, p.view));
+        }
+        if let Ok(b) = Phong::<S>::new([0.5; 3], 16) {
+            fold(b.reflectance(lit.direction, p.normal, p.view));
+        }
+        if let Ok(b) = Blinn::<S>::new([0.5; 3], 16) {
+            fold(b.reflectance(lit.direction, p.normal, p.view));
+        }
+    }
+    let _ = Vec3::<S>::from_f32(case.x);
+    acc
+}
+
+/// How one case went.
+pub struct Outcome {
+    /// The fixed-point result equals the host's, bit for bit.
+    pub fixed_exact: bool,
+    /// The f32 result is within the bound of the f64 reference (or, outside the domain,
+    /// finite and non-negative).
+    pub f32_within: bool,
+}
+
+/// Shades one case in both backends and compares with the host.
+pub fn check(case: &Case) -> Outcome {
+    let p_fx = SurfacePoint::<Fx>::from_f32(case.x, case.n, case.wr);
+    let fixed_exact = match scene::<Fx>(case) {
+        Ok((set, m)) => {
+            let c = set.shade(&m, &p_fx);
+            [c.r.to_bits(), c.g.to_bits(), c.b.to_bits()] == case.fixed
+        }
+        Err(_) => false,
+    };
+    let p = SurfacePoint::<f32>::from_f32(case.x, case.n, case.wr);
+    let f32_within = match scene::<f32>(case) {
+        Ok((set, m)) => {
+            let c = set.shade(&m, &p);
+            let got = [c.r as f64, c.g as f64, c.b as f64];
+            (0..3).all(|i| {
+                let finite = got[i] >= 0.0 && got[i] <= f32::MAX as f64;
+                if case.in_domain {
+                    finite && abs(got[i] - case.want[i]) <= case.tol[i]
+                } else {
+                    finite
+                }
+            })
+        }
+        Err(_) => false,
+    };
+    Outcome {
+        fixed_exact,
+        f32_within,
+    }
+}
+
+fn abs(v: f64) -> f64 {
+    if v < 0.0 {
+        -v
+    } else {
+        v
+    }
+}
+
+/// Writes bytes to the host's stdout through semihosting.
+pub fn print(bytes: &[u8]) {
+    if let Ok(mut out) = semihosting::io::stdout() {
+        let _ = semihosting::io::Write::write_all(&mut out, bytes);
+    }
+}
+
+/// Writes a number in decimal (without `core::fmt`, whose machinery may keep panic paths).
+pub fn print_u32(mut v: u32) {
+    let mut digits = [0u8; 10];
+    let mut i = digits.len();
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 || i == 0 {
+            break;
+        }
+    }
+    print(digits.get(i..).unwrap_or(&[]));
+}
+
+/// Ends the run: QEMU exits with 0 if `ok`, 1 otherwise.
+pub fn exit(ok: bool) -> ! {
+    semihosting::process::exit(if ok { 0 } else { 1 })
+}
+
+/// Any panic the firmware can reach calls this symbol, which is defined nowhere: a build whose
+/// code can panic does not link. That is the proof that what the firmware calls cannot panic.
+/// (Not in the `defmt` build: see below.)
+#[cfg(not(feature = "defmt"))]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    extern "Rust" {
+        fn lightcore_firmware_has_a_reachable_panic() -> !;
+    }
+    // SAFETY: never called in a build that links; the symbol does not exist.
+    unsafe { lightcore_firmware_has_a_reachable_panic() }
+}
+
+/// What a typical firmware links of lightcore, for the size figures: one light of each model
+/// built at run time, a Lambert + Blinn material, one shaded point, gamma-corrected to 8 bits.
+/// `inputs` are read at run time so that nothing is computed at compile time.
+pub fn size_probe<S: Scalar>(inputs: &[f32; 16]) -> u32 {
+    let v = |i: usize| inputs.get(i).copied().unwrap_or(0.0);
+    let p = [v(0), v(1), v(2)];
+    let l = [v(3), v(4), v(5)];
+    let build = || -> Result<(LightSet<S, 5>, Material<S>), Error> {
+        let mut set = LightSet::new();
+        let cone = Cone::new(v(6), v(7))?;
+        set.push(DirectionalLight::new(p, l)?)?;
+        set.push(PointLight::new(p, l, Decay::new(2, v(8))?)?)?;
+        set.push(SpotLight::new(p, l, l, cone, Decay::new(1, v(8))?)?)?;
+        set.push(DirectionalSpotLight::new(p, l, l, cone)?)?;
+        set.push(CosineLight::new(p, l, l)?)?;
+        let m = Material::lambert(l)?.with_blinn(l, 32)?;
+        Ok((set, m))
+    };
+    let Ok((set, m)) = build() else { return 0 };
+    let point = SurfacePoint::<S>::from_f32(
+        [v(9), v(10), v(11)],
+        [v(12), v(13), v(14)],
+        [v(12), v(13), v(15)],
+    );
+    let [r, g, b] = set.shade(&m, &point).to_rgb8(Encoding::Gamma22);
+    r as u32 | (g as u32) << 8 | (b as u32) << 16
+}
+
+/// With defmt, the logging stack itself (defmt 1 over defmt-semihosting) keeps a reachable
+/// panic, so the defmt build cannot carry the link-time proof: it exits with status 101.
+#[cfg(feature = "defmt")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    semihosting::process::exit(101)
+}

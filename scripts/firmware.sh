@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# lightcore on bare metal: the golden cases under QEMU on Cortex-M0 (microbit), Cortex-M4F
+# (mps2-an386) and RISC-V (virt), the no-panic link proof, and the size figures.
+# Part of scripts/test.sh; run alone with `scripts/firmware.sh [--sizes-only]`.
+set -euo pipefail
+cd "$(dirname "$0")/../examples/firmware"
+
+need() { # need COMMAND PACKAGE: install PACKAGE with apt-get if COMMAND is missing, or fail.
+    command -v "$1" >/dev/null 2>&1 && return 0
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        echo "installing $2 (for $1)"
+        apt-get update -qq >/dev/null 2>&1 || true
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$2" >/dev/null || true
+    fi
+    command -v "$1" >/dev/null 2>&1 || { echo "error: $1 is missing: install the Debian package $2"; exit 1; }
+}
+
+sizes_only=false
+[ "${1:-}" = "--sizes-only" ] && sizes_only=true
+
+release=target
+elf() { echo "$release/$1/release/$2"; }
+
+if ! $sizes_only; then
+    need qemu-system-arm qemu-system-arm
+    need qemu-system-riscv32 qemu-system-misc
+
+    echo "-- format and clippy of the firmware crates (their own workspaces)"
+    cargo fmt --check
+    cargo clippy --release --target thumbv6m-none-eabi --bins -- -D warnings
+    cargo clippy --release --target thumbv7em-none-eabihf --bins --features defmt --target-dir target/defmt -- -D warnings
+    (cd ../led-strip-rp2040 && cargo fmt --check && cargo clippy --release -- -D warnings)
+
+    run_qemu() { # run_qemu NAME QEMU ARGS...: run the golden firmware, output to a file.
+        local name=$1; shift
+        local log; log=$(mktemp)
+        local status=0
+        timeout 120 "$@" > "$log" 2>&1 || status=$?
+        sed "s/^/  [$name] /" "$log"
+        if [ "$status" != 0 ] || ! grep -q "golden: PASS" "$log"; then
+            echo "error: golden cases failed on $name (exit status $status)"
+            exit 1
+        fi
+    }
+    semihosting=(-nographic -semihosting-config enable=on,target=native)
+
+    echo "-- golden cases, built with the no-panic handler (a reachable panic fails the link)"
+    for target in thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-elf; do
+        cargo build --release --target "$target" --bin golden
+    done
+    run_qemu "Cortex-M0, microbit" qemu-system-arm -machine microbit "${semihosting[@]}" -kernel "$(elf thumbv6m-none-eabi golden)"
+    run_qemu "Cortex-M4F, mps2-an386" qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "$(elf thumbv7em-none-eabihf golden)"
+    run_qemu "RISC-V, virt" qemu-system-riscv32 -machine virt -bios none "${semihosting[@]}" -kernel "$(elf riscv32imc-unknown-none-elf golden)"
+
+    echo "-- the display example on Cortex-M4F: same RGB565 bits as on the host"
+    cargo build --release --target thumbv7em-none-eabihf --bin display
+    log=$(mktemp)
+    timeout 120 qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "$(elf thumbv7em-none-eabihf display)" > "$log" 2>&1
+    sed 's/^/  [Cortex-M4F, display] /' "$log"
+    host=$(cd ../.. && cargo run -q --release -p lightcore-display --example sphere-png -- "$(mktemp -d)/display.png" | grep "fixed point")
+    echo "  [host] $host"
+    grep -qF "$host" "$log" || { echo "error: the display firmware's fixed-point frames differ from the host's"; exit 1; }
+
+    echo "-- the defmt firmware (lightcore's defmt feature, logging over semihosting)"
+    cargo build --release --target thumbv7em-none-eabihf --bin golden-defmt --features defmt --target-dir target/defmt
+    timeout 120 qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "target/defmt/thumbv7em-none-eabihf/release/golden-defmt" > "$log" 2>&1 \
+        || { echo "error: the defmt firmware failed"; exit 1; }
+    echo "  ran; $(wc -c < "$log") bytes of defmt frames (decode with defmt-print)"
+
+    echo "-- the LED strip firmware for an RP2040 board"
+    (cd ../led-strip-rp2040 && cargo build --release)
+
+    echo "-- a build with a deliberately reachable panic must fail to link"
+    log=$(mktemp)
+    if cargo build --release --target thumbv6m-none-eabi --bin golden --features deliberate-panic --target-dir target/deliberate-panic > "$log" 2>&1; then
+        echo "error: the deliberately panicking build linked: the no-panic proof proves nothing"
+        exit 1
+    fi
+    grep -q "undefined symbol: lightcore_firmware_has_a_reachable_panic" "$log" || { cat "$log"; echo "error: it failed for another reason"; exit 1; }
+    echo "  refused as expected: undefined symbol lightcore_firmware_has_a_reachable_panic"
+fi
+
+echo "-- lightcore's share of flash and RAM (size probe with lightcore minus without)"
+llvm_size="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin/llvm-size"
+[ -x "$llvm_size" ] || { echo "error: llvm-size is missing: rustup component add llvm-tools"; exit 1; }
+flash_ram() { # prints "FLASH RAM" of an ELF: flash = text (with rodata) + data, RAM = data + bss
+    "$llvm_size" "$1" | awk 'NR == 2 { print $1 + $2, $2 + $3 }'
+}
+measure() { # measure TARGET FEATURE LABEL
+    local dir="target/size-$2"
+    cargo build -q --release --target "$1" --bin size --features "$2" --target-dir "$dir"
+    cargo build -q --release --target "$1" --bin size --target-dir target/size-none
+    read -r f1 r1 < <(flash_ram "$dir/$1/release/size")
+    read -r f0 r0 < <(flash_ram "target/size-none/$1/release/size")
+    echo "figure flash_${1}_${2} $((f1 - f0)) bytes"
+    echo "figure ram_${1}_${2} $((r1 - r0)) bytes"
+    printf '| %s | %s | %d | %d |\n' "$1" "$3" $((f1 - f0)) $((r1 - r0)) >> "$table"
+}
+table=$(mktemp)
+measure thumbv6m-none-eabi probe-fixed "fixed point"
+measure thumbv6m-none-eabi probe-float "f32 (soft float)"
+measure thumbv7em-none-eabihf probe-fixed "fixed point"
+measure thumbv7em-none-eabihf probe-float "f32"
+measure riscv32imc-unknown-none-elf probe-fixed "fixed point"
+echo
+echo "| target | backend | flash (bytes) | RAM (bytes) |"
+echo "| --- | --- | --- | --- |"
+cat "$table"
