@@ -1,0 +1,37 @@
+// Loads the lightcore wasm module and wraps its exports (plain functions over linear memory).
+
+export const PARAMS = 18 + 16 * 8;
+
+/** Instantiates the module from its bytes (an ArrayBuffer or a Uint8Array). */
+export async function instantiate(bytes) {
+  const { instance, module } = await WebAssembly.instantiate(bytes, {});
+  const x = instance.exports;
+  const maxPixels = x.lc_max_pixels();
+  const f32 = (ptr, n) => new Float32Array(x.memory.buffer, ptr, n);
+  return {
+    module,
+    maxPixels,
+    /** Sets the scene from a parameter block; returns { code, message } (code 0: accepted). */
+    configure(params) {
+      f32(x.lc_params(), PARAMS).set(params);
+      const code = x.lc_configure();
+      const bytes = new Uint8Array(x.memory.buffer, x.lc_error_message(), x.lc_error_message_len());
+      return { code, message: new TextDecoder().decode(bytes) };
+    },
+    /** The nine G-buffer columns (px, py, pz, nx, ny, nz, vx, vy, vz), to fill in place. */
+    gbuffer() {
+      const base = x.lc_gbuffer();
+      return Array.from({ length: 9 }, (_, k) => f32(base + 4 * k * maxPixels, maxPixels));
+    },
+    /** Shades n pixels with backend 0 (f32) or 1 (fixed); returns { code, rgba, linear }. */
+    shade(n, backend) {
+      const code = x.lc_shade(n, backend); // the module clamps n to maxPixels itself
+      const m = Math.min(n, maxPixels);
+      return {
+        code,
+        rgba: new Uint8ClampedArray(x.memory.buffer, x.lc_rgba(), 4 * m),
+        linear: f32(x.lc_linear(), 3 * m),
+      };
+    },
+  };
+}

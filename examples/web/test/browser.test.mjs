@@ -1,0 +1,115 @@
+// The demo page in real Chromium (Debian's, driven by playwright-core), served from 127.0.0.1.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createServer } from 'node:http';
+import { readFile, mkdtemp } from 'node:fs/promises';
+import { extname, join, normalize } from 'node:path';
+import { tmpdir } from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.json': 'application/json' };
+let server, browser, page, base;
+
+before(async () => {
+  server = createServer(async (req, res) => {
+    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
+    const file = join(root, path.endsWith('/') ? path + 'index.html' : path);
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' });
+      res.end(body);
+    } catch {
+      res.writeHead(404);
+      res.end();
+    }
+  });
+  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+  base = `http://127.0.0.1:${server.address().port}/`;
+  // A fresh profile each run; the flags are the ones that work on this machine.
+  browser = await chromium.launchPersistentContext(await mkdtemp(join(tmpdir(), 'lightcore-chromium-')), {
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run'],
+    viewport: { width: 1180, height: 900 },
+  });
+  page = await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e));
+  await page.goto(base);
+  await page.waitForFunction(() => window.demo?.ready || window.demo?.error, null, { timeout: 30000 });
+  assert.deepEqual(errors, []);
+  assert.equal(await page.evaluate(() => window.demo.error), '');
+});
+
+after(async () => {
+  await browser?.close();
+  await new Promise((ok) => server?.close(ok) ?? ok());
+});
+
+const pixel = (backend, x, y) => page.evaluate(([b, x, y]) => window.demo.pixel(b, x, y), [backend, x, y]);
+const brightness = async (backend, x0, y0, w, h) => page.evaluate(([b, x0, y0, w, h]) => {
+  let s = 0;
+  for (let y = y0; y < y0 + h; y++) for (let x = x0; x < x0 + w; x++) { const p = window.demo.pixel(b, x, y); s += p[0] + p[1] + p[2]; }
+  return s / (w * h * 3);
+}, [backend, x0, y0, w, h]);
+
+test('pixels at known places: sky empty, sphere lit, fixed and f32 within a code of f64', async () => {
+  assert.equal((await pixel('fixed', 2, 2))[3], 0, 'the sky has no surface: transparent');
+  const centre = await pixel('fixed', 128, 110);
+  assert.equal(centre[3], 255);
+  assert.ok(centre[0] + centre[1] + centre[2] > 150, `the sphere facing the light is lit: ${centre}`);
+  // Outside the spot's cone (the floor's near left corner) only the dim fill remains: far
+  // darker than the floor inside the cone, in front of the sphere.
+  const corner = await pixel('fixed', 4, 250);
+  const inCone = await pixel('fixed', 128, 175);
+  assert.ok(corner[0] < 80 && inCone[0] > corner[0] + 80, `outside the cone ${corner}, inside ${inCone}`);
+  // The wasm backends against the JavaScript f64 formulas, pixel by pixel on a grid.
+  for (let y = 8; y < 256; y += 16) for (let x = 8; x < 256; x += 16) {
+    const want = await pixel('js', x, y);
+    for (const b of ['fixed', 'f32']) {
+      const got = await pixel(b, x, y);
+      for (let c = 0; c < 4; c++) assert.ok(Math.abs(got[c] - want[c]) <= 1, `${b} at (${x}, ${y}): ${got} vs f64 ${want}`);
+    }
+  }
+});
+
+test('moving the light through the controls moves the light in the picture', async () => {
+  const set = async (id, v) => page.$eval(`#${id}`, (el, v) => { el.value = v; el.dispatchEvent(new Event('input', { bubbles: true })); }, v);
+  await set('light-type', '1'); // a point light, to light the whole floor
+  await set('lx', '-2.5');
+  const leftLit = await brightness('fixed', 10, 200, 60, 40);
+  const rightDim = await brightness('fixed', 186, 200, 60, 40);
+  await set('lx', '2.5');
+  const leftDim = await brightness('fixed', 10, 200, 60, 40);
+  const rightLit = await brightness('fixed', 186, 200, 60, 40);
+  assert.ok(leftLit > leftDim + 5 && rightLit > rightDim + 5, `left ${leftLit} → ${leftDim}, right ${rightDim} → ${rightLit}`);
+  // Dragging on the picture moves it too.
+  const box = await page.locator('#view').boundingBox();
+  await page.mouse.move(box.x + box.width * 0.1, box.y + box.height * 0.8);
+  await page.mouse.down();
+  await page.mouse.up();
+  assert.ok(Number(await page.$eval('#lx', (el) => el.value)) < -1.5);
+  // A refused parameter is shown, not thrown: an inner cone wider than the outer one.
+  await set('light-type', '2');
+  await set('inner', '60');
+  await set('outer', '30');
+  assert.match(await page.$eval('#error', (el) => el.textContent), /c_in .*must be greater than c_out/);
+  await set('inner', '18');
+  await set('outer', '28');
+  assert.equal(await page.$eval('#error', (el) => el.textContent), '');
+});
+
+test('switching backend shows that backend, and every backend has a frame time', async () => {
+  for (const b of ['f32', 'js', 'fixed']) {
+    await page.selectOption('#backend', b);
+    assert.equal(await page.evaluate(() => window.demo.backend), b);
+    const times = await page.evaluate(() => window.demo.times);
+    for (const k of ['f32', 'fixed', 'js']) assert.ok(times[k] > 0, `${k}: ${times[k]}`);
+  }
+  const shot = process.env.LIGHTCORE_SCREENSHOT ?? join(await mkdtemp(join(tmpdir(), 'lightcore-shot-')), 'web-demo.png');
+  await page.screenshot({ path: shot });
+  console.log(`screenshot: ${shot}`);
+});

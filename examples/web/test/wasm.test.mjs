@@ -1,0 +1,73 @@
+// The wasm module in Node against the f64 reference of host-tests (a fixture the test command
+// generates), within the documented bounds; and the JavaScript baseline against the same.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { instantiate, PARAMS } from '../lightcore.js';
+import { scene, shade } from '../reference.js';
+
+const here = (p) => fileURLToPath(new URL(p, import.meta.url));
+const fixture = JSON.parse(readFileSync(process.env.LIGHTCORE_FIXTURE ?? here('../pkg/fixture.json'), 'utf8'));
+
+for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
+  test(`${file}: imports nothing (no reachable panic, no trap)`, async () => {
+    const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
+    assert.deepEqual(WebAssembly.Module.imports(lc.module), []);
+  });
+
+  test(`${file}: f32 and fixed point within their bounds of the f64 reference`, async () => {
+    const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
+    const g = lc.gbuffer();
+    assert.ok(fixture.cases.length >= 100);
+    for (const [k, c] of fixture.cases.entries()) {
+      assert.equal(lc.configure(c.params).code, 0, `case ${k}`);
+      [...c.x, ...c.n, ...c.wr].forEach((v, col) => { g[col][0] = v; });
+      for (const [backend, tol] of [[0, c.tol_f32], [1, c.tol_fixed]]) {
+        const { code, linear } = lc.shade(1, backend);
+        assert.equal(code, 0);
+        for (let ch = 0; ch < 3; ch++) {
+          const err = Math.abs(linear[ch] - c.want[ch]);
+          assert.ok(err <= tol[ch], `case ${k} backend ${backend} channel ${ch}: ${linear[ch]} vs ${c.want[ch]} (bound ${tol[ch]})`);
+        }
+      }
+    }
+  });
+
+  test(`${file}: refused parameters give an error code and a message, never a trap`, async () => {
+    const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
+    const good = fixture.cases[0].params;
+    assert.equal(lc.shade(1, 0).code, -1, 'nothing to shade before a scene is accepted');
+    assert.equal(lc.configure(good).code, 0);
+    const bad = [...good];
+    bad[17] = 1;
+    bad.splice(18, 16, 2, 0, 3, 0, 0, -1, 0, 1, 1, 1, 0.5, 0.8, 0, 1, 0, 0); // spot with c_in < c_out
+    const r = lc.configure(bad);
+    assert.equal(r.code, 1);
+    assert.equal(r.message, 'light 0: c_in (cosine of the inner half-angle): must be greater than c_out');
+    const nan = new Array(PARAMS).fill(NaN);
+    assert.notEqual(lc.configure(nan).code, 0);
+    const tooMany = [...good];
+    tooMany[17] = 9;
+    assert.equal(lc.configure(tooMany).code, 101);
+    // Shading still works with the last accepted scene, and any G-buffer values are accepted.
+    const g = lc.gbuffer();
+    for (const col of g) col.fill(NaN, 0, 16);
+    g[3].fill(1, 0, 16);
+    const { code, linear } = lc.shade(16, 1);
+    assert.equal(code, 0);
+    assert.ok(linear.every((v) => Number.isFinite(v) && v >= 0));
+    assert.equal(lc.shade(10 * lc.maxPixels, 0).code, 0); // clamped, not out of bounds
+  });
+}
+
+test('the JavaScript baseline computes the same formulas as the f64 reference', () => {
+  for (const [k, c] of fixture.cases.entries()) {
+    // The fixture's numbers are f32 values: round them back to f32 as the module reads them.
+    const f = (v) => v.map(Math.fround);
+    const got = shade(scene(f(c.params)), f(c.x), f(c.n), f(c.wr));
+    for (let ch = 0; ch < 3; ch++) {
+      assert.ok(Math.abs(got[ch] - c.want[ch]) <= 1e-9 * Math.max(1, Math.abs(c.want[ch])), `case ${k}: ${got} vs ${c.want}`);
+    }
+  }
+});

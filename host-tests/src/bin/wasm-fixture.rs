@@ -1,0 +1,143 @@
+//! Writes the JSON fixture the wasm module's Node tests check against: scenes from the
+//! host-tests domain as the module's parameter block, their points, the f64 reference and
+//! the f32 and fixed-point bounds of each channel.
+//!
+//! `cargo run -p lightcore-host-tests --release --bin wasm-fixture -- OUT.json [CASES]`
+
+use lightcore_host_tests::domain::shade_case;
+use lightcore_host_tests::params::{LightParams, SpecularParams};
+use lightcore_host_tests::reference::{self, amplification, Amplified};
+use lightcore_host_tests::{F32_BOUND, FX_BOUND};
+use proptest::strategy::{Strategy, ValueTree};
+use proptest::test_runner::TestRunner;
+use std::fmt::Write as _;
+
+/// The parameter block of `examples/wasm` (see its crate docs for the layout).
+fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
+    let m = &case.material;
+    let mut p = vec![0.0f32; 18 + 16 * 8];
+    p[0..3].copy_from_slice(&case.ambient_light);
+    p[3..6].copy_from_slice(&m.diffuse.unwrap_or([0.0; 3]));
+    let (kind, ms, gamma) = match m.specular {
+        SpecularParams::None => (0.0, [0.0; 3], 1),
+        SpecularParams::Phong { ms, gamma } => (1.0, ms, gamma),
+        SpecularParams::Blinn { ms, gamma } => (2.0, ms, gamma),
+    };
+    p[6] = kind;
+    p[7..10].copy_from_slice(&ms);
+    p[10] = gamma as f32;
+    p[11..14].copy_from_slice(&m.emission);
+    p[14..17].copy_from_slice(&m.ambient);
+    p[17] = case.lights.len() as f32;
+    for (i, l) in case.lights.iter().enumerate() {
+        let at = 18 + 16 * i;
+        let mut set = |k: usize, v: &[f32]| p[at + k..at + k + v.len()].copy_from_slice(v);
+        match *l {
+            LightParams::Directional { toward, color } => {
+                set(0, &[0.0]);
+                set(4, &toward);
+                set(7, &color);
+            }
+            LightParams::Point {
+                position,
+                color,
+                beta,
+                g,
+            } => {
+                set(0, &[1.0]);
+                set(1, &position);
+                set(7, &color);
+                set(12, &[beta as f32, g]);
+            }
+            LightParams::Spot {
+                position,
+                aim,
+                color,
+                c_in,
+                c_out,
+                beta,
+                g,
+            } => {
+                set(0, &[2.0]);
+                set(1, &position);
+                set(4, &aim);
+                set(7, &color);
+                set(10, &[c_in, c_out, beta as f32, g]);
+            }
+            LightParams::DirectionalSpot {
+                position,
+                aim,
+                color,
+                c_in,
+                c_out,
+            } => {
+                set(0, &[3.0]);
+                set(1, &position);
+                set(4, &aim);
+                set(7, &color);
+                set(10, &[c_in, c_out]);
+            }
+            LightParams::Cosine {
+                position,
+                aim,
+                color,
+            } => {
+                set(0, &[4.0]);
+                set(1, &position);
+                set(4, &aim);
+                set(7, &color);
+            }
+        }
+    }
+    p
+}
+
+fn list<T: std::fmt::Display>(v: impl IntoIterator<Item = T>) -> String {
+    let items: Vec<String> = v.into_iter().map(|x| x.to_string()).collect();
+    format!("[{}]", items.join(","))
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let out = args.next().expect("usage: wasm-fixture OUT.json [CASES]");
+    let cases: usize = args
+        .next()
+        .map_or(300, |c| c.parse().expect("CASES is a number"));
+    let strategy = shade_case(8);
+    let mut runner = TestRunner::deterministic();
+    let mut json = String::from("{\"cases\":[\n");
+    for k in 0..cases {
+        let case = strategy.new_tree(&mut runner).unwrap().current();
+        let want = reference::shade(
+            &case.lights,
+            case.ambient_light,
+            &case.material,
+            reference::wide(case.position),
+            reference::wide(case.normal),
+            reference::wide(case.view),
+        );
+        let a = amplification(Amplified::Shade(
+            &case.lights,
+            &case.material,
+            case.position,
+        ));
+        let tol = |b: lightcore_host_tests::measure::Bound| {
+            want.map(|w| b.base * w.abs().max(1.0) + b.per_unit * a)
+        };
+        let _ = write!(
+            json,
+            "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"want\":{},\"tol_f32\":{},\"tol_fixed\":{}}}{}\n",
+            list(params(&case)),
+            list(case.position),
+            list(case.normal),
+            list(case.view),
+            list(want),
+            list(tol(F32_BOUND)),
+            list(tol(FX_BOUND)),
+            if k + 1 < cases { "," } else { "" }
+        );
+    }
+    json.push_str("]}\n");
+    std::fs::write(&out, json).expect("write the fixture");
+    println!("wrote {out}: {cases} cases");
+}

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# lightcore in the browser: builds the wasm module with and without simd128, shrinks both with
+# wasm-opt, prints their sizes, writes the f64 fixture, and runs the Node and browser tests.
+# Part of scripts/test.sh. `scripts/web.sh serve` builds and serves the demo on 127.0.0.1:8000.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+web="$root/examples/web"
+
+need() { # need COMMAND PACKAGE: install PACKAGE with apt-get if COMMAND is missing, or fail.
+    command -v "$1" >/dev/null 2>&1 && return 0
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        echo "installing $2 (for $1)"
+        apt-get update -qq >/dev/null 2>&1 || true
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$2" >/dev/null || true
+    fi
+    command -v "$1" >/dev/null 2>&1 || { echo "error: $1 is missing: install the Debian package $2"; exit 1; }
+}
+need wasm-opt binaryen
+
+# rustc's wasm32 target uses these post-MVP features; binaryen must be told.
+features="--enable-sign-ext --enable-nontrapping-float-to-int --enable-bulk-memory --enable-mutable-globals --enable-reference-types --enable-multivalue"
+mkdir -p "$web/pkg"
+cd "$root/examples/wasm"
+cargo fmt --check
+cargo clippy --release -- -D warnings
+cargo build --release
+RUSTFLAGS="-C target-feature=+simd128" cargo build --release --target-dir target/simd
+raw="target/wasm32-unknown-unknown/release/lightcore_wasm.wasm"
+raw_simd="target/simd/wasm32-unknown-unknown/release/lightcore_wasm.wasm"
+wasm-opt -Oz $features "$raw" -o "$web/pkg/lightcore.wasm"
+wasm-opt -Oz $features --enable-simd "$raw_simd" -o "$web/pkg/lightcore-simd.wasm"
+size() { stat -c %s "$1"; }
+echo "figure wasm_size $(size "$web/pkg/lightcore.wasm") bytes"
+echo "figure wasm_size_simd128 $(size "$web/pkg/lightcore-simd.wasm") bytes"
+echo "figure wasm_size_before_wasm_opt $(size "$raw") bytes"
+echo "figure wasm_size_simd128_before_wasm_opt $(size "$raw_simd") bytes"
+
+if [ "${1:-}" = "serve" ]; then
+    echo "open http://127.0.0.1:8000/ (Ctrl-C to stop)"
+    cd "$web" && exec python3 -m http.server 8000 --bind 127.0.0.1
+fi
+
+cd "$root"
+cargo run -q --release -p lightcore-host-tests --bin wasm-fixture -- "$web/pkg/fixture.json"
+need chromium chromium
+cd "$web"
+npm ci --no-audit --no-fund --loglevel=error
+node --test test/
