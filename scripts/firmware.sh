@@ -72,7 +72,7 @@ if ! $sizes_only; then
 
     echo "-- a build with a deliberately reachable panic must fail to link"
     log=$(mktemp)
-    if cargo build --release --target thumbv6m-none-eabi --bin golden --features deliberate-panic --target-dir target/deliberate-panic > "$log" 2>&1; then
+    if cargo build --release --target thumbv6m-none-eabi --bin golden --features deliberate-panic > "$log" 2>&1; then
         echo "error: the deliberately panicking build linked: the no-panic proof proves nothing"
         exit 1
     fi
@@ -86,12 +86,15 @@ llvm_size="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: /
 flash_ram() { # prints "FLASH RAM" of an ELF: flash = text (with rodata) + data, RAM = data + bss
     "$llvm_size" "$1" | awk 'NR == 2 { print $1 + $2, $2 + $3 }'
 }
+sizes=$(mktemp -d)
 measure() { # measure TARGET FEATURE LABEL
-    local dir="target/size-$2"
-    cargo build -q --release --target "$1" --bin size --features "$2" --target-dir "$dir"
-    cargo build -q --release --target "$1" --bin size --target-dir target/size-none
-    read -r f1 r1 < <(flash_ram "$dir/$1/release/size")
-    read -r f0 r0 < <(flash_ram "target/size-none/$1/release/size")
+    # One target directory: only this crate is rebuilt between the two feature sets.
+    cargo build -q --release --target "$1" --bin size --features "$2"
+    cp "target/$1/release/size" "$sizes/with"
+    cargo build -q --release --target "$1" --bin size
+    cp "target/$1/release/size" "$sizes/without"
+    read -r f1 r1 < <(flash_ram "$sizes/with")
+    read -r f0 r0 < <(flash_ram "$sizes/without")
     echo "figure flash_${1}_${2} $((f1 - f0)) bytes"
     echo "figure ram_${1}_${2} $((r1 - r0)) bytes"
     printf '| %s | %s | %d | %d |\n' "$1" "$3" $((f1 - f0)) $((r1 - r0)) >> "$table"
