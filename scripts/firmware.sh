@@ -3,17 +3,10 @@
 # (mps2-an386) and RISC-V (virt), the no-panic link proof, and the size figures.
 # Part of scripts/test.sh; run alone with `scripts/firmware.sh [--sizes-only]`.
 set -euo pipefail
-cd "$(dirname "$0")/../examples/firmware"
-
-need() { # need COMMAND PACKAGE: install PACKAGE with apt-get if COMMAND is missing, or fail.
-    command -v "$1" >/dev/null 2>&1 && return 0
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        echo "installing $2 (for $1)"
-        apt-get update -qq >/dev/null 2>&1 || true
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$2" >/dev/null || true
-    fi
-    command -v "$1" >/dev/null 2>&1 || { echo "error: $1 is missing: install the Debian package $2"; exit 1; }
-}
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# shellcheck source=need.sh
+source "$here/need.sh"
+cd "$here/../examples/firmware"
 
 sizes_only=false
 [ "${1:-}" = "--sizes-only" ] && sizes_only=true

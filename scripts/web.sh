@@ -5,16 +5,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 web="$root/examples/web"
+# shellcheck source=need.sh
+source "$root/scripts/need.sh"
 
-need() { # need COMMAND PACKAGE: install PACKAGE with apt-get if COMMAND is missing, or fail.
-    command -v "$1" >/dev/null 2>&1 && return 0
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        echo "installing $2 (for $1)"
-        apt-get update -qq >/dev/null 2>&1 || true
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$2" >/dev/null || true
-    fi
-    command -v "$1" >/dev/null 2>&1 || { echo "error: $1 is missing: install the Debian package $2"; exit 1; }
-}
 need wasm-opt binaryen
 
 # rustc's wasm32 target uses these post-MVP features; binaryen must be told.

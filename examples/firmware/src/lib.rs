@@ -257,6 +257,25 @@ pub fn print_u32(mut v: u32) {
     print(digits.get(i..).unwrap_or(&[]));
 }
 
+/// The entry point of a firmware binary, on Cortex-M or RISC-V: runs `$run` (a `fn() -> bool`)
+/// and exits through semihosting with its verdict.
+#[macro_export]
+macro_rules! firmware_main {
+    ($run:path) => {
+        #[cfg(target_arch = "arm")]
+        #[cortex_m_rt::entry]
+        fn main() -> ! {
+            $crate::exit($run())
+        }
+
+        #[cfg(target_arch = "riscv32")]
+        #[riscv_rt::entry]
+        fn main() -> ! {
+            $crate::exit($run())
+        }
+    };
+}
+
 /// Ends the run: QEMU exits with 0 if `ok`, 1 otherwise.
 pub fn exit(ok: bool) -> ! {
     semihosting::process::exit(if ok { 0 } else { 1 })

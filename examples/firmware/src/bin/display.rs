@@ -4,7 +4,7 @@
 #![no_std]
 #![no_main]
 
-use lightcore_firmware::{exit, print, print_u32};
+use lightcore_firmware::{print, print_u32};
 
 fn run() -> bool {
     let fixed = lightcore_display::frames_checksum::<lightcore::Fx>(64, 64);
@@ -17,14 +17,4 @@ fn run() -> bool {
     true
 }
 
-#[cfg(target_arch = "arm")]
-#[cortex_m_rt::entry]
-fn main() -> ! {
-    exit(run())
-}
-
-#[cfg(target_arch = "riscv32")]
-#[riscv_rt::entry]
-fn main() -> ! {
-    exit(run())
-}
+lightcore_firmware::firmware_main!(run);

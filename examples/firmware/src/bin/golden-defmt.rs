@@ -6,7 +6,7 @@
 
 use defmt_semihosting as _;
 use lightcore::{Fx, SurfacePoint};
-use lightcore_firmware::{check, exit, scene, CASES};
+use lightcore_firmware::{check, scene, CASES};
 
 fn run() -> bool {
     let mut passed = 0u32;
@@ -33,7 +33,4 @@ fn run() -> bool {
     passed as usize == CASES.len()
 }
 
-#[cortex_m_rt::entry]
-fn main() -> ! {
-    exit(run())
-}
+lightcore_firmware::firmware_main!(run);

@@ -3,7 +3,7 @@
 #![no_std]
 #![no_main]
 
-use lightcore_firmware::{check, exercise, exit, print, print_u32, CASES};
+use lightcore_firmware::{check, exercise, print, print_u32, CASES};
 
 fn run() -> bool {
     let (mut fixed_ok, mut f32_ok) = (0u32, 0u32);
@@ -49,14 +49,4 @@ fn run() -> bool {
     ok
 }
 
-#[cfg(target_arch = "arm")]
-#[cortex_m_rt::entry]
-fn main() -> ! {
-    exit(run())
-}
-
-#[cfg(target_arch = "riscv32")]
-#[riscv_rt::entry]
-fn main() -> ! {
-    exit(run())
-}
+lightcore_firmware::firmware_main!(run);

@@ -4,7 +4,7 @@
 #![no_std]
 #![no_main]
 
-use lightcore_firmware::{exit, print_u32};
+use lightcore_firmware::print_u32;
 
 /// Inputs read with volatile loads, so the compiler cannot fold the shading away.
 static INPUTS: [f32; 16] = [
@@ -25,16 +25,10 @@ fn run() -> u32 {
     acc
 }
 
-#[cfg(target_arch = "arm")]
-#[cortex_m_rt::entry]
-fn main() -> ! {
+/// Prints the folded result, so that it is used.
+fn report() -> bool {
     print_u32(run());
-    exit(true)
+    true
 }
 
-#[cfg(target_arch = "riscv32")]
-#[riscv_rt::entry]
-fn main() -> ! {
-    print_u32(run());
-    exit(true)
-}
+lightcore_firmware::firmware_main!(report);
