@@ -124,9 +124,9 @@ fn main() {
         let tol = |b: lightcore_host_tests::measure::Bound| {
             want.map(|w| b.base * w.abs().max(1.0) + b.per_unit * a)
         };
-        let _ = write!(
+        let _ = writeln!(
             json,
-            "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"want\":{},\"tol_f32\":{},\"tol_fixed\":{}}}{}\n",
+            "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"want\":{},\"tol_f32\":{},\"tol_fixed\":{}}}{}",
             list(params(&case)),
             list(case.position),
             list(case.normal),
