@@ -28,6 +28,7 @@ use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, SurfacePoint};
 /// assert_eq!(shader.shade(&p), lights.shade(&m, &p));
 /// ```
 #[derive(Clone, Debug)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Shader<'a, S, const N: usize> {
     lights: &'a [Light<S>],
     /// `(l * md, l * ms)` for each light.
