@@ -138,7 +138,7 @@ pub use phong::Phong;
 pub use point::PointLight;
 pub use scalar::{powi, Scalar};
 pub use shade::{shade_with, SurfacePoint};
-pub use shader::Shader;
+pub use shader::{Shader, SurfacePoints};
 pub use spot::SpotLight;
 pub use vec3::Vec3;
 

@@ -1,7 +1,7 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, SurfacePoint};
+use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, SurfacePoint, Vec3};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
 /// as [`LightSet::shade`], with everything that does not depend on the point computed once.
@@ -104,5 +104,110 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
             }
         }
         sum.sanitize()
+    }
+}
+
+/// Surface points as structure of arrays: `x`, `n` and `wr`, one slice per component, all of
+/// the same length (the shortest one counts).
+#[derive(Clone, Copy, Debug)]
+pub struct SurfacePoints<'a, S> {
+    /// `x`: the x, y and z components.
+    pub positions: [&'a [S]; 3],
+    /// `n`: the unit normals' components.
+    pub normals: [&'a [S]; 3],
+    /// `wr`: the unit view directions' components.
+    pub views: [&'a [S]; 3],
+}
+
+impl<S> SurfacePoints<'_, S> {
+    /// How many points: the length of the shortest slice.
+    ///
+    /// ```
+    /// let z = [0.0f32; 4];
+    /// let pts = lightcore::SurfacePoints { positions: [&z, &z, &z], normals: [&z, &z, &z], views: [&z, &z, &z[..2]] };
+    /// assert_eq!(pts.len(), 2);
+    /// ```
+    pub fn len(&self) -> usize {
+        self.positions
+            .iter()
+            .chain(&self.normals)
+            .chain(&self.views)
+            .map(|s| s.len())
+            .min()
+            .unwrap_or(0)
+    }
+
+    /// Whether there are none.
+    ///
+    /// ```
+    /// let e: [f32; 0] = [];
+    /// assert!(lightcore::SurfacePoints { positions: [&e, &e, &e], normals: [&e, &e, &e], views: [&e, &e, &e] }.is_empty());
+    /// ```
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl<S: Scalar, const N: usize> Shader<'_, S, N> {
+    /// The rendering equation at many points at once, into `out` (red, green and blue slices):
+    /// the same result as [`Shader::shade`] point by point, bit for bit, in both backends.
+    ///
+    /// The loops run light by light over all points, so that a light's constants stay in
+    /// registers across the points. Shades `min(points.len(), shortest out slice)` points and
+    /// returns that count; the rest of `out` is left as it was.
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, LightSet, Material, Shader, SurfacePoints};
+    /// let mut lights = LightSet::<f32, 1>::new();
+    /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()).unwrap();
+    /// let m = Material::lambert([0.5; 3]).unwrap();
+    /// let shader = Shader::new(&lights, &m).unwrap();
+    /// let (zero, one) = ([0.0f32; 2], [1.0f32; 2]);
+    /// let points = SurfacePoints { positions: [&zero, &zero, &zero], normals: [&zero, &one, &zero], views: [&zero, &one, &zero] };
+    /// let (mut r, mut g, mut b) = ([0.0f32; 2], [0.0f32; 2], [0.0f32; 2]);
+    /// assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), 2);
+    /// assert_eq!(g, [0.5, 0.5]);
+    /// ```
+    pub fn shade_batch(&self, points: &SurfacePoints<'_, S>, out: [&mut [S]; 3]) -> usize {
+        let [out_r, out_g, out_b] = out;
+        let n = points
+            .len()
+            .min(out_r.len())
+            .min(out_g.len())
+            .min(out_b.len());
+        // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
+        let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
+        let [px, py, pz] = points.positions;
+        let [nx, ny, nz] = points.normals;
+        let [vx, vy, vz] = points.views;
+        let c = self.constant;
+        for (o, v) in [(&mut *out_r, c.r), (&mut *out_g, c.g), (&mut *out_b, c.b)] {
+            o.iter_mut().take(n).for_each(|x| *x = v);
+        }
+        let specular = self.material.specular();
+        for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
+            for i in 0..n {
+                let x = Vec3::new(at(px, i), at(py, i), at(pz, i));
+                if let Some((lx, k)) = light.toward(x) {
+                    let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
+                    let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
+                    let diffuse = k * Lambert::cosine(lx, normal);
+                    let highlight = k * specular.factor(lx, normal, view);
+                    // (sum + l*md·d) + l*ms·s, in the order `shade` adds them.
+                    let (a, b) = (lmd.scale(diffuse), lms.scale(highlight));
+                    if let (Some(r), Some(g), Some(bl)) =
+                        (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
+                    {
+                        *r = *r + a.r + b.r;
+                        *g = *g + a.g + b.g;
+                        *bl = *bl + a.b + b.b;
+                    }
+                }
+            }
+        }
+        for o in [out_r, out_g, out_b] {
+            o.iter_mut().take(n).for_each(|v| *v = v.sanitize());
+        }
+        n
     }
 }

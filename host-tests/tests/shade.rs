@@ -144,3 +144,63 @@ fn light_order_changes_fixed_result_by_rounding_only() {
         }
     }
 }
+
+/// The batch path gives the per-point results bit for bit, in both backends.
+#[test]
+fn batch_equals_per_point_bit_for_bit() {
+    fn check<S: Scalar>() {
+        let strategy = shade_case(8);
+        let mut runner = TestRunner::deterministic();
+        for _ in 0..300 {
+            let case = strategy.new_tree(&mut runner).unwrap().current();
+            let mut set = lightcore::LightSet::<S, 16>::new();
+            for l in &case.lights {
+                set.push(l.build::<S>().unwrap()).unwrap();
+            }
+            set.set_ambient(case.ambient_light).unwrap();
+            let m = case.material.build::<S>().unwrap();
+            let shader = lightcore::Shader::new(&set, &m).unwrap();
+            // 33 points around the case's: the case's own and nudged copies.
+            let mut cols: Vec<Vec<S>> = vec![Vec::new(); 9];
+            for k in 0..33 {
+                let d = k as f32 * 0.01;
+                let v = [
+                    case.position[0] + d,
+                    case.position[1] - d,
+                    case.position[2],
+                    case.normal[0],
+                    case.normal[1],
+                    case.normal[2] + d,
+                    case.view[0] - d,
+                    case.view[1],
+                    case.view[2],
+                ];
+                for (c, x) in cols.iter_mut().zip(v) {
+                    c.push(S::from_f32(x));
+                }
+            }
+            let points = lightcore::SurfacePoints {
+                positions: [&cols[0], &cols[1], &cols[2]],
+                normals: [&cols[3], &cols[4], &cols[5]],
+                views: [&cols[6], &cols[7], &cols[8]],
+            };
+            let (mut r, mut g, mut b) = (vec![S::ZERO; 33], vec![S::ZERO; 33], vec![S::ZERO; 33]);
+            assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), 33);
+            for i in 0..33 {
+                let p = lightcore::SurfacePoint::new(
+                    lightcore::Vec3::new(cols[0][i], cols[1][i], cols[2][i]),
+                    lightcore::Vec3::new(cols[3][i], cols[4][i], cols[5][i]),
+                    lightcore::Vec3::new(cols[6][i], cols[7][i], cols[8][i]),
+                );
+                let one = shader.shade(&p);
+                assert_eq!(
+                    [one.r, one.g, one.b],
+                    [r[i], g[i], b[i]],
+                    "point {i} of {case:?}"
+                );
+            }
+        }
+    }
+    check::<f32>();
+    check::<Fx>();
+}

@@ -9,7 +9,7 @@ use cortex_m as _;
 use lightcore::{
     Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
     Fx, Lambert, Light, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader,
-    SpotLight, SurfacePoint, Vec3,
+    SpotLight, SurfacePoint, SurfacePoints, Vec3,
 };
 
 /// A light, as the golden cases describe it (CONVENTIONS.md's parameters).
@@ -167,6 +167,28 @@ pub fn exercise<S: Scalar>(case: &Case) -> u32 {
     fold(lightcore::shade_with(set.lights(), set.ambient(), &m, &p));
     if let Ok(shader) = Shader::new(&set, &m) {
         fold(shader.shade(&p));
+        // The batch path, over four copies of the point.
+        let c = |v: S| [v; 4];
+        let (x, n, w) = (p.position, p.normal, p.view);
+        let cols = [
+            c(x.x),
+            c(x.y),
+            c(x.z),
+            c(n.x),
+            c(n.y),
+            c(n.z),
+            c(w.x),
+            c(w.y),
+            c(w.z),
+        ];
+        let points = SurfacePoints {
+            positions: [&cols[0], &cols[1], &cols[2]],
+            normals: [&cols[3], &cols[4], &cols[5]],
+            views: [&cols[6], &cols[7], &cols[8]],
+        };
+        let (mut r, mut g, mut b) = ([S::ZERO; 4], [S::ZERO; 4], [S::ZERO; 4]);
+        let shaded = shader.shade_batch(&points, [&mut r, &mut g, &mut b]);
+        fold(Rgb::new(r[3], g[3], b[3]).scale(S::from_f32(shaded as f32)));
     }
     for l in set.lights() {
         let lit = l.illuminate(p.position);
