@@ -1,0 +1,129 @@
+//! Instructions per light-shade under QEMU with `-icount shift=0`, read from SysTick (clock
+//! source: the core) over 1000 shades, minus the same loop without the shading.
+//!
+//! Prints `ticks NAME SHADE_TICKS OVERHEAD_TICKS N` lines; `scripts/bench.sh` turns ticks into
+//! instructions with the board's factor (one SysTick tick is 40 instructions on mps2-an386 and
+//! 62.5 on microbit under icount).
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m::peripheral::syst::SystClkSource;
+use cortex_m::peripheral::SYST;
+use lightcore::{
+    Cone, Decay, DirectionalLight, Fx, LightSet, Material, PointLight, Scalar, SpotLight,
+    SurfacePoint,
+};
+use lightcore_firmware::{print, print_u32};
+
+const N: u32 = 1000;
+
+/// One benchmark case: a light, a material and a point.
+fn case<S: Scalar>(which: u8) -> Option<(LightSet<S, 1>, Material<S>)> {
+    let mut set = LightSet::new();
+    let lambert = Material::lambert([0.8, 0.7, 0.6]).ok()?;
+    let m = match which {
+        0 => {
+            set.push(DirectionalLight::new([0.3, 1.0, 0.2], [1.0; 3]).ok()?)
+                .ok()?;
+            lambert
+        }
+        1 => {
+            set.push(PointLight::new([0.5, 2.0, 0.5], [2.0; 3], Decay::new(2, 1.5).ok()?).ok()?)
+                .ok()?;
+            lambert.with_blinn([0.5; 3], 32).ok()?
+        }
+        _ => {
+            let cone = Cone::new(0.95, 0.8).ok()?;
+            set.push(
+                SpotLight::aimed_at(
+                    [0.5, 2.0, 0.5],
+                    [0.0; 3],
+                    [2.0; 3],
+                    cone,
+                    Decay::new(2, 1.5).ok()?,
+                )
+                .ok()?,
+            )
+            .ok()?;
+            lambert.with_blinn([0.5; 3], 32).ok()?
+        }
+    };
+    Some((set, m))
+}
+
+/// Ticks elapsed on the down-counting 24-bit SysTick between two readings.
+fn elapsed(start: u32, end: u32) -> u32 {
+    start.wrapping_sub(end) & 0x00FF_FFFF
+}
+
+fn measure<S: Scalar>(which: u8) -> Option<(u32, u32)> {
+    let (lights, material) = case::<S>(which)?;
+    let p = SurfacePoint::<S>::from_f32([0.1, 0.0, -0.2], [0.0, 1.0, 0.0], [0.0, 0.6, 0.8]);
+    // The loop with the shading.
+    let t0 = SYST::get_current();
+    for _ in 0..N {
+        black_box(lights.shade(&material, black_box(&p)));
+    }
+    let t1 = SYST::get_current();
+    // The same loop without it: the overhead to subtract.
+    for _ in 0..N {
+        black_box(black_box(&p));
+    }
+    let t2 = SYST::get_current();
+    Some((elapsed(t0, t1), elapsed(t1, t2)))
+}
+
+fn report(name: &[u8], r: Option<(u32, u32)>) -> bool {
+    let Some((shade, overhead)) = r else {
+        return false;
+    };
+    print(b"ticks ");
+    print(name);
+    print(b" ");
+    print_u32(shade);
+    print(b" ");
+    print_u32(overhead);
+    print(b" ");
+    print_u32(N);
+    print(b"\n");
+    true
+}
+
+fn run() -> bool {
+    let Some(mut p) = cortex_m::Peripherals::take() else {
+        return false;
+    };
+    p.SYST.set_clock_source(SystClkSource::Core);
+    p.SYST.set_reload(0x00FF_FFFF);
+    p.SYST.clear_current();
+    p.SYST.enable_counter();
+    let mut ok = true;
+    for (which, name) in [
+        (0u8, &b"directional+lambert"[..]),
+        (1, b"point+lambert+blinn"),
+        (2, b"spot+lambert+blinn"),
+    ] {
+        let mut fixed_name = [0u8; 40];
+        let mut float_name = [0u8; 40];
+        let (a, b) = (
+            label(&mut fixed_name, name, b"_fixed"),
+            label(&mut float_name, name, b"_f32"),
+        );
+        ok &= report(a, measure::<Fx>(which));
+        ok &= report(b, measure::<f32>(which));
+    }
+    ok
+}
+
+/// `name` followed by `suffix`, in `buf`.
+fn label<'a>(buf: &'a mut [u8; 40], name: &[u8], suffix: &[u8]) -> &'a [u8] {
+    let mut len = 0;
+    for (slot, &b) in buf.iter_mut().zip(name.iter().chain(suffix)) {
+        *slot = b;
+        len += 1;
+    }
+    buf.get(..len).unwrap_or(&[])
+}
+
+lightcore_firmware::firmware_main!(run);

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# The benchmarks: instructions per light-shade on emulated Cortex-M0 and Cortex-M4F (QEMU with
+# -icount shift=0, read from SysTick), and lightcore's flash share. Prints one line per figure
+# as `figure NAME VALUE UNIT` and rewrites BENCHMARKS.md; `--smoke` runs them and prints the
+# figures without rewriting anything (the test command runs that, so they do not rot).
+# Not yet here (issue 6): host throughput against a glam scalar loop, wasm against JavaScript.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# shellcheck source=need.sh
+source "$here/need.sh"
+need qemu-system-arm qemu-system-arm
+smoke=false
+[ "${1:-}" = "--smoke" ] && smoke=true
+cd "$here/../examples/firmware"
+
+figures=$(mktemp)
+# bench TARGET MACHINE CORE FACTOR: FACTOR instructions per SysTick tick under icount.
+bench() {
+    cargo build -q --release --target "$1" --bin bench --features bench
+    local log; log=$(mktemp)
+    timeout 300 qemu-system-arm -machine "$2" -icount shift=0 -nographic \
+        -semihosting-config enable=on,target=native -kernel "target/$1/release/bench" > "$log" 2>&1
+    awk -v core="$3" -v k="$4" '$1 == "ticks" {
+        printf "figure instructions_%s_%s %.0f instructions\n", core, $2, ($3 - $4) * k / $5
+    }' "$log" | tee -a "$figures"
+}
+bench thumbv6m-none-eabi microbit cortex-m0 62.5
+bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40
+
+$smoke && exit 0
+
+sizes=$(bash "$here/firmware.sh" --sizes-only | grep -E '^\| (thumb|riscv)')
+value() { awk -v n="$1" '$2 == n { print $3 }' "$figures"; }
+met() { # met VALUE LIMIT: yes when VALUE <= LIMIT
+    awk -v v="$1" -v l="$2" 'BEGIN { if (v <= l) print "yes"; else printf "no: %.1f times the goal\n", v / l }'
+}
+flash_m0=$(echo "$sizes" | awk -F'|' '$2 ~ /thumbv6m/ && $3 ~ /fixed/ { gsub(/ /, "", $4); print $4 }')
+m0_fixed=$(value instructions_cortex-m0_point+lambert+blinn_fixed)
+m0_f32=$(value instructions_cortex-m0_point+lambert+blinn_f32)
+ratio=$(awk -v f="$m0_f32" -v x="$m0_fixed" 'BEGIN { printf "%.2f", f / x }')
+cat > "$here/../BENCHMARKS.md" <<MD
+# Benchmarks
+
+Measured by \`scripts/bench.sh\` on $(date -u +%F), on this machine: $(nproc) cores,
+$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(qemu-system-arm --version | head -1).
+Instruction counts are exact and repeat run to run: QEMU counts instructions (\`-icount
+shift=0\`), and SysTick (clock source: the core) ticks once every 62.5 instructions on
+\`microbit\` and every 40 on \`mps2-an386\`. Each figure is over 1000 shades of one light at
+one point through \`LightSet::shade\`, minus the same loop without the shading
+(\`examples/firmware/src/bin/bench.rs\`).
+
+## Instructions per light-shade
+
+| case | Cortex-M0 fixed | Cortex-M0 f32 (soft float) | Cortex-M4F f32 | Cortex-M4F fixed |
+| --- | --- | --- | --- | --- |
+| directional + Lambert | $(value instructions_cortex-m0_directional+lambert_fixed) | $(value instructions_cortex-m0_directional+lambert_f32) | $(value instructions_cortex-m4f_directional+lambert_f32) | $(value instructions_cortex-m4f_directional+lambert_fixed) |
+| point (beta 2) + Lambert + Blinn (32) | $(value instructions_cortex-m0_point+lambert+blinn_fixed) | $(value instructions_cortex-m0_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_fixed) |
+| spot + Lambert + Blinn (32) | $(value instructions_cortex-m0_spot+lambert+blinn_fixed) | $(value instructions_cortex-m0_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_fixed) |
+
+## Flash: lightcore's share
+
+Five light models built at run time, Lambert + Blinn, one shaded point, gamma to 8 bits
+(\`scripts/firmware.sh --sizes-only\`):
+
+| target | backend | flash (bytes) | RAM (bytes) |
+| --- | --- | --- | --- |
+$sizes
+
+## Against the goals of issue 6
+
+| goal | measured | met |
+| --- | --- | --- |
+| Cortex-M4F f32, directional + Lambert ≤ 12 instructions | $(value instructions_cortex-m4f_directional+lambert_f32) | $(met "$(value instructions_cortex-m4f_directional+lambert_f32)" 12) |
+| Cortex-M4F f32, point + Lambert + Blinn ≤ 90 | $(value instructions_cortex-m4f_point+lambert+blinn_f32) | $(met "$(value instructions_cortex-m4f_point+lambert+blinn_f32)" 90) |
+| Cortex-M0 fixed, point + Lambert + Blinn ≤ 300 | $m0_fixed | $(met "$m0_fixed" 300) |
+| Cortex-M0 fixed at least 15 times fewer than f32 soft float | $ratio times fewer | $(awk -v r="$ratio" 'BEGIN { print (r >= 15 ? "yes" : "no") }') |
+| flash ≤ 4 KiB (4096 bytes) on thumbv6m, fixed | $flash_m0 bytes | $(met "$flash_m0" 4096) |
+
+Not yet measured (issue 6): host throughput of the batch path against a glam scalar loop, and
+wasm against JavaScript in Node; no profile of where the instructions go has been taken yet.
+What is known to bound the figures: every Q12.20 product is a 64-bit multiplication
+(software on the Cortex-M0) with saturation checks; \`LightSet::shade\` multiplies whole
+colours where scalar factors would do (\`Shader\` already avoids some of that); and the f32
+figures include the inverse square root's two Newton steps and correction, and the exponent's
+repeated squaring.
+MD
+echo "wrote BENCHMARKS.md"
