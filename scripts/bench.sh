@@ -3,7 +3,6 @@
 # -icount shift=0, read from SysTick), and lightcore's flash share. Prints one line per figure
 # as `figure NAME VALUE UNIT` and rewrites BENCHMARKS.md; `--smoke` runs them and prints the
 # figures without rewriting anything (the test command runs that, so they do not rot).
-# Not yet here (issue 6): host throughput against a glam scalar loop, wasm against JavaScript.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 # shellcheck source=need.sh
@@ -27,7 +26,22 @@ bench() {
 bench thumbv6m-none-eabi microbit cortex-m0 62.5
 bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40
 
-$smoke && exit 0
+# Host throughput, one core (criterion): lightcore's batch paths against a glam scalar loop.
+cd "$here/.."
+if $smoke; then
+    cargo bench -q -p lightcore-host-tests --bench throughput -- --test
+else
+    cargo bench -q -p lightcore-host-tests --bench throughput | grep '^figure' | tee -a "$figures"
+fi
+
+# wasm against JavaScript in Node (the modules are built by scripts/web.sh).
+[ -f examples/web/pkg/lightcore.wasm ] || bash "$here/web.sh" build
+if $smoke; then
+    node examples/web/bench.mjs --smoke
+    exit 0
+fi
+node examples/web/bench.mjs | tee -a "$figures"
+cd "$here/../examples/firmware"
 
 sizes=$(bash "$here/firmware.sh" --sizes-only | grep -E '^\| (thumb|riscv)')
 value() { awk -v n="$1" '$2 == n { print $3 }' "$figures"; }
@@ -38,6 +52,7 @@ flash_m0=$(echo "$sizes" | awk -F'|' '$2 ~ /thumbv6m/ && $3 ~ /fixed/ { gsub(/ /
 m0_fixed=$(value instructions_cortex-m0_point+lambert+blinn_fixed)
 m0_f32=$(value instructions_cortex-m0_point+lambert+blinn_f32)
 ratio=$(awk -v f="$m0_f32" -v x="$m0_fixed" 'BEGIN { printf "%.2f", f / x }')
+host_ratio=$(awk -v a="$(value host_f32_batch_8_lights)" -v b="$(value host_glam_scalar_8_lights)" 'BEGIN { printf "%.2f", a / b }')
 cat > "$here/../BENCHMARKS.md" <<MD
 # Benchmarks
 
@@ -57,6 +72,27 @@ one point through \`LightSet::shade\`, minus the same loop without the shading
 | point (beta 2) + Lambert + Blinn (32) | $(value instructions_cortex-m0_point+lambert+blinn_fixed) | $(value instructions_cortex-m0_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_fixed) |
 | spot + Lambert + Blinn (32) | $(value instructions_cortex-m0_spot+lambert+blinn_fixed) | $(value instructions_cortex-m0_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_fixed) |
 
+## Host throughput, one core
+
+Shades per second over a 1024 × 1024 G-buffer (point lights with beta 2, Lambert + Blinn 32),
+default target flags, criterion's mean (\`cargo bench -p lightcore-host-tests --bench
+throughput\`, \`host-tests/benches/throughput.rs\`):
+
+| lights | f32 batch | fixed batch | glam scalar loop (std \`sqrt\`, \`powi\`) |
+| --- | --- | --- | --- |
+| 1 | $(value host_f32_batch_1_lights) | $(value host_fixed_batch_1_lights) | $(value host_glam_scalar_1_lights) |
+| 4 | $(value host_f32_batch_4_lights) | $(value host_fixed_batch_4_lights) | $(value host_glam_scalar_4_lights) |
+| 8 | $(value host_f32_batch_8_lights) | $(value host_fixed_batch_8_lights) | $(value host_glam_scalar_8_lights) |
+
+## wasm against JavaScript, Node $(node --version)
+
+Shades per second over 1024 × 1024 points (16 calls of 65536), one point light, Lambert +
+Blinn 32, best of 5 (\`node examples/web/bench.mjs\`):
+
+| wasm f32 | wasm fixed | wasm simd128 f32 | wasm simd128 fixed | plain JavaScript (f64) |
+| --- | --- | --- | --- | --- |
+| $(value node_wasm_f32) | $(value node_wasm_fixed) | $(value node_wasm_simd128_f32) | $(value node_wasm_simd128_fixed) | $(value node_javascript) |
+
 ## Flash: lightcore's share
 
 Five light models built at run time, Lambert + Blinn, one shaded point, gamma to 8 bits
@@ -75,10 +111,10 @@ $sizes
 | Cortex-M0 fixed, point + Lambert + Blinn ≤ 300 | $m0_fixed | $(met "$m0_fixed" 300) |
 | Cortex-M0 fixed at least 15 times fewer than f32 soft float | $ratio times fewer | $(awk -v r="$ratio" 'BEGIN { print (r >= 15 ? "yes" : "no") }') |
 | flash ≤ 4 KiB (4096 bytes) on thumbv6m, fixed | $flash_m0 bytes | $(met "$flash_m0" 4096) |
+| host: f32 batch at least 4 times the glam scalar loop (8 lights) | $host_ratio times | $(awk -v r="$host_ratio" 'BEGIN { print (r >= 4 ? "yes" : "no") }') |
+| wasm simd128 at least 4 times plain JavaScript | $(value node_wasm_simd128_f32_over_javascript) times | $(awk -v r="$(value node_wasm_simd128_f32_over_javascript)" 'BEGIN { print (r >= 4 ? "yes" : "no") }') |
 
-Not yet measured (issue 6): host throughput of the batch path against a glam scalar loop, and
-wasm against JavaScript in Node; no profile of where the instructions go has been taken yet.
-What is known to bound the figures: every Q12.20 product is a 64-bit multiplication
+No profile of where the instructions go has been taken yet (issue 6). What is known to bound the figures: every Q12.20 product is a 64-bit multiplication
 (software on the Cortex-M0) with saturation checks; \`LightSet::shade\` multiplies whole
 colours where scalar factors would do (\`Shader\` already avoids some of that); and the f32
 figures include the inverse square root's two Newton steps and correction, and the exponent's

@@ -46,11 +46,11 @@ cmp "$tmp/display.png" docs/display.png || { echo "docs/display.png is stale: re
 step "on the metal: golden cases under QEMU, the no-panic link proof, the examples, sizes"
 bash scripts/firmware.sh
 
-step "benchmarks, smoke mode: instructions per light-shade under QEMU (nothing rewritten)"
-bash scripts/bench.sh --smoke
-
 step "in the browser: the wasm module (sizes), Node tests against f64, the page in Chromium"
 bash scripts/web.sh
+
+step "benchmarks, smoke mode: QEMU instruction counts, host and Node throughput (nothing rewritten)"
+bash scripts/bench.sh --smoke
 
 step "measured errors against f64 (the figures README quotes; 20000 samples per row here)"
 cargo run -p lightcore-host-tests --release --bin error-report 20000

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # lightcore in the browser: builds the wasm module with and without simd128, shrinks both with
 # wasm-opt, prints their sizes, writes the f64 fixture, and runs the Node and browser tests.
-# Part of scripts/test.sh. `scripts/web.sh serve` builds and serves the demo on 127.0.0.1:8000.
+# Part of scripts/test.sh. `scripts/web.sh serve` builds and serves the demo on 127.0.0.1:8000;
+# `scripts/web.sh build` only builds the modules.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 web="$root/examples/web"
@@ -28,6 +29,7 @@ echo "figure wasm_size_simd128 $(size "$web/pkg/lightcore-simd.wasm") bytes"
 echo "figure wasm_size_before_wasm_opt $(size "$raw") bytes"
 echo "figure wasm_size_simd128_before_wasm_opt $(size "$raw_simd") bytes"
 
+[ "${1:-}" = "build" ] && exit 0
 if [ "${1:-}" = "serve" ]; then
     echo "open http://127.0.0.1:8000/ (Ctrl-C to stop)"
     cd "$web" && exec python3 -m http.server 8000 --bind 127.0.0.1

@@ -1,0 +1,177 @@
+//! Host throughput, one core: shades per second over a 1024 × 1024 G-buffer with 1, 4 and 8
+//! point lights (beta 2) and a Lambert + Blinn (32) material, for lightcore's f32 and
+//! fixed-point batch paths (`Shader::shade_batch`) and for a straightforward scalar loop over
+//! `glam::Vec3` with std's `sqrt` and `powi`, as a user would write it.
+//!
+//! `cargo bench -p lightcore-host-tests --bench throughput` runs them and prints
+//! `figure NAME VALUE UNIT` lines; with `-- --test` each runs once (the smoke mode).
+
+use criterion::{BenchmarkId, Criterion, Throughput};
+use glam::Vec3;
+use lightcore::{Decay, Fx, LightSet, Material, PointLight, Scalar, Shader, SurfacePoints};
+use std::hint::black_box;
+use std::time::Duration;
+
+const SIDE: usize = 1024;
+const PIXELS: usize = SIDE * SIDE;
+
+/// A floor seen from above, gently curved so normals and views vary: SoA columns.
+fn gbuffer() -> [Vec<f32>; 9] {
+    let mut cols: [Vec<f32>; 9] = Default::default();
+    for j in 0..SIDE {
+        for i in 0..SIDE {
+            let (u, v) = (
+                i as f32 / SIDE as f32 * 4.0 - 2.0,
+                j as f32 / SIDE as f32 * 4.0 - 2.0,
+            );
+            let n = Vec3::new(-0.1 * u, 1.0, -0.1 * v).normalize();
+            let x = Vec3::new(u, 0.05 * (u * u + v * v), v);
+            let w = (Vec3::new(0.0, 4.0, 3.0) - x).normalize();
+            for (c, val) in cols
+                .iter_mut()
+                .zip([x.x, x.y, x.z, n.x, n.y, n.z, w.x, w.y, w.z])
+            {
+                c.push(val);
+            }
+        }
+    }
+    cols
+}
+
+fn light_positions(count: usize) -> Vec<[f32; 3]> {
+    (0..count)
+        .map(|k| {
+            let a = k as f32 * 0.785;
+            [1.5 * a.cos(), 1.0 + 0.2 * k as f32, 1.5 * a.sin()]
+        })
+        .collect()
+}
+
+fn scene<S: Scalar>(count: usize) -> (LightSet<S, 8>, Material<S>) {
+    let mut set = LightSet::new();
+    for p in light_positions(count) {
+        set.push(
+            PointLight::new(p, [0.8, 0.7, 0.6], Decay::inverse_squared(1.5).unwrap()).unwrap(),
+        )
+        .unwrap();
+    }
+    let m = Material::lambert([0.7; 3])
+        .unwrap()
+        .with_blinn([0.4; 3], 32)
+        .unwrap();
+    (set, m)
+}
+
+/// What a user would write with glam: the same formulas, AoS, std's sqrt and powi.
+fn glam_loop(lights: &[(Vec3, Vec3)], x: &[Vec3], n: &[Vec3], w: &[Vec3], out: &mut [Vec3]) {
+    let (md, ms, g) = (Vec3::splat(0.7), Vec3::splat(0.4), 1.5f32);
+    for i in 0..x.len() {
+        let mut c = Vec3::ZERO;
+        for &(p, l) in lights {
+            let v = p - x[i];
+            let d = v.length();
+            let lx = v / d;
+            let decay = (g / d).powi(2);
+            let diffuse = lx.dot(n[i]).clamp(0.0, 1.0);
+            let h = (lx + w[i]).normalize();
+            let spec = n[i].dot(h).clamp(0.0, 1.0).powi(32);
+            c += l * decay * (md * diffuse + ms * spec);
+        }
+        out[i] = c;
+    }
+}
+
+fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9]) {
+    let cols: Vec<Vec<S>> = cols
+        .iter()
+        .map(|c| c.iter().map(|&v| S::from_f32(v)).collect())
+        .collect();
+    let mut group = c.benchmark_group(name);
+    group.throughput(Throughput::Elements(PIXELS as u64));
+    for count in [1, 4, 8] {
+        let (set, m) = scene::<S>(count);
+        let shader = Shader::new(&set, &m).unwrap();
+        let points = SurfacePoints {
+            positions: [&cols[0], &cols[1], &cols[2]],
+            normals: [&cols[3], &cols[4], &cols[5]],
+            views: [&cols[6], &cols[7], &cols[8]],
+        };
+        let (mut r, mut g, mut b) = (
+            vec![S::ZERO; PIXELS],
+            vec![S::ZERO; PIXELS],
+            vec![S::ZERO; PIXELS],
+        );
+        group.bench_with_input(BenchmarkId::from_parameter(count), &count, |bench, _| {
+            bench.iter(|| {
+                black_box(shader.shade_batch(black_box(&points), [&mut r, &mut g, &mut b]))
+            })
+        });
+    }
+    group.finish();
+}
+
+fn glam_scalar(c: &mut Criterion, cols: &[Vec<f32>; 9]) {
+    let v3 = |k: usize| -> Vec<Vec3> {
+        (0..PIXELS)
+            .map(|i| Vec3::new(cols[k][i], cols[k + 1][i], cols[k + 2][i]))
+            .collect()
+    };
+    let (x, n, w) = (v3(0), v3(3), v3(6));
+    let mut out = vec![Vec3::ZERO; PIXELS];
+    let mut group = c.benchmark_group("glam scalar loop");
+    group.throughput(Throughput::Elements(PIXELS as u64));
+    for count in [1, 4, 8] {
+        let lights: Vec<(Vec3, Vec3)> = light_positions(count)
+            .into_iter()
+            .map(|p| (Vec3::from_array(p), Vec3::new(0.8, 0.7, 0.6)))
+            .collect();
+        group.bench_with_input(BenchmarkId::from_parameter(count), &count, |bench, _| {
+            bench.iter(|| glam_loop(black_box(&lights), &x, &n, &w, &mut out))
+        });
+    }
+    group.finish();
+}
+
+/// The mean time of a finished benchmark, from criterion's estimates, as shades per second.
+fn shades_per_second(group: &str, id: usize) -> Option<f64> {
+    let dir = std::env::var_os("CARGO_TARGET_DIR").map_or_else(
+        || std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target")),
+        Into::into,
+    );
+    let path = dir
+        .join("criterion")
+        .join(group)
+        .join(id.to_string())
+        .join("new/estimates.json");
+    let text = std::fs::read_to_string(path).ok()?;
+    let at = text.find("\"mean\"")?;
+    let rest = &text[at..];
+    let start = rest.find("\"point_estimate\":")? + "\"point_estimate\":".len();
+    let end = rest[start..].find([',', '}'])? + start;
+    let ns: f64 = rest[start..end].trim().parse().ok()?;
+    Some(PIXELS as f64 / (ns * 1e-9))
+}
+
+fn main() {
+    let cols = gbuffer();
+    let mut c = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .configure_from_args();
+    batch::<f32>(&mut c, "f32 batch", &cols);
+    batch::<Fx>(&mut c, "fixed batch", &cols);
+    glam_scalar(&mut c, &cols);
+    c.final_summary();
+    for (group, key) in [
+        ("f32 batch", "f32_batch"),
+        ("fixed batch", "fixed_batch"),
+        ("glam scalar loop", "glam_scalar"),
+    ] {
+        for lights in [1, 4, 8] {
+            if let Some(v) = shades_per_second(group, lights) {
+                println!("figure host_{key}_{lights}_lights {v:.0} shades/s");
+            }
+        }
+    }
+}
