@@ -43,6 +43,19 @@ fi
 node examples/web/bench.mjs | tee -a "$figures"
 cd "$here/../examples/firmware"
 
+# Where the instructions go: QEMU logs every executed block of a 200-shade run of the profile
+# build (point + Lambert + Blinn), and profile.py sums them per function.
+profile() { # profile TARGET MACHINE
+    cargo build -q --release --target "$1" --bin bench --features profile --target-dir target/profile
+    local log; log=$(mktemp)
+    timeout 600 qemu-system-arm -machine "$2" -icount shift=0 -nographic -semihosting-config enable=on,target=native \
+        -d in_asm,exec,nochain -D "$log" -kernel "target/profile/$1/release/bench" > /dev/null
+    python3 profile.py "$log"
+    rm -f "$log"
+}
+profile_m0=$(profile thumbv6m-none-eabi microbit)
+profile_m4f=$(profile thumbv7em-none-eabihf mps2-an386)
+
 sizes=$(bash "$here/firmware.sh" --sizes-only | grep -E '^\| (thumb|riscv)')
 value() { awk -v n="$1" '$2 == n { print $3 }' "$figures"; }
 met() { # met VALUE LIMIT: yes when VALUE <= LIMIT
@@ -93,6 +106,20 @@ Blinn 32, best of 5 (\`node examples/web/bench.mjs\`):
 | --- | --- | --- | --- | --- |
 | $(value node_wasm_f32) | $(value node_wasm_fixed) | $(value node_wasm_simd128_f32) | $(value node_wasm_simd128_fixed) | $(value node_javascript) |
 
+## Where the instructions go
+
+Point light + Lambert + Blinn, 200 shades (and the setup before them), every executed block
+counted by QEMU (\`-d in_asm,exec,nochain\`) and summed per function by
+\`examples/firmware/profile.py\`. Functions inlined into the benchmark loop count as \`bench::run\`.
+
+Cortex-M0, fixed point:
+
+$profile_m0
+
+Cortex-M4F, f32:
+
+$profile_m4f
+
 ## Flash: lightcore's share
 
 Five light models built at run time, Lambert + Blinn, one shaded point, gamma to 8 bits
@@ -114,8 +141,10 @@ $sizes
 | host: f32 batch at least 4 times the glam scalar loop (8 lights) | $host_ratio times | $(awk -v r="$host_ratio" 'BEGIN { print (r >= 4 ? "yes" : "no") }') |
 | wasm simd128 at least 4 times plain JavaScript | $(value node_wasm_simd128_f32_over_javascript) times | $(awk -v r="$(value node_wasm_simd128_f32_over_javascript)" 'BEGIN { print (r >= 4 ? "yes" : "no") }') |
 
-No profile of where the instructions go has been taken yet (issue 6). What is known to bound the figures: every Q12.20 product is a 64-bit multiplication
-(software on the Cortex-M0) with saturation checks; \`LightSet::shade\` multiplies whole
+What bounds the figures, from the profiles above: on the Cortex-M0 most of the fixed-point
+time is \`__aeabi_lmul\`, the software 64-bit multiplication behind every Q12.20 product, with
+saturation checks around it; on the Cortex-M4F the f32 time is the shading loop itself and the
+inverse square roots (two per shade with Blinn). Further: \`LightSet::shade\` multiplies whole
 colours where scalar factors would do (\`Shader\` already avoids some of that); and the f32
 figures include the inverse square root's two Newton steps and correction, and the exponent's
 repeated squaring.

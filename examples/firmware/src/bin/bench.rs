@@ -16,7 +16,8 @@ use lightcore::{
 };
 use lightcore_firmware::{print, print_u32};
 
-const N: u32 = 1000;
+/// Shades per measurement: 1000, or 200 for the profile (every executed block is logged then).
+const N: u32 = if cfg!(feature = "profile") { 200 } else { 1000 };
 
 /// One benchmark case: a light, a material and a point.
 fn case<S: Scalar>(which: u8) -> Option<(LightSet<S, 1>, Material<S>)> {
@@ -98,6 +99,15 @@ fn run() -> bool {
     p.SYST.set_reload(0x00FF_FFFF);
     p.SYST.clear_current();
     p.SYST.enable_counter();
+    if cfg!(feature = "profile") {
+        // The profile: only point + Lambert + Blinn, in the backend its goal is about (fixed
+        // point on the Cortex-M0, f32 on the Cortex-M4F).
+        return if cfg!(target_abi = "eabihf") {
+            report(b"point+lambert+blinn_f32", measure::<f32>(1))
+        } else {
+            report(b"point+lambert+blinn_fixed", measure::<Fx>(1))
+        };
+    }
     let mut ok = true;
     for (which, name) in [
         (0u8, &b"directional+lambert"[..]),

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Where the instructions go: reads QEMU's `-d in_asm,exec,nochain` log of the profile build
+of the bench firmware and prints each function's share of the executed instructions."""
+import collections, re, sys
+
+sizes = {}      # translation block start -> instructions in it
+counts = collections.Counter()
+names = {}
+block, start = None, None
+with open(sys.argv[1], errors="replace") as log:
+    for line in log:
+        if line.startswith("IN:"):
+            block, start = 0, None
+        elif block is not None and re.match(r"0x[0-9a-f]+:", line):
+            if start is None:
+                start = int(line.split(":")[0], 16)
+            block += 1
+        elif block is not None and not line.strip():
+            if start is not None:
+                sizes[start] = block
+            block = None
+        elif line.startswith("Trace"):
+            m = re.search(r"\[[0-9a-f]+/([0-9a-f]+)/[^\]]*\]\s*(\S*)", line)
+            if m:
+                pc = int(m.group(1), 16)
+                counts[pc] += 1
+                names[pc] = m.group(2) or hex(pc)
+def demangle(name):
+    """Legacy Rust mangling (_ZN<len><ident>...17h<hash>E) to a readable path."""
+    if not name.startswith("_ZN"):
+        return name
+    parts, i = [], 3
+    while i < len(name) and name[i].isdigit():
+        j = i
+        while name[j].isdigit():
+            j += 1
+        n = int(name[i:j])
+        parts.append(name[j:j + n])
+        i = j + n
+    if parts and re.fullmatch(r"h[0-9a-f]{16}", parts[-1]):
+        parts.pop()
+    text = "::".join(parts)
+    for code, ch in [("$LT$", "<"), ("$GT$", ">"), ("$u20$", " "), ("$C$", ","), ("$RF$", "&"), ("..", "::")]:
+        text = text.replace(code, ch)
+    return text.lstrip("_")
+
+
+per_function = collections.Counter()
+for pc, n in counts.items():
+    per_function[demangle(names[pc])] += n * sizes.get(pc, 0)
+total = sum(per_function.values())
+print(f"| function | share of {total} executed instructions |")
+print("| --- | --- |")
+for name, n in per_function.most_common(12):
+    print(f"| `{name}` | {100 * n / total:.1f}% |")
