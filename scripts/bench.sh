@@ -144,9 +144,19 @@ $sizes
 What bounds the figures, from the profiles above: on the Cortex-M0 most of the fixed-point
 time is \`__aeabi_lmul\`, the software 64-bit multiplication behind every Q12.20 product, with
 saturation checks around it; on the Cortex-M4F the f32 time is the shading loop itself and the
-inverse square roots (two per shade with Blinn). Further: \`LightSet::shade\` multiplies whole
+inverse square roots (two per shade with Blinn; a quarter of all instructions). Further: \`LightSet::shade\` multiplies whole
 colours where scalar factors would do (\`Shader\` already avoids some of that); and the f32
 figures include the inverse square root's two Newton steps and correction, and the exponent's
 repeated squaring.
+
+On the host and in wasm the f32 path is the same code as in the Cortex-M4F profile, and the
+gaps to the glam loop and to the 4x goals come from the same places: no hardware square root
+is used (stable \`core\` has none, so the inverse square root is micromath's estimate plus
+refinement, where the glam loop uses the CPU's \`sqrtss\` and \`divss\`), and the batch loop
+does not vectorise: each light's \`toward\` returns an \`Option\` and the light models branch,
+so LLVM keeps the loop scalar (simd128 changes nothing, as the wasm figures show). What would
+close them is in the closing note of issue 6: Q1.15 unit vectors with 32-bit products on the
+Cortex-M0, a branch-free batch loop per light model, and scalar factors instead of colour
+products inside it.
 MD
 echo "wrote BENCHMARKS.md"
