@@ -190,6 +190,10 @@ impl<S: Scalar> Brdf<S> for Material<S> {
             Some(d) => d.reflectance(lx, n, wr),
             None => Rgb::BLACK,
         };
-        diffuse + self.specular.color().scale(self.specular.factor(lx, n, wr))
+        match self.specular {
+            // No specular part: skip its (zero) product rather than compute it.
+            Specular::None => diffuse,
+            s => diffuse + s.color().scale(s.factor(lx, n, wr)),
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, SurfacePoint, Vec3};
+use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
 /// as [`LightSet::shade`], with everything that does not depend on the point computed once.
@@ -98,9 +98,10 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
         let mut sum = self.constant;
         for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
             if let Some((lx, k)) = light.toward(point.position) {
-                let diffuse = k * Lambert::cosine(lx, n);
-                let highlight = k * specular.factor(lx, n, wr);
-                sum = sum + lmd.scale(diffuse) + lms.scale(highlight);
+                sum = sum + lmd.scale(k * Lambert::cosine(lx, n));
+                if !matches!(specular, Specular::None) {
+                    sum = sum + lms.scale(k * specular.factor(lx, n, wr));
+                }
             }
         }
         sum.sanitize()
@@ -191,16 +192,21 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
                 if let Some((lx, k)) = light.toward(x) {
                     let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
                     let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
-                    let diffuse = k * Lambert::cosine(lx, normal);
-                    let highlight = k * specular.factor(lx, normal, view);
                     // (sum + l*md·d) + l*ms·s, in the order `shade` adds them.
-                    let (a, b) = (lmd.scale(diffuse), lms.scale(highlight));
+                    let a = lmd.scale(k * Lambert::cosine(lx, normal));
+                    let b = (!matches!(specular, Specular::None))
+                        .then(|| lms.scale(k * specular.factor(lx, normal, view)));
                     if let (Some(r), Some(g), Some(bl)) =
                         (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
                     {
-                        *r = *r + a.r + b.r;
-                        *g = *g + a.g + b.g;
-                        *bl = *bl + a.b + b.b;
+                        *r = *r + a.r;
+                        *g = *g + a.g;
+                        *bl = *bl + a.b;
+                        if let Some(b) = b {
+                            *r = *r + b.r;
+                            *g = *g + b.g;
+                            *bl = *bl + b.b;
+                        }
                     }
                 }
             }
