@@ -1,5 +1,6 @@
 //! Generates the golden cases on the host, from the same inputs host-tests uses: each case's
-//! parameters, the host's fixed-point result (bits) and the f64 reference with the f32 bound.
+//! parameters (as `lightcore-params` values, the types host-tests draws), the host's
+//! fixed-point result (bits) and the f64 reference with the f32 bound.
 //! Also puts the target's memory map where the linker finds it.
 
 use lightcore::Fx;
@@ -28,7 +29,7 @@ fn light(l: &LightParams) -> String {
     match *l {
         LightParams::Directional { toward, color } => {
             format!(
-                "Desc::Directional {{ d: {}, l: {} }}",
+                "LightParams::Directional {{ toward: {}, color: {} }}",
                 v3(toward),
                 v3(color)
             )
@@ -39,7 +40,7 @@ fn light(l: &LightParams) -> String {
             beta,
             g,
         } => format!(
-            "Desc::Point {{ p: {}, l: {}, beta: {beta}, g: {} }}",
+            "LightParams::Point {{ position: {}, color: {}, beta: {beta}, g: {} }}",
             v3(position),
             v3(color),
             f(g)
@@ -53,7 +54,7 @@ fn light(l: &LightParams) -> String {
             beta,
             g,
         } => format!(
-            "Desc::Spot {{ p: {}, aim: {}, l: {}, c_in: {}, c_out: {}, beta: {beta}, g: {} }}",
+            "LightParams::Spot {{ position: {}, aim: {}, color: {}, c_in: {}, c_out: {}, beta: {beta}, g: {} }}",
             v3(position),
             v3(aim),
             v3(color),
@@ -68,7 +69,7 @@ fn light(l: &LightParams) -> String {
             c_in,
             c_out,
         } => format!(
-            "Desc::DirectionalSpot {{ p: {}, aim: {}, l: {}, c_in: {}, c_out: {} }}",
+            "LightParams::DirectionalSpot {{ position: {}, aim: {}, color: {}, c_in: {}, c_out: {} }}",
             v3(position),
             v3(aim),
             v3(color),
@@ -80,7 +81,7 @@ fn light(l: &LightParams) -> String {
             aim,
             color,
         } => format!(
-            "Desc::Cosine {{ p: {}, aim: {}, l: {} }}",
+            "LightParams::Cosine {{ position: {}, aim: {}, color: {} }}",
             v3(position),
             v3(aim),
             v3(color)
@@ -94,12 +95,16 @@ fn material(m: &MaterialParams) -> String {
         None => "None".into(),
     };
     let spec = match m.specular {
-        SpecularParams::None => "Spec::None".to_string(),
-        SpecularParams::Phong { ms, gamma } => format!("Spec::Phong({}, {gamma})", v3(ms)),
-        SpecularParams::Blinn { ms, gamma } => format!("Spec::Blinn({}, {gamma})", v3(ms)),
+        SpecularParams::None => "SpecularParams::None".to_string(),
+        SpecularParams::Phong { ms, gamma } => {
+            format!("SpecularParams::Phong {{ ms: {}, gamma: {gamma} }}", v3(ms))
+        }
+        SpecularParams::Blinn { ms, gamma } => {
+            format!("SpecularParams::Blinn {{ ms: {}, gamma: {gamma} }}", v3(ms))
+        }
     };
     format!(
-        "Mat {{ md: {md}, spec: {spec}, le: {}, ma: {} }}",
+        "MaterialParams {{ diffuse: {md}, specular: {spec}, emission: {}, ambient: {} }}",
         v3(m.emission),
         v3(m.ambient)
     )

@@ -10,7 +10,8 @@
 
 pub mod domain;
 pub mod measure;
-pub mod params;
+/// Light and material parameters: the `lightcore-params` crate (no_std, shared with the firmware).
+pub use lightcore_params as params;
 pub mod reference;
 
 use measure::Bound;

@@ -6,79 +6,22 @@
 #[cfg(target_arch = "arm")]
 use cortex_m as _;
 
+pub use lightcore_params::{LightParams, MaterialParams, SpecularParams};
+
 use lightcore::{
     Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
-    Fx, Lambert, Light, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader,
-    SpotLight, SurfacePoint, SurfacePoints, Vec3,
+    Fx, Lambert, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader, SpotLight,
+    SurfacePoint, SurfacePoints, Vec3,
 };
-
-/// A light, as the golden cases describe it (CONVENTIONS.md's parameters).
-pub enum Desc {
-    /// Directional.
-    Directional { d: [f32; 3], l: [f32; 3] },
-    /// Point.
-    Point {
-        p: [f32; 3],
-        l: [f32; 3],
-        beta: u8,
-        g: f32,
-    },
-    /// Spot on a point light.
-    Spot {
-        p: [f32; 3],
-        aim: [f32; 3],
-        l: [f32; 3],
-        c_in: f32,
-        c_out: f32,
-        beta: u8,
-        g: f32,
-    },
-    /// Spot on a directional light.
-    DirectionalSpot {
-        p: [f32; 3],
-        aim: [f32; 3],
-        l: [f32; 3],
-        c_in: f32,
-        c_out: f32,
-    },
-    /// Cosine light.
-    Cosine {
-        p: [f32; 3],
-        aim: [f32; 3],
-        l: [f32; 3],
-    },
-}
-
-/// The specular part of a golden material.
-pub enum Spec {
-    /// None.
-    None,
-    /// Phong (`ms`, `gamma`).
-    Phong([f32; 3], u16),
-    /// Blinn (`ms`, `gamma`).
-    Blinn([f32; 3], u16),
-}
-
-/// A golden material.
-pub struct Mat {
-    /// `md`.
-    pub md: Option<[f32; 3]>,
-    /// The specular part.
-    pub spec: Spec,
-    /// `Le`.
-    pub le: [f32; 3],
-    /// `ma`.
-    pub ma: [f32; 3],
-}
 
 /// One golden case: a scene, a point, and what the host computed for it.
 pub struct Case {
     /// The lights.
-    pub lights: &'static [Desc],
+    pub lights: &'static [LightParams],
     /// `La`.
     pub la: [f32; 3],
     /// The material.
-    pub material: Mat,
+    pub material: MaterialParams,
     /// `x`.
     pub x: [f32; 3],
     /// `n`.
@@ -101,51 +44,14 @@ include!(concat!(env!("OUT_DIR"), "/golden.rs"));
 /// The most lights a golden case has.
 pub const MAX_LIGHTS: usize = 8;
 
-fn light<S: Scalar>(d: &Desc) -> Result<Light<S>, Error> {
-    Ok(match *d {
-        Desc::Directional { d, l } => DirectionalLight::new(d, l)?.into(),
-        Desc::Point { p, l, beta, g } => PointLight::new(p, l, Decay::new(beta, g)?)?.into(),
-        Desc::Spot {
-            p,
-            aim,
-            l,
-            c_in,
-            c_out,
-            beta,
-            g,
-        } => SpotLight::new(p, aim, l, Cone::new(c_in, c_out)?, Decay::new(beta, g)?)?.into(),
-        Desc::DirectionalSpot {
-            p,
-            aim,
-            l,
-            c_in,
-            c_out,
-        } => DirectionalSpotLight::new(p, aim, l, Cone::new(c_in, c_out)?)?.into(),
-        Desc::Cosine { p, aim, l } => CosineLight::new(p, aim, l)?.into(),
-    })
-}
-
-fn material<S: Scalar>(m: &Mat) -> Result<Material<S>, Error> {
-    let base = match m.md {
-        Some(md) => Material::lambert(md)?,
-        None => Material::new(None, lightcore::Specular::None),
-    };
-    let with_spec = match m.spec {
-        Spec::None => base,
-        Spec::Phong(ms, g) => base.with_phong(ms, g)?,
-        Spec::Blinn(ms, g) => base.with_blinn(ms, g)?,
-    };
-    with_spec.with_emission(m.le)?.with_ambient(m.ma)
-}
-
 /// A case's lights and material in backend `S`.
 pub fn scene<S: Scalar>(case: &Case) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Error> {
     let mut set = LightSet::new();
     set.set_ambient(case.la)?;
-    for d in case.lights {
-        set.push(light::<S>(d)?)?;
+    for l in case.lights {
+        set.push(l.build::<S>()?)?;
     }
-    Ok((set, material(&case.material)?))
+    Ok((set, case.material.build::<S>()?))
 }
 
 /// Every public shading entry point, light model, BRDF and encoder, on one case in `S`,

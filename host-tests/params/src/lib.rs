@@ -1,6 +1,8 @@
 //! The parameters of lights and materials as a user writes them (`f32`), and their
-//! conversion into lightcore's types. These are the types at the boundary: the reference
-//! reads them too.
+//! conversion into lightcore's types. These are the types at the boundary: host-tests' f64
+//! reference reads them, and the firmware builds its golden cases from them. `no_std`, so
+//! the firmware can use them as they are.
+#![no_std]
 
 use lightcore::{
     Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, Material,
