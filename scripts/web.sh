@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # lightcore in the browser: builds the wasm module with and without simd128, shrinks both with
-# wasm-opt, prints their sizes, writes the f64 fixture, and runs the Node and browser tests.
+# wasm-opt, prints their sizes, writes the f64 fixture and the golden cases (from
+# host-tests/fixtures/golden.json), and runs the Node and browser tests.
 # Part of scripts/test.sh. `scripts/web.sh serve` builds and serves the demo on 127.0.0.1:8000;
 # `scripts/web.sh build` only builds the modules.
 set -euo pipefail

@@ -23,7 +23,10 @@ export async function instantiate(bytes) {
       const base = x.lc_gbuffer();
       return Array.from({ length: 9 }, (_, k) => f32(base + 4 * k * maxPixels, maxPixels));
     },
-    /** Shades n pixels with backend 0 (f32) or 1 (fixed); returns { code, rgba, linear }. */
+    /**
+     * Shades n pixels with backend 0 (f32) or 1 (fixed); returns { code, rgba, linear, fixedBits }
+     * (fixedBits: the raw Q12.20 bits of the linear colour, set by the fixed-point backend).
+     */
     shade(n, backend) {
       const code = x.lc_shade(n, backend); // the module clamps n to maxPixels itself
       const m = Math.min(n, maxPixels);
@@ -31,6 +34,7 @@ export async function instantiate(bytes) {
         code,
         rgba: new Uint8ClampedArray(x.memory.buffer, x.lc_rgba(), 4 * m),
         linear: f32(x.lc_linear(), 3 * m),
+        fixedBits: new Int32Array(x.memory.buffer, x.lc_fixed_bits(), 3 * m),
       };
     },
   };

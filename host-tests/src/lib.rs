@@ -4,11 +4,13 @@
 //! - [`params`]: light and material parameters as users write them; the boundary types.
 //! - [`domain`]: the documented input domain, as proptest strategies.
 //! - [`measure`]: one case through both, and the error measure of the bounds.
+//! - [`golden`]: the golden cases, the fixture of fixed-point bits every target reproduces.
 //!
 //! The bounds asserted by the tests in `tests/` are the constants below; `cargo run -p
 //! lightcore-host-tests --release --bin error-report` prints the measured figures README quotes.
 
 pub mod domain;
+pub mod golden;
 pub mod measure;
 /// Light and material parameters: the `lightcore-params` crate (no_std, shared with the firmware).
 pub use lightcore_params as params;

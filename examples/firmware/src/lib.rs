@@ -28,7 +28,7 @@ pub struct Case {
     pub n: [f32; 3],
     /// `wr`.
     pub wr: [f32; 3],
-    /// The host's fixed-point result, as raw Q12.20 bits.
+    /// The expected fixed-point result (host-tests/fixtures/golden.json), as raw Q12.20 bits.
     pub fixed: [i32; 3],
     /// The f64 reference.
     pub want: [f64; 3],
@@ -116,7 +116,7 @@ pub fn exercise<S: Scalar>(case: &Case) -> u32 {
 
 /// How one case went.
 pub struct Outcome {
-    /// The fixed-point result equals the host's, bit for bit.
+    /// The fixed-point result equals the golden fixture's, bit for bit.
     pub fixed_exact: bool,
     /// The f32 result is within the bound of the f64 reference (or, outside the domain,
     /// finite and non-negative).

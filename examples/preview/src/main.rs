@@ -1,16 +1,12 @@
 //! `lightcore`: the host preview. Renders scenes to PNG in f64, f32 and fixed point, side by
 //! side with a heat map of where fixed point loses precision, and shades points on demand.
 
-mod gallery;
-mod image;
-mod render;
-mod scene;
-
 use clap::{Parser, Subcommand};
-use image::{Image, LABEL_HEIGHT};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use render::{material_of, to_srgb8, trace, Backend, Shading};
-use scene::{Scene, SceneError};
+use lightcore_preview::gallery;
+use lightcore_preview::image::{Image, LABEL_HEIGHT};
+use lightcore_preview::render::{material_of, to_srgb8, trace, Backend, Hit, Shading};
+use lightcore_preview::scene::{self, Scene, SceneError};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -144,7 +140,7 @@ impl Progress {
 fn shade_all(
     scene: &Scene,
     backend: Backend,
-    hits: &[Option<render::Hit>],
+    hits: &[Option<Hit>],
     width: u32,
     progress: &mut Progress,
 ) -> Vec<Option<[f64; 3]>> {

@@ -21,18 +21,14 @@
 //! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine), `p` (3), `d` toward the light for a directional light or the aim for the others (3), `l` (3), `c_in`, `c_out`, `beta`, `g`, two unused |
 #![no_std]
 
-use core::cell::UnsafeCell;
-use lightcore::{
-    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error, Fx, Light,
-    LightSet, Material, PointLight, Rgb, Scalar, SpotLight, SurfacePoint,
-};
+pub mod block;
 
-/// Most lights in a scene.
-pub const MAX_LIGHTS: usize = 8;
+pub use block::{scene, Refusal, MAX_LIGHTS, PARAMS};
+use core::cell::UnsafeCell;
+use lightcore::{Encoding, Fx, LightSet, Material, Rgb, Scalar, SurfacePoint};
+
 /// Most pixels shaded by one call (a 256 × 256 canvas).
 pub const MAX_PIXELS: usize = 256 * 256;
-/// `f32`s in the parameter block.
-pub const PARAMS: usize = 18 + 16 * MAX_LIGHTS;
 
 /// The buffers: all zero at start, so they take no space in the module (kept apart from the
 /// scenes, whose `None` is not all-zero bytes).
@@ -42,6 +38,8 @@ struct Buffers {
     gbuffer: [f32; 9 * MAX_PIXELS],
     rgba: [u8; 4 * MAX_PIXELS],
     linear: [f32; 3 * MAX_PIXELS],
+    /// Raw Q12.20 bits of the last fixed-point shade (the determinism check reads them).
+    fixed_bits: [i32; 3 * MAX_PIXELS],
     message: [u8; 128],
 }
 
@@ -63,6 +61,7 @@ static BUFFERS: Global<Buffers> = Global(UnsafeCell::new(Buffers {
     gbuffer: [0.0; 9 * MAX_PIXELS],
     rgba: [0; 4 * MAX_PIXELS],
     linear: [0.0; 3 * MAX_PIXELS],
+    fixed_bits: [0; 3 * MAX_PIXELS],
     message: [0; 128],
 }));
 
@@ -108,6 +107,14 @@ pub extern "C" fn lc_linear() -> *const f32 {
     state().0.linear.as_ptr()
 }
 
+/// The raw Q12.20 bits (`i32`, value × 2^20) of the linear RGB output of the last fixed-point
+/// [`lc_shade`]: 3 a pixel. These are the bits the golden fixture
+/// (host-tests/fixtures/golden.json) holds, the same on every target.
+#[no_mangle]
+pub extern "C" fn lc_fixed_bits() -> *const i32 {
+    state().0.fixed_bits.as_ptr()
+}
+
 /// The message of the last refused configuration (UTF-8, [`lc_error_message_len`] bytes).
 #[no_mangle]
 pub extern "C" fn lc_error_message() -> *const u8 {
@@ -118,109 +125,6 @@ pub extern "C" fn lc_error_message() -> *const u8 {
 #[no_mangle]
 pub extern "C" fn lc_error_message_len() -> u32 {
     state().1.message_len as u32
-}
-
-fn v3(p: &[f32; PARAMS], at: usize) -> [f32; 3] {
-    let g = |i: usize| p.get(at + i).copied().unwrap_or(0.0);
-    [g(0), g(1), g(2)]
-}
-
-/// Why a configuration was refused: which light (or the material), and lightcore's error.
-enum Refusal {
-    Light(usize, Error),
-    Scene(Error),
-    Count,
-    UnknownType(usize),
-}
-
-fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
-    let at = 18 + 16 * i;
-    let kind = p.get(at).copied().unwrap_or(-1.0);
-    let (pos, dir, l) = (v3(p, at + 1), v3(p, at + 4), v3(p, at + 7));
-    let c = |k: usize| p.get(at + k).copied().unwrap_or(0.0);
-    let (c_in, c_out, g) = (c(10), c(11), c(13));
-    let beta = c(12);
-    let beta = if (0.0..=255.0).contains(&beta) {
-        beta as u8
-    } else {
-        255
-    };
-    let e = |err| Refusal::Light(i, err);
-    let built: Result<Light<S>, Error> = match kind as i32 {
-        0 => DirectionalLight::new(dir, l).map(Light::from),
-        1 => Decay::new(beta, g)
-            .and_then(|d| PointLight::new(pos, l, d))
-            .map(Light::from),
-        2 => Cone::new(c_in, c_out)
-            .and_then(|cone| SpotLight::new(pos, dir, l, cone, Decay::new(beta, g)?))
-            .map(Light::from),
-        3 => Cone::new(c_in, c_out)
-            .and_then(|cone| DirectionalSpotLight::new(pos, dir, l, cone))
-            .map(Light::from),
-        4 => CosineLight::new(pos, dir, l).map(Light::from),
-        _ => return Err(Refusal::UnknownType(i)),
-    };
-    built.map_err(e)
-}
-
-fn scene<S: Scalar>(p: &[f32; PARAMS]) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Refusal> {
-    let count = p[17];
-    if !(0.0..=MAX_LIGHTS as f32).contains(&count) {
-        return Err(Refusal::Count);
-    }
-    let mut set = LightSet::new();
-    set.set_ambient(v3(p, 0)).map_err(Refusal::Scene)?;
-    for i in 0..count as usize {
-        set.push(light::<S>(p, i)?).map_err(Refusal::Scene)?;
-    }
-    let gamma = p[10];
-    let gamma = if (0.0..=65535.0).contains(&gamma) {
-        gamma as u16
-    } else {
-        0
-    };
-    let base = Material::lambert(v3(p, 3)).map_err(Refusal::Scene)?;
-    let m = match p[6] as i32 {
-        1 => base.with_phong(v3(p, 7), gamma),
-        2 => base.with_blinn(v3(p, 7), gamma),
-        _ => Ok(base),
-    }
-    .and_then(|m| m.with_emission(v3(p, 11)))
-    .and_then(|m| m.with_ambient(v3(p, 14)))
-    .map_err(Refusal::Scene)?;
-    Ok((set, m))
-}
-
-/// A fixed-size text buffer for the error message, filled without `core::fmt` (which would
-/// more than double the module).
-struct Message<'a> {
-    buf: &'a mut [u8; 128],
-    len: usize,
-}
-
-impl Message<'_> {
-    fn put(&mut self, s: &str) -> &mut Self {
-        for &b in s.as_bytes() {
-            if let Some(slot) = self.buf.get_mut(self.len) {
-                *slot = b;
-                self.len += 1;
-            }
-        }
-        self
-    }
-
-    fn light(&mut self, i: usize) -> &mut Self {
-        let digit = [b'0' + (i % 10) as u8];
-        self.put("light ")
-            .put(core::str::from_utf8(&digit).unwrap_or("?"))
-            .put(": ")
-    }
-
-    fn error(&mut self, e: Error) -> &mut Self {
-        self.put(e.parameter.name())
-            .put(": ")
-            .put(e.reason.describe())
-    }
 }
 
 /// Builds the scene of the parameter block in both backends. Returns 0, or an error code
@@ -239,29 +143,8 @@ pub extern "C" fn lc_configure() -> i32 {
             0
         }
         Err(refusal) => {
-            let mut m = Message {
-                buf: &mut buf.message,
-                len: 0,
-            };
-            let code = match refusal {
-                Refusal::Light(i, e) => {
-                    m.light(i).error(e);
-                    1 + i as i32
-                }
-                Refusal::Scene(e) => {
-                    m.error(e);
-                    100
-                }
-                Refusal::Count => {
-                    m.put("the number of lights must be 0 to 8");
-                    101
-                }
-                Refusal::UnknownType(i) => {
-                    m.light(i).put("type must be 0 to 4");
-                    1 + i as i32
-                }
-            };
-            st.message_len = m.len;
+            let (code, len) = block::describe(&refusal, &mut buf.message);
+            st.message_len = len;
             code
         }
     }
@@ -273,6 +156,7 @@ fn shade_into<S: Scalar>(
     rgba: &mut [u8; 4 * MAX_PIXELS],
     linear: &mut [f32; 3 * MAX_PIXELS],
     n: usize,
+    mut raw: impl FnMut(usize, Rgb<S>),
 ) {
     let (lights, material) = scene;
     // Element k of column c, or 0: `get` keeps the loop free of bounds-check panics.
@@ -300,19 +184,39 @@ fn shade_into<S: Scalar>(
         for (slot, v) in lin.iter_mut().zip(colour.to_f32()) {
             *slot = v;
         }
+        raw(i, colour);
     }
 }
 
 /// Shades the first `n` pixels of the G-buffer with `backend` (0: f32, 1: fixed point) into
-/// [`lc_rgba`] and [`lc_linear`]. Returns 0, or −1 before a successful [`lc_configure`] or for
+/// [`lc_rgba`] and [`lc_linear`] (and, for fixed point, [`lc_fixed_bits`]). Returns 0, or −1 before a successful [`lc_configure`] or for
 /// an unknown backend.
 #[no_mangle]
 pub extern "C" fn lc_shade(n: u32, backend: u32) -> i32 {
     let (buf, st) = state();
     let n = n as usize;
     match (backend, &st.f32_scene, &st.fx_scene) {
-        (0, Some(s), _) => shade_into(s, &buf.gbuffer, &mut buf.rgba, &mut buf.linear, n),
-        (1, _, Some(s)) => shade_into(s, &buf.gbuffer, &mut buf.rgba, &mut buf.linear, n),
+        (0, Some(s), _) => {
+            shade_into(
+                s,
+                &buf.gbuffer,
+                &mut buf.rgba,
+                &mut buf.linear,
+                n,
+                |_, _| {},
+            );
+        }
+        (1, _, Some(s)) => {
+            let bits = &mut buf.fixed_bits;
+            let raw = |i: usize, c: Rgb<Fx>| {
+                for (k, v) in [c.r, c.g, c.b].into_iter().enumerate() {
+                    if let Some(slot) = bits.get_mut(3 * i + k) {
+                        *slot = v.to_bits();
+                    }
+                }
+            };
+            shade_into(s, &buf.gbuffer, &mut buf.rgba, &mut buf.linear, n, raw);
+        }
         _ => return -1,
     }
     0

@@ -1,10 +1,13 @@
-//! Writes the JSON fixture the wasm module's Node tests check against: scenes from the
-//! host-tests domain as the module's parameter block, their points, the f64 reference and
-//! the f32 and fixed-point bounds of each channel.
+//! Writes the JSON fixtures the wasm module's Node tests check against:
+//! - `OUT.json`: scenes from the host-tests domain as the module's parameter block, their
+//!   points, the f64 reference and the f32 and fixed-point bounds of each channel;
+//! - `golden.json` beside it: the golden cases (host-tests/fixtures/golden.json, the one
+//!   fixture of expected fixed-point bits) as parameter blocks, with their expected bits.
 //!
 //! `cargo run -p lightcore-host-tests --release --bin wasm-fixture -- OUT.json [CASES]`
 
 use lightcore_host_tests::domain::shade_case;
+use lightcore_host_tests::golden;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
 use lightcore_host_tests::reference::{self, amplification, Amplified};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
@@ -140,4 +143,42 @@ fn main() {
     json.push_str("]}\n");
     std::fs::write(&out, json).expect("write the fixture");
     println!("wrote {out}: {cases} cases");
+
+    let text = std::fs::read_to_string(golden::fixture_path()).expect("the golden fixture");
+    let golden = golden::from_json(&text).expect("the golden fixture parses");
+    let mut json = String::from("{\"cases\":[\n");
+    for (k, g) in golden.iter().enumerate() {
+        let c = &g.case;
+        let _ = writeln!(
+            json,
+            "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"fixed_bits\":{}}}{}",
+            exact(&params(c)),
+            exact(&c.position),
+            exact(&c.normal),
+            exact(&c.view),
+            list(g.fixed_bits),
+            if k + 1 < golden.len() { "," } else { "" }
+        );
+    }
+    json.push_str("]}\n");
+    let path = std::path::Path::new(&out).with_file_name("golden.json");
+    std::fs::write(&path, json).expect("write the golden cases");
+    println!("wrote {}: {} golden cases", path.display(), golden.len());
+}
+
+/// `f32`s as JSON, exactly: a finite value as the shortest decimal of its f64 widening (which
+/// JavaScript reads back as that very double, so `Float32Array` stores the same bits), and
+/// NaN and the infinities as the strings `Number()` reads.
+fn exact(v: &[f32]) -> String {
+    let one = |x: f32| {
+        if x.is_nan() {
+            "\"NaN\"".to_string()
+        } else if x.is_infinite() {
+            format!("\"{}Infinity\"", if x < 0.0 { "-" } else { "" })
+        } else {
+            format!("{}", x as f64)
+        }
+    };
+    let items: Vec<String> = v.iter().map(|&x| one(x)).collect();
+    format!("[{}]", items.join(","))
 }

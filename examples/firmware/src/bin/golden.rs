@@ -33,7 +33,7 @@ fn run() -> bool {
     let total = CASES.len() as u32;
     print(b"golden cases: ");
     print_u32(total);
-    print(b", fixed point bit-identical to the host: ");
+    print(b", fixed point bit-identical to the golden fixture: ");
     print_u32(fixed_ok);
     print(b", f32 within bound: ");
     print_u32(f32_ok);

@@ -1,0 +1,150 @@
+//! The parameter block: lights and material as `f32`s, turned into lightcore values (or
+//! refused with the reason), with no allocation, no `core::fmt` and no reachable panic. A
+//! file of its own, depending on lightcore only, so that the fuzz target `param_block`
+//! (host-tests/fuzz) compiles and runs the very code the module runs.
+
+use lightcore::{
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, LightSet,
+    Material, PointLight, Scalar, SpotLight,
+};
+
+/// Most lights in a scene.
+pub const MAX_LIGHTS: usize = 8;
+/// `f32`s in the parameter block.
+pub const PARAMS: usize = 18 + 16 * MAX_LIGHTS;
+
+fn v3(p: &[f32; PARAMS], at: usize) -> [f32; 3] {
+    let g = |i: usize| p.get(at + i).copied().unwrap_or(0.0);
+    [g(0), g(1), g(2)]
+}
+
+/// Why a configuration was refused: which light (or the material), and lightcore's error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Refusal {
+    /// Light `i` was refused by lightcore.
+    Light(usize, Error),
+    /// The ambient light or the material was refused.
+    Scene(Error),
+    /// The number of lights is not 0 to [`MAX_LIGHTS`].
+    Count,
+    /// Light `i` has a type other than 0 to 4.
+    UnknownType(usize),
+}
+
+fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
+    let at = 18 + 16 * i;
+    let kind = p.get(at).copied().unwrap_or(-1.0);
+    let (pos, dir, l) = (v3(p, at + 1), v3(p, at + 4), v3(p, at + 7));
+    let c = |k: usize| p.get(at + k).copied().unwrap_or(0.0);
+    let (c_in, c_out, g) = (c(10), c(11), c(13));
+    let beta = c(12);
+    let beta = if (0.0..=255.0).contains(&beta) {
+        beta as u8
+    } else {
+        255
+    };
+    let e = |err| Refusal::Light(i, err);
+    let built: Result<Light<S>, Error> = match kind as i32 {
+        0 => DirectionalLight::new(dir, l).map(Light::from),
+        1 => Decay::new(beta, g)
+            .and_then(|d| PointLight::new(pos, l, d))
+            .map(Light::from),
+        2 => Cone::new(c_in, c_out)
+            .and_then(|cone| SpotLight::new(pos, dir, l, cone, Decay::new(beta, g)?))
+            .map(Light::from),
+        3 => Cone::new(c_in, c_out)
+            .and_then(|cone| DirectionalSpotLight::new(pos, dir, l, cone))
+            .map(Light::from),
+        4 => CosineLight::new(pos, dir, l).map(Light::from),
+        _ => return Err(Refusal::UnknownType(i)),
+    };
+    built.map_err(e)
+}
+
+/// The scene of parameter block `p` in backend `S`, or why it is refused.
+pub fn scene<S: Scalar>(
+    p: &[f32; PARAMS],
+) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Refusal> {
+    let count = p.get(17).copied().unwrap_or(-1.0);
+    if !(0.0..=MAX_LIGHTS as f32).contains(&count) {
+        return Err(Refusal::Count);
+    }
+    let mut set = LightSet::new();
+    set.set_ambient(v3(p, 0)).map_err(Refusal::Scene)?;
+    for i in 0..count as usize {
+        set.push(light::<S>(p, i)?).map_err(Refusal::Scene)?;
+    }
+    let gamma = p.get(10).copied().unwrap_or(0.0);
+    let gamma = if (0.0..=65535.0).contains(&gamma) {
+        gamma as u16
+    } else {
+        0
+    };
+    let base = Material::lambert(v3(p, 3)).map_err(Refusal::Scene)?;
+    let m = match p.get(6).copied().unwrap_or(0.0) as i32 {
+        1 => base.with_phong(v3(p, 7), gamma),
+        2 => base.with_blinn(v3(p, 7), gamma),
+        _ => Ok(base),
+    }
+    .and_then(|m| m.with_emission(v3(p, 11)))
+    .and_then(|m| m.with_ambient(v3(p, 14)))
+    .map_err(Refusal::Scene)?;
+    Ok((set, m))
+}
+
+/// A fixed-size text buffer for the error message, filled without `core::fmt` (which would
+/// more than double the module).
+struct Message<'a> {
+    buf: &'a mut [u8; 128],
+    len: usize,
+}
+
+impl Message<'_> {
+    fn put(&mut self, s: &str) -> &mut Self {
+        for &b in s.as_bytes() {
+            if let Some(slot) = self.buf.get_mut(self.len) {
+                *slot = b;
+                self.len += 1;
+            }
+        }
+        self
+    }
+
+    fn light(&mut self, i: usize) -> &mut Self {
+        let digit = [b'0' + (i % 10) as u8];
+        self.put("light ")
+            .put(core::str::from_utf8(&digit).unwrap_or("?"))
+            .put(": ")
+    }
+
+    fn error(&mut self, e: Error) -> &mut Self {
+        self.put(e.parameter.name())
+            .put(": ")
+            .put(e.reason.describe())
+    }
+}
+
+/// Writes the message for `refusal` into `buf` (cut at its end). Returns the error code
+/// `lc_configure` gives and the message's length.
+pub fn describe(refusal: &Refusal, buf: &mut [u8; 128]) -> (i32, usize) {
+    let mut m = Message { buf, len: 0 };
+    let code = match *refusal {
+        Refusal::Light(i, e) => {
+            m.light(i).error(e);
+            1 + i as i32
+        }
+        Refusal::Scene(e) => {
+            m.error(e);
+            100
+        }
+        Refusal::Count => {
+            m.put("the number of lights must be 0 to 8");
+            101
+        }
+        Refusal::UnknownType(i) => {
+            m.light(i).put("type must be 0 to 4");
+            1 + i as i32
+        }
+    };
+    (code, m.len)
+}

@@ -1,0 +1,397 @@
+//! The golden cases: one fixture of expected fixed-point bits that every target must
+//! reproduce exactly (`fixtures/golden.json`).
+//!
+//! The cases are 96 scenes drawn deterministically from the [`domain`](crate::domain) and five
+//! edge cases (a point at a light, zero and NaN normals, coordinates beyond fixed point's
+//! range, an infinite view). Each holds its inputs, the Q12.20 bits that
+//! [`LightSet::shade`](lightcore::LightSet::shade) gives on x86_64, and the f64 reference
+//! with the f32 bound. Who reads it:
+//! - `tests/determinism.rs`: the file is what [`generate`] writes, and x86_64 gives its bits;
+//! - the firmware's build script (thumbv6m, thumbv7em, riscv32 under QEMU);
+//! - the wasm module's Node test (wasm32), through the `wasm-fixture` bin.
+//!
+//! Regenerate after a change to the domain or to lightcore's fixed-point results:
+//! `cargo run -p lightcore-host-tests --bin golden-fixture`. Every `f32` is written as its
+//! bits (`"0x3f800000"`), every `f64` too, so NaN and infinity survive and nothing is rounded
+//! on the way.
+
+use crate::domain::{shade_case, ShadeCase};
+use crate::measure::shade_both;
+use crate::params::{LightParams, MaterialParams, SpecularParams};
+use crate::reference::{amplification, Amplified};
+use crate::F32_BOUND;
+use lightcore::Fx;
+use proptest::strategy::{Strategy, ValueTree};
+use proptest::test_runner::TestRunner;
+use serde_json::{json, Map, Value};
+use std::path::PathBuf;
+
+/// Random scenes from the host-tests domain.
+pub const RANDOM_CASES: usize = 96;
+
+/// The most lights a golden case has.
+pub const MAX_LIGHTS: usize = 4;
+
+/// One golden case.
+#[derive(Clone, Debug)]
+pub struct GoldenCase {
+    /// The scene and the point.
+    pub case: ShadeCase,
+    /// The fixed-point result of `LightSet::shade`, as raw Q12.20 bits (value × 2^20).
+    pub fixed_bits: [i32; 3],
+    /// The f64 reference.
+    pub want: [f64; 3],
+    /// The f32 bound of each channel.
+    pub tol_f32: [f64; 3],
+    /// Whether the case lies in the domain (edge cases are only checked for a finite,
+    /// non-negative f32 colour, and for their fixed-point bits).
+    pub in_domain: bool,
+}
+
+/// Where the fixture lives.
+pub fn fixture_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/golden.json")
+}
+
+/// The edge cases: a point at a light, zero and NaN normals, coordinates beyond fixed
+/// point's range, an infinite view.
+pub fn edge_cases() -> Vec<ShadeCase> {
+    let bulb = LightParams::Point {
+        position: [0.5, 1.0, 0.0],
+        color: [2.0; 3],
+        beta: 2,
+        g: 1.0,
+    };
+    let spot = LightParams::Spot {
+        position: [0.0, 2.0, 0.0],
+        aim: [0.0, -1.0, 0.0],
+        color: [1.0; 3],
+        c_in: 0.9,
+        c_out: 0.8,
+        beta: 1,
+        g: 2.0,
+    };
+    let m = MaterialParams {
+        diffuse: Some([0.8; 3]),
+        specular: SpecularParams::Phong {
+            ms: [0.5; 3],
+            gamma: 8,
+        },
+        emission: [0.0; 3],
+        ambient: [0.0; 3],
+    };
+    let case = |x: [f32; 3], n: [f32; 3], wr: [f32; 3]| ShadeCase {
+        lights: vec![bulb, spot],
+        ambient_light: [0.1; 3],
+        material: m,
+        position: x,
+        normal: n,
+        view: wr,
+    };
+    vec![
+        case([0.5, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]),
+        case([0.0, 0.0, 0.0], [0.0; 3], [0.0, 0.6, 0.8]),
+        case([0.0, 0.0, 0.0], [f32::NAN, 1.0, 0.0], [0.0, 0.6, 0.8]),
+        case([5000.0, -5000.0, 1e30], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]),
+        case([0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [f32::INFINITY, 0.0, 0.0]),
+    ]
+}
+
+/// The golden cases, with this machine's fixed-point bits.
+pub fn generate() -> Vec<GoldenCase> {
+    let strategy = shade_case(MAX_LIGHTS);
+    let mut runner = TestRunner::deterministic();
+    let random = (0..RANDOM_CASES).map(|_| {
+        let case = strategy
+            .new_tree(&mut runner)
+            .expect("the domain strategy always draws")
+            .current();
+        (case, true)
+    });
+    let edges = edge_cases().into_iter().map(|c| (c, false));
+    random
+        .chain(edges)
+        .map(|(case, in_domain)| {
+            let (fixed, want) = shade_both::<Fx>(&case);
+            let a = amplification(Amplified::Shade(
+                &case.lights,
+                &case.material,
+                case.position,
+            ));
+            let tol_f32 = want.map(|w| F32_BOUND.base * w.abs().max(1.0) + F32_BOUND.per_unit * a);
+            GoldenCase {
+                fixed_bits: [fixed.r.to_bits(), fixed.g.to_bits(), fixed.b.to_bits()],
+                case,
+                want,
+                tol_f32,
+                in_domain,
+            }
+        })
+        .collect()
+}
+
+fn f(v: f32) -> Value {
+    Value::String(format!("{:#010x}", v.to_bits()))
+}
+
+fn v3(v: [f32; 3]) -> Value {
+    Value::Array(v.iter().map(|&x| f(x)).collect())
+}
+
+fn d3(v: [f64; 3]) -> Value {
+    Value::Array(
+        v.iter()
+            .map(|x| Value::String(format!("{:#018x}", x.to_bits())))
+            .collect(),
+    )
+}
+
+fn light_json(l: &LightParams) -> Value {
+    match *l {
+        LightParams::Directional { toward, color } => {
+            json!({"model": "directional", "toward": v3(toward), "color": v3(color)})
+        }
+        LightParams::Point {
+            position,
+            color,
+            beta,
+            g,
+        } => json!({"model": "point", "position": v3(position), "color": v3(color),
+                    "beta": beta, "g": f(g)}),
+        LightParams::Spot {
+            position,
+            aim,
+            color,
+            c_in,
+            c_out,
+            beta,
+            g,
+        } => json!({"model": "spot", "position": v3(position), "aim": v3(aim),
+                    "color": v3(color), "c_in": f(c_in), "c_out": f(c_out), "beta": beta,
+                    "g": f(g)}),
+        LightParams::DirectionalSpot {
+            position,
+            aim,
+            color,
+            c_in,
+            c_out,
+        } => json!({"model": "directional_spot", "position": v3(position), "aim": v3(aim),
+                    "color": v3(color), "c_in": f(c_in), "c_out": f(c_out)}),
+        LightParams::Cosine {
+            position,
+            aim,
+            color,
+        } => json!({"model": "cosine", "position": v3(position), "aim": v3(aim),
+                    "color": v3(color)}),
+    }
+}
+
+fn material_json(m: &MaterialParams) -> Value {
+    let specular = match m.specular {
+        SpecularParams::None => Value::Null,
+        SpecularParams::Phong { ms, gamma } => {
+            json!({"model": "phong", "ms": v3(ms), "gamma": gamma})
+        }
+        SpecularParams::Blinn { ms, gamma } => {
+            json!({"model": "blinn", "ms": v3(ms), "gamma": gamma})
+        }
+    };
+    json!({
+        "diffuse": m.diffuse.map_or(Value::Null, v3),
+        "specular": specular,
+        "emission": v3(m.emission),
+        "ambient": v3(m.ambient),
+    })
+}
+
+/// The fixture's text: a header, then one case a line.
+pub fn to_json(cases: &[GoldenCase]) -> String {
+    let lines: Vec<String> = cases
+        .iter()
+        .map(|g| {
+            let c = &g.case;
+            json!({
+                "lights": c.lights.iter().map(light_json).collect::<Vec<_>>(),
+                "ambient_light": v3(c.ambient_light),
+                "material": material_json(&c.material),
+                "position": v3(c.position),
+                "normal": v3(c.normal),
+                "view": v3(c.view),
+                "fixed_bits": g.fixed_bits,
+                "want": d3(g.want),
+                "tol_f32": d3(g.tol_f32),
+                "in_domain": g.in_domain,
+            })
+            .to_string()
+        })
+        .collect();
+    format!(
+        "{{\"about\": \"lightcore golden cases: inputs, Q12.20 bits of LightSet::shade (the same on every target), f64 reference and f32 bound; f32 and f64 values as their bits. Written by `cargo run -p lightcore-host-tests --bin golden-fixture`.\",\n\"cases\": [\n{}\n]}}\n",
+        lines.join(",\n")
+    )
+}
+
+/// Reads a fixture written by [`to_json`]; the error names the case and the field.
+pub fn from_json(text: &str) -> Result<Vec<GoldenCase>, String> {
+    let root: Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let cases = root
+        .get("cases")
+        .and_then(Value::as_array)
+        .ok_or("no `cases` array")?;
+    cases
+        .iter()
+        .enumerate()
+        .map(|(k, c)| case_from(c).map_err(|e| format!("case {k}: {e}")))
+        .collect()
+}
+
+type Obj = Map<String, Value>;
+
+fn field<'a>(o: &'a Obj, name: &str) -> Result<&'a Value, String> {
+    o.get(name).ok_or_else(|| format!("missing `{name}`"))
+}
+
+fn bits(v: &Value, name: &str) -> Result<u64, String> {
+    let s = v
+        .as_str()
+        .and_then(|s| s.strip_prefix("0x"))
+        .ok_or_else(|| format!("`{name}`: expected a \"0x…\" bit pattern"))?;
+    u64::from_str_radix(s, 16).map_err(|e| format!("`{name}`: {e}"))
+}
+
+fn to_f32(v: &Value, name: &str) -> Result<f32, String> {
+    u32::try_from(bits(v, name)?)
+        .map(f32::from_bits)
+        .map_err(|_| format!("`{name}`: more than 32 bits"))
+}
+
+fn get_f(o: &Obj, name: &str) -> Result<f32, String> {
+    to_f32(field(o, name)?, name)
+}
+
+fn array3<'a>(v: &'a Value, name: &str) -> Result<[&'a Value; 3], String> {
+    match v.as_array().map(Vec::as_slice) {
+        Some([a, b, c]) => Ok([a, b, c]),
+        _ => Err(format!("`{name}`: expected three values")),
+    }
+}
+
+fn get_v3(o: &Obj, name: &str) -> Result<[f32; 3], String> {
+    let [a, b, c] = array3(field(o, name)?, name)?;
+    Ok([to_f32(a, name)?, to_f32(b, name)?, to_f32(c, name)?])
+}
+
+fn get_d3(o: &Obj, name: &str) -> Result<[f64; 3], String> {
+    let [a, b, c] = array3(field(o, name)?, name)?;
+    let one = |v: &Value| bits(v, name).map(f64::from_bits);
+    Ok([one(a)?, one(b)?, one(c)?])
+}
+
+fn get_int<T: TryFrom<i64>>(o: &Obj, name: &str) -> Result<T, String> {
+    field(o, name)?
+        .as_i64()
+        .and_then(|i| T::try_from(i).ok())
+        .ok_or_else(|| format!("`{name}`: expected an integer in range"))
+}
+
+fn object<'a>(v: &'a Value, what: &str) -> Result<&'a Obj, String> {
+    v.as_object()
+        .ok_or_else(|| format!("{what}: expected an object"))
+}
+
+fn light_from(v: &Value) -> Result<LightParams, String> {
+    let o = object(v, "light")?;
+    let model = field(o, "model")?.as_str().unwrap_or_default();
+    Ok(match model {
+        "directional" => LightParams::Directional {
+            toward: get_v3(o, "toward")?,
+            color: get_v3(o, "color")?,
+        },
+        "point" => LightParams::Point {
+            position: get_v3(o, "position")?,
+            color: get_v3(o, "color")?,
+            beta: get_int(o, "beta")?,
+            g: get_f(o, "g")?,
+        },
+        "spot" => LightParams::Spot {
+            position: get_v3(o, "position")?,
+            aim: get_v3(o, "aim")?,
+            color: get_v3(o, "color")?,
+            c_in: get_f(o, "c_in")?,
+            c_out: get_f(o, "c_out")?,
+            beta: get_int(o, "beta")?,
+            g: get_f(o, "g")?,
+        },
+        "directional_spot" => LightParams::DirectionalSpot {
+            position: get_v3(o, "position")?,
+            aim: get_v3(o, "aim")?,
+            color: get_v3(o, "color")?,
+            c_in: get_f(o, "c_in")?,
+            c_out: get_f(o, "c_out")?,
+        },
+        "cosine" => LightParams::Cosine {
+            position: get_v3(o, "position")?,
+            aim: get_v3(o, "aim")?,
+            color: get_v3(o, "color")?,
+        },
+        other => return Err(format!("unknown light model `{other}`")),
+    })
+}
+
+fn material_from(v: &Value) -> Result<MaterialParams, String> {
+    let o = object(v, "material")?;
+    let diffuse = match field(o, "diffuse")? {
+        Value::Null => None,
+        _ => Some(get_v3(o, "diffuse")?),
+    };
+    let specular = match field(o, "specular")? {
+        Value::Null => SpecularParams::None,
+        s => {
+            let so = object(s, "specular")?;
+            let (ms, gamma) = (get_v3(so, "ms")?, get_int(so, "gamma")?);
+            match field(so, "model")?.as_str() {
+                Some("phong") => SpecularParams::Phong { ms, gamma },
+                Some("blinn") => SpecularParams::Blinn { ms, gamma },
+                _ => return Err("specular `model`: expected \"phong\" or \"blinn\"".into()),
+            }
+        }
+    };
+    Ok(MaterialParams {
+        diffuse,
+        specular,
+        emission: get_v3(o, "emission")?,
+        ambient: get_v3(o, "ambient")?,
+    })
+}
+
+fn case_from(v: &Value) -> Result<GoldenCase, String> {
+    let o = object(v, "case")?;
+    let lights = field(o, "lights")?
+        .as_array()
+        .ok_or("`lights`: expected an array")?
+        .iter()
+        .map(light_from)
+        .collect::<Result<Vec<_>, _>>()?;
+    let [r, g, b] = array3(field(o, "fixed_bits")?, "fixed_bits")?;
+    let int = |v: &Value| {
+        v.as_i64()
+            .and_then(|i| i32::try_from(i).ok())
+            .ok_or("`fixed_bits`: expected i32 values")
+    };
+    Ok(GoldenCase {
+        case: ShadeCase {
+            lights,
+            ambient_light: get_v3(o, "ambient_light")?,
+            material: material_from(field(o, "material")?)?,
+            position: get_v3(o, "position")?,
+            normal: get_v3(o, "normal")?,
+            view: get_v3(o, "view")?,
+        },
+        fixed_bits: [int(r)?, int(g)?, int(b)?],
+        want: get_d3(o, "want")?,
+        tol_f32: get_d3(o, "tol_f32")?,
+        in_domain: field(o, "in_domain")?
+            .as_bool()
+            .ok_or("`in_domain`: expected true or false")?,
+    })
+}

@@ -1,0 +1,75 @@
+//! The golden fixture (`fixtures/golden.json`) on x86_64: it is what the generator writes
+//! from the domain today, and this machine computes exactly its fixed-point bits, along
+//! `LightSet::shade` (the fixture's path) and along `Shader::shade` and `shade_batch` (which
+//! round differently, so they are checked against each other, not against the fixture).
+//! The same fixture is checked under QEMU by scripts/firmware.sh (thumbv6m, thumbv7em,
+//! riscv32) and in Node by examples/web/test/determinism.test.mjs (wasm32).
+
+use lightcore::{Fx, LightSet, Rgb, Scalar, Shader, SurfacePoint, SurfacePoints};
+use lightcore_host_tests::golden::{fixture_path, from_json, generate, to_json};
+use lightcore_host_tests::measure::shade_both;
+
+fn fixture() -> String {
+    std::fs::read_to_string(fixture_path()).expect("host-tests/fixtures/golden.json is in the repo")
+}
+
+#[test]
+fn golden_fixture_is_what_the_generator_writes() {
+    assert!(
+        fixture() == to_json(&generate()),
+        "host-tests/fixtures/golden.json is stale: run `cargo run -p lightcore-host-tests --bin golden-fixture` \
+         (and say in the commit why the fixed-point bits changed)"
+    );
+}
+
+#[test]
+fn golden_fixture_reads_back_as_written() {
+    let cases = from_json(&fixture()).expect("the fixture parses");
+    assert_eq!(cases.len(), 101);
+    assert_eq!(to_json(&cases), fixture());
+}
+
+#[test]
+fn x86_64_reproduces_the_golden_fixed_point_bits() {
+    for (k, g) in from_json(&fixture()).unwrap().iter().enumerate() {
+        let (got, _) = shade_both::<Fx>(&g.case);
+        let bits = [got.r.to_bits(), got.g.to_bits(), got.b.to_bits()];
+        assert_eq!(bits, g.fixed_bits, "case {k}");
+    }
+}
+
+#[test]
+fn golden_cases_shader_equals_its_batch_bit_for_bit() {
+    for (k, g) in from_json(&fixture()).unwrap().iter().enumerate() {
+        let c = &g.case;
+        let mut set = LightSet::<Fx, 8>::new();
+        set.set_ambient(c.ambient_light).unwrap();
+        for l in &c.lights {
+            set.push(l.build().unwrap()).unwrap();
+        }
+        let m = c.material.build::<Fx>().unwrap();
+        let shader = Shader::new(&set, &m).unwrap();
+        let p = SurfacePoint::<Fx>::from_f32(c.position, c.normal, c.view);
+        let one: Rgb<Fx> = shader.shade(&p);
+        let col = |v: Fx| [v];
+        let cols = [
+            col(p.position.x),
+            col(p.position.y),
+            col(p.position.z),
+            col(p.normal.x),
+            col(p.normal.y),
+            col(p.normal.z),
+            col(p.view.x),
+            col(p.view.y),
+            col(p.view.z),
+        ];
+        let points = SurfacePoints {
+            positions: [&cols[0], &cols[1], &cols[2]],
+            normals: [&cols[3], &cols[4], &cols[5]],
+            views: [&cols[6], &cols[7], &cols[8]],
+        };
+        let (mut r, mut gg, mut b) = ([Fx::ZERO], [Fx::ZERO], [Fx::ZERO]);
+        assert_eq!(shader.shade_batch(&points, [&mut r, &mut gg, &mut b]), 1);
+        assert_eq!([r[0], gg[0], b[0]], [one.r, one.g, one.b], "case {k}");
+    }
+}
