@@ -135,7 +135,7 @@ fn main() {
         let lights: Vec<String> = case.lights.iter().map(light).collect();
         writeln!(
             code,
-            "    Case {{ lights: &[{}], la: {}, material: {}, x: {}, n: {}, wr: {}, fixed: [{}, {}, {}], want: {}, tol: {}, in_domain: {} }},",
+            "    Case {{ lights: &[{}], la: {}, material: {}, x: {}, n: {}, wr: {}, fixed: [{}, {}, {}], f32_bits: [{:#010x}, {:#010x}, {:#010x}], want: {}, tol: {}, in_domain: {} }},",
             lights.join(", "),
             v3(case.ambient_light),
             material(&case.material),
@@ -145,6 +145,9 @@ fn main() {
             g.fixed_bits[0],
             g.fixed_bits[1],
             g.fixed_bits[2],
+            g.f32_bits[0],
+            g.f32_bits[1],
+            g.f32_bits[2],
             f64s(g.want),
             f64s(g.tol_f32),
             g.in_domain,

@@ -4,8 +4,9 @@
 //! The cases are 96 scenes drawn deterministically from the [`domain`](crate::domain) and five
 //! edge cases (a point at a light, zero and NaN normals, coordinates beyond fixed point's
 //! range, an infinite view). Each holds its inputs, the Q12.20 bits that
-//! [`LightSet::shade`](lightcore::LightSet::shade) gives on x86_64, and the f64 reference
-//! with the f32 bound. Who reads it:
+//! [`LightSet::shade`](lightcore::LightSet::shade) gives on x86_64, its f32 result there
+//! (for information: f32 promises its bound, not its bits), and the f64 reference with the
+//! f32 bound. Who reads it:
 //! - `tests/determinism.rs`: the file is what [`generate`] writes, and x86_64 gives its bits;
 //! - the firmware's build script (thumbv6m, thumbv7em, riscv32 under QEMU);
 //! - the wasm module's Node test (wasm32), through the `wasm-fixture` bin.
@@ -39,6 +40,9 @@ pub struct GoldenCase {
     pub case: ShadeCase,
     /// The fixed-point result of `LightSet::shade`, as raw Q12.20 bits (value × 2^20).
     pub fixed_bits: [i32; 3],
+    /// The f32 result of `LightSet::shade` on the generating machine, as bits: what the
+    /// other targets are compared with for information (f32 promises its bound, not bits).
+    pub f32_bits: [u32; 3],
     /// The f64 reference.
     pub want: [f64; 3],
     /// The f32 bound of each channel.
@@ -113,6 +117,7 @@ pub fn generate() -> Vec<GoldenCase> {
         .chain(edges)
         .map(|(case, in_domain)| {
             let (fixed, want) = shade_both::<Fx>(&case);
+            let (float, _) = shade_both::<f32>(&case);
             let a = amplification(Amplified::Shade(
                 &case.lights,
                 &case.material,
@@ -121,6 +126,7 @@ pub fn generate() -> Vec<GoldenCase> {
             let tol_f32 = want.map(|w| F32_BOUND.base * w.abs().max(1.0) + F32_BOUND.per_unit * a);
             GoldenCase {
                 fixed_bits: [fixed.r.to_bits(), fixed.g.to_bits(), fixed.b.to_bits()],
+                f32_bits: [float.r.to_bits(), float.g.to_bits(), float.b.to_bits()],
                 case,
                 want,
                 tol_f32,
@@ -218,6 +224,7 @@ pub fn to_json(cases: &[GoldenCase]) -> String {
                 "normal": v3(c.normal),
                 "view": v3(c.view),
                 "fixed_bits": g.fixed_bits,
+                "f32": v3(g.f32_bits.map(f32::from_bits)),
                 "want": d3(g.want),
                 "tol_f32": d3(g.tol_f32),
                 "in_domain": g.in_domain,
@@ -388,6 +395,7 @@ fn case_from(v: &Value) -> Result<GoldenCase, String> {
             view: get_v3(o, "view")?,
         },
         fixed_bits: [int(r)?, int(g)?, int(b)?],
+        f32_bits: get_v3(o, "f32")?.map(f32::to_bits),
         want: get_d3(o, "want")?,
         tol_f32: get_d3(o, "tol_f32")?,
         in_domain: field(o, "in_domain")?

@@ -30,6 +30,9 @@ pub struct Case {
     pub wr: [f32; 3],
     /// The expected fixed-point result (host-tests/fixtures/golden.json), as raw Q12.20 bits.
     pub fixed: [i32; 3],
+    /// The f32 result on the machine that wrote the fixture (x86_64), as bits: compared for
+    /// information only, f32 promises its bound.
+    pub f32_bits: [u32; 3],
     /// The f64 reference.
     pub want: [f64; 3],
     /// The f32 bound for this case, per channel.
@@ -121,9 +124,11 @@ pub struct Outcome {
     /// The f32 result is within the bound of the f64 reference (or, outside the domain,
     /// finite and non-negative).
     pub f32_within: bool,
+    /// The f32 result has the same bits as on the machine that wrote the fixture.
+    pub f32_same_bits: bool,
 }
 
-/// Shades one case in both backends and compares with the host.
+/// Shades one case in both backends and compares with the golden fixture.
 pub fn check(case: &Case) -> Outcome {
     let p_fx = SurfacePoint::<Fx>::from_f32(case.x, case.n, case.wr);
     let fixed_exact = match scene::<Fx>(case) {
@@ -134,24 +139,29 @@ pub fn check(case: &Case) -> Outcome {
         Err(_) => false,
     };
     let p = SurfacePoint::<f32>::from_f32(case.x, case.n, case.wr);
-    let f32_within = match scene::<f32>(case) {
+    let (f32_within, f32_same_bits) = match scene::<f32>(case) {
         Ok((set, m)) => {
             let c = set.shade(&m, &p);
             let got = [c.r as f64, c.g as f64, c.b as f64];
-            (0..3).all(|i| {
+            let within = (0..3).all(|i| {
                 let finite = got[i] >= 0.0 && got[i] <= f32::MAX as f64;
                 if case.in_domain {
                     finite && abs(got[i] - case.want[i]) <= case.tol[i]
                 } else {
                     finite
                 }
-            })
+            });
+            (
+                within,
+                [c.r.to_bits(), c.g.to_bits(), c.b.to_bits()] == case.f32_bits,
+            )
         }
-        Err(_) => false,
+        Err(_) => (false, false),
     };
     Outcome {
         fixed_exact,
         f32_within,
+        f32_same_bits,
     }
 }
 

@@ -14,11 +14,12 @@ const golden = JSON.parse(readFileSync(here('../pkg/golden.json'), 'utf8'));
 const num = (v) => (typeof v === 'string' ? Number(v) : v);
 
 for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
-  test(`${file}: fixed point gives the golden fixture's bits`, async () => {
+  test(`${file}: fixed point gives the golden fixture's bits`, async (t) => {
     const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
     const g = lc.gbuffer();
     assert.equal(golden.cases.length, 101);
     let checked = 0;
+    let f32Same = 0;
     for (const [k, c] of golden.cases.entries()) {
       const n = c.n.map(num);
       // The module's G-buffer keeps the zero normal for "no surface" (a transparent pixel),
@@ -30,7 +31,12 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
       assert.equal(code, 0);
       assert.deepEqual([...fixedBits], c.fixed_bits, `case ${k}`);
       checked++;
+      // For information only: f32 promises its bound, not its bits.
+      const f = lc.shade(1, 0).linear;
+      const same = (a, b) => Object.is(a, b) || (Number.isNaN(a) && Number.isNaN(b));
+      if (c.f32.map(num).every((v, ch) => same(Math.fround(v), f[ch]))) f32Same++;
     }
     assert.equal(checked, 100);
+    t.diagnostic(`fixed point bit-identical: ${checked} of ${checked}; f32 bit-identical to x86_64 (information): ${f32Same} of ${checked}`);
   });
 }

@@ -151,12 +151,13 @@ fn main() {
         let c = &g.case;
         let _ = writeln!(
             json,
-            "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"fixed_bits\":{}}}{}",
+            "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"fixed_bits\":{},\"f32\":{}}}{}",
             exact(&params(c)),
             exact(&c.position),
             exact(&c.normal),
             exact(&c.view),
             list(g.fixed_bits),
+            exact(&g.f32_bits.map(f32::from_bits)),
             if k + 1 < golden.len() { "," } else { "" }
         );
     }
