@@ -48,7 +48,13 @@ impl Scalar for f32 {
     const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
 
     fn from_f32(value: f32) -> Self {
-        value
+        // As the trait promises for every backend: NaN as 0, the infinities saturated to
+        // ±f32::MAX (found by the fuzz target `constructors`: it was the value as it came).
+        if value.is_nan() {
+            0.0
+        } else {
+            value.clamp(-f32::MAX, f32::MAX)
+        }
     }
 
     fn to_f32(self) -> f32 {

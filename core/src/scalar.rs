@@ -41,8 +41,17 @@ pub trait Scalar:
     /// (`f32`: 2^-20; `Fx`: 2^-11). Closer points receive nothing from that light.
     const MIN_DISTANCE: f32;
 
-    /// Converts from `f32`, rounding to nearest and saturating at the ends of the range;
-    /// NaN becomes 0. Never panics.
+    /// Converts from `f32`, rounding to nearest and saturating at the ends of the range
+    /// (`f32`: the infinities become ±`f32::MAX`; `Fx`: beyond ±2048); NaN becomes 0. So the
+    /// result is always finite. Never panics.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(f32::from_f32(f32::NAN), 0.0);
+    /// assert_eq!(f32::from_f32(f32::NEG_INFINITY), -f32::MAX);
+    /// assert_eq!(Fx::from_f32(f32::NAN), Fx::ZERO);
+    /// assert_eq!(Fx::from_f32(1e9), Fx::from_bits(i32::MAX)); // just below 2048
+    /// ```
     fn from_f32(value: f32) -> Self;
 
     /// Converts to `f32` (exact for `Fx` values whose magnitude is below 16).

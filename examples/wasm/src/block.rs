@@ -29,6 +29,14 @@ pub enum Refusal {
     Count,
     /// Light `i` has a type other than 0 to 4.
     UnknownType(usize),
+    /// The specular BRDF is not 0, 1 or 2.
+    UnknownSpecular,
+}
+
+/// A field that holds a whole number from 0 to `max`: anything else (a fraction, NaN, an
+/// infinity, out of range) is `None`, so that no bad block is read as a near-by good one.
+fn whole(v: f32, max: u16) -> Option<u16> {
+    (v >= 0.0 && v <= f32::from(max) && v == (v as u16) as f32).then_some(v as u16)
 }
 
 fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
@@ -37,14 +45,10 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
     let (pos, dir, l) = (v3(p, at + 1), v3(p, at + 4), v3(p, at + 7));
     let c = |k: usize| p.get(at + k).copied().unwrap_or(0.0);
     let (c_in, c_out, g) = (c(10), c(11), c(13));
-    let beta = c(12);
-    let beta = if (0.0..=255.0).contains(&beta) {
-        beta as u8
-    } else {
-        255
-    };
+    // Not a whole number below 256: 255, which lightcore refuses naming `beta`.
+    let beta = whole(c(12), 255).map_or(255, |b| b as u8);
     let e = |err| Refusal::Light(i, err);
-    let built: Result<Light<S>, Error> = match kind as i32 {
+    let built: Result<Light<S>, Error> = match whole(kind, 4).unwrap_or(u16::MAX) {
         0 => DirectionalLight::new(dir, l).map(Light::from),
         1 => Decay::new(beta, g)
             .and_then(|d| PointLight::new(pos, l, d))
@@ -65,26 +69,21 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
 pub fn scene<S: Scalar>(
     p: &[f32; PARAMS],
 ) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Refusal> {
-    let count = p.get(17).copied().unwrap_or(-1.0);
-    if !(0.0..=MAX_LIGHTS as f32).contains(&count) {
-        return Err(Refusal::Count);
-    }
+    let count =
+        whole(p.get(17).copied().unwrap_or(-1.0), MAX_LIGHTS as u16).ok_or(Refusal::Count)?;
     let mut set = LightSet::new();
     set.set_ambient(v3(p, 0)).map_err(Refusal::Scene)?;
     for i in 0..count as usize {
         set.push(light::<S>(p, i)?).map_err(Refusal::Scene)?;
     }
-    let gamma = p.get(10).copied().unwrap_or(0.0);
-    let gamma = if (0.0..=65535.0).contains(&gamma) {
-        gamma as u16
-    } else {
-        0
-    };
+    // Not a whole number: 0, which lightcore refuses naming the exponent.
+    let gamma = whole(p.get(10).copied().unwrap_or(0.0), u16::MAX).unwrap_or(0);
     let base = Material::lambert(v3(p, 3)).map_err(Refusal::Scene)?;
-    let m = match p.get(6).copied().unwrap_or(0.0) as i32 {
-        1 => base.with_phong(v3(p, 7), gamma),
-        2 => base.with_blinn(v3(p, 7), gamma),
-        _ => Ok(base),
+    let m = match whole(p.get(6).copied().unwrap_or(-1.0), 2) {
+        Some(0) => Ok(base),
+        Some(1) => base.with_phong(v3(p, 7), gamma),
+        Some(2) => base.with_blinn(v3(p, 7), gamma),
+        _ => return Err(Refusal::UnknownSpecular),
     }
     .and_then(|m| m.with_emission(v3(p, 11)))
     .and_then(|m| m.with_ambient(v3(p, 14)))
@@ -138,12 +137,16 @@ pub fn describe(refusal: &Refusal, buf: &mut [u8; 128]) -> (i32, usize) {
             100
         }
         Refusal::Count => {
-            m.put("the number of lights must be 0 to 8");
+            m.put("the number of lights must be a whole number from 0 to 8");
             101
         }
         Refusal::UnknownType(i) => {
             m.light(i).put("type must be 0 to 4");
             1 + i as i32
+        }
+        Refusal::UnknownSpecular => {
+            m.put("specular BRDF must be 0 (none), 1 (Phong) or 2 (Blinn)");
+            102
         }
     };
     (code, m.len)

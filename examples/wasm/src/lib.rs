@@ -19,6 +19,10 @@
 //! | 14..17 | `ma` |
 //! | 17 | number of lights, 0 to [`MAX_LIGHTS`] |
 //! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine), `p` (3), `d` toward the light for a directional light or the aim for the others (3), `l` (3), `c_in`, `c_out`, `beta`, `g`, two unused |
+//!
+//! The fields that hold a choice or a count (specular BRDF, `gamma`, number of lights, light
+//! type, `beta`) must be whole numbers: a fraction, NaN or an out-of-range value is refused,
+//! never rounded to a neighbouring good value.
 #![no_std]
 
 pub mod block;
@@ -127,10 +131,11 @@ pub extern "C" fn lc_error_message_len() -> u32 {
     state().1.message_len as u32
 }
 
-/// Builds the scene of the parameter block in both backends. Returns 0, or an error code
-/// `1 + 64 · light + 8 · parameter-class` … in practice: nonzero, with the reason in
-/// [`lc_error_message`] (for example `light 1: c_in (cosine of the inner half-angle): must be
-/// greater than c_out`). On error the previous scene is kept.
+/// Builds the scene of the parameter block in both backends. Returns 0, or an error code:
+/// `1 + i` for a refused light `i`, 100 for the ambient light or the material, 101 for the
+/// number of lights, 102 for the specular BRDF; the reason is in [`lc_error_message`] (for
+/// example `light 1: c_in (cosine of the inner half-angle): must be greater than c_out`). On
+/// error the previous scene is kept.
 #[no_mangle]
 pub extern "C" fn lc_configure() -> i32 {
     let (buf, st) = state();

@@ -59,6 +59,44 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
     assert.ok(linear.every((v) => Number.isFinite(v) && v >= 0));
     assert.equal(lc.shade(10 * lc.maxPixels, 0).code, 0); // clamped, not out of bounds
   });
+
+  test(`${file}: malformed parameter blocks are refused, each naming what is wrong`, async () => {
+    const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
+    // One point light, Lambert + Blinn: accepted.
+    const good = new Array(PARAMS).fill(0);
+    good.splice(0, 18, 0.1, 0.1, 0.1, 0.8, 0.8, 0.8, 2, 0.5, 0.5, 0.5, 16, 0, 0, 0, 1, 1, 1, 1);
+    good.splice(18, 16, 1, 0, 2, 0, 0, 0, 0, 1, 1, 1, 0, 0, 2, 1, 0, 0);
+    assert.equal(lc.configure(good).code, 0);
+    const rows = [
+      // [what, field, value, code, message]
+      ['number of lights: a fraction', 17, 0.5, 101, 'the number of lights must be a whole number from 0 to 8'],
+      ['number of lights: NaN', 17, NaN, 101, 'the number of lights must be a whole number from 0 to 8'],
+      ['number of lights: negative', 17, -1, 101, 'the number of lights must be a whole number from 0 to 8'],
+      ['number of lights: more than 8', 17, 9, 101, 'the number of lights must be a whole number from 0 to 8'],
+      ['specular BRDF: unknown', 6, 3, 102, 'specular BRDF must be 0 (none), 1 (Phong) or 2 (Blinn)'],
+      ['specular BRDF: a fraction', 6, 1.5, 102, 'specular BRDF must be 0 (none), 1 (Phong) or 2 (Blinn)'],
+      ['exponent: a fraction', 10, 16.5, 100, 'gamma (specular exponent): must lie in 1..=1024'],
+      ['exponent: infinite', 10, Infinity, 100, 'gamma (specular exponent): must lie in 1..=1024'],
+      ['light type: unknown', 18, 5, 1, 'light 0: type must be 0 to 4'],
+      ['light type: NaN', 18, NaN, 1, 'light 0: type must be 0 to 4'],
+      ['beta: a fraction', 18 + 12, 1.5, 1, 'light 0: beta (decay exponent): must be 0, 1 or 2'],
+      ['target distance: zero', 18 + 13, 0, 1, 'light 0: g (target distance): must be greater than zero'],
+      ['light colour: negative', 18 + 7, -1, 1, 'light 0: l (light colour): must not be negative'],
+      ['light position: NaN', 18 + 1, NaN, 1, 'light 0: p (light position): must be finite (got NaN or infinity)'],
+      ['ambient light: infinite', 0, Infinity, 100, 'La (ambient light colour): must be finite (got NaN or infinity)'],
+      ['diffuse colour: NaN', 3, NaN, 100, 'md (diffuse colour): must be finite (got NaN or infinity)'],
+    ];
+    for (const [what, field, value, code, message] of rows) {
+      const bad = [...good];
+      bad[field] = value;
+      const r = lc.configure(bad);
+      assert.deepEqual([r.code, r.message], [code, message], what);
+    }
+    // A refused block keeps the last accepted scene.
+    const g = lc.gbuffer();
+    [0, 0, 0, 0, 1, 0, 0, 1, 0].forEach((v, col) => { g[col][0] = v; });
+    assert.equal(lc.shade(1, 1).code, 0);
+  });
 }
 
 test('the JavaScript baseline computes the same formulas as the f64 reference', () => {
