@@ -2,13 +2,16 @@
 # The fuzz command: runs each cargo-fuzz target of host-tests/fuzz for SECONDS (default 60),
 # starting from the seed corpus in the repo, after replaying every saved regression input.
 #
-#   scripts/fuzz.sh [--record] [SECONDS] [TARGET...]
+#   scripts/fuzz.sh [--record] [--save-corpus] [SECONDS] [TARGET...]
 #
-# Targets: constructors, shade, scene, param_block (all by default). New inputs go to a
-# temporary corpus, never into the repo; a crash stops the run with its input saved under
-# host-tests/fuzz/artifacts/ and the command that replays it (copy it into
-# host-tests/fuzz/regressions/TARGET/ with the fix, and add a named test). With --record, the
-# figures of the run (executions, time) replace the table in docs/RELIABILITY.md.
+# Targets: constructors, shade, scene, param_block (all by default). Each starts from its
+# seed corpus, host-tests/fuzz/corpus/TARGET.tar.gz (a minimised corpus, packed so that the
+# repo holds one file a target); new inputs go to a temporary copy. A crash stops the run
+# with its input saved under host-tests/fuzz/artifacts/ and the command that replays it
+# (copy it into host-tests/fuzz/regressions/TARGET/ with the fix, and add a named test).
+# --record: the figures of the run (executions, time) replace the table in
+# docs/RELIABILITY.md. --save-corpus: the run's corpus, minimised (cargo fuzz cmin), replaces
+# the seed corpus.
 # scripts/test.sh runs a smoke: `scripts/fuzz.sh 8`.
 #
 # Needs cargo-fuzz (installed with cargo when missing) and a nightly toolchain for the
@@ -18,10 +21,15 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root/host-tests"
 
 record=false
-if [ "${1:-}" = "--record" ]; then
-    record=true
+save=false
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --record) record=true ;;
+        --save-corpus) save=true ;;
+        *) break ;;
+    esac
     shift
-fi
+done
 seconds="${1:-60}"
 shift || true
 targets=("$@")
@@ -56,14 +64,16 @@ for t in "${targets[@]}"; do
             || { cat "$work/$t.replay"; echo "error: a regression input of $t fails again"; exit 1; }
     fi
     mkdir -p "$work/corpus/$t" fuzz/artifacts/"$t"
-    cp -r fuzz/corpus/"$t"/. "$work/corpus/$t/" 2> /dev/null || true
+    seeds=fuzz/corpus/"$t".tar.gz
+    [ -f "$seeds" ] && tar -xzf "$seeds" -C "$work/corpus/$t"
+    seeded=$(find "$work/corpus/$t" -type f | wc -l)
     extra=()
     options=(-max_total_time="$seconds" -print_final_stats=1 -artifact_prefix=fuzz/artifacts/"$t"/)
     if [ "$t" = scene ]; then
         extra=("$root/examples/scenes")
         options+=(-dict=fuzz/scene.dict)
     fi
-    echo "-- $t: ${seconds} s"
+    echo "-- $t: ${seconds} s from $seeded seed inputs"
     status=0
     "$bin/$t" "${options[@]}" "$work/corpus/$t" "${extra[@]}" > "$work/$t.log" 2>&1 || status=$?
     if [ "$status" != 0 ]; then
@@ -80,6 +90,15 @@ for t in "${targets[@]}"; do
     echo "figure fuzz_${t}_seconds $secs s"
     echo "   $t: $runs executions in $secs s, no crash; coverage $cov edges, corpus $units inputs"
     rows+=("| \`$t\` | $runs | $secs | $cov | $units | none |")
+    if $save; then
+        # Minimise into a fresh folder, then pack it reproducibly (same files, same bytes).
+        mkdir -p "$work/min/$t"
+        "$bin/$t" -merge=1 "$work/min/$t" "$work/corpus/$t" > "$work/$t.merge" 2>&1
+        tmp="$seeds.tmp"
+        tar --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner -C "$work/min/$t" -cf - . | gzip -n -9 > "$tmp"
+        mv "$tmp" "$seeds"
+        echo "   $t: seed corpus saved, $(find "$work/min/$t" -type f | wc -l) inputs, $(stat -c %s "$seeds") bytes packed"
+    fi
 done
 
 if $record; then

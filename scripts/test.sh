@@ -17,6 +17,7 @@ cargo fmt --all --check
 step "clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy -p lightcore --all-targets --all-features -- -D warnings
+(cd host-tests/fuzz && cargo fmt --check && cargo clippy --all-targets -- -D warnings)
 
 step "docs (broken links fail)"
 RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features
@@ -48,6 +49,9 @@ bash scripts/firmware.sh
 
 step "in the browser: the wasm module (sizes), Node tests against f64, the page in Chromium"
 bash scripts/web.sh
+
+step "fuzzing, smoke: each cargo-fuzz target for a few seconds, after its regression inputs"
+bash scripts/fuzz.sh 8
 
 step "benchmarks, smoke mode: QEMU instruction counts, host and Node throughput (nothing rewritten)"
 bash scripts/bench.sh --smoke
