@@ -58,8 +58,12 @@ pub enum Parameter {
     Emission,
     /// `ma`, the ambient material colour.
     AmbientColor,
-    /// `La`, the ambient light colour.
+    /// `La`, the ambient light colour (or the sky and ground colours of a hemisphere).
     AmbientLight,
+    /// `r`, the range of a point or spot light's window.
+    Range,
+    /// `up`, the direction of the sky in a hemisphere ambient light.
+    Up,
     /// The light set itself.
     LightSet,
 }
@@ -119,6 +123,8 @@ impl Parameter {
             Parameter::AmbientColor => "ma (ambient material colour)",
             Parameter::AmbientLight => "La (ambient light colour)",
             Parameter::LightSet => "light set",
+            Parameter::Range => "r (light range)",
+            Parameter::Up => "up (direction of the sky)",
         }
     }
 }

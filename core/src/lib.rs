@@ -95,6 +95,7 @@
 #[doc = include_str!("../../README.md")]
 pub struct ReadmeDoctests;
 
+mod ambient;
 mod blinn;
 mod brdf;
 mod color;
@@ -107,18 +108,21 @@ mod encode;
 mod error;
 pub mod fixed_point;
 pub mod float;
+mod hemisphere_ambient;
 mod lambert;
 mod light;
 mod light_model;
 mod material;
 mod phong;
 mod point;
+mod range_window;
 mod scalar;
 mod shade;
 mod shader;
 mod spot;
 mod vec3;
 
+pub use ambient::Ambient;
 pub use blinn::Blinn;
 pub use brdf::{Brdf, MAX_EXPONENT};
 pub use color::Rgb;
@@ -130,12 +134,14 @@ pub use directional_spot::DirectionalSpotLight;
 pub use encode::Encoding;
 pub use error::{Error, Parameter, Reason};
 pub use fixed_point::Fx;
+pub use hemisphere_ambient::HemisphereAmbient;
 pub use lambert::Lambert;
 pub use light::{Light, LightSet};
 pub use light_model::{Illumination, LightModel};
 pub use material::{Material, Specular};
 pub use phong::Phong;
 pub use point::PointLight;
+pub use range_window::RangeWindow;
 pub use scalar::{powi, Scalar};
 pub use shade::{shade_with, SurfacePoint};
 pub use shader::{Shader, SurfacePoints};

@@ -2,14 +2,14 @@
 
 use crate::error::{color, err, Error, Parameter, Reason};
 use crate::{
-    shade_with, CosineLight, DirectionalLight, DirectionalSpotLight, Illumination, LightModel,
-    Material, PointLight, Rgb, Scalar, SpotLight, SurfacePoint, Vec3,
+    shade_with, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, HemisphereAmbient,
+    Illumination, LightModel, Material, PointLight, Rgb, Scalar, SpotLight, SurfacePoint, Vec3,
 };
 
 /// One light of any of the five models.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum Light<S> {
+pub enum Light<S: Scalar> {
     /// [`DirectionalLight`].
     Directional(DirectionalLight<S>),
     /// [`PointLight`].
@@ -68,7 +68,7 @@ impl<S: Scalar> LightModel<S> for Light<S> {
 
 macro_rules! light_from {
     ($($variant:ident($model:ident)),*) => {$(
-        impl<S> From<$model<S>> for Light<S> {
+        impl<S: Scalar> From<$model<S>> for Light<S> {
             fn from(l: $model<S>) -> Self {
                 Light::$variant(l)
             }
@@ -99,9 +99,9 @@ light_from!(
 /// ```
 #[derive(Clone, Debug, Default)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct LightSet<S, const N: usize> {
+pub struct LightSet<S: Scalar, const N: usize> {
     lights: heapless::Vec<Light<S>, N>,
-    ambient: Rgb<S>,
+    ambient: Ambient<S>,
 }
 
 impl<S: Scalar, const N: usize> LightSet<S, N> {
@@ -113,7 +113,7 @@ impl<S: Scalar, const N: usize> LightSet<S, N> {
     pub fn new() -> Self {
         LightSet {
             lights: heapless::Vec::new(),
-            ambient: Rgb::BLACK,
+            ambient: Ambient::Constant(Rgb::BLACK),
         }
     }
 
@@ -122,21 +122,46 @@ impl<S: Scalar, const N: usize> LightSet<S, N> {
     /// Refused: a component not finite, negative or above [`Scalar::MAX_VALUE`].
     ///
     /// ```
-    /// let mut set = lightcore::LightSet::<f32, 1>::new();
+    /// use lightcore::{Ambient, LightSet, Rgb};
+    /// let mut set = LightSet::<f32, 1>::new();
     /// set.set_ambient([0.1; 3]).unwrap();
-    /// assert_eq!(set.ambient().r, 0.1);
+    /// assert_eq!(set.ambient(), Ambient::Constant(Rgb::new(0.1, 0.1, 0.1)));
     /// ```
     pub fn set_ambient(&mut self, la: [f32; 3]) -> Result<(), Error> {
-        self.ambient = color(la, Parameter::AmbientLight)?;
+        self.ambient = Ambient::Constant(color(la, Parameter::AmbientLight)?);
         Ok(())
     }
 
-    /// `La`.
+    /// Sets a [`HemisphereAmbient`] light instead of the constant `La`: `sky` above, `ground`
+    /// below, blended by `0.5 · (n . up) + 0.5` (and multiplied by each material's `ma`).
+    ///
+    /// Refused as [`HemisphereAmbient::new`]; the previous ambient light is then kept.
     ///
     /// ```
-    /// assert_eq!(lightcore::LightSet::<f32, 1>::new().ambient().g, 0.0);
+    /// use lightcore::{LightSet, Material, Rgb, SurfacePoint};
+    /// let mut set = LightSet::<f32, 1>::new();
+    /// set.set_hemisphere_ambient([0.5, 0.7, 1.0], [0.1, 0.1, 0.0], [0.0, 1.0, 0.0]).unwrap();
+    /// let m = Material::lambert([0.0; 3]).unwrap().with_ambient([1.0; 3]).unwrap();
+    /// let up = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+    /// assert_eq!(set.shade(&m, &up), Rgb::new(0.5, 0.7, 1.0));
     /// ```
-    pub fn ambient(&self) -> Rgb<S> {
+    pub fn set_hemisphere_ambient(
+        &mut self,
+        sky: [f32; 3],
+        ground: [f32; 3],
+        up: [f32; 3],
+    ) -> Result<(), Error> {
+        self.ambient = Ambient::Hemisphere(HemisphereAmbient::new(sky, ground, up)?);
+        Ok(())
+    }
+
+    /// The ambient light: `Ambient::Constant(La)` (black unless set) or a hemisphere.
+    ///
+    /// ```
+    /// use lightcore::{Ambient, LightSet, Rgb};
+    /// assert_eq!(LightSet::<f32, 1>::new().ambient(), Ambient::Constant(Rgb::BLACK));
+    /// ```
+    pub fn ambient(&self) -> Ambient<S> {
         self.ambient
     }
 

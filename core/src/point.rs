@@ -1,7 +1,7 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
 use crate::error::{color, point, Error, Parameter};
-use crate::{Decay, Illumination, LightModel, Rgb, Scalar, Vec3};
+use crate::{Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A point light at `p` with colour `l` and a [`Decay`].
 ///
@@ -20,10 +20,11 @@ use crate::{Decay, Illumination, LightModel, Rgb, Scalar, Vec3};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct PointLight<S> {
+pub struct PointLight<S: Scalar> {
     position: Vec3<S>,
     color: Rgb<S>,
     decay: Decay<S>,
+    window: Option<RangeWindow<S>>,
 }
 
 impl<S: Scalar> PointLight<S> {
@@ -42,7 +43,39 @@ impl<S: Scalar> PointLight<S> {
             position: point(position, Parameter::Position)?,
             color: color(color_l, Parameter::LightColor)?,
             decay,
+            window: None,
         })
+    }
+
+    /// The same light with range `r`: its intensity is multiplied by the [`RangeWindow`]
+    /// `(clamp(1 − (|p − x|/r)^4))^2`, so it gives nothing from `|p − x| = r` on.
+    ///
+    /// Refused as [`RangeWindow::new`].
+    ///
+    /// ```
+    /// use lightcore::{Decay, LightModel, PointLight, Vec3};
+    /// let bulb = PointLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// let ranged = bulb.with_range(2.0).unwrap();
+    /// assert_eq!(ranged.illuminate(Vec3::new(0.0, -1.0, 0.0)).intensity.r, 0.0); // 2 away
+    /// assert_eq!(ranged.illuminate(Vec3::new(0.0, 1.0, 1.0)).intensity.r, (15.0f32 / 16.0).powi(2));
+    /// ```
+    pub fn with_range(self, r: f32) -> Result<Self, Error> {
+        Ok(PointLight {
+            window: Some(RangeWindow::new(r)?),
+            ..self
+        })
+    }
+
+    /// The range window, if the light has one.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight};
+    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// assert!(bulb.range_window().is_none());
+    /// assert_eq!(bulb.with_range(5.0).unwrap().range_window().unwrap().range(), 5.0);
+    /// ```
+    pub fn range_window(&self) -> Option<RangeWindow<S>> {
+        self.window
     }
 
     /// `p`.
@@ -80,15 +113,20 @@ impl<S: Scalar> PointLight<S> {
 }
 
 impl<S: Scalar> PointLight<S> {
-    /// `lx` and the factor `(g/|p − x|)^beta` that scales `l`.
+    /// `lx` and the factor `(g/|p − x|)^beta` (times the range window) that scales `l`.
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
-        let (direction, inv_distance) = (self.position - x).normalize_with_inv_length()?;
-        Some((direction, self.decay.factor(inv_distance)))
+        let offset = self.position - x;
+        let (direction, inv_distance) = RangeWindow::cull(self.window, offset)?;
+        let factor = self.decay.factor(inv_distance);
+        Some((
+            direction,
+            RangeWindow::apply(self.window, factor, offset, direction),
+        ))
     }
 }
 
 impl<S: Scalar> LightModel<S> for PointLight<S> {
-    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta`.
+    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta` (times the range window, if any).
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         Illumination::from_factor(self.color, self.toward(x))
     }

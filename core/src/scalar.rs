@@ -69,7 +69,11 @@ pub trait Scalar:
     /// An inverse length `1/|v|`, held at the backend's full precision: `f32` itself, or
     /// for `Fx` a 30-bit mantissa and a shift ([`fixed_point::InvLength`](crate::fixed_point::InvLength)),
     /// so that a direction far from the light keeps all its bits.
-    type InvLength: Copy + Debug;
+    #[cfg(not(feature = "defmt"))]
+    type InvLength: Copy + Debug + PartialEq;
+    /// See above.
+    #[cfg(feature = "defmt")]
+    type InvLength: Copy + Debug + PartialEq + defmt::Format;
 
     /// `1 / sqrt(x² + y² + z²)`, or `None` when the length is below [`Self::MIN_DISTANCE`]
     /// or not finite. This is the one inverse square root of the per-point path.

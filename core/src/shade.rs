@@ -1,6 +1,6 @@
 //! The rendering equation in its scan-line form.
 
-use crate::{Brdf, LightModel, Material, Rgb, Scalar, Vec3};
+use crate::{Ambient, Brdf, LightModel, Material, Rgb, Scalar, Vec3};
 
 /// The point being shaded: position `x`, unit normal `n`, unit direction toward the viewer `wr`.
 ///
@@ -78,7 +78,7 @@ impl<S: Scalar> SurfacePoint<S> {
 /// ```
 pub fn shade_with<'a, S, L>(
     lights: impl IntoIterator<Item = &'a L>,
-    ambient_light: Rgb<S>,
+    ambient_light: impl Into<Ambient<S>>,
     material: &Material<S>,
     point: &SurfacePoint<S>,
 ) -> Rgb<S>
@@ -86,7 +86,8 @@ where
     S: Scalar,
     L: LightModel<S> + 'a,
 {
-    let mut sum = material.emission() + ambient_light * material.ambient();
+    let la = ambient_light.into().at(point.normal);
+    let mut sum = material.emission() + la * material.ambient();
     for light in lights {
         let lit = light.illuminate(point.position);
         let fr = material.reflectance(lit.direction, point.normal, point.view);

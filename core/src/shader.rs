@@ -1,7 +1,9 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
+use crate::{
+    Ambient, Lambert, Light, LightSet, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3,
+};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
 /// as [`LightSet::shade`], with everything that does not depend on the point computed once.
@@ -29,11 +31,12 @@ use crate::{Lambert, Light, LightSet, Material, Rgb, Scalar, Specular, SurfacePo
 /// ```
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Shader<'a, S, const N: usize> {
+pub struct Shader<'a, S: Scalar, const N: usize> {
     lights: &'a [Light<S>],
     /// `(l * md, l * ms)` for each light.
     products: heapless::Vec<(Rgb<S>, Rgb<S>), N>,
-    constant: Rgb<S>,
+    /// `Le + La(n) * ma`: a colour, or for a hemisphere ambient light a blend per point.
+    constant: Ambient<S>,
     material: Material<S>,
 }
 
@@ -75,7 +78,9 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
         Ok(Shader {
             lights: lights.lights(),
             products,
-            constant: material.emission() + lights.ambient() * material.ambient(),
+            constant: lights
+                .ambient()
+                .times_plus(material.ambient(), material.emission()),
             material: *material,
         })
     }
@@ -95,7 +100,7 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
     pub fn shade(&self, point: &SurfacePoint<S>) -> Rgb<S> {
         let (n, wr) = (point.normal, point.view);
         let specular = self.material.specular();
-        let mut sum = self.constant;
+        let mut sum = self.constant.at(n);
         for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
             if let Some((lx, k)) = light.toward(point.position) {
                 sum = sum + lmd.scale(k * Lambert::cosine(lx, n));
@@ -181,9 +186,19 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
         let [px, py, pz] = points.positions;
         let [nx, ny, nz] = points.normals;
         let [vx, vy, vz] = points.views;
-        let c = self.constant;
-        for (o, v) in [(&mut *out_r, c.r), (&mut *out_g, c.g), (&mut *out_b, c.b)] {
-            o.iter_mut().take(n).for_each(|x| *x = v);
+        match self.constant {
+            Ambient::Constant(c) => {
+                for (o, v) in [(&mut *out_r, c.r), (&mut *out_g, c.g), (&mut *out_b, c.b)] {
+                    o.iter_mut().take(n).for_each(|x| *x = v);
+                }
+            }
+            Ambient::Hemisphere(h) => {
+                let outs = out_r.iter_mut().zip(out_g.iter_mut()).zip(out_b.iter_mut());
+                for (i, ((r, g), b)) in outs.take(n).enumerate() {
+                    let c = h.at(Vec3::new(at(nx, i), at(ny, i), at(nz, i)));
+                    (*r, *g, *b) = (c.r, c.g, c.b);
+                }
+            }
         }
         let specular = self.material.specular();
         for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {

@@ -1,7 +1,7 @@
 //! The spot light model built on the point light: a projector at `p` lighting a cone.
 
 use crate::error::{color, direction, err, point, Error, Parameter, Reason};
-use crate::{Cone, Decay, Illumination, LightModel, Rgb, Scalar, Vec3};
+use crate::{Cone, Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A spot's position and its axis `d`, which points from the lit area back toward the spot
 /// (minus the aim), as the lecture's `cos a = lx . d` needs.
@@ -54,12 +54,13 @@ pub(crate) fn aim_at(position: [f32; 3], target: [f32; 3]) -> Result<[f32; 3], E
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct SpotLight<S> {
+pub struct SpotLight<S: Scalar> {
     position: Vec3<S>,
     axis: Vec3<S>,
     color: Rgb<S>,
     cone: Cone<S>,
     decay: Decay<S>,
+    window: Option<RangeWindow<S>>,
 }
 
 impl<S: Scalar> SpotLight<S> {
@@ -88,7 +89,39 @@ impl<S: Scalar> SpotLight<S> {
             color: color(color_l, Parameter::LightColor)?,
             cone,
             decay,
+            window: None,
         })
+    }
+
+    /// The same spot with range `r`: its intensity is multiplied by the [`RangeWindow`]
+    /// `(clamp(1 − (|p − x|/r)^4))^2`, so it gives nothing from `|p − x| = r` on.
+    ///
+    /// Refused as [`RangeWindow::new`].
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, LightModel, SpotLight, Vec3};
+    /// let cone = Cone::new(0.95, 0.85).unwrap();
+    /// let spot = SpotLight::<f32>::new([0.0, 4.0, 0.0], [0.0, -1.0, 0.0], [1.0; 3], cone, Decay::CONSTANT).unwrap();
+    /// assert_eq!(spot.with_range(3.0).unwrap().illuminate(Vec3::ZERO).intensity.r, 0.0);
+    /// assert_eq!(spot.with_range(8.0).unwrap().illuminate(Vec3::ZERO).intensity.r, (15.0f32 / 16.0).powi(2));
+    /// ```
+    pub fn with_range(self, r: f32) -> Result<Self, Error> {
+        Ok(SpotLight {
+            window: Some(RangeWindow::new(r)?),
+            ..self
+        })
+    }
+
+    /// The range window, if the spot has one.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight};
+    /// let cone = Cone::new(0.95, 0.85).unwrap();
+    /// let spot = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], cone, Decay::CONSTANT).unwrap();
+    /// assert!(spot.range_window().is_none());
+    /// ```
+    pub fn range_window(&self) -> Option<RangeWindow<S>> {
+        self.window
     }
 
     /// A spot at `position` aimed at the point `target`.
@@ -170,14 +203,19 @@ impl<S: Scalar> SpotLight<S> {
 impl<S: Scalar> SpotLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
-        let (direction, inv_distance) = (self.position - x).normalize_with_inv_length()?;
+        let offset = self.position - x;
+        let (direction, inv_distance) = RangeWindow::cull(self.window, offset)?;
         let factor = self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
-        Some((direction, factor))
+        Some((
+            direction,
+            RangeWindow::apply(self.window, factor, offset, direction),
+        ))
     }
 }
 
 impl<S: Scalar> LightModel<S> for SpotLight<S> {
-    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta · clamp((lx . d − c_out)/(c_in − c_out))`.
+    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta · clamp((lx . d − c_out)/(c_in − c_out))` (times the range
+    /// window, if any).
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         Illumination::from_factor(self.color, self.toward(x))
     }

@@ -12,6 +12,10 @@ fn f(v: f32) -> String {
     format!("f32::from_bits({:#010x})", v.to_bits())
 }
 
+fn opt(v: Option<f32>) -> String {
+    v.map_or("None".into(), |r| format!("Some({})", f(r)))
+}
+
 fn v3(v: [f32; 3]) -> String {
     format!("[{}, {}, {}]", f(v[0]), f(v[1]), f(v[2]))
 }
@@ -30,11 +34,13 @@ fn light(l: &LightParams) -> String {
             color,
             beta,
             g,
+            range,
         } => format!(
-            "LightParams::Point {{ position: {}, color: {}, beta: {beta}, g: {} }}",
+            "LightParams::Point {{ position: {}, color: {}, beta: {beta}, g: {}, range: {} }}",
             v3(position),
             v3(color),
-            f(g)
+            f(g),
+            opt(range)
         ),
         LightParams::Spot {
             position,
@@ -44,14 +50,16 @@ fn light(l: &LightParams) -> String {
             c_out,
             beta,
             g,
+            range,
         } => format!(
-            "LightParams::Spot {{ position: {}, aim: {}, color: {}, c_in: {}, c_out: {}, beta: {beta}, g: {} }}",
+            "LightParams::Spot {{ position: {}, aim: {}, color: {}, c_in: {}, c_out: {}, beta: {beta}, g: {}, range: {} }}",
             v3(position),
             v3(aim),
             v3(color),
             f(c_in),
             f(c_out),
-            f(g)
+            f(g),
+            opt(range)
         ),
         LightParams::DirectionalSpot {
             position,

@@ -116,7 +116,8 @@ pub fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     (lo.ln()..hi.ln()).prop_map(f64::exp)
 }
 
-fn color(max: f32) -> impl Strategy<Value = [f32; 3]> {
+/// A colour with components from 0 to `max`.
+pub fn color(max: f32) -> impl Strategy<Value = [f32; 3]> {
     [0.0..=max, 0.0..=max, 0.0..=max]
 }
 
@@ -215,6 +216,7 @@ fn light_near_with(model: Model, x: [f32; 3], max_intensity: f64) -> BoxedStrate
                 color,
                 beta,
                 g: cap_target_distance(x, position, color, beta, g, max_intensity),
+                range: None,
             })
             .boxed(),
         Model::Spot => (position_near(x), color(0.0), cone(), 0u8..=2, g())
@@ -227,6 +229,7 @@ fn light_near_with(model: Model, x: [f32; 3], max_intensity: f64) -> BoxedStrate
                     c_out,
                     beta,
                     g: cap_target_distance(x, position, color, beta, g, max_intensity),
+                    range: None,
                 })
             })
             .boxed(),

@@ -65,6 +65,7 @@ pub fn edge_cases() -> Vec<ShadeCase> {
         color: [2.0; 3],
         beta: 2,
         g: 1.0,
+        range: None,
     };
     let spot = LightParams::Spot {
         position: [0.0, 2.0, 0.0],
@@ -74,6 +75,7 @@ pub fn edge_cases() -> Vec<ShadeCase> {
         c_out: 0.8,
         beta: 1,
         g: 2.0,
+        range: None,
     };
     let m = MaterialParams {
         diffuse: Some([0.8; 3]),
@@ -152,6 +154,15 @@ fn d3(v: [f64; 3]) -> Value {
     )
 }
 
+/// A light's JSON with its `range` when it has one (no key without one, so that the
+/// fixture's lines for lights without a range stay as they were).
+fn with_range(mut light: Value, range: Option<f32>) -> Value {
+    if let (Some(r), Some(o)) = (range, light.as_object_mut()) {
+        o.insert("range".into(), f(r));
+    }
+    light
+}
+
 fn light_json(l: &LightParams) -> Value {
     match *l {
         LightParams::Directional { toward, color } => {
@@ -162,8 +173,12 @@ fn light_json(l: &LightParams) -> Value {
             color,
             beta,
             g,
-        } => json!({"model": "point", "position": v3(position), "color": v3(color),
+            range,
+        } => with_range(
+            json!({"model": "point", "position": v3(position), "color": v3(color),
                     "beta": beta, "g": f(g)}),
+            range,
+        ),
         LightParams::Spot {
             position,
             aim,
@@ -172,9 +187,13 @@ fn light_json(l: &LightParams) -> Value {
             c_out,
             beta,
             g,
-        } => json!({"model": "spot", "position": v3(position), "aim": v3(aim),
+            range,
+        } => with_range(
+            json!({"model": "spot", "position": v3(position), "aim": v3(aim),
                     "color": v3(color), "c_in": f(c_in), "c_out": f(c_out), "beta": beta,
                     "g": f(g)}),
+            range,
+        ),
         LightParams::DirectionalSpot {
             position,
             aim,
@@ -283,6 +302,10 @@ fn array3<'a>(v: &'a Value, name: &str) -> Result<[&'a Value; 3], String> {
     }
 }
 
+fn get_range(o: &Obj) -> Result<Option<f32>, String> {
+    o.get("range").map(|v| to_f32(v, "range")).transpose()
+}
+
 fn get_v3(o: &Obj, name: &str) -> Result<[f32; 3], String> {
     let [a, b, c] = array3(field(o, name)?, name)?;
     Ok([to_f32(a, name)?, to_f32(b, name)?, to_f32(c, name)?])
@@ -319,6 +342,7 @@ fn light_from(v: &Value) -> Result<LightParams, String> {
             color: get_v3(o, "color")?,
             beta: get_int(o, "beta")?,
             g: get_f(o, "g")?,
+            range: get_range(o)?,
         },
         "spot" => LightParams::Spot {
             position: get_v3(o, "position")?,
@@ -328,6 +352,7 @@ fn light_from(v: &Value) -> Result<LightParams, String> {
             c_out: get_f(o, "c_out")?,
             beta: get_int(o, "beta")?,
             g: get_f(o, "g")?,
+            range: get_range(o)?,
         },
         "directional_spot" => LightParams::DirectionalSpot {
             position: get_v3(o, "position")?,

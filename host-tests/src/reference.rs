@@ -83,6 +83,26 @@ fn axis(aim: [f32; 3]) -> V3 {
     scale(normalize(wide(aim)).unwrap_or([0.0; 3]), -1.0)
 }
 
+/// The range window `(clamp(1 − (d/r)^4))^2` of glTF's KHR_lights_punctual, or 1 without a
+/// range.
+pub fn window(range: Option<f32>, d: f64) -> f64 {
+    match range {
+        Some(r) => {
+            let t = d / r as f64;
+            clamp(1.0 - t * t * t * t).powi(2)
+        }
+        None => 1.0,
+    }
+}
+
+/// The hemisphere ambient light `ground · (1 − k) + sky · k`, `k = clamp(0.5 (n . up) + 0.5)`,
+/// with `up` normalised here.
+pub fn hemisphere(sky: [f32; 3], ground: [f32; 3], up: [f32; 3], n: V3) -> V3 {
+    let up = normalize(wide(up)).unwrap_or([0.0; 3]);
+    let k = clamp(0.5 * dot(n, up) + 0.5);
+    add(scale(wide(ground), 1.0 - k), scale(wide(sky), k))
+}
+
 /// The light model at `x`. A point exactly at a positional light gets no light.
 pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
     let lit = |direction: V3, color: [f32; 3], k: f64| Illumination {
@@ -98,8 +118,9 @@ pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
             color,
             beta,
             g,
+            range,
         } => match toward(position, x) {
-            Some((lx, d)) => lit(lx, color, decay(beta, g as f64, d)),
+            Some((lx, d)) => lit(lx, color, decay(beta, g as f64, d) * window(range, d)),
             None => NONE,
         },
         LightParams::Spot {
@@ -110,10 +131,15 @@ pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
             c_out,
             beta,
             g,
+            range,
         } => match toward(position, x) {
             Some((lx, d)) => {
                 let dimming = cone(dot(lx, axis(aim)), c_in as f64, c_out as f64);
-                lit(lx, color, decay(beta, g as f64, d) * dimming)
+                lit(
+                    lx,
+                    color,
+                    decay(beta, g as f64, d) * dimming * window(range, d),
+                )
             }
             None => NONE,
         },
@@ -231,6 +257,7 @@ fn unconed(light: &LightParams, x: V3) -> f64 {
             color,
             beta,
             g,
+            ..
         }
         | LightParams::Spot {
             position,

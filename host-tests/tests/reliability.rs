@@ -617,7 +617,7 @@ fn zero_and_nan_normals_shade_to_finite_colours_and_nan_reads_as_zero() {
         // A zero normal: no diffuse or Blinn light, only the ambient term.
         let zero = at([0.0; 3]);
         assert!(finite_non_negative(zero));
-        assert_eq!(zero, set.ambient(), "La · ma with ma = 1");
+        assert_eq!(zero, set.ambient().at(Vec3::ZERO), "La · ma with ma = 1");
         // NaN components read as 0, in both backends alike.
         assert_eq!(at([f32::NAN, 1.0, 0.0]), at([0.0, 1.0, 0.0]));
         assert_eq!(at([f32::NAN; 3]), zero);

@@ -137,6 +137,7 @@ fn both_cone_edges() {
                     c_out,
                     beta: 0,
                     g: 1.0,
+                    range: None,
                 }
             };
             let inner = (c_in as f64).acos();
@@ -199,6 +200,7 @@ fn smallest_and_largest_domain_distances() {
                 color: [10.0, 1.0, 0.1],
                 beta,
                 g,
+                range: None,
             };
             both_backends_within_bounds_light(&light, x);
         }

@@ -50,6 +50,9 @@ pub enum LightFile {
         /// Target distance.
         #[serde(default = "one")]
         g: f32,
+        /// Range: the light fades to nothing at this distance (absent: no range).
+        #[serde(default)]
+        r: Option<f32>,
     },
     /// Spot on a point light.
     Spot {
@@ -71,6 +74,9 @@ pub enum LightFile {
         /// Target distance.
         #[serde(default = "one")]
         g: f32,
+        /// Range (absent: no range).
+        #[serde(default)]
+        r: Option<f32>,
     },
     /// Spot on a directional light.
     DirectionalSpot {
@@ -249,6 +255,7 @@ fn field(p: Parameter) -> &'static str {
         Parameter::Emission => "Le",
         Parameter::AmbientColor => "ma",
         Parameter::AmbientLight => "La",
+        Parameter::Range => "r",
         _ => "",
     }
 }
@@ -298,11 +305,12 @@ fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError
             toward: d,
             color: l,
         },
-        LightFile::Point { p, l, beta, g } => LightParams::Point {
+        LightFile::Point { p, l, beta, g, r } => LightParams::Point {
             position: p,
             color: l,
             beta,
             g,
+            range: r,
         },
         LightFile::Spot {
             p,
@@ -313,6 +321,7 @@ fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError
             c_out,
             beta,
             g,
+            r,
         } => LightParams::Spot {
             position: p,
             aim: aim_of(p, aim, target, path)?,
@@ -321,6 +330,7 @@ fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError
             c_out,
             beta,
             g,
+            range: r,
         },
         LightFile::DirectionalSpot {
             p,

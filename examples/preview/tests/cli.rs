@@ -187,6 +187,7 @@ fn reference_scene() -> (String, Vec<LightParams>, [f32; 3], MaterialParams) {
             color: [3.0, 3.0, 2.0],
             beta: 2,
             g: 2.0,
+            range: None,
         },
         LightParams::Spot {
             position: [-1.0, 3.0, 0.5],
@@ -196,6 +197,7 @@ fn reference_scene() -> (String, Vec<LightParams>, [f32; 3], MaterialParams) {
             c_out: 0.8,
             beta: 1,
             g: 3.0,
+            range: None,
         },
         LightParams::DirectionalSpot {
             position: [0.0, 4.0, 0.0],

@@ -45,6 +45,8 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
     let (pos, dir, l) = (v3(p, at + 1), v3(p, at + 4), v3(p, at + 7));
     let c = |k: usize| p.get(at + k).copied().unwrap_or(0.0);
     let (c_in, c_out, g) = (c(10), c(11), c(13));
+    // The range of a point or spot light: 0 for none (anything else goes to lightcore).
+    let range = Some(c(14)).filter(|&r| r != 0.0);
     // Not a whole number below 256: 255, which lightcore refuses naming `beta`.
     let beta = whole(c(12), 255).map_or(255, |b| b as u8);
     let e = |err| Refusal::Light(i, err);
@@ -52,9 +54,17 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
         0 => DirectionalLight::new(dir, l).map(Light::from),
         1 => Decay::new(beta, g)
             .and_then(|d| PointLight::new(pos, l, d))
+            .and_then(|light| match range {
+                Some(r) => light.with_range(r),
+                None => Ok(light),
+            })
             .map(Light::from),
         2 => Cone::new(c_in, c_out)
             .and_then(|cone| SpotLight::new(pos, dir, l, cone, Decay::new(beta, g)?))
+            .and_then(|light| match range {
+                Some(r) => light.with_range(r),
+                None => Ok(light),
+            })
             .map(Light::from),
         3 => Cone::new(c_in, c_out)
             .and_then(|cone| DirectionalSpotLight::new(pos, dir, l, cone))

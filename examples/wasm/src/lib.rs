@@ -18,7 +18,7 @@
 //! | 11..14 | `Le` |
 //! | 14..17 | `ma` |
 //! | 17 | number of lights, 0 to [`MAX_LIGHTS`] |
-//! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine), `p` (3), `d` toward the light for a directional light or the aim for the others (3), `l` (3), `c_in`, `c_out`, `beta`, `g`, two unused |
+//! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine), `p` (3), `d` toward the light for a directional light or the aim for the others (3), `l` (3), `c_in`, `c_out`, `beta`, `g`, `r` the range of a point or spot light (0: none), one unused |
 //!
 //! The fields that hold a choice or a count (specular BRDF, `gamma`, number of lights, light
 //! type, `beta`) must be whole numbers: a fraction, NaN or an out-of-range value is refused,

@@ -7,8 +7,8 @@ use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use lightcore::{
     Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
-    Fx, Lambert, Light, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader,
-    SpotLight, SurfacePoint, Vec3,
+    Fx, HemisphereAmbient, Lambert, Light, LightModel, LightSet, Material, Phong, PointLight,
+    RangeWindow, Rgb, Scalar, Shader, SpotLight, SurfacePoint, Vec3,
 };
 use lightcore_fuzz::{check_colour, check_finite, check_illumination, number, triple};
 
@@ -48,8 +48,15 @@ fn brdf<S: Scalar>(u: &mut Unstructured, b: Result<impl Brdf<S>, Error>) -> Resu
     Ok(())
 }
 
+/// A valid cone (the cone's own refusals are case 3).
+fn cone_of<S: Scalar>(u: &mut Unstructured) -> Result<Cone<S>> {
+    let c_out = f32::from(u.int_in_range(0u8..=200)?) / 100.0 - 1.0;
+    Ok(Cone::new((c_out + 0.5).min(1.0), c_out)
+        .unwrap_or_else(|_| Cone::new(1.0, 0.0).expect("valid")))
+}
+
 fn one<S: Scalar>(u: &mut Unstructured) -> Result<()> {
-    match u.int_in_range(0u8..=11)? {
+    match u.int_in_range(0u8..=13)? {
         0 => {
             let l = DirectionalLight::<S>::new(triple(u)?, triple(u)?);
             lit(u, l)?
@@ -170,6 +177,42 @@ fn one<S: Scalar>(u: &mut Unstructured) -> Result<()> {
                 }
             }
         }
+        11 => {
+            // A range window, alone and on point and spot lights.
+            let r = number(u)?;
+            match RangeWindow::<S>::new(r) {
+                Ok(w) => {
+                    for _ in 0..3 {
+                        let d = S::from_f32(number(u)?);
+                        lightcore_fuzz::check_value(w.factor(d), "range window");
+                    }
+                }
+                Err(e) => refused(e),
+            }
+            let bulb = PointLight::<S>::new(triple(u)?, triple(u)?, Decay::CONSTANT);
+            lit(u, bulb.and_then(|l| l.with_range(r)))?;
+            let spot = SpotLight::<S>::new(
+                triple(u)?,
+                triple(u)?,
+                triple(u)?,
+                cone_of(u)?,
+                Decay::CONSTANT,
+            );
+            lit(u, spot.and_then(|l| l.with_range(r)))?;
+        }
+        12 => match HemisphereAmbient::<S>::new(triple(u)?, triple(u)?, triple(u)?) {
+            Ok(h) => {
+                for _ in 0..3 {
+                    check_colour(h.at(Vec3::from_f32(triple(u)?)), "hemisphere ambient");
+                }
+                let mut set = LightSet::<S, 1>::new();
+                let (sky, ground, up) = (triple(u)?, triple(u)?, triple(u)?);
+                if let Err(e) = set.set_hemisphere_ambient(sky, ground, up) {
+                    refused(e);
+                }
+            }
+            Err(e) => refused(e),
+        },
         _ => {
             let v = Vec3::<S>::from_f32(triple(u)?);
             check_finite(v, "Vec3::from_f32");

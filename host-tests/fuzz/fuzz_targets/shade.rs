@@ -22,6 +22,8 @@ type Point = ([f32; 3], [f32; 3], [f32; 3], bool);
 struct Input {
     lights: Vec<LightParams>,
     ambient: [f32; 3],
+    /// A hemisphere ambient light instead of the constant one, sometimes.
+    hemisphere: Option<([f32; 3], [f32; 3], [f32; 3])>,
     material: MaterialParams,
     points: Vec<Point>,
 }
@@ -30,13 +32,20 @@ fn input(u: &mut Unstructured) -> Result<Input> {
     let lights = (0..u.int_in_range(0..=MAX_LIGHTS)?)
         .map(|_| light_params(u))
         .collect::<Result<_>>()?;
-    let (ambient, material) = (triple(u)?, material_params(u)?);
+    let ambient = triple(u)?;
+    let hemisphere = if u.arbitrary()? {
+        Some((triple(u)?, triple(u)?, triple(u)?))
+    } else {
+        None
+    };
+    let material = material_params(u)?;
     let points = (0..u.int_in_range(1..=MAX_POINTS)?)
         .map(|_| Ok((triple(u)?, triple(u)?, triple(u)?, u.arbitrary()?)))
         .collect::<Result<_>>()?;
     Ok(Input {
         lights,
         ambient,
+        hemisphere,
         material,
         points,
     })
@@ -46,6 +55,9 @@ fn run<S: Scalar>(input: &Input) {
     // The valid lights (the others are refused, which the constructors target covers).
     let mut set = LightSet::<S, MAX_LIGHTS>::new();
     let _ = set.set_ambient(input.ambient);
+    if let Some((sky, ground, up)) = input.hemisphere {
+        let _ = set.set_hemisphere_ambient(sky, ground, up);
+    }
     for l in &input.lights {
         if let Ok(light) = l.build::<S>() {
             set.push(light).expect("at most MAX_LIGHTS lights");

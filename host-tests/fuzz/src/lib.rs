@@ -50,6 +50,15 @@ pub fn triple(u: &mut Unstructured) -> Result<[f32; 3]> {
     Ok([number(u)?, number(u)?, number(u)?])
 }
 
+/// No range half the time, else any number.
+fn range(u: &mut Unstructured) -> Result<Option<f32>> {
+    Ok(if u.arbitrary()? {
+        Some(number(u)?)
+    } else {
+        None
+    })
+}
+
 /// Any light's parameters, valid or not.
 pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
     Ok(match u.int_in_range(0u8..=4)? {
@@ -62,6 +71,7 @@ pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
             color: triple(u)?,
             beta: u.arbitrary()?,
             g: number(u)?,
+            range: range(u)?,
         },
         2 => LightParams::Spot {
             position: triple(u)?,
@@ -71,6 +81,7 @@ pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
             c_out: number(u)?,
             beta: u.arbitrary()?,
             g: number(u)?,
+            range: range(u)?,
         },
         3 => LightParams::DirectionalSpot {
             position: triple(u)?,

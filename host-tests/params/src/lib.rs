@@ -29,6 +29,8 @@ pub enum LightParams {
         beta: u8,
         /// `g`.
         g: f32,
+        /// `r`, the range of the window `(clamp(1 − (d/r)^4))^2`, or `None` for no window.
+        range: Option<f32>,
     },
     /// Spot light on a point light.
     Spot {
@@ -46,6 +48,8 @@ pub enum LightParams {
         beta: u8,
         /// `g`.
         g: f32,
+        /// `r`, the range of the window, or `None`.
+        range: Option<f32>,
     },
     /// Spot light on a directional light.
     DirectionalSpot {
@@ -94,7 +98,15 @@ impl LightParams {
                 color,
                 beta,
                 g,
-            } => PointLight::new(position, color, Decay::new(beta, g)?)?.into(),
+                range,
+            } => {
+                let light = PointLight::new(position, color, Decay::new(beta, g)?)?;
+                match range {
+                    Some(r) => light.with_range(r)?,
+                    None => light,
+                }
+                .into()
+            }
             LightParams::Spot {
                 position,
                 aim,
@@ -103,14 +115,16 @@ impl LightParams {
                 c_out,
                 beta,
                 g,
-            } => SpotLight::new(
-                position,
-                aim,
-                color,
-                Cone::new(c_in, c_out)?,
-                Decay::new(beta, g)?,
-            )?
-            .into(),
+                range,
+            } => {
+                let cone = Cone::new(c_in, c_out)?;
+                let light = SpotLight::new(position, aim, color, cone, Decay::new(beta, g)?)?;
+                match range {
+                    Some(r) => light.with_range(r)?,
+                    None => light,
+                }
+                .into()
+            }
             LightParams::DirectionalSpot {
                 position,
                 aim,

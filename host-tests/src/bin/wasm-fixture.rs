@@ -46,11 +46,12 @@ fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
                 color,
                 beta,
                 g,
+                range,
             } => {
                 set(0, &[1.0]);
                 set(1, &position);
                 set(7, &color);
-                set(12, &[beta as f32, g]);
+                set(12, &[beta as f32, g, range.unwrap_or(0.0)]);
             }
             LightParams::Spot {
                 position,
@@ -60,12 +61,13 @@ fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
                 c_out,
                 beta,
                 g,
+                range,
             } => {
                 set(0, &[2.0]);
                 set(1, &position);
                 set(4, &aim);
                 set(7, &color);
-                set(10, &[c_in, c_out, beta as f32, g]);
+                set(10, &[c_in, c_out, beta as f32, g, range.unwrap_or(0.0)]);
             }
             LightParams::DirectionalSpot {
                 position,

@@ -1,0 +1,113 @@
+//! [`RangeWindow`]: a point or spot light's optional range `r`, beyond which it gives nothing.
+
+use crate::error::{err, number, Error, Parameter, Reason};
+use crate::{Scalar, Vec3};
+
+/// The smooth range window of glTF's `KHR_lights_punctual` and Filament:
+/// `w = (clamp(1 − (|p − x| / r)^4))^2`.
+///
+/// `w` is 1 at the light, falls smoothly, and is exactly 0 from `|p − x| = r` on, with a
+/// zero slope there, so a light with a range ends without a visible edge and a light set can
+/// skip it for points it cannot reach ([`RangeWindow::reaches`], a box test before any
+/// square root). The window multiplies the light's other factors (decay, cone); a light
+/// without a range is not windowed, and its results are bit for bit those of a light built
+/// without one.
+///
+/// Accuracy: `f32`, a few ulp; `Fx`, within 2^-17 absolute (the distance comes from
+/// `(p − x) · lx` and `1/r` is held with 30 significant bits, as an inverse length).
+///
+/// ```
+/// use lightcore::RangeWindow;
+/// let w = RangeWindow::<f32>::new(2.0).unwrap();
+/// assert_eq!(w.factor(0.0), 1.0);
+/// assert_eq!(w.factor(1.0), (1.0f32 - 1.0 / 16.0).powi(2)); // (1 − (1/2)^4)^2
+/// assert_eq!(w.factor(2.0), 0.0);
+/// assert_eq!(w.factor(5.0), 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct RangeWindow<S: Scalar> {
+    range: S,
+    inv_range: S::InvLength,
+}
+
+impl<S: Scalar> RangeWindow<S> {
+    /// The window of range `r`.
+    ///
+    /// Refused: `r` not finite; `r <= 0` or below the backend's smallest distance
+    /// ([`Scalar::MIN_DISTANCE`]), `NotPositive`; above [`Scalar::MAX_VALUE`], `OutOfRange`.
+    ///
+    /// ```
+    /// use lightcore::{Parameter, RangeWindow, Reason};
+    /// let e = RangeWindow::<f32>::new(0.0).unwrap_err();
+    /// assert_eq!((e.parameter, e.reason), (Parameter::Range, Reason::NotPositive));
+    /// ```
+    pub fn new(r: f32) -> Result<Self, Error> {
+        let range: S = number(r, Parameter::Range)?;
+        // 1/r as an inverse length: full precision in fixed point at any range.
+        let inv_range = S::inv_length(range, S::ZERO, S::ZERO)
+            .filter(|_| r > 0.0)
+            .ok_or(err(Parameter::Range, Reason::NotPositive))?;
+        Ok(RangeWindow { range, inv_range })
+    }
+
+    /// `r`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::RangeWindow::<f32>::new(3.0).unwrap().range(), 3.0);
+    /// ```
+    pub fn range(&self) -> S {
+        self.range
+    }
+
+    /// `w = (clamp(1 − (distance / r)^4))^2` for `distance = |p − x|`.
+    ///
+    /// ```
+    /// use lightcore::{Fx, RangeWindow, Scalar};
+    /// let w = RangeWindow::<Fx>::new(4.0).unwrap();
+    /// assert_eq!(w.factor(Fx::from_f32(4.0)), Fx::ZERO);
+    /// assert!((w.factor(Fx::from_f32(2.0)).to_f32() - 0.878_906_25).abs() < 1e-5); // (15/16)^2
+    /// ```
+    pub fn factor(&self, distance: S) -> S {
+        let t = distance.mul_inv_length(self.inv_range);
+        let t2 = t * t;
+        let w = (S::ONE - t2 * t2).clamp01();
+        w * w
+    }
+
+    /// Whether a point at `offset = p − x` from the light can be reached: false when any
+    /// component is at least `r` (then `|p − x| >= r` and the window is 0). A box test, so a
+    /// point it lets through may still be out of range; the window then gives 0.
+    ///
+    /// ```
+    /// use lightcore::{RangeWindow, Vec3};
+    /// let w = RangeWindow::<f32>::new(2.0).unwrap();
+    /// assert!(w.reaches(Vec3::new(1.9, 1.9, 0.0)));
+    /// assert!(!w.reaches(Vec3::new(0.0, -2.0, 0.0)));
+    /// ```
+    pub fn reaches(&self, offset: Vec3<S>) -> bool {
+        let within = |v: S| v < self.range && v > -self.range;
+        within(offset.x) && within(offset.y) && within(offset.z)
+    }
+
+    /// The direction and inverse distance of `offset = p − x`, or `None` when the point is
+    /// too close to the light or, with a window, out of its box. The box test comes first,
+    /// so an out-of-range point costs no square root.
+    pub(crate) fn cull(window: Option<Self>, offset: Vec3<S>) -> Option<(Vec3<S>, S::InvLength)> {
+        if let Some(w) = window {
+            if !w.reaches(offset) {
+                return None;
+            }
+        }
+        offset.normalize_with_inv_length()
+    }
+
+    /// `factor · w` with `w` the window at distance `offset · lx = |p − x|`; `factor` itself
+    /// when there is no window (the same bits as a light without a range).
+    pub(crate) fn apply(window: Option<Self>, factor: S, offset: Vec3<S>, direction: Vec3<S>) -> S {
+        match window {
+            Some(w) => factor * w.factor(offset.dot(direction)),
+            None => factor,
+        }
+    }
+}
