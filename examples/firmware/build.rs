@@ -4,12 +4,23 @@
 //! Also puts the target's memory map where the linker finds it.
 
 use lightcore_host_tests::golden;
-use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
+use lightcore_host_tests::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 use std::fmt::Write as _;
 use std::{env, fs, path::PathBuf};
 
 fn f(v: f32) -> String {
     format!("f32::from_bits({:#010x})", v.to_bits())
+}
+
+fn hemisphere(h: Option<HemisphereParams>) -> String {
+    h.map_or("None".into(), |h| {
+        format!(
+            "Some(HemisphereParams {{ sky: {}, ground: {}, up: {} }})",
+            v3(h.sky),
+            v3(h.ground),
+            v3(h.up)
+        )
+    })
 }
 
 fn opt(v: Option<f32>) -> String {
@@ -143,9 +154,10 @@ fn main() {
         let lights: Vec<String> = case.lights.iter().map(light).collect();
         writeln!(
             code,
-            "    Case {{ lights: &[{}], la: {}, material: {}, x: {}, n: {}, wr: {}, fixed: [{}, {}, {}], f32_bits: [{:#010x}, {:#010x}, {:#010x}], want: {}, tol: {}, in_domain: {} }},",
+            "    Case {{ lights: &[{}], la: {}, hemisphere: {}, material: {}, x: {}, n: {}, wr: {}, fixed: [{}, {}, {}], f32_bits: [{:#010x}, {:#010x}, {:#010x}], want: {}, tol: {}, in_domain: {} }},",
             lights.join(", "),
             v3(case.ambient_light),
+            hemisphere(case.hemisphere),
             material(&case.material),
             v3(case.position),
             v3(case.normal),

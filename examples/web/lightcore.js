@@ -1,6 +1,7 @@
 // Loads the lightcore wasm module and wraps its exports (plain functions over linear memory).
 
-export const PARAMS = 18 + 16 * 8;
+// The parameter block's length (examples/wasm/src/lib.rs): header, 8 lights, ambient light.
+export const PARAMS = 18 + 16 * 8 + 10;
 
 /** Instantiates the module from its bytes (an ArrayBuffer or a Uint8Array). */
 export async function instantiate(bytes) {

@@ -15,9 +15,11 @@ export function scene(p) {
   const lights = [];
   for (let i = 0; i < p[17]; i++) {
     const at = 18 + 16 * i;
-    lights.push({ type: p[at], p: v3(at + 1), d: v3(at + 4), l: v3(at + 7), cIn: p[at + 10], cOut: p[at + 11], beta: p[at + 12], g: p[at + 13] });
+    lights.push({ type: p[at], p: v3(at + 1), d: v3(at + 4), l: v3(at + 7), cIn: p[at + 10], cOut: p[at + 11], beta: p[at + 12], g: p[at + 13], r: p[at + 14] });
   }
-  return { la: v3(0), md: v3(3), spec: p[6], ms: v3(7), gamma: p[10], le: v3(11), ma: v3(14), lights };
+  const A = 18 + 16 * 8;
+  const hemisphere = p[A] === 1 ? { sky: v3(A + 1), ground: v3(A + 4), up: norm(v3(A + 7)) } : null;
+  return { la: v3(0), md: v3(3), spec: p[6], ms: v3(7), gamma: p[10], le: v3(11), ma: v3(14), lights, hemisphere };
 }
 
 /** One light's direction toward it and intensity at x, or null where it gives nothing. */
@@ -29,7 +31,9 @@ function illuminate(L, x) {
   const lx = scale(v, 1 / d);
   const axis = scale(norm(L.d) ?? [0, 0, 0], -1);
   const cone = (c) => clamp((c - L.cOut) / (L.cIn - L.cOut));
-  const decay = Math.pow(L.g / d, L.beta);
+  // The range window (clamp(1 - (d/r)^4))^2 of point and spot lights; r = 0: none.
+  const t = L.r > 0 && (L.type === 1 || L.type === 2) ? d / L.r : 0;
+  const decay = Math.pow(L.g / d, L.beta) * clamp(1 - t * t * t * t) ** 2;
   switch (L.type) {
     case 1: return { lx, k: decay };
     case 2: return { lx, k: decay * cone(dot(lx, axis)) };
@@ -38,9 +42,12 @@ function illuminate(L, x) {
   }
 }
 
-/** L(x, wr) = Le + La * ma + sum over lights of L(l, lx) * fr(x, lx, wr), linear RGB. */
+/** L(x, wr) = Le + La(n) * ma + sum over lights of L(l, lx) * fr(x, lx, wr), linear RGB. */
 export function shade(s, x, n, wr) {
-  const out = [0, 1, 2].map((c) => s.le[c] + s.la[c] * s.ma[c]);
+  // The hemisphere ambient light: ground (1 - k) + sky k, k = clamp(0.5 (n . up) + 0.5).
+  const h = s.hemisphere, k = h ? clamp(0.5 * dot(n, h.up) + 0.5) : 0;
+  const la = h ? [0, 1, 2].map((c) => h.ground[c] * (1 - k) + h.sky[c] * k) : s.la;
+  const out = [0, 1, 2].map((c) => s.le[c] + la[c] * s.ma[c]);
   for (const L of s.lights) {
     const lit = illuminate(L, x);
     if (!lit) continue;

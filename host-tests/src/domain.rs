@@ -12,7 +12,7 @@
 //! | specular exponent | 1 to [`MAX_EXPONENT`] |
 //! | unit vectors | uniform on the sphere, rounded to f32 |
 
-use crate::params::{LightParams, MaterialParams, SpecularParams};
+use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 use proptest::prelude::*;
 
 /// Largest light reaching a point before any cone, `l · (g / |p − x|)^beta`, per channel.
@@ -309,6 +309,8 @@ pub struct ShadeCase {
     pub lights: Vec<LightParams>,
     /// `La`.
     pub ambient_light: [f32; 3],
+    /// A hemisphere ambient light in place of `La`, or `None`.
+    pub hemisphere: Option<HemisphereParams>,
     /// The material.
     pub material: MaterialParams,
     /// `x`.
@@ -347,6 +349,7 @@ pub fn shade_case(max_lights: usize) -> BoxedStrategy<ShadeCase> {
             lights.prop_map(move |lights| ShadeCase {
                 lights,
                 ambient_light: la,
+                hemisphere: None,
                 material,
                 position: x,
                 normal: n,

@@ -1,9 +1,9 @@
 //! The golden cases: one fixture of expected fixed-point bits that every target must
 //! reproduce exactly (`fixtures/golden.json`).
 //!
-//! The cases are 96 scenes drawn deterministically from the [`domain`](crate::domain) and five
+//! The cases are 96 scenes drawn deterministically from the [`domain`](crate::domain), five
 //! edge cases (a point at a light, zero and NaN normals, coordinates beyond fixed point's
-//! range, an infinite view). Each holds its inputs, the Q12.20 bits that
+//! range, an infinite view), and six of range windows and a hemisphere ambient light. Each holds its inputs, the Q12.20 bits that
 //! [`LightSet::shade`](lightcore::LightSet::shade) gives on x86_64, its f32 result there
 //! (for information: f32 promises its bound, not its bits), and the f64 reference with the
 //! f32 bound. Who reads it:
@@ -18,7 +18,7 @@
 
 use crate::domain::{shade_case, ShadeCase};
 use crate::measure::shade_both;
-use crate::params::{LightParams, MaterialParams, SpecularParams};
+use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 use crate::reference::{amplification, Amplified};
 use crate::F32_BOUND;
 use lightcore::Fx;
@@ -89,6 +89,7 @@ pub fn edge_cases() -> Vec<ShadeCase> {
     let case = |x: [f32; 3], n: [f32; 3], wr: [f32; 3]| ShadeCase {
         lights: vec![bulb, spot],
         ambient_light: [0.1; 3],
+        hemisphere: None,
         material: m,
         position: x,
         normal: n,
@@ -100,6 +101,61 @@ pub fn edge_cases() -> Vec<ShadeCase> {
         case([0.0, 0.0, 0.0], [f32::NAN, 1.0, 0.0], [0.0, 0.6, 0.8]),
         case([5000.0, -5000.0, 1e30], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]),
         case([0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [f32::INFINITY, 0.0, 0.0]),
+    ]
+}
+
+/// Cases of range windows and a hemisphere ambient light: ranged point and spot lights seen
+/// inside their range, at its edge and beyond, under a sky-and-ground ambient light.
+pub fn range_and_hemisphere_cases() -> Vec<ShadeCase> {
+    let bulb = LightParams::Point {
+        position: [1.0, 2.0, 0.0],
+        color: [3.0, 2.5, 2.0],
+        beta: 2,
+        g: 1.5,
+        range: Some(4.0),
+    };
+    let spot = LightParams::Spot {
+        position: [-1.0, 3.0, 0.5],
+        aim: [0.2, -1.0, 0.0],
+        color: [2.0, 2.0, 3.0],
+        c_in: 0.95,
+        c_out: 0.6,
+        beta: 1,
+        g: 2.0,
+        range: Some(5.5),
+    };
+    let m = MaterialParams {
+        diffuse: Some([0.7, 0.6, 0.5]),
+        specular: SpecularParams::Blinn {
+            ms: [0.4; 3],
+            gamma: 24,
+        },
+        emission: [0.0; 3],
+        ambient: [0.8; 3],
+    };
+    let sky = HemisphereParams {
+        sky: [0.3, 0.45, 0.8],
+        ground: [0.15, 0.1, 0.05],
+        up: [0.0, 2.0, 0.0],
+    };
+    let case = |x: [f32; 3], n: [f32; 3], hemisphere| ShadeCase {
+        lights: vec![bulb, spot],
+        ambient_light: [0.05; 3],
+        hemisphere,
+        material: m,
+        position: x,
+        normal: n,
+        view: [0.0, 0.6, 0.8],
+    };
+    let up = [0.0, 1.0, 0.0];
+    let tilted = [0.6, 0.8, 0.0];
+    vec![
+        case([0.0, 0.0, 0.0], up, Some(sky)),
+        case([1.5, 0.5, 0.5], tilted, Some(sky)),
+        case([3.0, -1.0, 0.0], up, Some(sky)), // at the bulb's range edge: beyond 4
+        case([-6.0, 0.0, 0.0], tilted, Some(sky)), // beyond both ranges
+        case([0.0, 0.0, 0.0], [0.0, -1.0, 0.0], Some(sky)), // facing the ground
+        case([0.5, 0.0, 0.0], up, None),       // ranges with the constant La
     ]
 }
 
@@ -115,8 +171,10 @@ pub fn generate() -> Vec<GoldenCase> {
         (case, true)
     });
     let edges = edge_cases().into_iter().map(|c| (c, false));
+    let extensions = range_and_hemisphere_cases().into_iter().map(|c| (c, true));
     random
         .chain(edges)
+        .chain(extensions)
         .map(|(case, in_domain)| {
             let (fixed, want) = shade_both::<Fx>(&case);
             let (float, _) = shade_both::<f32>(&case);
@@ -235,7 +293,7 @@ pub fn to_json(cases: &[GoldenCase]) -> String {
         .iter()
         .map(|g| {
             let c = &g.case;
-            json!({
+            let mut line = json!({
                 "lights": c.lights.iter().map(light_json).collect::<Vec<_>>(),
                 "ambient_light": v3(c.ambient_light),
                 "material": material_json(&c.material),
@@ -247,8 +305,15 @@ pub fn to_json(cases: &[GoldenCase]) -> String {
                 "want": d3(g.want),
                 "tol_f32": d3(g.tol_f32),
                 "in_domain": g.in_domain,
-            })
-            .to_string()
+            });
+            // Only where there is one, so that the other cases' lines stay as they were.
+            if let (Some(h), Some(o)) = (c.hemisphere, line.as_object_mut()) {
+                o.insert(
+                    "hemisphere".into(),
+                    json!({"sky": v3(h.sky), "ground": v3(h.ground), "up": v3(h.up)}),
+                );
+            }
+            line.to_string()
         })
         .collect();
     format!(
@@ -414,6 +479,17 @@ fn case_from(v: &Value) -> Result<GoldenCase, String> {
         case: ShadeCase {
             lights,
             ambient_light: get_v3(o, "ambient_light")?,
+            hemisphere: match o.get("hemisphere") {
+                None => None,
+                Some(h) => {
+                    let h = object(h, "hemisphere")?;
+                    Some(HemisphereParams {
+                        sky: get_v3(h, "sky")?,
+                        ground: get_v3(h, "ground")?,
+                        up: get_v3(h, "up")?,
+                    })
+                }
+            },
             material: material_from(field(o, "material")?)?,
             position: get_v3(o, "position")?,
             normal: get_v3(o, "normal")?,

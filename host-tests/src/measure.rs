@@ -111,6 +111,9 @@ pub fn shade_by<S: Scalar>(case: &ShadeCase, path: Path) -> (Rgb<S>, V3) {
             .expect("at most 16 lights");
     }
     set.set_ambient(case.ambient_light).expect("valid ambient");
+    if let Some(h) = case.hemisphere {
+        h.apply(&mut set).expect("valid hemisphere");
+    }
     let material = case.material.build::<S>().expect("valid material");
     let point = SurfacePoint::from_f32(case.position, case.normal, case.view);
     let got = match path {
@@ -121,7 +124,7 @@ pub fn shade_by<S: Scalar>(case: &ShadeCase, path: Path) -> (Rgb<S>, V3) {
     };
     let want = reference::shade(
         &case.lights,
-        case.ambient_light,
+        reference::AmbientLight::of(case.ambient_light, case.hemisphere),
         &case.material,
         wide(case.position),
         wide(case.normal),

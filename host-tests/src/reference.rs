@@ -2,7 +2,7 @@
 //! with `lightcore`. Parameters arrive as the same `f32` numbers lightcore gets, widened
 //! exactly to `f64`.
 
-use crate::params::{LightParams, MaterialParams, SpecularParams};
+use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 
 /// A vector or colour in f64.
 pub type V3 = [f64; 3];
@@ -197,16 +197,47 @@ pub fn reflectance(m: &MaterialParams, lx: V3, n: V3, wr: V3) -> V3 {
     add(diffuse, specular)
 }
 
-/// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
+/// The ambient light: a constant `La`, or a hemisphere.
+#[derive(Clone, Copy, Debug)]
+pub enum AmbientLight {
+    /// `La`.
+    Constant([f32; 3]),
+    /// Sky and ground ([`hemisphere`]).
+    Hemisphere(HemisphereParams),
+}
+
+impl From<[f32; 3]> for AmbientLight {
+    fn from(la: [f32; 3]) -> Self {
+        AmbientLight::Constant(la)
+    }
+}
+
+impl AmbientLight {
+    /// The ambient light a surface with normal `n` receives.
+    pub fn at(&self, n: V3) -> V3 {
+        match *self {
+            AmbientLight::Constant(la) => wide(la),
+            AmbientLight::Hemisphere(h) => hemisphere(h.sky, h.ground, h.up, n),
+        }
+    }
+
+    /// A case's ambient light: its hemisphere if it has one, else `La`.
+    pub fn of(la: [f32; 3], hemisphere: Option<HemisphereParams>) -> Self {
+        hemisphere.map_or(AmbientLight::Constant(la), AmbientLight::Hemisphere)
+    }
+}
+
+/// `L(x, wr) = Le + La(n) * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
 pub fn shade(
     lights: &[LightParams],
-    ambient_light: [f32; 3],
+    ambient_light: impl Into<AmbientLight>,
     m: &MaterialParams,
     x: V3,
     n: V3,
     wr: V3,
 ) -> V3 {
-    let mut sum = add(wide(m.emission), mul(wide(ambient_light), wide(m.ambient)));
+    let la = ambient_light.into().at(n);
+    let mut sum = add(wide(m.emission), mul(la, wide(m.ambient)));
     for light in lights {
         let lit = illuminate(light, x);
         sum = add(

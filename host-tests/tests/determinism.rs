@@ -25,7 +25,7 @@ fn golden_fixture_is_what_the_generator_writes() {
 #[test]
 fn golden_fixture_reads_back_as_written() {
     let cases = from_json(&fixture()).expect("the fixture parses");
-    assert_eq!(cases.len(), 101);
+    assert_eq!(cases.len(), 107);
     assert_eq!(to_json(&cases), fixture());
 }
 
@@ -71,5 +71,27 @@ fn golden_cases_shader_equals_its_batch_bit_for_bit() {
         let (mut r, mut gg, mut b) = ([Fx::ZERO], [Fx::ZERO], [Fx::ZERO]);
         assert_eq!(shader.shade_batch(&points, [&mut r, &mut gg, &mut b]), 1);
         assert_eq!([r[0], gg[0], b[0]], [one.r, one.g, one.b], "case {k}");
+    }
+}
+
+#[test]
+fn golden_cases_in_the_domain_are_within_the_f32_bound_of_f64() {
+    for (k, g) in from_json(&fixture()).unwrap().iter().enumerate() {
+        let (got, want) = shade_both::<f32>(&g.case);
+        let got = [got.r as f64, got.g as f64, got.b as f64];
+        for ch in 0..3 {
+            assert!(got[ch].is_finite() && got[ch] >= 0.0, "case {k}");
+            if g.in_domain {
+                assert_eq!(
+                    want[ch].to_bits(),
+                    g.want[ch].to_bits(),
+                    "case {k}: f64 reference"
+                );
+                assert!(
+                    (got[ch] - want[ch]).abs() <= g.tol_f32[ch],
+                    "case {k} channel {ch}"
+                );
+            }
+        }
     }
 }

@@ -6,7 +6,7 @@
 #[cfg(target_arch = "arm")]
 use cortex_m as _;
 
-pub use lightcore_params::{LightParams, MaterialParams, SpecularParams};
+pub use lightcore_params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 
 use lightcore::{
     Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
@@ -20,6 +20,8 @@ pub struct Case {
     pub lights: &'static [LightParams],
     /// `La`.
     pub la: [f32; 3],
+    /// A hemisphere ambient light in place of `La`, or `None`.
+    pub hemisphere: Option<HemisphereParams>,
     /// The material.
     pub material: MaterialParams,
     /// `x`.
@@ -51,6 +53,9 @@ pub const MAX_LIGHTS: usize = 8;
 pub fn scene<S: Scalar>(case: &Case) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Error> {
     let mut set = LightSet::new();
     set.set_ambient(case.la)?;
+    if let Some(h) = &case.hemisphere {
+        h.apply(&mut set)?;
+    }
     for l in case.lights {
         set.push(l.build::<S>()?)?;
     }

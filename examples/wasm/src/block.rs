@@ -10,8 +10,10 @@ use lightcore::{
 
 /// Most lights in a scene.
 pub const MAX_LIGHTS: usize = 8;
+/// Where the ambient light's kind and hemisphere are: after the lights.
+pub const AMBIENT: usize = 18 + 16 * MAX_LIGHTS;
 /// `f32`s in the parameter block.
-pub const PARAMS: usize = 18 + 16 * MAX_LIGHTS;
+pub const PARAMS: usize = AMBIENT + 10;
 
 fn v3(p: &[f32; PARAMS], at: usize) -> [f32; 3] {
     let g = |i: usize| p.get(at + i).copied().unwrap_or(0.0);
@@ -31,6 +33,8 @@ pub enum Refusal {
     UnknownType(usize),
     /// The specular BRDF is not 0, 1 or 2.
     UnknownSpecular,
+    /// The ambient light's kind is not 0 (constant) or 1 (hemisphere).
+    UnknownAmbient,
 }
 
 /// A field that holds a whole number from 0 to `max`: anything else (a fraction, NaN, an
@@ -83,6 +87,15 @@ pub fn scene<S: Scalar>(
         whole(p.get(17).copied().unwrap_or(-1.0), MAX_LIGHTS as u16).ok_or(Refusal::Count)?;
     let mut set = LightSet::new();
     set.set_ambient(v3(p, 0)).map_err(Refusal::Scene)?;
+    match whole(p.get(AMBIENT).copied().unwrap_or(-1.0), 1) {
+        Some(0) => {}
+        Some(_) => {
+            let (sky, ground, up) = (v3(p, AMBIENT + 1), v3(p, AMBIENT + 4), v3(p, AMBIENT + 7));
+            set.set_hemisphere_ambient(sky, ground, up)
+                .map_err(Refusal::Scene)?;
+        }
+        None => return Err(Refusal::UnknownAmbient),
+    }
     for i in 0..count as usize {
         set.push(light::<S>(p, i)?).map_err(Refusal::Scene)?;
     }
@@ -157,6 +170,10 @@ pub fn describe(refusal: &Refusal, buf: &mut [u8; 128]) -> (i32, usize) {
         Refusal::UnknownSpecular => {
             m.put("specular BRDF must be 0 (none), 1 (Phong) or 2 (Blinn)");
             102
+        }
+        Refusal::UnknownAmbient => {
+            m.put("ambient light must be 0 (constant La) or 1 (hemisphere)");
+            103
         }
     };
     (code, m.len)

@@ -19,15 +19,17 @@
 //! | 14..17 | `ma` |
 //! | 17 | number of lights, 0 to [`MAX_LIGHTS`] |
 //! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine), `p` (3), `d` toward the light for a directional light or the aim for the others (3), `l` (3), `c_in`, `c_out`, `beta`, `g`, `r` the range of a point or spot light (0: none), one unused |
+//! | 146 ([`AMBIENT`]) | ambient light: 0 the constant `La` above, 1 a hemisphere |
+//! | 147..150, 150..153, 153..156 | the hemisphere's sky colour, ground colour, and `up` (any length) |
 //!
 //! The fields that hold a choice or a count (specular BRDF, `gamma`, number of lights, light
-//! type, `beta`) must be whole numbers: a fraction, NaN or an out-of-range value is refused,
-//! never rounded to a neighbouring good value.
+//! type, `beta`, ambient kind) must be whole numbers: a fraction, NaN or an out-of-range
+//! value is refused, never rounded to a neighbouring good value.
 #![no_std]
 
 pub mod block;
 
-pub use block::{scene, Refusal, MAX_LIGHTS, PARAMS};
+pub use block::{scene, Refusal, AMBIENT, MAX_LIGHTS, PARAMS};
 use core::cell::UnsafeCell;
 use lightcore::{Encoding, Fx, LightSet, Material, Rgb, Scalar, SurfacePoint};
 
@@ -133,9 +135,9 @@ pub extern "C" fn lc_error_message_len() -> u32 {
 
 /// Builds the scene of the parameter block in both backends. Returns 0, or an error code:
 /// `1 + i` for a refused light `i`, 100 for the ambient light or the material, 101 for the
-/// number of lights, 102 for the specular BRDF; the reason is in [`lc_error_message`] (for
-/// example `light 1: c_in (cosine of the inner half-angle): must be greater than c_out`). On
-/// error the previous scene is kept.
+/// number of lights, 102 for the specular BRDF, 103 for the ambient light's kind; the reason
+/// is in [`lc_error_message`] (for example `light 1: c_in (cosine of the inner half-angle):
+/// must be greater than c_out`). On error the previous scene is kept.
 #[no_mangle]
 pub extern "C" fn lc_configure() -> i32 {
     let (buf, st) = state();

@@ -85,6 +85,11 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
       ['light position: NaN', 18 + 1, NaN, 1, 'light 0: p (light position): must be finite (got NaN or infinity)'],
       ['ambient light: infinite', 0, Infinity, 100, 'La (ambient light colour): must be finite (got NaN or infinity)'],
       ['diffuse colour: NaN', 3, NaN, 100, 'md (diffuse colour): must be finite (got NaN or infinity)'],
+      ['range: negative', 18 + 14, -1, 1, 'light 0: r (light range): must be greater than zero'],
+      ['range: NaN', 18 + 14, NaN, 1, 'light 0: r (light range): must be finite (got NaN or infinity)'],
+      ['ambient kind: a fraction', 146, 0.5, 103, 'ambient light must be 0 (constant La) or 1 (hemisphere)'],
+      ['ambient kind: unknown', 146, 2, 103, 'ambient light must be 0 (constant La) or 1 (hemisphere)'],
+      ['hemisphere: zero up', 146, 1, 100, 'up (direction of the sky): must not have zero length'],
     ];
     for (const [what, field, value, code, message] of rows) {
       const bad = [...good];

@@ -5,8 +5,8 @@
 #![no_std]
 
 use lightcore::{
-    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, Material,
-    PointLight, Scalar, SpotLight,
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, LightSet,
+    Material, PointLight, Scalar, SpotLight,
 };
 
 /// One light's parameters, named as in CONVENTIONS.md.
@@ -188,5 +188,23 @@ impl MaterialParams {
             SpecularParams::Blinn { ms, gamma } => base.with_blinn(ms, gamma)?,
         };
         m.with_emission(self.emission)?.with_ambient(self.ambient)
+    }
+}
+
+/// A hemisphere ambient light's parameters: `sky` above, `ground` below, `up` toward the sky.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HemisphereParams {
+    /// The sky colour.
+    pub sky: [f32; 3],
+    /// The ground colour.
+    pub ground: [f32; 3],
+    /// Toward the sky (any length).
+    pub up: [f32; 3],
+}
+
+impl HemisphereParams {
+    /// Sets it as the ambient light of `set`.
+    pub fn apply<S: Scalar, const N: usize>(&self, set: &mut LightSet<S, N>) -> Result<(), Error> {
+        set.set_hemisphere_ambient(self.sky, self.ground, self.up)
     }
 }

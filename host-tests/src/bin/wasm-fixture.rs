@@ -18,8 +18,15 @@ use std::fmt::Write as _;
 /// The parameter block of `examples/wasm` (see its crate docs for the layout).
 fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
     let m = &case.material;
-    let mut p = vec![0.0f32; 18 + 16 * 8];
+    let mut p = vec![0.0f32; 18 + 16 * 8 + 10];
     p[0..3].copy_from_slice(&case.ambient_light);
+    if let Some(h) = case.hemisphere {
+        let at = 18 + 16 * 8;
+        p[at] = 1.0;
+        p[at + 1..at + 4].copy_from_slice(&h.sky);
+        p[at + 4..at + 7].copy_from_slice(&h.ground);
+        p[at + 7..at + 10].copy_from_slice(&h.up);
+    }
     p[3..6].copy_from_slice(&m.diffuse.unwrap_or([0.0; 3]));
     let (kind, ms, gamma) = match m.specular {
         SpecularParams::None => (0.0, [0.0; 3], 1),
@@ -115,7 +122,7 @@ fn main() {
         let case = strategy.new_tree(&mut runner).unwrap().current();
         let want = reference::shade(
             &case.lights,
-            case.ambient_light,
+            reference::AmbientLight::of(case.ambient_light, case.hemisphere),
             &case.material,
             reference::wide(case.position),
             reference::wide(case.normal),
