@@ -1,4 +1,5 @@
-//! The built-in gallery: one panel per light model and one per BRDF, on a sphere over a floor.
+//! The built-in gallery: one panel per light model and one per BRDF, on a sphere over a floor,
+//! and one each for a range window and a hemisphere ambient light.
 
 use crate::scene::{from_json, Scene};
 use serde_json::{json, Value};
@@ -20,27 +21,70 @@ pub fn panels() -> Vec<(&'static str, Scene)> {
         json!({ "md": [0.5, 0.5, 0.5], "specular": "blinn", "ms": [0.8, 0.8, 0.8], "gamma": 64 });
     let brdf_lights =
         json!([bulb(0), { "type": "directional", "d": [-1.0, 0.6, 0.3], "l": [0.3, 0.3, 0.4] }]);
-    let specs: Vec<(&'static str, Value, Value)> = vec![
-        ("directional", json!([sun]), lambert.clone()),
-        ("point, beta = 0", json!([bulb(0)]), lambert.clone()),
-        ("point, beta = 1", json!([bulb(1)]), lambert.clone()),
-        ("point, beta = 2", json!([bulb(2)]), lambert.clone()),
-        ("spot (point)", json!([spot]), lambert.clone()),
+    // A bright bulb low over the floor whose range ends before the back of the floor.
+    let ranged =
+        json!({ "type": "point", "p": [1.0, 0.9, 1.2], "l": [1.2, 1.1, 1.0], "beta": 0, "r": 2.5 });
+    // Sky above, warm ground below, and a dim sun so the form still shows.
+    let sky =
+        json!({ "sky": [0.35, 0.5, 0.85], "ground": [0.35, 0.22, 0.1], "up": [0.0, 1.0, 0.0] });
+    let dim_sun = json!({ "type": "directional", "d": [-0.4, 1.0, 0.6], "l": [0.25, 0.25, 0.22] });
+    let ambient_lambert = json!({ "md": [0.8, 0.8, 0.8], "ma": [0.9, 0.9, 0.9] });
+    let none = Value::Null;
+    let specs: Vec<(&'static str, Value, Value, Value)> = vec![
+        ("directional", json!([sun]), lambert.clone(), none.clone()),
+        (
+            "point, beta = 0",
+            json!([bulb(0)]),
+            lambert.clone(),
+            none.clone(),
+        ),
+        (
+            "point, beta = 1",
+            json!([bulb(1)]),
+            lambert.clone(),
+            none.clone(),
+        ),
+        (
+            "point, beta = 2",
+            json!([bulb(2)]),
+            lambert.clone(),
+            none.clone(),
+        ),
+        ("spot (point)", json!([spot]), lambert.clone(), none.clone()),
         (
             "spot (directional)",
             json!([directional_spot]),
             lambert.clone(),
+            none.clone(),
         ),
-        ("cosine light", json!([cosine]), lambert.clone()),
-        ("Lambert", brdf_lights.clone(), lambert),
-        ("Phong, gamma = 32", brdf_lights.clone(), phong),
-        ("Blinn, gamma = 64", brdf_lights, blinn),
+        (
+            "cosine light",
+            json!([cosine]),
+            lambert.clone(),
+            none.clone(),
+        ),
+        (
+            "point, range r = 2.5",
+            json!([ranged]),
+            lambert.clone(),
+            none.clone(),
+        ),
+        ("hemisphere ambient", json!([dim_sun]), ambient_lambert, sky),
+        ("Lambert", brdf_lights.clone(), lambert, none.clone()),
+        (
+            "Phong, gamma = 32",
+            brdf_lights.clone(),
+            phong,
+            none.clone(),
+        ),
+        ("Blinn, gamma = 64", brdf_lights, blinn, none),
     ];
     specs
         .into_iter()
-        .map(|(label, lights, material)| {
+        .map(|(label, lights, material, hemisphere)| {
             let scene = json!({
                 "La": [0.0, 0.0, 0.0],
+                "hemisphere": hemisphere,
                 "lights": lights,
                 "material": material,
                 "camera": { "position": [0.0, 2.0, 5.0], "target": [0.0, 0.5, 0.0], "fov_y_degrees": 40.0 },

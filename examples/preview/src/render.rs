@@ -134,6 +134,9 @@ fn build<S: Scalar>(scene: &Scene) -> (LightSet<S, MAX_LIGHTS>, Vec<Material<S>>
     // The scene was checked in both backends, so nothing here is refused.
     let mut set = LightSet::new();
     set.set_ambient(scene.ambient_light).expect("checked");
+    if let Some(h) = scene.hemisphere {
+        h.apply(&mut set).expect("checked");
+    }
     for l in &scene.lights {
         set.push(l.build::<S>().expect("checked")).expect("checked");
     }
@@ -175,7 +178,7 @@ impl Shading {
                 let m = materials(&self.scene)[material];
                 reference::shade(
                     &self.scene.lights,
-                    self.scene.ambient_light,
+                    reference::AmbientLight::of(self.scene.ambient_light, self.scene.hemisphere),
                     &m,
                     reference::wide(x),
                     reference::wide(n),

@@ -3,7 +3,7 @@
 //! Unknown fields are refused; every error carries the JSON path of the value at fault.
 
 use lightcore::{Error as CoreError, Fx, Parameter, Scalar};
-use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
+use lightcore_host_tests::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 use serde::Deserialize;
 use std::fmt;
 
@@ -17,6 +17,9 @@ pub struct SceneFile {
     /// `La`, the ambient light colour.
     #[serde(rename = "La", default)]
     pub ambient_light: [f32; 3],
+    /// A hemisphere ambient light, in place of `La`.
+    #[serde(default)]
+    pub hemisphere: Option<HemisphereFile>,
     /// The lights.
     pub lights: Vec<LightFile>,
     /// The material of every surface that names none of its own.
@@ -25,6 +28,23 @@ pub struct SceneFile {
     pub camera: Camera,
     /// The analytic surfaces.
     pub surfaces: Vec<Surface>,
+}
+
+/// A hemisphere ambient light: `ground · (1 − k) + sky · k`, `k = clamp(0.5 (n . up) + 0.5)`.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HemisphereFile {
+    /// The colour from above.
+    pub sky: [f32; 3],
+    /// The colour from below.
+    pub ground: [f32; 3],
+    /// Toward the sky (default: +y).
+    #[serde(default = "y_up")]
+    pub up: [f32; 3],
+}
+
+fn y_up() -> [f32; 3] {
+    [0.0, 1.0, 0.0]
 }
 
 /// One light, tagged by its model.
@@ -275,6 +295,8 @@ fn core_error(base: &str, e: CoreError) -> SceneError {
 pub struct Scene {
     /// `La`.
     pub ambient_light: [f32; 3],
+    /// The hemisphere ambient light that replaces `La`, if any.
+    pub hemisphere: Option<HemisphereParams>,
     /// The lights.
     pub lights: Vec<LightParams>,
     /// The scene's material (used by `shade`, and by surfaces that name none).
@@ -391,6 +413,21 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
         let mut set = lightcore::LightSet::<S, MAX_LIGHTS>::new();
         set.set_ambient(file.ambient_light)
             .map_err(|e| core_error("", e))?;
+        if let Some(h) = &file.hemisphere {
+            // Each colour on its own, so that the error names the one at fault.
+            let fine = [0.0; 3];
+            for (name, sky, ground, up) in [
+                ("hemisphere.sky", h.sky, fine, h.up),
+                ("hemisphere.ground", fine, h.ground, h.up),
+            ] {
+                lightcore::HemisphereAmbient::<S>::new(sky, ground, up).map_err(|e| {
+                    match e.parameter {
+                        Parameter::Up => refused("hemisphere.up", e.reason.describe()),
+                        _ => refused(name, e.reason.describe()),
+                    }
+                })?;
+            }
+        }
         for (i, l) in lights.iter().enumerate() {
             let light = l
                 .build::<S>()
@@ -444,6 +481,11 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
         .collect();
     Ok(Scene {
         ambient_light: file.ambient_light,
+        hemisphere: file.hemisphere.map(|h| HemisphereParams {
+            sky: h.sky,
+            ground: h.ground,
+            up: h.up,
+        }),
         lights,
         material: default_material,
         surfaces,

@@ -77,9 +77,9 @@ fn gallery_renders_every_model_and_the_physics_shows() {
     // Not a terminal: no progress bar on stderr.
     assert!(assert.get_output().stderr.is_empty());
     let png = Png::read(&out);
-    // Ten panels of 240x180 (plus a 14-pixel label) in five columns.
-    assert_eq!((png.width, png.height), (5 * 240, 2 * (180 + 14)));
-    let panel = |k: u32| ((k % 5) * 240, (k / 5) * 194 + 14);
+    // Twelve panels of 240x180 (plus a 14-pixel label) in six columns.
+    assert_eq!((png.width, png.height), (6 * 240, 2 * (180 + 14)));
+    let panel = |k: u32| ((k % 6) * 240, (k / 6) * 194 + 14);
     // Inverse-squared decay falls off faster with distance than no decay: compare the floor
     // far from the light (just below the horizon) with the floor near it (bottom of the panel).
     let falloff = |k: u32| {
@@ -112,8 +112,24 @@ fn gallery_renders_every_model_and_the_physics_shows() {
             .max();
         assert!(brightest.unwrap() > 200);
     }
+    // The range window: the far floor, beyond r, is exactly black; the floor near the light
+    // is lit.
+    let (x0, y0) = panel(7);
+    assert_eq!(png.at(x0 + 20, y0 + 25), [0, 0, 0]);
+    assert!(png.at(x0 + 200, y0 + 150)[0] > 150);
+    // The hemisphere ambient light: the floor faces the blue sky; the sphere's lower half,
+    // turned toward the warm ground, is less blue.
+    let (x0, y0) = panel(8);
+    let blueness = |c: [u8; 3]| c[2] as i32 - c[0] as i32;
+    let floor = png.at(x0 + 200, y0 + 150);
+    let underside = png.at(x0 + 120, y0 + 95);
+    assert!(blueness(floor) > 40, "floor {floor:?}");
+    assert!(
+        blueness(underside) < blueness(floor) - 20,
+        "{underside:?} vs {floor:?}"
+    );
     // Every panel differs from every other.
-    let panels: Vec<Vec<[u8; 3]>> = (0..10)
+    let panels: Vec<Vec<[u8; 3]>> = (0..12)
         .map(|k| {
             let (x0, y0) = panel(k);
             (0..180)
@@ -122,8 +138,8 @@ fn gallery_renders_every_model_and_the_physics_shows() {
                 .collect()
         })
         .collect();
-    for a in 0..10 {
-        for b in a + 1..10 {
+    for a in 0..12 {
+        for b in a + 1..12 {
             assert_ne!(panels[a], panels[b], "panels {a} and {b} are the same");
         }
     }
@@ -141,7 +157,7 @@ fn gallery_with_every_backend_and_heat_map() {
     let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
     assert!(stdout.contains("heat map white"), "{stdout}");
     let png = Png::read(&out);
-    assert_eq!((png.width, png.height), (4 * 64, 10 * (48 + 14)));
+    assert_eq!((png.width, png.height), (4 * 64, 12 * (48 + 14)));
 }
 
 #[test]
@@ -404,6 +420,27 @@ fn bad_scene_files_are_refused_and_nothing_is_written() {
                 "\"md\": [0.5, 0.5, 0.5], \"specular\": \"phong\", \"gamma\": 0",
             ),
             "material.gamma: must lie in 1..=1024",
+        ),
+        (
+            "range not positive",
+            GOOD.replace("\"c_out\": 0.8", "\"c_out\": 0.8, \"r\": 0"),
+            "lights[0].r: must be greater than zero",
+        ),
+        (
+            "hemisphere without up",
+            GOOD.replace(
+                "\"lights\":",
+                "\"hemisphere\": { \"sky\": [1, 1, 1], \"ground\": [0, 0, 0], \"up\": [0, 0, 0] }, \"lights\":",
+            ),
+            "hemisphere.up: must not have zero length",
+        ),
+        (
+            "hemisphere with a negative colour",
+            GOOD.replace(
+                "\"lights\":",
+                "\"hemisphere\": { \"sky\": [1, 1, 1], \"ground\": [0, -1, 0] }, \"lights\":",
+            ),
+            "hemisphere.ground: must not be negative",
         ),
         ("empty file", String::new(), "line 1"),
     ];
