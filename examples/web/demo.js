@@ -50,9 +50,11 @@ function params() {
   const aim = type === 0 ? pos : sub3([0, 0.5, 0], pos); // directional: toward the light
   const strength = Number($('strength').value);
   const deg = (id) => Math.cos((Number($(id).value) * Math.PI) / 180);
-  p.set([type, ...pos, ...aim, ...hex($('colour').value).map((c) => c * strength), deg('inner'), deg('outer'), Number($('beta').value), Number($('g').value)], 18);
+  p.set([type, ...pos, ...aim, ...hex($('colour').value).map((c) => c * strength), deg('inner'), deg('outer'), Number($('beta').value), Number($('g').value), Number($('range').value)], 18);
   // A dim blue fill from the left, so that the unlit side is not black.
   p.set([0, 0, 0, 0, -1, 0.3, 0.4, 0.05, 0.07, 0.12, 0, 0, 0, 1], 34);
+  // The ambient light: the constant La above, or sky and ground blended by the normal.
+  if ($('hemisphere').checked) p.set([1, ...hex($('sky').value), ...hex($('ground').value), 0, 1, 0], 18 + 16 * 8);
   return p;
 }
 

@@ -102,6 +102,33 @@ test('moving the light through the controls moves the light in the picture', asy
   assert.equal(await page.$eval('#error', (el) => el.textContent), '');
 });
 
+test('a range ends the light on the floor, and the hemisphere ambient light tints by the normal', async () => {
+  const set = async (id, v) => page.$eval(`#${id}`, (el, v) => { el.value = v; el.dispatchEvent(new Event('input', { bubbles: true })); }, v);
+  const check = async (id, on) => page.$eval(`#${id}`, (el, on) => { el.checked = on; el.dispatchEvent(new Event('change', { bubbles: true })); }, on);
+  await set('light-type', '1'); // a point light over the floor
+  await set('lx', '0'); await set('ly', '1'); await set('lz', '2.5');
+  const far = () => brightness('fixed', 10, 150, 40, 10); // the floor left of the sphere, beyond r
+  const near = () => brightness('fixed', 100, 240, 56, 10); // the floor in front
+  const [farBefore, nearBefore] = [await far(), await near()];
+  await set('range', '3');
+  const [farAfter, nearAfter] = [await far(), await near()];
+  assert.ok(farAfter < farBefore - 5, `far floor ${farBefore} → ${farAfter}`);
+  assert.ok(nearAfter > 0.5 * nearBefore, `near floor ${nearBefore} → ${nearAfter}`);
+  assert.equal(await page.$eval('#error', (el) => el.textContent), '');
+  await set('range', '0');
+  await set('strength', '0'); // only the fill light and the ambient light remain
+  // Hemisphere: the floor (facing up) turns toward the sky colour, blue.
+  const blue = async () => { const p = await pixel('fixed', 128, 250); return p[2] - p[0]; };
+  const before = await blue();
+  await check('hemisphere', true);
+  assert.ok((await blue()) > before + 5, `floor blueness ${before} → ${await blue()}`);
+  // The JavaScript f64 baseline computes the same: within a code of fixed point.
+  const [fx, js] = [await pixel('fixed', 128, 250), await pixel('js', 128, 250)];
+  for (let c = 0; c < 3; c++) assert.ok(Math.abs(fx[c] - js[c]) <= 1, `${fx} vs ${js}`);
+  await check('hemisphere', false);
+  await set('strength', '1.5');
+});
+
 test('switching backend shows that backend, and every backend has a frame time', async () => {
   for (const b of ['f32', 'js', 'fixed']) {
     await page.selectOption('#backend', b);
