@@ -84,6 +84,7 @@ one point through \`LightSet::shade\`, minus the same loop without the shading
 | directional + Lambert | $(value instructions_cortex-m0_directional+lambert_fixed) | $(value instructions_cortex-m0_directional+lambert_f32) | $(value instructions_cortex-m4f_directional+lambert_f32) | $(value instructions_cortex-m4f_directional+lambert_fixed) |
 | point (beta 2) + Lambert + Blinn (32) | $(value instructions_cortex-m0_point+lambert+blinn_fixed) | $(value instructions_cortex-m0_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_fixed) |
 | spot + Lambert + Blinn (32) | $(value instructions_cortex-m0_spot+lambert+blinn_fixed) | $(value instructions_cortex-m0_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_fixed) |
+| point with range + hemisphere ambient + Lambert + Blinn (32) | $(value instructions_cortex-m0_ranged-point+hemisphere+lambert+blinn_fixed) | $(value instructions_cortex-m0_ranged-point+hemisphere+lambert+blinn_f32) | $(value instructions_cortex-m4f_ranged-point+hemisphere+lambert+blinn_f32) | $(value instructions_cortex-m4f_ranged-point+hemisphere+lambert+blinn_fixed) |
 
 ## Host throughput, one core
 
@@ -96,6 +97,15 @@ throughput\`, \`host-tests/benches/throughput.rs\`):
 | 1 | $(value host_f32_batch_1_lights) | $(value host_fixed_batch_1_lights) | $(value host_glam_scalar_1_lights) |
 | 4 | $(value host_f32_batch_4_lights) | $(value host_fixed_batch_4_lights) | $(value host_glam_scalar_4_lights) |
 | 8 | $(value host_f32_batch_8_lights) | $(value host_fixed_batch_8_lights) | $(value host_glam_scalar_8_lights) |
+
+The same with a range of 2.5 on every light (each reaches part of the G-buffer; the rest is
+culled by the box test) and a hemisphere ambient light:
+
+| lights | f32 batch | fixed batch |
+| --- | --- | --- |
+| 1 | $(value host_f32_batch_ranged_1_lights) | $(value host_fixed_batch_ranged_1_lights) |
+| 4 | $(value host_f32_batch_ranged_4_lights) | $(value host_fixed_batch_ranged_4_lights) |
+| 8 | $(value host_f32_batch_ranged_8_lights) | $(value host_fixed_batch_ranged_8_lights) |
 
 ## wasm against JavaScript, Node $(node --version)
 

@@ -47,13 +47,22 @@ fn light_positions(count: usize) -> Vec<[f32; 3]> {
         .collect()
 }
 
-fn scene<S: Scalar>(count: usize) -> (LightSet<S, 8>, Material<S>) {
+fn scene<S: Scalar>(count: usize, ranged: bool) -> (LightSet<S, 8>, Material<S>) {
     let mut set = LightSet::new();
     for p in light_positions(count) {
-        set.push(
-            PointLight::new(p, [0.8, 0.7, 0.6], Decay::inverse_squared(1.5).unwrap()).unwrap(),
-        )
+        let bulb =
+            PointLight::new(p, [0.8, 0.7, 0.6], Decay::inverse_squared(1.5).unwrap()).unwrap();
+        // Ranged: each light reaches a part of the G-buffer only, under a sky-and-ground light.
+        set.push(if ranged {
+            bulb.with_range(2.5).unwrap()
+        } else {
+            bulb
+        })
         .unwrap();
+    }
+    if ranged {
+        set.set_hemisphere_ambient([0.3, 0.4, 0.6], [0.2, 0.15, 0.1], [0.0, 1.0, 0.0])
+            .unwrap();
     }
     let m = Material::lambert([0.7; 3])
         .unwrap()
@@ -81,7 +90,7 @@ fn glam_loop(lights: &[(Vec3, Vec3)], x: &[Vec3], n: &[Vec3], w: &[Vec3], out: &
     }
 }
 
-fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9]) {
+fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9], ranged: bool) {
     let cols: Vec<Vec<S>> = cols
         .iter()
         .map(|c| c.iter().map(|&v| S::from_f32(v)).collect())
@@ -89,7 +98,7 @@ fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9]) {
     let mut group = c.benchmark_group(name);
     group.throughput(Throughput::Elements(PIXELS as u64));
     for count in [1, 4, 8] {
-        let (set, m) = scene::<S>(count);
+        let (set, m) = scene::<S>(count, ranged);
         let shader = Shader::new(&set, &m).unwrap();
         let points = SurfacePoints {
             positions: [&cols[0], &cols[1], &cols[2]],
@@ -159,14 +168,18 @@ fn main() {
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2))
         .configure_from_args();
-    batch::<f32>(&mut c, "f32 batch", &cols);
-    batch::<Fx>(&mut c, "fixed batch", &cols);
+    batch::<f32>(&mut c, "f32 batch", &cols, false);
+    batch::<Fx>(&mut c, "fixed batch", &cols, false);
+    batch::<f32>(&mut c, "f32 batch ranged", &cols, true);
+    batch::<Fx>(&mut c, "fixed batch ranged", &cols, true);
     glam_scalar(&mut c, &cols);
     c.final_summary();
     for (group, key) in [
         ("f32 batch", "f32_batch"),
         ("fixed batch", "fixed_batch"),
         ("glam scalar loop", "glam_scalar"),
+        ("f32 batch ranged", "f32_batch_ranged"),
+        ("fixed batch ranged", "fixed_batch_ranged"),
     ] {
         for lights in [1, 4, 8] {
             if let Some(v) = shades_per_second(group, lights) {

@@ -34,6 +34,18 @@ fn case<S: Scalar>(which: u8) -> Option<(LightSet<S, 1>, Material<S>)> {
                 .ok()?;
             lambert.with_blinn([0.5; 3], 32).ok()?
         }
+        3 => {
+            // The point light of case 1 with a range, under a hemisphere ambient light.
+            let bulb = PointLight::new([0.5, 2.0, 0.5], [2.0; 3], Decay::new(2, 1.5).ok()?).ok()?;
+            set.push(bulb.with_range(4.0).ok()?).ok()?;
+            set.set_hemisphere_ambient([0.3, 0.4, 0.6], [0.2, 0.15, 0.1], [0.0, 1.0, 0.0])
+                .ok()?;
+            lambert
+                .with_blinn([0.5; 3], 32)
+                .ok()?
+                .with_ambient([1.0; 3])
+                .ok()?
+        }
         _ => {
             let cone = Cone::new(0.95, 0.8).ok()?;
             set.push(
@@ -113,9 +125,10 @@ fn run() -> bool {
         (0u8, &b"directional+lambert"[..]),
         (1, b"point+lambert+blinn"),
         (2, b"spot+lambert+blinn"),
+        (3, b"ranged-point+hemisphere+lambert+blinn"),
     ] {
-        let mut fixed_name = [0u8; 40];
-        let mut float_name = [0u8; 40];
+        let mut fixed_name = [0u8; 48];
+        let mut float_name = [0u8; 48];
         let (a, b) = (
             label(&mut fixed_name, name, b"_fixed"),
             label(&mut float_name, name, b"_f32"),
@@ -127,7 +140,7 @@ fn run() -> bool {
 }
 
 /// `name` followed by `suffix`, in `buf`.
-fn label<'a>(buf: &'a mut [u8; 40], name: &[u8], suffix: &[u8]) -> &'a [u8] {
+fn label<'a>(buf: &'a mut [u8; 48], name: &[u8], suffix: &[u8]) -> &'a [u8] {
     let mut len = 0;
     for (slot, &b) in buf.iter_mut().zip(name.iter().chain(suffix)) {
         *slot = b;
