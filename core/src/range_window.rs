@@ -34,8 +34,9 @@ pub struct RangeWindow<S: Scalar> {
 impl<S: Scalar> RangeWindow<S> {
     /// The window of range `r`.
     ///
-    /// Refused: `r` not finite; `r <= 0` or below the backend's smallest distance
-    /// ([`Scalar::MIN_DISTANCE`]), `NotPositive`; above [`Scalar::MAX_VALUE`], `OutOfRange`.
+    /// Refused: `r` not finite, `NotFinite`; `r <= 0`, `NotPositive`; above
+    /// [`Scalar::MAX_VALUE`] or below the backend's smallest distance
+    /// ([`Scalar::MIN_DISTANCE`]: 2^-20 in f32, 2^-11 in fixed point), `OutOfRange`.
     ///
     /// ```
     /// use lightcore::{Parameter, RangeWindow, Reason};
@@ -44,10 +45,12 @@ impl<S: Scalar> RangeWindow<S> {
     /// ```
     pub fn new(r: f32) -> Result<Self, Error> {
         let range: S = number(r, Parameter::Range)?;
+        if r <= 0.0 {
+            return Err(err(Parameter::Range, Reason::NotPositive));
+        }
         // 1/r as an inverse length: full precision in fixed point at any range.
         let inv_range = S::inv_length(range, S::ZERO, S::ZERO)
-            .filter(|_| r > 0.0)
-            .ok_or(err(Parameter::Range, Reason::NotPositive))?;
+            .ok_or(err(Parameter::Range, Reason::OutOfRange))?;
         Ok(RangeWindow { range, inv_range })
     }
 

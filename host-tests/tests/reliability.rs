@@ -30,6 +30,8 @@ enum Kind {
     Distance,
     /// `c_in` or `c_out`.
     Cosine,
+    /// A point or spot light's range `r`.
+    Range,
 }
 
 struct Slot<S: Scalar> {
@@ -199,6 +201,27 @@ fn slots<S: Scalar>() -> Vec<Slot<S>> {
         slot("cosine colour", K::Colour, P::LightColor, |v| {
             lit(CosineLight::new(ABOVE, DOWN, x(v, OK)))
         }),
+        slot("point range r", K::Range, P::Range, |v| {
+            lit(PointLight::new(ABOVE, OK, Decay::CONSTANT)?.with_range(v))
+        }),
+        slot("spot range r", K::Range, P::Range, |v| {
+            lit(SpotLight::new(ABOVE, DOWN, OK, cone(), Decay::CONSTANT)?.with_range(v))
+        }),
+        slot("hemisphere sky", K::Colour, P::AmbientLight, |v| {
+            let (mut set, m) = with_material(Material::lambert(OK))?;
+            set.set_hemisphere_ambient(x(v, OK), OK, UP)?;
+            Ok((set, m))
+        }),
+        slot("hemisphere ground", K::Colour, P::AmbientLight, |v| {
+            let (mut set, m) = with_material(Material::lambert(OK))?;
+            set.set_hemisphere_ambient(OK, x(v, OK), UP)?;
+            Ok((set, m))
+        }),
+        slot("hemisphere up", K::Direction, P::Up, |v| {
+            let (mut set, m) = with_material(Material::lambert(OK))?;
+            set.set_hemisphere_ambient(OK, OK, x(v, UP))?;
+            Ok((set, m))
+        }),
         slot("Lambert md", K::Colour, P::DiffuseColor, |v| {
             with_material(Material::lambert(x(v, OK)))
         }),
@@ -294,7 +317,7 @@ fn infinities_in_every_parameter_are_refused_as_not_finite() {
 fn huge_numbers_in_every_parameter_are_refused_or_normalised() {
     for huge in [1e7, 1e30, f32::MAX] {
         both(huge, |kind| match kind {
-            Kind::Point | Kind::Colour | Kind::Distance => Some(Reason::OutOfRange),
+            Kind::Point | Kind::Colour | Kind::Distance | Kind::Range => Some(Reason::OutOfRange),
             Kind::Cosine => Some(Reason::NotACosine),
             // A direction may have any length; a far target is a direction too.
             Kind::Direction | Kind::Target => None,
@@ -302,7 +325,7 @@ fn huge_numbers_in_every_parameter_are_refused_or_normalised() {
     }
     // Negative: a position out of range, a direction fine, a colour negative.
     both(-1e30, |kind| match kind {
-        Kind::Point | Kind::Distance => Some(Reason::OutOfRange),
+        Kind::Point | Kind::Distance | Kind::Range => Some(Reason::OutOfRange),
         Kind::Colour => Some(Reason::Negative),
         Kind::Cosine => Some(Reason::NotACosine),
         Kind::Direction | Kind::Target => None,
@@ -325,14 +348,19 @@ fn subnormal_numbers_in_every_parameter_are_accepted_as_the_tiny_values_they_are
         assert!(sub.is_subnormal());
         // f32 keeps a subnormal target distance (the light then fades at once); fixed point
         // rounds it to 0, which is refused as not positive rather than kept as a zero.
-        feed::<f32>(sub, |_| None);
-        feed::<Fx>(sub, |kind| {
-            (kind == Kind::Distance).then_some(Reason::NotPositive)
+        // A range below the smallest distance is refused as out of range in both.
+        feed::<f32>(sub, |kind| {
+            (kind == Kind::Range).then_some(Reason::OutOfRange)
         });
-        // Negative subnormals: colours and distances are negative, the rest accepted.
+        feed::<Fx>(sub, |kind| match kind {
+            Kind::Distance => Some(Reason::NotPositive),
+            Kind::Range => Some(Reason::OutOfRange),
+            _ => None,
+        });
+        // Negative subnormals: colours are negative, distances and ranges not positive.
         both(-sub, |kind| match kind {
             Kind::Colour => Some(Reason::Negative),
-            Kind::Distance => Some(Reason::NotPositive),
+            Kind::Distance | Kind::Range => Some(Reason::NotPositive),
             _ => None,
         });
     }
@@ -419,12 +447,13 @@ fn non_unit_directions_are_normalised_and_non_unit_normals_are_clamped() {
 fn negative_colours_are_refused_in_every_colour_parameter() {
     both(-0.5, |kind| match kind {
         Kind::Colour => Some(Reason::Negative),
-        Kind::Distance => Some(Reason::NotPositive),
+        Kind::Distance | Kind::Range => Some(Reason::NotPositive),
         _ => None,
     });
-    // Minus zero is zero, not negative: accepted everywhere but as a target distance.
+    // Minus zero is zero, not negative: accepted everywhere but as a target distance or a
+    // range.
     both(-0.0, |kind| {
-        (kind == Kind::Distance).then_some(Reason::NotPositive)
+        matches!(kind, Kind::Distance | Kind::Range).then_some(Reason::NotPositive)
     });
 }
 
