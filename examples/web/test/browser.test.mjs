@@ -105,6 +105,8 @@ test('moving the light through the controls moves the light in the picture', asy
 test('a range ends the light on the floor, and the hemisphere ambient light tints by the normal', async () => {
   const set = async (id, v) => page.$eval(`#${id}`, (el, v) => { el.value = v; el.dispatchEvent(new Event('input', { bubbles: true })); }, v);
   const check = async (id, on) => page.$eval(`#${id}`, (el, on) => { el.checked = on; el.dispatchEvent(new Event('change', { bubbles: true })); }, on);
+  const ids = ['light-type', 'lx', 'ly', 'lz', 'range', 'strength'];
+  const saved = await Promise.all(ids.map((id) => page.$eval(`#${id}`, (el) => el.value)));
   await set('light-type', '1'); // a point light over the floor
   await set('lx', '0'); await set('ly', '1'); await set('lz', '2.5');
   const far = () => brightness('fixed', 10, 150, 40, 10); // the floor left of the sphere, beyond r
@@ -126,7 +128,7 @@ test('a range ends the light on the floor, and the hemisphere ambient light tint
   const [fx, js] = [await pixel('fixed', 128, 250), await pixel('js', 128, 250)];
   for (let c = 0; c < 3; c++) assert.ok(Math.abs(fx[c] - js[c]) <= 1, `${fx} vs ${js}`);
   await check('hemisphere', false);
-  await set('strength', '1.5');
+  for (const [k, id] of ids.entries()) await set(id, saved[k]); // as the other tests left it
 });
 
 test('switching backend shows that backend, and every backend has a frame time', async () => {
