@@ -179,3 +179,33 @@ impl Stats {
         v[rank - 1]
     }
 }
+
+/// `Shader::shade_batch` over `points`, laid out as the structure of arrays it takes: the
+/// colour of each point.
+pub fn shade_batch_of<S: Scalar, const N: usize>(
+    shader: &lightcore::Shader<'_, S, N>,
+    points: &[SurfacePoint<S>],
+) -> Vec<Rgb<S>> {
+    let col = |f: fn(&SurfacePoint<S>) -> S| points.iter().map(f).collect::<Vec<S>>();
+    let cols = [
+        col(|p| p.position.x),
+        col(|p| p.position.y),
+        col(|p| p.position.z),
+        col(|p| p.normal.x),
+        col(|p| p.normal.y),
+        col(|p| p.normal.z),
+        col(|p| p.view.x),
+        col(|p| p.view.y),
+        col(|p| p.view.z),
+    ];
+    let soa = lightcore::SurfacePoints {
+        positions: [&cols[0], &cols[1], &cols[2]],
+        normals: [&cols[3], &cols[4], &cols[5]],
+        views: [&cols[6], &cols[7], &cols[8]],
+    };
+    let n = points.len();
+    let (mut r, mut g, mut b) = (vec![S::ZERO; n], vec![S::ZERO; n], vec![S::ZERO; n]);
+    let shaded = shader.shade_batch(&soa, [&mut r, &mut g, &mut b]);
+    assert_eq!(shaded, n, "shade_batch shades every point");
+    (0..n).map(|i| Rgb::new(r[i], g[i], b[i])).collect()
+}

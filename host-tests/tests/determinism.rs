@@ -5,9 +5,9 @@
 //! The same fixture is checked under QEMU by scripts/firmware.sh (thumbv6m, thumbv7em,
 //! riscv32) and in Node by examples/web/test/determinism.test.mjs (wasm32).
 
-use lightcore::{Fx, LightSet, Rgb, Scalar, Shader, SurfacePoint, SurfacePoints};
+use lightcore::{Fx, LightSet, Rgb, Shader, SurfacePoint};
 use lightcore_host_tests::golden::{fixture_path, from_json, generate, to_json};
-use lightcore_host_tests::measure::shade_both;
+use lightcore_host_tests::measure::{shade_batch_of, shade_both};
 
 fn fixture() -> String {
     std::fs::read_to_string(fixture_path()).expect("host-tests/fixtures/golden.json is in the repo")
@@ -51,26 +51,7 @@ fn golden_cases_shader_equals_its_batch_bit_for_bit() {
         let shader = Shader::new(&set, &m).unwrap();
         let p = SurfacePoint::<Fx>::from_f32(c.position, c.normal, c.view);
         let one: Rgb<Fx> = shader.shade(&p);
-        let col = |v: Fx| [v];
-        let cols = [
-            col(p.position.x),
-            col(p.position.y),
-            col(p.position.z),
-            col(p.normal.x),
-            col(p.normal.y),
-            col(p.normal.z),
-            col(p.view.x),
-            col(p.view.y),
-            col(p.view.z),
-        ];
-        let points = SurfacePoints {
-            positions: [&cols[0], &cols[1], &cols[2]],
-            normals: [&cols[3], &cols[4], &cols[5]],
-            views: [&cols[6], &cols[7], &cols[8]],
-        };
-        let (mut r, mut gg, mut b) = ([Fx::ZERO], [Fx::ZERO], [Fx::ZERO]);
-        assert_eq!(shader.shade_batch(&points, [&mut r, &mut gg, &mut b]), 1);
-        assert_eq!([r[0], gg[0], b[0]], [one.r, one.g, one.b], "case {k}");
+        assert_eq!(shade_batch_of(&shader, &[p]), [one], "case {k}");
     }
 }
 

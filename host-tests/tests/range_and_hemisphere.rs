@@ -6,59 +6,13 @@
 //! checked by `determinism.rs`: the golden fixture was written before them, and is still
 //! reproduced exactly.
 
-use lightcore::{Fx, LightSet, Material, Rgb, Scalar, Shader, SurfacePoint, SurfacePoints, Vec3};
+use lightcore::{Fx, LightSet, Material, Rgb, Scalar, Shader, SurfacePoint, Vec3};
 use lightcore_host_tests::domain::{color, light_case, unit, Model};
-use lightcore_host_tests::measure::{light_values, rgb64, Bound};
+use lightcore_host_tests::measure::{light_values, rgb64, shade_batch_of, Bound};
 use lightcore_host_tests::params::LightParams;
 use lightcore_host_tests::reference::{self, amplification, wide, Amplified};
 use lightcore_host_tests::{F32_BOUND, F32_PLAIN, FX_BOUND, FX_PLAIN};
 use proptest::prelude::*;
-
-/// The light with range `r`.
-fn with_range(light: LightParams, r: f32) -> LightParams {
-    match light {
-        LightParams::Point {
-            position,
-            color,
-            beta,
-            g,
-            ..
-        } => LightParams::Point {
-            position,
-            color,
-            beta,
-            g,
-            range: Some(r),
-        },
-        LightParams::Spot {
-            position,
-            aim,
-            color,
-            c_in,
-            c_out,
-            beta,
-            g,
-            ..
-        } => LightParams::Spot {
-            position,
-            aim,
-            color,
-            c_in,
-            c_out,
-            beta,
-            g,
-            range: Some(r),
-        },
-        other => other,
-    }
-}
-
-fn position(light: &LightParams) -> [f32; 3] {
-    match *light {
-        LightParams::Point { position, .. } | LightParams::Spot { position, .. } => position,
-        _ => unreachable!("only point and spot lights have a range"),
-    }
-}
 
 fn distance(a: [f32; 3], b: [f32; 3]) -> f64 {
     reference::length([
@@ -79,8 +33,9 @@ fn ranged_case() -> impl Strategy<Value = (LightParams, [f32; 3])> {
     ];
     (model, 0.3f64..3.0).prop_flat_map(|(model, s)| {
         light_case(model).prop_map(move |(light, x)| {
-            let r = (distance(position(&light), x) * s) as f32;
-            (with_range(light, r), x)
+            let p = light.position().expect("point and spot lights have one");
+            let r = (distance(p, x) * s) as f32;
+            (light.with_range(Some(r)), x)
         })
     })
 }
@@ -247,33 +202,11 @@ fn shader_batch_equals_shader_with_ranges_and_hemisphere() {
             SurfacePoint::new(Vec3::from_f32([t * 8.0 - 4.0, 0.0, t - 0.5]), n, n)
         };
         let points: Vec<_> = (0..count).map(point).collect();
-        let col = |f: fn(&SurfacePoint<S>) -> S| points.iter().map(f).collect::<Vec<_>>();
-        let cols = [
-            col(|p| p.position.x),
-            col(|p| p.position.y),
-            col(|p| p.position.z),
-            col(|p| p.normal.x),
-            col(|p| p.normal.y),
-            col(|p| p.normal.z),
-            col(|p| p.view.x),
-            col(|p| p.view.y),
-            col(|p| p.view.z),
-        ];
-        let soa = SurfacePoints {
-            positions: [&cols[0], &cols[1], &cols[2]],
-            normals: [&cols[3], &cols[4], &cols[5]],
-            views: [&cols[6], &cols[7], &cols[8]],
-        };
-        let (mut r, mut g, mut b) = (
-            vec![S::ZERO; count],
-            vec![S::ZERO; count],
-            vec![S::ZERO; count],
-        );
-        assert_eq!(shader.shade_batch(&soa, [&mut r, &mut g, &mut b]), count);
+        let batch = shade_batch_of(&shader, &points);
         let mut lit_by_range = 0;
         for (i, p) in points.iter().enumerate() {
             let one = shader.shade(p);
-            assert_eq!(Rgb::new(r[i], g[i], b[i]), one, "point {i}");
+            assert_eq!(batch[i], one, "point {i}");
             // And within 2^-11 of the light set's own path (they round in other places).
             let other = set.shade(&m, p);
             for (a, b) in rgb64(one).into_iter().zip(rgb64(other)) {

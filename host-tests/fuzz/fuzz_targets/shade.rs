@@ -6,10 +6,9 @@
 
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
-use lightcore::{
-    shade_with, Fx, LightSet, Material, Scalar, Shader, SurfacePoint, SurfacePoints, Vec3,
-};
+use lightcore::{shade_with, Fx, LightSet, Material, Scalar, Shader, SurfacePoint, Vec3};
 use lightcore_fuzz::{check_colour, light_params, material_params, triple};
+use lightcore_host_tests::measure::shade_batch_of;
 use lightcore_params::{LightParams, MaterialParams};
 
 const MAX_LIGHTS: usize = 8;
@@ -95,33 +94,13 @@ fn run<S: Scalar>(input: &Input) {
         }
     }
     let Ok(shader) = shader else { return };
-    let col = |f: fn(&SurfacePoint<S>) -> S| points.iter().map(f).collect::<Vec<S>>();
-    let cols = [
-        col(|p| p.position.x),
-        col(|p| p.position.y),
-        col(|p| p.position.z),
-        col(|p| p.normal.x),
-        col(|p| p.normal.y),
-        col(|p| p.normal.z),
-        col(|p| p.view.x),
-        col(|p| p.view.y),
-        col(|p| p.view.z),
-    ];
-    let soa = SurfacePoints {
-        positions: [&cols[0], &cols[1], &cols[2]],
-        normals: [&cols[3], &cols[4], &cols[5]],
-        views: [&cols[6], &cols[7], &cols[8]],
-    };
-    let n = points.len();
-    let (mut r, mut g, mut b) = (vec![S::ZERO; n], vec![S::ZERO; n], vec![S::ZERO; n]);
-    assert_eq!(shader.shade_batch(&soa, [&mut r, &mut g, &mut b]), n);
-    for (k, c) in singles.iter().enumerate() {
-        // Bit for bit (f32 compared by bits, so that a NaN would be caught too).
-        let same = |a: S, b: S| a.to_f64().to_bits() == b.to_f64().to_bits();
+    let batch = shade_batch_of(&shader, &points);
+    for (k, (one, many)) in singles.iter().zip(&batch).enumerate() {
+        // Bit for bit (compared through f64 bits, so that a NaN would be caught too).
+        let bits = |c: &lightcore::Rgb<S>| [c.r, c.g, c.b].map(|v| v.to_f64().to_bits());
         assert!(
-            same(r[k], c.r) && same(g[k], c.g) && same(b[k], c.b),
-            "point {k}: batch {:?} differs from Shader::shade {c:?}",
-            [r[k], g[k], b[k]]
+            bits(one) == bits(many),
+            "point {k}: batch {many:?} differs from Shader::shade {one:?}"
         );
     }
 }

@@ -87,6 +87,28 @@ impl LightParams {
         }
     }
 
+    /// The same light with range `range` if it is a point or spot light (other models have
+    /// no range: they come back as they are).
+    pub fn with_range(self, range: Option<f32>) -> Self {
+        let mut light = self;
+        if let LightParams::Point { range: r, .. } | LightParams::Spot { range: r, .. } = &mut light
+        {
+            *r = range;
+        }
+        light
+    }
+
+    /// The light's position `p`, if it has one.
+    pub fn position(&self) -> Option<[f32; 3]> {
+        match *self {
+            LightParams::Directional { .. } => None,
+            LightParams::Point { position, .. }
+            | LightParams::Spot { position, .. }
+            | LightParams::DirectionalSpot { position, .. }
+            | LightParams::Cosine { position, .. } => Some(position),
+        }
+    }
+
     /// The lightcore light, in backend `S`.
     pub fn build<S: Scalar>(&self) -> Result<Light<S>, Error> {
         Ok(match *self {
