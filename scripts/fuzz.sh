@@ -106,7 +106,9 @@ if $record; then
     table="$work/table.md"
     {
         echo "<!-- fuzz: begin -->"
-        echo "Last long run: \`scripts/fuzz.sh --record $seconds\`, $(date -u +%Y-%m-%d) on this project's machine ($(nproc) cores), $(rustup run nightly rustc --version 2>/dev/null || rustc --version)."
+        flags="--record"
+        $save && flags="$flags --save-corpus"
+        echo "Last long run: \`scripts/fuzz.sh $flags $seconds\`, $(date -u +%Y-%m-%d), on commit $(git rev-parse --short HEAD), on this project's machine ($(nproc) cores), $(rustup run nightly rustc --version 2>/dev/null || rustc --version)."
         echo
         echo "| target | executions | seconds | coverage (edges) | corpus inputs | crashes |"
         echo "| --- | --- | --- | --- | --- | --- |"
