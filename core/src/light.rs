@@ -2,8 +2,9 @@
 
 use crate::error::{color, err, Error, Parameter, Reason};
 use crate::{
-    shade_with, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, HemisphereAmbient,
-    Illumination, LightModel, Material, PointLight, Rgb, Scalar, SpotLight, SurfacePoint, Vec3,
+    shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight,
+    HemisphereAmbient, Illumination, LightModel, Material, PointLight, Rgb, Scalar, SpotLight,
+    SurfacePoint, Vec3,
 };
 
 /// One light of any of the five models.
@@ -247,6 +248,6 @@ impl<S: Scalar, const N: usize> LightSet<S, N> {
     /// assert!((c.r - 0.6).abs() < 1e-6); // 0.1 · 1 + 4 · (1/2)^2 · 0.5
     /// ```
     pub fn shade(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        shade_with(&self.lights, self.ambient, material, point)
+        shade_under(&self.lights, self.ambient.at(point.normal), material, point)
     }
 }

@@ -116,11 +116,11 @@ impl<S: Scalar> PointLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta` (times the range window) that scales `l`.
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
         let offset = self.position - x;
-        let (direction, inv_distance) = RangeWindow::cull(self.window, offset)?;
+        let (direction, inv_distance) = RangeWindow::cull(&self.window, offset)?;
         let factor = self.decay.factor(inv_distance);
         Some((
             direction,
-            RangeWindow::apply(self.window, factor, offset, direction),
+            RangeWindow::apply(&self.window, factor, offset, direction),
         ))
     }
 }

@@ -96,7 +96,8 @@ impl<S: Scalar> RangeWindow<S> {
     /// The direction and inverse distance of `offset = p − x`, or `None` when the point is
     /// too close to the light or, with a window, out of its box. The box test comes first,
     /// so an out-of-range point costs no square root.
-    pub(crate) fn cull(window: Option<Self>, offset: Vec3<S>) -> Option<(Vec3<S>, S::InvLength)> {
+    #[inline]
+    pub(crate) fn cull(window: &Option<Self>, offset: Vec3<S>) -> Option<(Vec3<S>, S::InvLength)> {
         if let Some(w) = window {
             if !w.reaches(offset) {
                 return None;
@@ -107,7 +108,13 @@ impl<S: Scalar> RangeWindow<S> {
 
     /// `factor · w` with `w` the window at distance `offset · lx = |p − x|`; `factor` itself
     /// when there is no window (the same bits as a light without a range).
-    pub(crate) fn apply(window: Option<Self>, factor: S, offset: Vec3<S>, direction: Vec3<S>) -> S {
+    #[inline]
+    pub(crate) fn apply(
+        window: &Option<Self>,
+        factor: S,
+        offset: Vec3<S>,
+        direction: Vec3<S>,
+    ) -> S {
         match window {
             Some(w) => factor * w.factor(offset.dot(direction)),
             None => factor,

@@ -204,11 +204,11 @@ impl<S: Scalar> SpotLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
         let offset = self.position - x;
-        let (direction, inv_distance) = RangeWindow::cull(self.window, offset)?;
+        let (direction, inv_distance) = RangeWindow::cull(&self.window, offset)?;
         let factor = self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
         Some((
             direction,
-            RangeWindow::apply(self.window, factor, offset, direction),
+            RangeWindow::apply(&self.window, factor, offset, direction),
         ))
     }
 }
