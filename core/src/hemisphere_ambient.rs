@@ -11,7 +11,8 @@ use crate::{Rgb, Scalar, Vec3};
 /// costs one dot product and a blend per point, and no light direction. Set it with
 /// [`LightSet::set_hemisphere_ambient`](crate::LightSet::set_hemisphere_ambient).
 ///
-/// Accuracy: `f32`, a few ulp of the colours; `Fx`, within 2^-18 of them for unit normals.
+/// Accuracy, for unit normals and colours up to 2 (asserted by host-tests'
+/// `hemisphere_accuracy_as_documented`): `f32`, within 2.4e-7 (a few ulp); `Fx`, within 2^-18.
 ///
 /// ```
 /// use lightcore::{HemisphereAmbient, Rgb, Vec3};

@@ -13,8 +13,12 @@ use crate::{Scalar, Vec3};
 /// without a range is not windowed, and its results are bit for bit those of a light built
 /// without one.
 ///
-/// Accuracy: `f32`, a few ulp; `Fx`, within 2^-17 absolute (the distance comes from
-/// `(p − x) · lx` and `1/r` is held with 30 significant bits, as an inverse length).
+/// Accuracy (against f64 over 200,000 ranges from 0.05 to 500 and distances up to 1.2 r,
+/// asserted by host-tests' `range_window_accuracy_as_documented`): `f32`, within 4.4e-7;
+/// `Fx`, within `1.3e-6 / r + 4e-6` absolute: the distance carries Q12.20's rounding
+/// (2^-21), which the window's slope (at most 2.6) scales by `1/r`, so small ranges are the
+/// weakest (up to 3e-5 at `r = 0.05`); `1/r` itself is held with 30 significant bits, as an
+/// inverse length, so large ranges lose nothing.
 ///
 /// ```
 /// use lightcore::RangeWindow;

@@ -25,11 +25,13 @@ export async function instantiate(bytes) {
       return Array.from({ length: 9 }, (_, k) => f32(base + 4 * k * maxPixels, maxPixels));
     },
     /**
-     * Shades n pixels with backend 0 (f32) or 1 (fixed); returns { code, rgba, linear, fixedBits }
+     * Shades n pixels with backend 0 (f32) or 1 (fixed), leaving pixels with a zero normal
+     * empty (unless { every: true }); returns { code, rgba, linear, fixedBits }
      * (fixedBits: the raw Q12.20 bits of the linear colour, set by the fixed-point backend).
      */
-    shade(n, backend) {
-      const code = x.lc_shade(n, backend); // the module clamps n to maxPixels itself
+    shade(n, backend, { every = false } = {}) {
+      // every: shade zero normals too (lc_shade_every) rather than leave them empty.
+      const code = (every ? x.lc_shade_every : x.lc_shade)(n, backend); // n is clamped by the module
       const m = Math.min(n, maxPixels);
       return {
         code,

@@ -303,6 +303,34 @@ fn unconed(light: &LightParams, x: V3) -> f64 {
 
 /// How steeply a light's intensity depends on a cosine: `1/(c_in − c_out)` for the spots,
 /// 1 for the cosine light, 0 for lights without a cone.
+/// How much a range window moves when the distance moves by a relative rounding: for
+/// `t = d/r < 1`, `8 t^4 (1 − t^4) (1 + 1/(2d))` (the window's relative slope, at most 2,
+/// and in fixed point the distance's own absolute rounding, larger in relative terms close
+/// to the light); 0 without a range or beyond it.
+fn window_slope(light: &LightParams, x: V3) -> f64 {
+    match *light {
+        LightParams::Point {
+            position,
+            range: Some(r),
+            ..
+        }
+        | LightParams::Spot {
+            position,
+            range: Some(r),
+            ..
+        } => {
+            let d = length(sub(wide(position), x));
+            let t4 = (d / r as f64).powi(4);
+            if t4 < 1.0 {
+                8.0 * t4 * (1.0 - t4) * (1.0 + 0.5 / d)
+            } else {
+                0.0
+            }
+        }
+        _ => 0.0,
+    }
+}
+
 fn cone_slope(light: &LightParams) -> f64 {
     match *light {
         LightParams::Spot { c_in, c_out, .. }
@@ -332,13 +360,16 @@ fn brdf_slope(m: &MaterialParams) -> f64 {
 ///
 /// - a light model: `l · (g/|p − x|)^beta / (c_in − c_out)` for the spots, `l` for the cosine
 ///   light, 0 for the directional and point lights (their intensity does not depend on a
-///   cosine);
+///   cosine); for a light with a range, plus `l · (g/|p − x|)^beta` times the window's slope
+///   (`window_slope`: at most 2, more close to the light in fixed point);
 /// - a BRDF: `gamma · ms` for Phong and Blinn, `md` for Lambert;
 /// - a shaded point: the sum over lights of `l · (g/|p − x|)^beta · (slope of the cone · fr_max
 ///   + slope of the BRDF)`.
 pub fn amplification(case: Amplified<'_>) -> f64 {
     match case {
-        Amplified::Light(light, x) => unconed(light, wide(x)) * cone_slope(light),
+        Amplified::Light(light, x) => {
+            unconed(light, wide(x)) * (cone_slope(light) + window_slope(light, wide(x)))
+        }
         Amplified::Brdf(m) => brdf_slope(m),
         Amplified::Shade(lights, m, x) => {
             let max = |c: [f32; 3]| c.iter().fold(0.0f64, |a, &b| a.max(b as f64));
@@ -349,7 +380,10 @@ pub fn amplification(case: Amplified<'_>) -> f64 {
                 };
             lights
                 .iter()
-                .map(|l| unconed(l, wide(x)) * (cone_slope(l) * fr_max + brdf_slope(m)))
+                .map(|l| {
+                    let slope = cone_slope(l) + window_slope(l, wide(x));
+                    unconed(l, wide(x)) * (slope * fr_max + brdf_slope(m))
+                })
                 .sum()
         }
     }

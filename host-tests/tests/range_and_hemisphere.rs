@@ -219,3 +219,68 @@ fn shader_batch_equals_shader_with_ranges_and_hemisphere() {
     check::<f32>();
     check::<Fx>();
 }
+
+/// A small deterministic generator for the accuracy sweeps below.
+fn uniform(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*seed >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// The accuracy `RangeWindow`'s docs state, over ranges from 0.05 to 500 and distances up to
+/// 1.2 r: within 4.4e-7 in f32, and within `1.3e-6 / r + 4e-6` in fixed point (the distance's
+/// own rounding, 2^-21, times the window's largest slope, 2.6, over `r`).
+#[test]
+fn range_window_accuracy_as_documented() {
+    let mut seed = 12345;
+    let (mut worst_f32, mut worst_fx) = (0f64, 0f64);
+    for _ in 0..200_000 {
+        let r = 0.05 + uniform(&mut seed) * 500.0;
+        let d = uniform(&mut seed) * r * 1.2;
+        let want = reference::window(Some(r as f32), (d as f32) as f64);
+        let r = r as f32;
+        let w32 = lightcore::RangeWindow::<f32>::new(r)
+            .unwrap()
+            .factor(d as f32);
+        let wfx = lightcore::RangeWindow::<Fx>::new(r)
+            .unwrap()
+            .factor(Fx::from_f32(d as f32));
+        worst_f32 = worst_f32.max((w32 as f64 - want).abs());
+        let bound = 1.3e-6 / r as f64 + 4e-6;
+        worst_fx = worst_fx.max((wfx.to_f64() - want).abs() / bound);
+    }
+    assert!(worst_f32 <= 4.4e-7, "{worst_f32:e}");
+    assert!(worst_fx <= 1.0, "fixed point uses {worst_fx} of its bound");
+}
+
+/// The accuracy `HemisphereAmbient`'s docs state: for unit normals and colours up to 2, a few
+/// ulp in f32 (within 2.4e-7) and within 2^-18 in fixed point.
+#[test]
+fn hemisphere_accuracy_as_documented() {
+    let mut seed = 54321;
+    let (mut worst_f32, mut worst_fx) = (0f64, 0f64);
+    for _ in 0..200_000 {
+        let mut c = || std::array::from_fn::<f32, 3, _>(|_| (uniform(&mut seed) * 2.0) as f32);
+        let (sky, ground) = (c(), c());
+        let v: [f64; 3] = std::array::from_fn(|_| uniform(&mut seed) * 2.0 - 1.0);
+        let Some(n) = reference::normalize(v) else {
+            continue;
+        };
+        let n = n.map(|x| x as f32);
+        let up = [0.0, 1.0, 0.0];
+        let want = reference::hemisphere(sky, ground, up, wide(n));
+        let h32 = lightcore::HemisphereAmbient::<f32>::new(sky, ground, up).unwrap();
+        let hfx = lightcore::HemisphereAmbient::<Fx>::new(sky, ground, up).unwrap();
+        let (a, b) = (
+            rgb64(h32.at(Vec3::from_f32(n))),
+            rgb64(hfx.at(Vec3::from_f32(n))),
+        );
+        for ch in 0..3 {
+            worst_f32 = worst_f32.max((a[ch] - want[ch]).abs());
+            worst_fx = worst_fx.max((b[ch] - want[ch]).abs());
+        }
+    }
+    assert!(worst_f32 <= 2.4e-7, "{worst_f32:e}");
+    assert!(worst_fx <= 1.0 / 262_144.0, "{worst_fx:e}");
+}

@@ -163,6 +163,7 @@ fn shade_into<S: Scalar>(
     rgba: &mut [u8; 4 * MAX_PIXELS],
     linear: &mut [f32; 3 * MAX_PIXELS],
     n: usize,
+    every: bool,
     mut raw: impl FnMut(usize, Rgb<S>),
 ) {
     let (lights, material) = scene;
@@ -174,7 +175,7 @@ fn shade_into<S: Scalar>(
         .take(n);
     for (i, (out, lin)) in pixels.enumerate() {
         let normal = [at(3, i), at(4, i), at(5, i)];
-        let (colour, alpha) = if normal == [0.0; 3] {
+        let (colour, alpha) = if normal == [0.0; 3] && !every {
             (Rgb::BLACK, 0)
         } else {
             let p = SurfacePoint::<S>::from_f32(
@@ -196,10 +197,22 @@ fn shade_into<S: Scalar>(
 }
 
 /// Shades the first `n` pixels of the G-buffer with `backend` (0: f32, 1: fixed point) into
-/// [`lc_rgba`] and [`lc_linear`] (and, for fixed point, [`lc_fixed_bits`]). Returns 0, or −1 before a successful [`lc_configure`] or for
-/// an unknown backend.
+/// [`lc_rgba`] and [`lc_linear`] (and, for fixed point, [`lc_fixed_bits`]); a pixel whose
+/// normal is zero has no surface and is left transparent black. Returns 0, or −1 before a
+/// successful [`lc_configure`] or for an unknown backend.
 #[no_mangle]
 pub extern "C" fn lc_shade(n: u32, backend: u32) -> i32 {
+    shade(n, backend, false)
+}
+
+/// As [`lc_shade`], but every pixel is a surface point, a zero normal too (lightcore shades
+/// it as it does any point): for checking lightcore's results on any input.
+#[no_mangle]
+pub extern "C" fn lc_shade_every(n: u32, backend: u32) -> i32 {
+    shade(n, backend, true)
+}
+
+fn shade(n: u32, backend: u32, every: bool) -> i32 {
     let (buf, st) = state();
     let n = n as usize;
     match (backend, &st.f32_scene, &st.fx_scene) {
@@ -210,6 +223,7 @@ pub extern "C" fn lc_shade(n: u32, backend: u32) -> i32 {
                 &mut buf.rgba,
                 &mut buf.linear,
                 n,
+                every,
                 |_, _| {},
             );
         }
@@ -222,7 +236,8 @@ pub extern "C" fn lc_shade(n: u32, backend: u32) -> i32 {
                     }
                 }
             };
-            shade_into(s, &buf.gbuffer, &mut buf.rgba, &mut buf.linear, n, raw);
+            let (g, rgba, linear) = (&buf.gbuffer, &mut buf.rgba, &mut buf.linear);
+            shade_into(s, g, rgba, linear, n, every, raw);
         }
         _ => return -1,
     }

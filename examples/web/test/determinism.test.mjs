@@ -22,21 +22,19 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
     let f32Same = 0;
     for (const [k, c] of golden.cases.entries()) {
       const n = c.n.map(num);
-      // The module's G-buffer keeps the zero normal for "no surface" (a transparent pixel),
-      // so the one golden case with a zero normal cannot be asked of it.
-      if (n.every((v) => v === 0)) continue;
       assert.equal(lc.configure(c.params.map(num)).code, 0, `case ${k}`);
       [...c.x.map(num), ...n, ...c.wr.map(num)].forEach((v, col) => { g[col][0] = v; });
-      const { code, fixedBits } = lc.shade(1, 1);
+      // { every: true }: a zero normal (one edge case) is a surface point here, not "no pixel".
+      const { code, fixedBits } = lc.shade(1, 1, { every: true });
       assert.equal(code, 0);
       assert.deepEqual([...fixedBits], c.fixed_bits, `case ${k}`);
       checked++;
       // For information only: f32 promises its bound, not its bits.
-      const f = lc.shade(1, 0).linear;
+      const f = lc.shade(1, 0, { every: true }).linear;
       const same = (a, b) => Object.is(a, b) || (Number.isNaN(a) && Number.isNaN(b));
       if (c.f32.map(num).every((v, ch) => same(Math.fround(v), f[ch]))) f32Same++;
     }
-    assert.equal(checked, 106);
+    assert.equal(checked, 107);
     t.diagnostic(`fixed point bit-identical: ${checked} of ${checked}; f32 bit-identical to x86_64 (information): ${f32Same} of ${checked}`);
   });
 }
