@@ -58,12 +58,16 @@ pub enum Parameter {
     Emission,
     /// `ma`, the ambient material colour.
     AmbientColor,
-    /// `La`, the ambient light colour (or the sky and ground colours of a hemisphere).
+    /// `La`, the ambient light colour.
     AmbientLight,
     /// `r`, the range of a point or spot light's window.
     Range,
     /// `up`, the direction of the sky in a hemisphere ambient light.
     Up,
+    /// The sky colour of a hemisphere ambient light.
+    SkyColor,
+    /// The ground colour of a hemisphere ambient light.
+    GroundColor,
     /// The light set itself.
     LightSet,
 }
@@ -125,6 +129,8 @@ impl Parameter {
             Parameter::LightSet => "light set",
             Parameter::Range => "r (light range)",
             Parameter::Up => "up (direction of the sky)",
+            Parameter::SkyColor => "sky (hemisphere sky colour)",
+            Parameter::GroundColor => "ground (hemisphere ground colour)",
         }
     }
 }

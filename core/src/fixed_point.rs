@@ -194,6 +194,7 @@ fn inv_sqrt_q38(a: u64) -> (u64, u32) {
 impl Scalar for Fx {
     const ZERO: Self = Fx(I12F20::ZERO);
     const ONE: Self = Fx(I12F20::ONE);
+    const HALF: Self = Fx::from_bits(1 << 19);
     const MAX_VALUE: f32 = 2047.0;
     const MIN_DISTANCE: f32 = 1.0 / 2048.0;
 

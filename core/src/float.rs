@@ -44,6 +44,7 @@ fn inv_sqrt(x: f32) -> f32 {
 impl Scalar for f32 {
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
+    const HALF: Self = 0.5;
     const MAX_VALUE: f32 = 1_048_576.0;
     const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
 

@@ -33,8 +33,8 @@ impl<S: Scalar> HemisphereAmbient<S> {
     /// Sky colour `sky`, ground colour `ground`, and `up`, the direction toward the sky (any
     /// length; normalised here).
     ///
-    /// Refused: a colour not finite, negative or above [`Scalar::MAX_VALUE`]
-    /// (`AmbientLight`); `up` not finite or of zero length (`Up`).
+    /// Refused: a colour not finite, negative or above [`Scalar::MAX_VALUE`] (`SkyColor`,
+    /// `GroundColor`); `up` not finite or of zero length (`Up`).
     ///
     /// ```
     /// use lightcore::{HemisphereAmbient, Parameter, Reason};
@@ -43,8 +43,8 @@ impl<S: Scalar> HemisphereAmbient<S> {
     /// ```
     pub fn new(sky: [f32; 3], ground: [f32; 3], up: [f32; 3]) -> Result<Self, Error> {
         Ok(HemisphereAmbient {
-            sky: color(sky, Parameter::AmbientLight)?,
-            ground: color(ground, Parameter::AmbientLight)?,
+            sky: color(sky, Parameter::SkyColor)?,
+            ground: color(ground, Parameter::GroundColor)?,
             up: direction(up, Parameter::Up)?,
         })
     }
@@ -102,8 +102,7 @@ impl<S: Scalar> HemisphereAmbient<S> {
     /// assert!((la - 0.8).abs() < 1e-6); // 0.5 · 0.6 + 0.5
     /// ```
     pub fn at(&self, n: Vec3<S>) -> Rgb<S> {
-        let half = S::from_f32(0.5);
-        let k = (half * n.dot(self.up) + half).clamp01();
+        let k = (S::HALF * n.dot(self.up) + S::HALF).clamp01();
         self.ground.scale(S::ONE - k) + self.sky.scale(k)
     }
 }

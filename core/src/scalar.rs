@@ -34,6 +34,8 @@ pub trait Scalar:
     const ZERO: Self;
     /// 1.
     const ONE: Self;
+    /// 0.5 (exact in both backends; a constant, so the per-point path converts no float).
+    const HALF: Self;
     /// The largest colour component, target distance or light-set-wide value a constructor
     /// accepts for this backend (`f32`: 2^20; `Fx`: 2047).
     const MAX_VALUE: f32;

@@ -262,6 +262,10 @@ fn every_reason_and_parameter_has_a_message() {
         P::AmbientColor,
         P::AmbientLight,
         P::LightSet,
+        P::Range,
+        P::Up,
+        P::SkyColor,
+        P::GroundColor,
     ];
     let reasons = [
         R::NotFinite,

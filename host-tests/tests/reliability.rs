@@ -207,12 +207,12 @@ fn slots<S: Scalar>() -> Vec<Slot<S>> {
         slot("spot range r", K::Range, P::Range, |v| {
             lit(SpotLight::new(ABOVE, DOWN, OK, cone(), Decay::CONSTANT)?.with_range(v))
         }),
-        slot("hemisphere sky", K::Colour, P::AmbientLight, |v| {
+        slot("hemisphere sky", K::Colour, P::SkyColor, |v| {
             let (mut set, m) = with_material(Material::lambert(OK))?;
             set.set_hemisphere_ambient(x(v, OK), OK, UP)?;
             Ok((set, m))
         }),
-        slot("hemisphere ground", K::Colour, P::AmbientLight, |v| {
+        slot("hemisphere ground", K::Colour, P::GroundColor, |v| {
             let (mut set, m) = with_material(Material::lambert(OK))?;
             set.set_hemisphere_ambient(OK, x(v, OK), UP)?;
             Ok((set, m))

@@ -276,6 +276,9 @@ fn field(p: Parameter) -> &'static str {
         Parameter::AmbientColor => "ma",
         Parameter::AmbientLight => "La",
         Parameter::Range => "r",
+        Parameter::SkyColor => "sky",
+        Parameter::GroundColor => "ground",
+        Parameter::Up => "up",
         _ => "",
     }
 }
@@ -414,19 +417,8 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
         set.set_ambient(file.ambient_light)
             .map_err(|e| core_error("", e))?;
         if let Some(h) = &file.hemisphere {
-            // Each colour on its own, so that the error names the one at fault.
-            let fine = [0.0; 3];
-            for (name, sky, ground, up) in [
-                ("hemisphere.sky", h.sky, fine, h.up),
-                ("hemisphere.ground", fine, h.ground, h.up),
-            ] {
-                lightcore::HemisphereAmbient::<S>::new(sky, ground, up).map_err(|e| {
-                    match e.parameter {
-                        Parameter::Up => refused("hemisphere.up", e.reason.describe()),
-                        _ => refused(name, e.reason.describe()),
-                    }
-                })?;
-            }
+            set.set_hemisphere_ambient(h.sky, h.ground, h.up)
+                .map_err(|e| core_error("hemisphere", e))?;
         }
         for (i, l) in lights.iter().enumerate() {
             let light = l
