@@ -27,6 +27,8 @@ use crate::{powi, Brdf, Rgb, Scalar, Vec3};
 pub struct Blinn<S> {
     color: Rgb<S>,
     exponent: u16,
+    /// `1/Ω_lobe`, for the area lights' normalisation.
+    inverse_lobe: S,
 }
 
 impl<S: Scalar> Blinn<S> {
@@ -40,9 +42,11 @@ impl<S: Scalar> Blinn<S> {
     /// assert_eq!(Blinn::<f32>::new([1.0; 3], 2000).unwrap_err().reason, Reason::ExponentOutOfRange);
     /// ```
     pub fn new(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        let gamma = exponent(gamma)?;
         Ok(Blinn {
             color: color(ms, Parameter::SpecularColor)?,
-            exponent: exponent(gamma)?,
+            exponent: gamma,
+            inverse_lobe: S::from_f32((gamma as f32 + 2.0) / (8.0 * core::f32::consts::PI)),
         })
     }
 
@@ -62,6 +66,18 @@ impl<S: Scalar> Blinn<S> {
     /// ```
     pub fn exponent(&self) -> u16 {
         self.exponent
+    }
+
+    /// `1/Ω_lobe = (gamma + 2) / (8π)`, the inverse of the lobe's solid angle:
+    /// `∫ clamp(n . h)^gamma dω ≈ 8π/(gamma + 2)` over the directions `lx` (seen from the normal; the half vector moves at half the angle of `lx`, so the lobe is four times as wide in solid angle as Phong's). The area lights divide their
+    /// highlight by `1 + Ω/Ω_lobe` for a light of solid angle `Ω`.
+    ///
+    /// ```
+    /// let s = lightcore::Blinn::<f32>::new([1.0; 3], 30).unwrap();
+    /// assert!((s.inverse_lobe_solid_angle() - (30.0 + 2.0) / (8.0 * core::f32::consts::PI)).abs() < 1e-6);
+    /// ```
+    pub fn inverse_lobe_solid_angle(&self) -> S {
+        self.inverse_lobe
     }
 
     /// The half vector `h = (lx + wr) / |lx + wr|`, or zero when it is undefined.

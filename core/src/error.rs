@@ -68,6 +68,14 @@ pub enum Parameter {
     SkyColor,
     /// The ground colour of a hemisphere ambient light.
     GroundColor,
+    /// `R`, the radius of a sphere or disk light.
+    Radius,
+    /// The direction a disk or quad light faces (emits toward).
+    Facing,
+    /// The first edge of a quad light.
+    EdgeU,
+    /// The second edge of a quad light.
+    EdgeV,
     /// The light set itself.
     LightSet,
 }
@@ -99,6 +107,8 @@ pub enum Reason {
     ExponentOutOfRange,
     /// The aim target is the light's own position.
     TargetAtPosition,
+    /// A quad light's edges are not perpendicular (a parallelogram, not a rectangle).
+    NotPerpendicular,
     /// The light set holds as many lights as its capacity.
     Full,
 }
@@ -131,6 +141,10 @@ impl Parameter {
             Parameter::Up => "up (direction of the sky)",
             Parameter::SkyColor => "sky (hemisphere sky colour)",
             Parameter::GroundColor => "ground (hemisphere ground colour)",
+            Parameter::Radius => "R (radius of the light)",
+            Parameter::Facing => "facing (direction the light emits toward)",
+            Parameter::EdgeU => "u (first edge of the quad light)",
+            Parameter::EdgeV => "v (second edge of the quad light)",
         }
     }
 }
@@ -154,6 +168,7 @@ impl Reason {
             Reason::ConeTooNarrow => "c_in - c_out is too small for this backend",
             Reason::ExponentOutOfRange => "must lie in 1..=1024",
             Reason::TargetAtPosition => "must differ from the light's position",
+            Reason::NotPerpendicular => "must be perpendicular to the other edge",
             Reason::Full => "is full",
         }
     }

@@ -119,6 +119,17 @@ impl Neg for Fx {
     }
 }
 
+/// `v` rounded to the nearest Q12.20 number, at compile time (for constants within range).
+pub(crate) const fn fx_const(v: f64) -> Fx {
+    let scaled = v * 1_048_576.0;
+    let rounded = if scaled >= 0.0 {
+        scaled + 0.5
+    } else {
+        scaled - 0.5
+    };
+    Fx::from_bits(rounded as i32)
+}
+
 /// Seeds for `1/sqrt(m)`, m in [1, 4), indexed by the top six bits of m in Q2.62 (16..=63),
 /// each the value at the middle of its interval in Q1.15: at most 1.6% off.
 const INV_SQRT_SEED: [u16; 48] = inv_sqrt_seeds();
@@ -257,6 +268,19 @@ impl Scalar for Fx {
         let half = 1i64 << (inv.shift - 1);
         let bits = (product + half) >> inv.shift;
         Fx::from_bits(bits.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+    }
+
+    fn inv_sqrt(self) -> Option<InvLength> {
+        let bits = self.to_bits();
+        if bits <= 0 {
+            return None;
+        }
+        // Q12.20 to Q26.38 is a shift by 18; a ≥ 2^18 and a < 2^49, so the shift is 20..=35.
+        let (y, k) = inv_sqrt_q38((bits as u64) << 18);
+        Some(InvLength {
+            mantissa: y as u32,
+            shift: 42 - k,
+        })
     }
 
     fn recip(self) -> Option<Self> {

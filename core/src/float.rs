@@ -103,6 +103,14 @@ impl Scalar for f32 {
         self * inv
     }
 
+    fn inv_sqrt(self) -> Option<Self> {
+        // `!(..)` so that NaN is refused too; subnormals would lose the seed's accuracy.
+        if !(self >= f32::MIN_POSITIVE && self <= f32::MAX) {
+            return None;
+        }
+        Some(inv_sqrt(self))
+    }
+
     fn recip(self) -> Option<Self> {
         let r = 1.0 / self;
         if r.is_finite() {

@@ -1,13 +1,13 @@
-//! [`Light`], any of the five light models, and [`LightSet`], the scene's lights.
+//! [`Light`], any of the eight light models, and [`LightSet`], the scene's lights.
 
 use crate::error::{color, err, Error, Parameter, Reason};
 use crate::{
-    shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight,
-    HemisphereAmbient, Illumination, LightModel, Material, PointLight, Rgb, Scalar, SpotLight,
-    SurfacePoint, Vec3,
+    shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, DiskLight,
+    HemisphereAmbient, Illumination, Lambert, LightModel, Material, PointLight, QuadLight, Rgb,
+    Scalar, Specular, SphereLight, SpotLight, SurfacePoint, Vec3,
 };
 
-/// One light of any of the five models.
+/// One light of any of the eight models: five punctual, three area lights.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Light<S: Scalar> {
@@ -21,6 +21,12 @@ pub enum Light<S: Scalar> {
     DirectionalSpot(DirectionalSpotLight<S>),
     /// [`CosineLight`].
     Cosine(CosineLight<S>),
+    /// [`SphereLight`], an area light.
+    Sphere(SphereLight<S>),
+    /// [`DiskLight`], an area light.
+    Disk(DiskLight<S>),
+    /// [`QuadLight`], an area light.
+    Quad(QuadLight<S>),
 }
 
 impl<S: Scalar> Light<S> {
@@ -38,20 +44,37 @@ impl<S: Scalar> Light<S> {
             Light::Spot(l) => l.color(),
             Light::DirectionalSpot(l) => l.color(),
             Light::Cosine(l) => l.color(),
+            Light::Sphere(l) => l.color(),
+            Light::Disk(l) => l.color(),
+            Light::Quad(l) => l.color(),
         }
     }
 
-    /// `lx` and the scalar factor `k` with `L(l, lx) = l · k`: every model here scales its
-    /// colour by one number (decay, cone), which lets [`Shader`](crate::Shader) use colour
-    /// products computed in advance. `None` where the light gives nothing.
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
-        match self {
-            Light::Directional(l) => Some((l.direction(), S::ONE)),
-            Light::Point(l) => l.toward(x),
-            Light::Spot(l) => l.toward(x),
-            Light::DirectionalSpot(l) => l.toward(x),
-            Light::Cosine(l) => l.toward(x),
-        }
+    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` at `point`: every model here gives its
+    /// colour times one number for the diffuse and one for the specular part, which lets
+    /// [`Shader`](crate::Shader) use colour products computed in advance. A punctual light
+    /// gives `kd = k · clamp(lx . n)`, `ks = k · specular factor` from its `(lx, k)`; an area
+    /// light its own. `ks` is `None` without a specular BRDF; `None` where the light gives
+    /// nothing.
+    pub(crate) fn factors(
+        &self,
+        point: &SurfacePoint<S>,
+        specular: &Specular<S>,
+    ) -> Option<(S, Option<S>)> {
+        let (lx, k) = match self {
+            Light::Directional(l) => (l.direction(), S::ONE),
+            Light::Point(l) => l.toward(point.position)?,
+            Light::Spot(l) => l.toward(point.position)?,
+            Light::DirectionalSpot(l) => l.toward(point.position)?,
+            Light::Cosine(l) => l.toward(point.position)?,
+            Light::Sphere(l) => return l.factors(point, specular),
+            Light::Disk(l) => return l.factors(point, specular),
+            Light::Quad(l) => return l.factors(point, specular),
+        };
+        let (n, wr) = (point.normal, point.view);
+        let kd = k * Lambert::cosine(lx, n);
+        let ks = (!matches!(specular, Specular::None)).then(|| k * specular.factor(lx, n, wr));
+        Some((kd, ks))
     }
 }
 
@@ -63,6 +86,22 @@ impl<S: Scalar> LightModel<S> for Light<S> {
             Light::Spot(l) => l.illuminate(x),
             Light::DirectionalSpot(l) => l.illuminate(x),
             Light::Cosine(l) => l.illuminate(x),
+            Light::Sphere(l) => l.illuminate(x),
+            Light::Disk(l) => l.illuminate(x),
+            Light::Quad(l) => l.illuminate(x),
+        }
+    }
+
+    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+        match self {
+            Light::Directional(l) => l.reflected(material, point),
+            Light::Point(l) => l.reflected(material, point),
+            Light::Spot(l) => l.reflected(material, point),
+            Light::DirectionalSpot(l) => l.reflected(material, point),
+            Light::Cosine(l) => l.reflected(material, point),
+            Light::Sphere(l) => l.reflected(material, point),
+            Light::Disk(l) => l.reflected(material, point),
+            Light::Quad(l) => l.reflected(material, point),
         }
     }
 }
@@ -81,7 +120,10 @@ light_from!(
     Point(PointLight),
     Spot(SpotLight),
     DirectionalSpot(DirectionalSpotLight),
-    Cosine(CosineLight)
+    Cosine(CosineLight),
+    Sphere(SphereLight),
+    Disk(DiskLight),
+    Quad(QuadLight)
 );
 
 /// The lights of a scene, at most `N` of them, and the ambient light colour `La`.

@@ -1,6 +1,6 @@
 //! [`LightModel`]: what every light model computes, and [`Illumination`], its output.
 
-use crate::{Rgb, Scalar, Vec3};
+use crate::{Brdf, Material, Rgb, Scalar, SurfacePoint, Vec3};
 
 /// A light model's output at a point `x`: the lecture's pair `(lx, L(l, lx))`.
 ///
@@ -39,7 +39,7 @@ impl<S: Scalar> Illumination<S> {
 /// A light model: given the shaded point `x`, the direction toward the light and the light
 /// that reaches `x`.
 ///
-/// Implemented by each of the five models and by [`Light`](crate::Light). It is the point of
+/// Implemented by each of the eight models and by [`Light`](crate::Light). It is the point of
 /// extension for lights of your own: anything that implements it can be shaded with
 /// [`shade_with`](crate::shade_with).
 ///
@@ -55,4 +55,24 @@ pub trait LightModel<S: Scalar> {
     ///
     /// Accepts any `x`: the result is always finite, with a non-negative intensity.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S>;
+
+    /// The light reflected toward the viewer at `point`: `L(l, lx) * fr(x, lx, wr)`.
+    ///
+    /// The default computes it from [`illuminate`](Self::illuminate), as for the punctual
+    /// lights; the area lights ([`SphereLight`](crate::SphereLight),
+    /// [`DiskLight`](crate::DiskLight), [`QuadLight`](crate::QuadLight)) replace it with their
+    /// approximation of the integral `∫ Le · fr(x, lx, wr) dω` over the light, which no single
+    /// `lx` gives. [`shade_with`](crate::shade_with) sums it over the lights.
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, LightModel, Material, SurfacePoint};
+    /// let sun = DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [2.0; 3]).unwrap();
+    /// let chalk = Material::lambert([0.5; 3]).unwrap();
+    /// let x = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+    /// assert_eq!(sun.reflected(&chalk, &x).g, 1.0);
+    /// ```
+    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+        let lit = self.illuminate(point.position);
+        lit.intensity * material.reflectance(lit.direction, point.normal, point.view)
+    }
 }

@@ -30,6 +30,21 @@ impl<S: Scalar> Specular<S> {
         }
     }
 
+    /// `1/Ω_lobe`, the inverse solid angle of the specular lobe
+    /// ([`Phong::inverse_lobe_solid_angle`], [`Blinn::inverse_lobe_solid_angle`]); 0 for
+    /// [`Specular::None`].
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Specular::<f32>::None.inverse_lobe_solid_angle(), 0.0);
+    /// ```
+    pub fn inverse_lobe_solid_angle(&self) -> S {
+        match self {
+            Specular::None => S::ZERO,
+            Specular::Phong(p) => p.inverse_lobe_solid_angle(),
+            Specular::Blinn(b) => b.inverse_lobe_solid_angle(),
+        }
+    }
+
     /// The scalar part of the specular BRDF (`fr = ms · factor`), 0 for [`Specular::None`].
     ///
     /// ```

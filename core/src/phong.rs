@@ -27,6 +27,8 @@ use crate::{powi, Brdf, Rgb, Scalar, Vec3};
 pub struct Phong<S> {
     color: Rgb<S>,
     exponent: u16,
+    /// `1/Ω_lobe`, for the area lights' normalisation.
+    inverse_lobe: S,
 }
 
 impl<S: Scalar> Phong<S> {
@@ -40,9 +42,11 @@ impl<S: Scalar> Phong<S> {
     /// assert_eq!(Phong::<f32>::new([1.0; 3], 0).unwrap_err().parameter, Parameter::Exponent);
     /// ```
     pub fn new(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        let gamma = exponent(gamma)?;
         Ok(Phong {
             color: color(ms, Parameter::SpecularColor)?,
-            exponent: exponent(gamma)?,
+            exponent: gamma,
+            inverse_lobe: S::from_f32((gamma as f32 + 1.0) / (2.0 * core::f32::consts::PI)),
         })
     }
 
@@ -62,6 +66,18 @@ impl<S: Scalar> Phong<S> {
     /// ```
     pub fn exponent(&self) -> u16 {
         self.exponent
+    }
+
+    /// `1/Ω_lobe = (gamma + 1) / (2π)`, the inverse of the lobe's solid angle:
+    /// `∫ clamp(wr . r)^gamma dω = 2π/(gamma + 1)` over the directions `lx` (the lobe about the mirror direction). The area lights divide their
+    /// highlight by `1 + Ω/Ω_lobe` for a light of solid angle `Ω`.
+    ///
+    /// ```
+    /// let s = lightcore::Phong::<f32>::new([1.0; 3], 30).unwrap();
+    /// assert!((s.inverse_lobe_solid_angle() - (30.0 + 1.0) / (2.0 * core::f32::consts::PI)).abs() < 1e-6);
+    /// ```
+    pub fn inverse_lobe_solid_angle(&self) -> S {
+        self.inverse_lobe
     }
 
     /// The reflection of `lx` about `n`: `r = 2 (lx . n) n − lx`.

@@ -7,10 +7,42 @@
 use core::fmt::Debug;
 use core::ops::{Add, Mul, Neg, Sub};
 
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for crate::Fx {}
+pub(crate) mod sealed {
+    /// Seals [`Scalar`](super::Scalar), and carries the constants the formulas need in each
+    /// backend's own representation, evaluated at compile time (a conversion per shaded
+    /// point would be a soft-float call on a core without an FPU).
+    pub trait Sealed: Sized {
+        /// `θ / sin θ` as a polynomial in `cos θ` on [0, 1] ([`crate::area::THETA_OVER_SINE`]).
+        const THETA_OVER_SINE: [Self; 9];
+        /// π.
+        const PI: Self;
+    }
+    impl Sealed for f32 {
+        const THETA_OVER_SINE: [f32; 9] = {
+            let c = crate::area::THETA_OVER_SINE;
+            let mut out = [0.0; 9];
+            let mut i = 0;
+            while i < 9 {
+                out[i] = c[i] as f32;
+                i += 1;
+            }
+            out
+        };
+        const PI: f32 = core::f32::consts::PI;
+    }
+    impl Sealed for crate::Fx {
+        const THETA_OVER_SINE: [crate::Fx; 9] = {
+            let c = crate::area::THETA_OVER_SINE;
+            let mut out = [crate::Fx::from_bits(0); 9];
+            let mut i = 0;
+            while i < 9 {
+                out[i] = crate::fixed_point::fx_const(c[i]);
+                i += 1;
+            }
+            out
+        };
+        const PI: crate::Fx = crate::fixed_point::fx_const(core::f64::consts::PI);
+    }
 }
 
 /// A number type lightcore can shade with: `f32` or the fixed-point [`Fx`](crate::Fx).
@@ -88,6 +120,14 @@ pub trait Scalar:
     /// `self · inv`: a value scaled by an inverse length, rounded once (to nearest for `Fx`,
     /// saturated).
     fn mul_inv_length(self, inv: Self::InvLength) -> Self;
+
+    /// `1 / sqrt(self)` for a positive `self`, as an inverse length; `None` for `self` not
+    /// positive and finite (`f32`: below `f32::MIN_POSITIVE`; `Fx`: zero or negative).
+    ///
+    /// The area lights take their square roots (`|v| = v² · (1/sqrt(v²))`) and their
+    /// per-point reciprocals (`1/v = (1/sqrt(v))²`) from it, so they need no division either.
+    /// Accuracy as [`Self::inv_length`].
+    fn inv_sqrt(self) -> Option<Self::InvLength>;
 
     /// `1 / self`, or `None` when the result is not finite or does not fit. Only constructors
     /// call it, so the per-point path needs no division.

@@ -1,6 +1,6 @@
 //! The rendering equation in its scan-line form.
 
-use crate::{Ambient, Brdf, LightModel, Material, Rgb, Scalar, Vec3};
+use crate::{Ambient, LightModel, Material, Rgb, Scalar, Vec3};
 
 /// The point being shaded: position `x`, unit normal `n`, unit direction toward the viewer `wr`.
 ///
@@ -59,7 +59,7 @@ impl<S: Scalar> SurfacePoint<S> {
 /// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
 ///
 /// `La` is the ambient light colour, `Le` and `ma` come from the material. Each light gives
-/// `(lx, L(l, lx))` through [`LightModel`]; the material gives `fr` through [`Brdf`].
+/// `(lx, L(l, lx))` through [`LightModel`]; the material gives `fr` through [`Brdf`](crate::Brdf).
 ///
 /// Accepts any input: a point at a light's position (that light contributes nothing), a
 /// zero or NaN normal (Lambert and Blinn give 0 for it, Phong uses `r = −lx`), NaN or
@@ -108,9 +108,7 @@ where
 {
     let mut sum = material.emission() + la * material.ambient();
     for light in lights {
-        let lit = light.illuminate(point.position);
-        let fr = material.reflectance(lit.direction, point.normal, point.view);
-        sum = sum + lit.intensity * fr;
+        sum = sum + light.reflected(material, point);
     }
     sum.sanitize()
 }

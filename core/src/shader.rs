@@ -1,9 +1,7 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::{
-    Ambient, Lambert, Light, LightSet, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3,
-};
+use crate::{Ambient, Light, LightSet, Material, Rgb, Scalar, SurfacePoint, Vec3};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
 /// as [`LightSet::shade`], with everything that does not depend on the point computed once.
@@ -98,14 +96,14 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
     /// assert_eq!(c.g, 0.25);
     /// ```
     pub fn shade(&self, point: &SurfacePoint<S>) -> Rgb<S> {
-        let (n, wr) = (point.normal, point.view);
+        let n = point.normal;
         let specular = self.material.specular();
         let mut sum = self.constant.at(n);
         for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
-            if let Some((lx, k)) = light.toward(point.position) {
-                sum = sum + lmd.scale(k * Lambert::cosine(lx, n));
-                if !matches!(specular, Specular::None) {
-                    sum = sum + lms.scale(k * specular.factor(lx, n, wr));
+            if let Some((kd, ks)) = light.factors(point, &specular) {
+                sum = sum + lmd.scale(kd);
+                if let Some(ks) = ks {
+                    sum = sum + lms.scale(ks);
                 }
             }
         }
@@ -204,13 +202,14 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
         for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
             for i in 0..n {
                 let x = Vec3::new(at(px, i), at(py, i), at(pz, i));
-                if let Some((lx, k)) = light.toward(x) {
-                    let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
-                    let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
-                    // (sum + l*md·d) + l*ms·s, in the order `shade` adds them.
-                    let a = lmd.scale(k * Lambert::cosine(lx, normal));
-                    let b = (!matches!(specular, Specular::None))
-                        .then(|| lms.scale(k * specular.factor(lx, normal, view)));
+                let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
+                let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
+                if let Some((kd, ks)) =
+                    light.factors(&SurfacePoint::new(x, normal, view), &specular)
+                {
+                    // (sum + l*md·kd) + l*ms·ks, in the order `shade` adds them.
+                    let a = lmd.scale(kd);
+                    let b = ks.map(|ks| lms.scale(ks));
                     if let (Some(r), Some(g), Some(bl)) =
                         (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
                     {

@@ -69,6 +69,21 @@ impl<S: Scalar> Vec3<S> {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
 
+    /// The cross product `a × b = (ay bz − az by, az bx − ax bz, ax by − ay bx)`.
+    ///
+    /// ```
+    /// use lightcore::Vec3;
+    /// let z = Vec3::new(1.0f32, 0.0, 0.0).cross(Vec3::new(0.0, 1.0, 0.0));
+    /// assert_eq!(z, Vec3::new(0.0, 0.0, 1.0));
+    /// ```
+    pub fn cross(self, other: Self) -> Self {
+        Vec3::new(
+            self.y * other.z - self.z * other.y,
+            self.z * other.x - self.x * other.z,
+            self.x * other.y - self.y * other.x,
+        )
+    }
+
     /// `self * k`, each component scaled.
     ///
     /// ```

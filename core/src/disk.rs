@@ -1,0 +1,217 @@
+//! The disk light model: a round panel or a downlight's diffuser, radius `R` around `c`,
+//! facing one way; an area light.
+
+use crate::area::{highlight, horizon_cosine, radius, reflected, reflected_ray, target_distance};
+use crate::error::{color, direction, point, Error, Parameter};
+use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
+
+/// A disk light: a one-sided disk of radius `R` around `c`, facing `f` (it emits toward the
+/// side `f` points to), with the uniform radiance `Le = l · g² / (π R²)`, so that far along
+/// its axis it gives what a [`PointLight`](crate::PointLight) of colour `l` with
+/// [`Decay::inverse_squared(g)`](crate::Decay::inverse_squared) gives.
+///
+/// An area light (`L(x, wr) = ∫ Le · fr(x, lx, wr) dω`). With `lx` toward `c`, `d = |c − x|`,
+/// the emitter's cosine `e = −lx . f` (nothing behind the disk), `h = sqrt(d² + R²)`,
+/// `sin σ = R/h` and `cos θ = lx . n`:
+///
+/// - diffuse (Lambert): `md · l · (g/h)² · e · cos θ`, with `cos θ` wrapped at the horizon as
+///   for the [`SphereLight`](crate::SphereLight) (angular radius `σ`). Exact on the axis of a
+///   disk wholly above the horizon (`R²/(d² + R²)` is the disk's form factor there); off the
+///   axis it is Frostbite's approximation (Lagarde and de Rousiers 2014): the disk seen as a
+///   sphere of angular radius `σ`, dimmed by `e`.
+/// - specular (Phong, Blinn): the representative point, where the reflected ray
+///   `2 (wr . n) n − wr` meets the disk's plane, moved to the disk's rim if it falls outside
+///   (or, for a ray that does not meet the plane, the disk's point nearest where the ray is at
+///   distance `d`), lit as by a point light of the same power, divided by `1 + Ω/Ω_lobe`
+///   with `Ω = π sin² σ · e`.
+///
+/// Measured against the integral: `lightcore-host-tests`, `tests/area_lights.rs`.
+///
+/// ```
+/// use lightcore::{DiskLight, LightModel, Material, SurfacePoint};
+/// let panel = DiskLight::<f32>::new([0.0, 2.0, 0.0], [0.0, -1.0, 0.0], 1.0, [1.0; 3], 2.0).unwrap();
+/// let chalk = Material::lambert([1.0; 3]).unwrap();
+/// let below = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+/// let above = SurfacePoint::from_f32([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [0.0, -1.0, 0.0]);
+/// // On the axis: l · g² / (d² + R²) = 4 / 5.
+/// assert!((panel.reflected(&chalk, &below).r - 0.8).abs() < 1e-6);
+/// assert_eq!(panel.reflected(&chalk, &above).r, 0.0); // behind the disk
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct DiskLight<S: Scalar> {
+    center: Vec3<S>,
+    facing: Vec3<S>,
+    radius: S,
+    inv_radius: S::InvLength,
+    color: Rgb<S>,
+    target_distance: S,
+}
+
+impl<S: Scalar> DiskLight<S> {
+    /// A disk light around `center` facing `facing` (any length), of radius `R`, colour `l`
+    /// and target distance `g`.
+    ///
+    /// Refused: as [`SphereLight::new`](crate::SphereLight::new), and a `facing` of zero
+    /// length or not finite.
+    ///
+    /// ```
+    /// use lightcore::{DiskLight, Parameter};
+    /// let e = DiskLight::<f32>::new([0.0; 3], [0.0; 3], 1.0, [1.0; 3], 1.0).unwrap_err();
+    /// assert_eq!(e.parameter, Parameter::Facing);
+    /// ```
+    pub fn new(
+        center: [f32; 3],
+        facing: [f32; 3],
+        radius_r: f32,
+        color_l: [f32; 3],
+        target_distance_g: f32,
+    ) -> Result<Self, Error> {
+        let center = point(center, Parameter::Position)?;
+        let facing = direction(facing, Parameter::Facing)?;
+        let (radius, inv_radius) = radius(radius_r)?;
+        Ok(DiskLight {
+            center,
+            facing,
+            radius,
+            inv_radius,
+            color: color(color_l, Parameter::LightColor)?,
+            target_distance: target_distance(target_distance_g)?,
+        })
+    }
+
+    /// `c`, the centre.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([1.0, 2.0, 3.0], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(d.center().z, 3.0);
+    /// ```
+    pub fn center(&self) -> Vec3<S> {
+        self.center
+    }
+
+    /// `f`, the unit direction the disk faces.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -3.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(d.facing().y, -1.0);
+    /// ```
+    pub fn facing(&self) -> Vec3<S> {
+        self.facing
+    }
+
+    /// `R`, the radius.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(d.radius(), 0.5);
+    /// ```
+    pub fn radius(&self) -> S {
+        self.radius
+    }
+
+    /// `l`, the colour.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [0.5; 3], 1.0).unwrap();
+    /// assert_eq!(d.color().g, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// `g`, the target distance.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 2.0).unwrap();
+    /// assert_eq!(d.target_distance(), 2.0);
+    /// ```
+    pub fn target_distance(&self) -> S {
+        self.target_distance
+    }
+
+    /// The offset `c − x`, `lx`, `(g/h)² · e`, `sin σ`, `1/sin σ`; `None` behind the disk.
+    fn seen_from(&self, x: Vec3<S>) -> Option<(Vec3<S>, Vec3<S>, S, S, S)> {
+        let offset = self.center - x;
+        let (lx, _) = offset.normalize_with_inv_length()?;
+        let e = -lx.dot(self.facing);
+        if !(e > S::ZERO) {
+            return None;
+        }
+        let d = offset.dot(lx);
+        // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
+        let inv_h = S::inv_length(d, self.radius, S::ZERO)?;
+        let s = self.radius.mul_inv_length(inv_h);
+        // h = d · (d/h) + R · (R/h), again without a square.
+        let h = d * d.mul_inv_length(inv_h) + self.radius * s;
+        let a = self.target_distance.mul_inv_length(inv_h);
+        Some((offset, lx, a * a * e, s, h.mul_inv_length(self.inv_radius)))
+    }
+
+    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
+    pub(crate) fn factors(
+        &self,
+        p: &SurfacePoint<S>,
+        specular: &Specular<S>,
+    ) -> Option<(S, Option<S>)> {
+        let (n, wr) = (p.normal, p.view);
+        let (offset, lx, strength, s, inv_s) = self.seen_from(p.position)?;
+        let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
+        let ks = (!matches!(specular, Specular::None)).then(|| {
+            let r = reflected_ray(n, wr);
+            let toward = self.representative_point(offset, r);
+            let omega = S::PI * s * s * (-lx.dot(self.facing));
+            highlight(specular, strength, omega, toward, n, wr)
+        });
+        Some((kd, ks))
+    }
+
+    /// The unit direction toward the disk's point nearest the reflected ray `r`.
+    fn representative_point(&self, offset: Vec3<S>, r: Vec3<S>) -> Vec3<S> {
+        let f = self.facing;
+        let b = r.dot(f);
+        let depth = offset.dot(f); // < 0: x is in front
+        let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {
+            Some((u, _)) if v.dot(u) > self.radius => u.scale(self.radius),
+            _ => v,
+        };
+        if b < S::ZERO {
+            // The hit is c + (r·depth − offset·b)/b; compare without dividing by b.
+            let scaled_hit = r.scale(depth) - offset.scale(b);
+            match scaled_hit.normalize_with_inv_length() {
+                Some((u, _)) if scaled_hit.dot(u) > self.radius * (-b) => {
+                    (offset - u.scale(self.radius)).normalize_or_zero()
+                }
+                _ => r, // the ray meets the disk
+            }
+        } else {
+            let d = offset.dot(offset.normalize_or_zero());
+            let q = r.scale(d) - offset;
+            let in_plane = q - f.scale(q.dot(f));
+            (offset + rim(in_plane)).normalize_or_zero()
+        }
+    }
+}
+
+impl<S: Scalar> LightModel<S> for DiskLight<S> {
+    /// The disk seen as a point light at its centre: `lx` toward `c`, `L = l · (g/h)² · e`.
+    /// What a BRDF of your own gets; [`reflected`](LightModel::reflected) is the area
+    /// integral.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match self.seen_from(x) {
+            Some((_, lx, strength, _, _)) => Illumination {
+                direction: lx,
+                intensity: self.color.scale(strength),
+            },
+            None => Illumination::NONE,
+        }
+    }
+
+    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+        reflected(
+            self.color,
+            material,
+            self.factors(point, &material.specular()),
+        )
+    }
+}
