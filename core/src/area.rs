@@ -57,18 +57,20 @@ pub(crate) const THETA_OVER_SINE: [f64; 9] = [
     0.01812825995416266,
 ];
 
-/// One edge's term in Lambert's formula, `θ · (n . ĉ)`, for unit directions `a`, `b` toward
-/// two neighbouring corners (`θ` the angle between them, `ĉ = (a × b)/|a × b|`), without an
-/// `acos`: `(n . (a × b)) · θ/sin θ`, with `θ/sin θ` from [`THETA_OVER_SINE`] at `y = a . b`
-/// for `y ≥ 0`. For `y < 0`, with `θ = π − θ'`, it is `π (n . ĉ) − (n . (a × b)) · θ'/sin θ'`:
-/// the normalisation of `a × b` gives `n . ĉ` with the bits of the cross product (`1 − y²`
-/// would lose them where `sin θ` is small). An edge of zero length gives 0.
+/// One edge's term in Lambert's formula as a vector, `θ ĉ`, for unit directions `a`, `b`
+/// toward two neighbouring corners (`θ` the angle between them, `ĉ = (a × b)/|a × b|`):
+/// half the sum over a polygon's edges is its vector irradiance (per unit radiance)
+/// `Φ = ∫ lx dω`, and `n . Φ` the integral of `lx . n` over it. No `acos`:
+/// `(a × b) · θ/sin θ`, with `θ/sin θ` from [`THETA_OVER_SINE`] at `y = a . b` for `y ≥ 0`.
+/// For `y < 0`, with `θ = π − θ'`, it is `π ĉ − (a × b) · θ'/sin θ'`: the normalisation of
+/// `a × b` gives `ĉ` with the bits of the cross product (`1 − y²` would lose them where
+/// `sin θ` is small). An edge of zero length gives 0.
 ///
-/// Accuracy (unit test below): f32 within 4e-7 relative; `Fx` within 2^-17 plus `2^-18 / sin θ` for
-/// `y < 0`, where the edge nearly spans a half-turn (a point close to the light's edge line).
-pub(crate) fn edge_term<S: Scalar>(a: Vec3<S>, b: Vec3<S>, n: Vec3<S>) -> S {
+/// Accuracy (unit test below, `n . θ ĉ`): f32 within 4e-7 relative; `Fx` within 2^-17 plus
+/// `2^-18 / sin θ` for `y < 0`, where the edge nearly spans a half-turn (a point close to the
+/// light's edge line).
+pub(crate) fn edge_vector<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> Vec3<S> {
     let cross = a.cross(b);
-    let along = n.dot(cross);
     let x = a.dot(b);
     let y = if x < S::ZERO { -x } else { x }.clamp01();
     let p = S::THETA_OVER_SINE
@@ -76,12 +78,18 @@ pub(crate) fn edge_term<S: Scalar>(a: Vec3<S>, b: Vec3<S>, n: Vec3<S>) -> S {
         .rev()
         .fold(S::ZERO, |p, &c| p * y + c);
     if x >= S::ZERO {
-        return along * p;
+        return cross.scale(p);
     }
     match cross.normalize_with_inv_length() {
-        Some((c, _)) => S::PI * n.dot(c) - along * p,
-        None => S::ZERO,
+        Some((c, _)) => c.scale(S::PI) - cross.scale(p),
+        None => Vec3::ZERO,
     }
+}
+
+/// `sqrt(v)` for `v > 0` as `v · (1/sqrt v)`, and `1/sqrt v`; `None` where `v` is not positive.
+pub(crate) fn sqrt_and_inverse<S: Scalar>(v: S) -> Option<(S, S::InvLength)> {
+    let inv = v.inv_sqrt()?;
+    Some((v.mul_inv_length(inv), inv))
 }
 
 /// The cosine term of a sphere or disk of angular radius `α` (`s = sin α`, `inv_s = 1/s`)
@@ -159,7 +167,7 @@ mod tests {
     }
 
     #[test]
-    fn both_backends_follow_the_edge_term() {
+    fn both_backends_follow_the_edge_vector() {
         for i in 1..=2000 {
             // a and b in the plane x-y tilted toward n, the angle between them up to ~π.
             let theta = i as f64 / 2000.0 * 3.14;
@@ -190,8 +198,8 @@ mod tests {
                 let exact = theta * cr[2] / len;
                 (
                     exact,
-                    edge_term(fa, fb, nf) as f64,
-                    edge_term(q(a), q(b), nq).to_f64(),
+                    edge_vector(fa, fb).dot(nf) as f64,
+                    edge_vector(q(a), q(b)).dot(nq).to_f64(),
                 )
             };
             let (exact, f, q) = run(a, b);

@@ -1,7 +1,10 @@
 //! The disk light model: a round panel or a downlight's diffuser, radius `R` around `c`,
 //! facing one way; an area light.
 
-use crate::area::{highlight, horizon_cosine, radius, reflected, reflected_ray, target_distance};
+use crate::area::{
+    divide, highlight, horizon_cosine, radius, reflected, reflected_ray, sqrt_and_inverse,
+    target_distance,
+};
 use crate::error::{color, direction, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
@@ -130,22 +133,49 @@ impl<S: Scalar> DiskLight<S> {
         self.target_distance
     }
 
-    /// The offset `c − x`, `lx`, `(g/h)² · e`, `sin σ`, `1/sin σ`; `None` behind the disk.
+    /// The offset `c − x`, the direction `Φ̂` of the disk's vector irradiance, `(g/h)² · |V|`
+    /// (`Le·|Φ|/l`), `sin α = r sqrt|V|` and `1/sin α` of the sphere with the same `Φ`;
+    /// `None` behind the disk.
+    ///
+    /// `Φ = ∫ lx dω = π r² V` in closed form, from the form factors of a parallel and a
+    /// perpendicular receiver (Hottel; Howell's catalogue, B-12 and B-13), written in
+    /// lengths over `h = sqrt(d² + R²)` so that no square of a distance appears
+    /// (`a = H/h`, `b = ρ/h`, `r = R/h`, `H` the height over the disk's plane, `ρ` the
+    /// distance from its axis, `q = sqrt(1 − 4 r² b²)`):
+    /// `V = −f (1 − 2b²/(1 + q))/q + (p/h) · 2a/(q (1 + q))`, `p` the offset in the plane.
     fn seen_from(&self, x: Vec3<S>) -> Option<(Vec3<S>, Vec3<S>, S, S, S)> {
+        let f = self.facing;
         let offset = self.center - x;
-        let (lx, _) = offset.normalize_with_inv_length()?;
-        let e = -lx.dot(self.facing);
-        if !(e > S::ZERO) {
+        let height = -offset.dot(f);
+        if !(height > S::ZERO) {
             return None;
         }
-        let d = offset.dot(lx);
+        let in_plane = offset + f.scale(height);
+        let (toward, _) = offset.normalize_with_inv_length()?;
+        let d = offset.dot(toward);
         // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
         let inv_h = S::inv_length(d, self.radius, S::ZERO)?;
-        let s = self.radius.mul_inv_length(inv_h);
+        let (a, r) = (
+            height.mul_inv_length(inv_h),
+            self.radius.mul_inv_length(inv_h),
+        );
+        let pb = in_plane.scale(S::ONE.mul_inv_length(inv_h));
+        let b2 = pb.dot(pb);
+        let four_r2b2 = (r * r) * b2 * (S::ONE + S::ONE + S::ONE + S::ONE);
+        let inv_q = (S::ONE - four_r2b2).inv_sqrt()?;
+        let q = (S::ONE - four_r2b2).mul_inv_length(inv_q);
+        let one_plus_q = S::ONE + q;
+        let parallel = (S::ONE - divide(b2 + b2, one_plus_q)?).mul_inv_length(inv_q);
+        let perpendicular = divide(a + a, one_plus_q)?.mul_inv_length(inv_q);
+        let v = pb.scale(perpendicular) - f.scale(parallel);
+        let (direction, _) = v.normalize_with_inv_length()?;
+        let v_length = v.dot(direction);
+        let (root, inv_root) = sqrt_and_inverse(v_length)?;
         // h = d · (d/h) + R · (R/h), again without a square.
-        let h = d * d.mul_inv_length(inv_h) + self.radius * s;
-        let a = self.target_distance.mul_inv_length(inv_h);
-        Some((offset, lx, a * a * e, s, h.mul_inv_length(self.inv_radius)))
+        let h = d * d.mul_inv_length(inv_h) + self.radius * r;
+        let inv_s = h.mul_inv_length(self.inv_radius).mul_inv_length(inv_root);
+        let g = self.target_distance.mul_inv_length(inv_h);
+        Some((offset, direction, g * g * v_length, r * root, inv_s))
     }
 
     /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
@@ -155,13 +185,12 @@ impl<S: Scalar> DiskLight<S> {
         specular: &Specular<S>,
     ) -> Option<(S, Option<S>)> {
         let (n, wr) = (p.normal, p.view);
-        let (offset, lx, strength, s, inv_s) = self.seen_from(p.position)?;
-        let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
+        let (offset, direction, strength, s, inv_s) = self.seen_from(p.position)?;
+        let kd = strength * horizon_cosine(direction.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
             let r = reflected_ray(n, wr);
             let toward = self.representative_point(offset, r);
-            let omega = S::PI * s * s * (-lx.dot(self.facing));
-            highlight(specular, strength, omega, toward, n, wr)
+            highlight(specular, strength, S::PI * s * s, toward, n, wr)
         });
         Some((kd, ks))
     }

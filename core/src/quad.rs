@@ -1,6 +1,6 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
-use crate::area::{divide, edge_term, highlight, reflected, reflected_ray, target_distance};
+use crate::area::{divide, edge_vector, highlight, reflected, reflected_ray, target_distance};
 use crate::error::{color, err, point, Error, Parameter, Reason};
 use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
@@ -47,8 +47,6 @@ pub struct QuadLight<S: Scalar> {
     axis_u: Vec3<S>,
     axis_v: Vec3<S>,
     facing: Vec3<S>,
-    /// `sqrt(A/π)`, the radius of a disk of the same area.
-    disk_radius: S,
     /// `g² / A`.
     radiance: S,
     color: Rgb<S>,
@@ -101,8 +99,6 @@ impl<S: Scalar> QuadLight<S> {
         if !(radiance <= S::MAX_VALUE as f64) {
             return Err(err(Parameter::TargetDistance, Reason::OutOfRange));
         }
-        let disk_area = (area / core::f64::consts::PI) as f32;
-        let disk_radius = f32::inv_sqrt(disk_area).map_or(0.0, |inv| disk_area * inv);
         Ok(QuadLight {
             center,
             half_u,
@@ -110,7 +106,6 @@ impl<S: Scalar> QuadLight<S> {
             axis_u,
             axis_v,
             facing,
-            disk_radius: S::from_f32(disk_radius),
             radiance: S::from_f32(radiance as f32),
             color: color(color_l, Parameter::LightColor)?,
             target_distance: g,
@@ -169,11 +164,13 @@ impl<S: Scalar> QuadLight<S> {
         self.target_distance
     }
 
-    /// `∫ clamp(lx . n) dω` over the rectangle clipped to the horizon of `n`, by Lambert's
-    /// formula. `offset = c − x`, with `x` in front of the light.
-    fn cosine_integral(&self, offset: Vec3<S>, n: Vec3<S>) -> S {
+    /// `Φ = ½ Σ θ_i ĉ_i` over the whole rectangle (its vector irradiance per unit radiance,
+    /// `∫ lx dω`) and `∫ clamp(lx . n) dω`: `n . Φ` where the rectangle is wholly above the
+    /// horizon of `n`, else the same sum over the rectangle clipped to it. `offset = c − x`,
+    /// with `x` in front of the light.
+    fn lambert(&self, offset: Vec3<S>, n: Vec3<S>) -> (Vec3<S>, S) {
         let (u, v) = (self.half_u, self.half_v);
-        // Wound so that the sum comes out positive for a point in front.
+        // Wound so that the sums come out positive in front.
         let corners = [
             offset - u - v,
             offset - u + v,
@@ -181,6 +178,17 @@ impl<S: Scalar> QuadLight<S> {
             offset + u - v,
         ]
         .map(|c| c.normalize_or_zero());
+        let half_sum = |ring: &[Vec3<S>]| {
+            let sum = ring
+                .iter()
+                .zip(ring.iter().cycle().skip(1))
+                .fold(Vec3::ZERO, |sum, (&a, &b)| sum + edge_vector(a, b));
+            sum.scale(S::HALF)
+        };
+        let phi = half_sum(&corners);
+        if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
+            return (phi, phi.dot(n).max0());
+        }
         let mut polygon = [Vec3::ZERO; 5];
         let mut count = 0;
         let mut keep = |w: Vec3<S>| {
@@ -202,12 +210,8 @@ impl<S: Scalar> QuadLight<S> {
                 keep(a.scale(abs(db)) + b.scale(abs(da)));
             }
         }
-        let ring = polygon.get(..count).unwrap_or(&[]);
-        let mut sum = S::ZERO;
-        for (&a, &b) in ring.iter().zip(ring.iter().cycle().skip(1)) {
-            sum = sum + edge_term(a, b, n);
-        }
-        (S::HALF * sum).max0()
+        let clipped = half_sum(polygon.get(..count).unwrap_or(&[]));
+        (phi, clipped.dot(n).max0())
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -243,22 +247,6 @@ impl<S: Scalar> QuadLight<S> {
         point.normalize_or_zero()
     }
 
-    /// The offset `c − x`, `lx` toward the centre, `d`, `Le·Ω/l = (g / sqrt(d² + A/π))² · e`
-    /// and `Ω = π (A/π) / (d² + A/π) · e`; `None` behind the light.
-    fn seen_from(&self, x: Vec3<S>) -> Option<(Vec3<S>, Vec3<S>, S, S, S)> {
-        let offset = self.center - x;
-        if !(offset.dot(self.facing) < S::ZERO) {
-            return None;
-        }
-        let (lx, _) = offset.normalize_with_inv_length()?;
-        let e = -lx.dot(self.facing);
-        let d = offset.dot(lx);
-        let inv_h = S::inv_length(d, self.disk_radius, S::ZERO)?;
-        let a = self.target_distance.mul_inv_length(inv_h);
-        let s = self.disk_radius.mul_inv_length(inv_h);
-        Some((offset, lx, d, a * a * e.max0(), S::PI * s * s * e.max0()))
-    }
-
     /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
     pub(crate) fn factors(
         &self,
@@ -266,14 +254,24 @@ impl<S: Scalar> QuadLight<S> {
         specular: &Specular<S>,
     ) -> Option<(S, Option<S>)> {
         let (n, wr) = (p.normal, p.view);
-        let (offset, _, d, strength, omega) = self.seen_from(p.position)?;
-        let kd = self.radiance * self.cosine_integral(offset, n);
+        let offset = self.in_front(p.position)?;
+        let (phi, cosine_integral) = self.lambert(offset, n);
+        let kd = self.radiance * cosine_integral;
         let ks = (!matches!(specular, Specular::None)).then(|| {
+            // |Φ| is the light's solid angle (for a small light; less for a large one).
+            let omega = phi.dot(phi.normalize_or_zero());
+            let d = offset.dot(offset.normalize_or_zero());
             let r = reflected_ray(n, wr);
             let toward = self.representative_point(offset, d, r);
-            highlight(specular, strength, omega, toward, n, wr)
+            highlight(specular, self.radiance * omega, omega, toward, n, wr)
         });
         Some((kd, ks))
+    }
+
+    /// `c − x` for a point in front of the light.
+    fn in_front(&self, x: Vec3<S>) -> Option<Vec3<S>> {
+        let offset = self.center - x;
+        (offset.dot(self.facing) < S::ZERO).then_some(offset)
     }
 }
 
@@ -282,10 +280,15 @@ impl<S: Scalar> LightModel<S> for QuadLight<S> {
     /// `L = l · (g / sqrt(d² + A/π))² · e`. What a BRDF of your own gets;
     /// [`reflected`](LightModel::reflected) is the area integral.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match self.seen_from(x) {
-            Some((_, lx, _, strength, _)) => Illumination {
-                direction: lx,
-                intensity: self.color.scale(strength),
+        let Some(offset) = self.in_front(x) else {
+            return Illumination::NONE;
+        };
+        // Φ does not depend on n: any normal will do.
+        let (phi, _) = self.lambert(offset, Vec3::ZERO);
+        match phi.normalize_with_inv_length() {
+            Some((direction, _)) => Illumination {
+                direction,
+                intensity: self.color.scale(self.radiance * phi.dot(direction)),
             },
             None => Illumination::NONE,
         }

@@ -266,6 +266,29 @@ fn light_json(l: &LightParams) -> Value {
             color,
         } => json!({"model": "cosine", "position": v3(position), "aim": v3(aim),
                     "color": v3(color)}),
+        LightParams::Sphere {
+            center,
+            radius,
+            color,
+            g,
+        } => json!({"model": "sphere", "center": v3(center), "radius": f(radius),
+                    "color": v3(color), "g": f(g)}),
+        LightParams::Disk {
+            center,
+            facing,
+            radius,
+            color,
+            g,
+        } => json!({"model": "disk", "center": v3(center), "facing": v3(facing),
+                    "radius": f(radius), "color": v3(color), "g": f(g)}),
+        LightParams::Quad {
+            center,
+            u,
+            v,
+            color,
+            g,
+        } => json!({"model": "quad", "center": v3(center), "u": v3(u), "v": v3(v),
+                    "color": v3(color), "g": f(g)}),
     }
 }
 
@@ -430,6 +453,26 @@ fn light_from(v: &Value) -> Result<LightParams, String> {
             position: get_v3(o, "position")?,
             aim: get_v3(o, "aim")?,
             color: get_v3(o, "color")?,
+        },
+        "sphere" => LightParams::Sphere {
+            center: get_v3(o, "center")?,
+            radius: get_f(o, "radius")?,
+            color: get_v3(o, "color")?,
+            g: get_f(o, "g")?,
+        },
+        "disk" => LightParams::Disk {
+            center: get_v3(o, "center")?,
+            facing: get_v3(o, "facing")?,
+            radius: get_f(o, "radius")?,
+            color: get_v3(o, "color")?,
+            g: get_f(o, "g")?,
+        },
+        "quad" => LightParams::Quad {
+            center: get_v3(o, "center")?,
+            u: get_v3(o, "u")?,
+            v: get_v3(o, "v")?,
+            color: get_v3(o, "color")?,
+            g: get_f(o, "g")?,
         },
         other => return Err(format!("unknown light model `{other}`")),
     })

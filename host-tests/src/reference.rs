@@ -17,15 +17,15 @@ pub fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn sub(a: V3, b: V3) -> V3 {
+pub(crate) fn sub(a: V3, b: V3) -> V3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
-fn add(a: V3, b: V3) -> V3 {
+pub(crate) fn add(a: V3, b: V3) -> V3 {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
-fn scale(a: V3, k: f64) -> V3 {
+pub(crate) fn scale(a: V3, k: f64) -> V3 {
     [a[0] * k, a[1] * k, a[2] * k]
 }
 
@@ -164,6 +164,41 @@ pub fn illuminate(light: &LightParams, x: V3) -> Illumination {
             Some((lx, _)) => lit(lx, color, clamp(dot(lx, axis(aim)))),
             None => NONE,
         },
+        LightParams::Sphere { color, .. }
+        | LightParams::Disk { color, .. }
+        | LightParams::Quad { color, .. } => match crate::area::equivalent(light, x) {
+            Some((lx, k)) => lit(lx, color, k),
+            None => NONE,
+        },
+    }
+}
+
+/// The light one light reflects toward the viewer: `L(l, lx) * fr(x, lx, wr)`, or for an
+/// area light `l * (md · kd + ms · ks)` with its documented approximation
+/// ([`crate::area::factors`]).
+pub fn reflected(light: &LightParams, m: &MaterialParams, x: V3, n: V3, wr: V3) -> V3 {
+    match *light {
+        LightParams::Sphere { color, .. }
+        | LightParams::Disk { color, .. }
+        | LightParams::Quad { color, .. } => {
+            match crate::area::factors(light, x, n, wr, &m.specular) {
+                Some((kd, ks)) => {
+                    let md = m.diffuse.map_or([0.0; 3], wide);
+                    let ms = match m.specular {
+                        SpecularParams::None => [0.0; 3],
+                        SpecularParams::Phong { ms, .. } | SpecularParams::Blinn { ms, .. } => {
+                            wide(ms)
+                        }
+                    };
+                    mul(wide(color), add(scale(md, kd), scale(ms, ks)))
+                }
+                None => [0.0; 3],
+            }
+        }
+        _ => {
+            let lit = illuminate(light, x);
+            mul(lit.intensity, reflectance(m, lit.direction, n, wr))
+        }
     }
 }
 
@@ -239,11 +274,7 @@ pub fn shade(
     let la = ambient_light.into().at(n);
     let mut sum = add(wide(m.emission), mul(la, wide(m.ambient)));
     for light in lights {
-        let lit = illuminate(light, x);
-        sum = add(
-            sum,
-            mul(lit.intensity, reflectance(m, lit.direction, n, wr)),
-        );
+        sum = add(sum, reflected(light, m, x, n, wr));
     }
     sum
 }
@@ -297,6 +328,12 @@ fn unconed(light: &LightParams, x: V3) -> f64 {
             g,
             ..
         } => (color, decay(beta, g as f64, length(sub(wide(position), x)))),
+        LightParams::Sphere { color, .. }
+        | LightParams::Disk { color, .. }
+        | LightParams::Quad { color, .. } => (
+            color,
+            crate::area::equivalent(light, x).map_or(0.0, |(_, k)| k),
+        ),
     };
     wide(color).iter().fold(0.0, |a: f64, &b| a.max(b)) * decay_factor
 }
@@ -336,6 +373,8 @@ fn cone_slope(light: &LightParams) -> f64 {
         LightParams::Spot { c_in, c_out, .. }
         | LightParams::DirectionalSpot { c_in, c_out, .. } => 1.0 / (c_in as f64 - c_out as f64),
         LightParams::Cosine { .. } => 1.0,
+        // The horizon wrap's slope, and the disk's and quad's emitter cosine.
+        LightParams::Sphere { .. } | LightParams::Disk { .. } | LightParams::Quad { .. } => 1.0,
         _ => 0.0,
     }
 }

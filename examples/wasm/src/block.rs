@@ -4,8 +4,8 @@
 //! (host-tests/fuzz) compiles and runs the very code the module runs.
 
 use lightcore::{
-    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, LightSet,
-    Material, PointLight, Scalar, SpotLight,
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, DiskLight, Error, Light,
+    LightSet, Material, PointLight, QuadLight, Scalar, SphereLight, SpotLight,
 };
 
 /// Most lights in a scene.
@@ -29,7 +29,7 @@ pub enum Refusal {
     Scene(Error),
     /// The number of lights is not 0 to [`MAX_LIGHTS`].
     Count,
-    /// Light `i` has a type other than 0 to 4.
+    /// Light `i` has a type other than 0 to 7.
     UnknownType(usize),
     /// The specular BRDF is not 0, 1 or 2.
     UnknownSpecular,
@@ -54,7 +54,7 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
     // Not a whole number below 256: 255, which lightcore refuses naming `beta`.
     let beta = whole(c(12), 255).map_or(255, |b| b as u8);
     let e = |err| Refusal::Light(i, err);
-    let built: Result<Light<S>, Error> = match whole(kind, 4).unwrap_or(u16::MAX) {
+    let built: Result<Light<S>, Error> = match whole(kind, 7).unwrap_or(u16::MAX) {
         0 => DirectionalLight::new(dir, l).map(Light::from),
         1 => Decay::new(beta, g)
             .and_then(|d| PointLight::new(pos, l, d))
@@ -74,6 +74,10 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
             .and_then(|cone| DirectionalSpotLight::new(pos, dir, l, cone))
             .map(Light::from),
         4 => CosineLight::new(pos, dir, l).map(Light::from),
+        // Area lights: the radius in slot 10, a quad's second edge in 10..13.
+        5 => SphereLight::new(pos, c_in, l, g).map(Light::from),
+        6 => DiskLight::new(pos, dir, c_in, l, g).map(Light::from),
+        7 => QuadLight::new(pos, dir, v3(p, at + 10), l, g).map(Light::from),
         _ => return Err(Refusal::UnknownType(i)),
     };
     built.map_err(e)
@@ -164,7 +168,7 @@ pub fn describe(refusal: &Refusal, buf: &mut [u8; 128]) -> (i32, usize) {
             101
         }
         Refusal::UnknownType(i) => {
-            m.light(i).put("type must be 0 to 4");
+            m.light(i).put("type must be 0 to 7");
             1 + i as i32
         }
         Refusal::UnknownSpecular => {

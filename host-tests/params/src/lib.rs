@@ -5,8 +5,8 @@
 #![no_std]
 
 use lightcore::{
-    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, LightSet,
-    Material, PointLight, Scalar, SpotLight,
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, DiskLight, Error, Light,
+    LightSet, Material, PointLight, QuadLight, Scalar, SphereLight, SpotLight,
 };
 
 /// One light's parameters, named as in CONVENTIONS.md.
@@ -73,6 +73,43 @@ pub enum LightParams {
         /// `l`.
         color: [f32; 3],
     },
+    /// Sphere light (an area light).
+    Sphere {
+        /// `c`, the centre.
+        center: [f32; 3],
+        /// `R`.
+        radius: f32,
+        /// `l`.
+        color: [f32; 3],
+        /// `g`.
+        g: f32,
+    },
+    /// Disk light (an area light).
+    Disk {
+        /// `c`, the centre.
+        center: [f32; 3],
+        /// The direction it faces (any length).
+        facing: [f32; 3],
+        /// `R`.
+        radius: f32,
+        /// `l`.
+        color: [f32; 3],
+        /// `g`.
+        g: f32,
+    },
+    /// Quad light (an area light): centre and perpendicular edges `u`, `v`, facing `u × v`.
+    Quad {
+        /// `c`, the centre.
+        center: [f32; 3],
+        /// The first edge.
+        u: [f32; 3],
+        /// The second edge.
+        v: [f32; 3],
+        /// `l`.
+        color: [f32; 3],
+        /// `g`.
+        g: f32,
+    },
 }
 
 impl LightParams {
@@ -84,6 +121,9 @@ impl LightParams {
             LightParams::Spot { .. } => "spot",
             LightParams::DirectionalSpot { .. } => "directional spot",
             LightParams::Cosine { .. } => "cosine",
+            LightParams::Sphere { .. } => "sphere",
+            LightParams::Disk { .. } => "disk",
+            LightParams::Quad { .. } => "quad",
         }
     }
 
@@ -98,7 +138,15 @@ impl LightParams {
         light
     }
 
-    /// The light's position `p`, if it has one.
+    /// Whether it is an area light (sphere, disk, quad).
+    pub fn is_area(&self) -> bool {
+        matches!(
+            self,
+            LightParams::Sphere { .. } | LightParams::Disk { .. } | LightParams::Quad { .. }
+        )
+    }
+
+    /// The light's position `p` (an area light's centre), if it has one.
     pub fn position(&self) -> Option<[f32; 3]> {
         match *self {
             LightParams::Directional { .. } => None,
@@ -106,6 +154,9 @@ impl LightParams {
             | LightParams::Spot { position, .. }
             | LightParams::DirectionalSpot { position, .. }
             | LightParams::Cosine { position, .. } => Some(position),
+            LightParams::Sphere { center, .. }
+            | LightParams::Disk { center, .. }
+            | LightParams::Quad { center, .. } => Some(center),
         }
     }
 
@@ -159,6 +210,26 @@ impl LightParams {
                 aim,
                 color,
             } => CosineLight::new(position, aim, color)?.into(),
+            LightParams::Sphere {
+                center,
+                radius,
+                color,
+                g,
+            } => SphereLight::new(center, radius, color, g)?.into(),
+            LightParams::Disk {
+                center,
+                facing,
+                radius,
+                color,
+                g,
+            } => DiskLight::new(center, facing, radius, color, g)?.into(),
+            LightParams::Quad {
+                center,
+                u,
+                v,
+                color,
+                g,
+            } => QuadLight::new(center, u, v, color, g)?.into(),
         })
     }
 }

@@ -99,6 +99,46 @@ fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
                 set(4, &aim);
                 set(7, &color);
             }
+            LightParams::Sphere {
+                center,
+                radius,
+                color,
+                g,
+            } => {
+                set(0, &[5.0]);
+                set(1, &center);
+                set(7, &color);
+                set(10, &[radius]);
+                set(13, &[g]);
+            }
+            LightParams::Disk {
+                center,
+                facing,
+                radius,
+                color,
+                g,
+            } => {
+                set(0, &[6.0]);
+                set(1, &center);
+                set(4, &facing);
+                set(7, &color);
+                set(10, &[radius]);
+                set(13, &[g]);
+            }
+            LightParams::Quad {
+                center,
+                u,
+                v,
+                color,
+                g,
+            } => {
+                set(0, &[7.0]);
+                set(1, &center);
+                set(4, &u);
+                set(7, &color);
+                set(10, &v);
+                set(13, &[g]);
+            }
         }
     }
     p
