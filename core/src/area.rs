@@ -107,6 +107,22 @@ pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
     t * t * inv_s * (S::HALF * S::HALF)
 }
 
+/// What a sphere or disk light presents to a point: the offset `c − x`, the direction of its
+/// (vector) irradiance, `strength = Le·Ω/l`, and `sin α` and `1/sin α` of its angular radius
+/// (for the disk, of the sphere with the same vector irradiance).
+pub(crate) struct Seen<S: Scalar> {
+    pub offset: Vec3<S>,
+    pub direction: Vec3<S>,
+    pub strength: S,
+    pub sine: S,
+    pub inverse_sine: S,
+}
+
+/// `v > 0`, false for NaN.
+pub(crate) fn positive<S: Scalar>(v: S) -> bool {
+    matches!(v.partial_cmp(&S::ZERO), Some(core::cmp::Ordering::Greater))
+}
+
 /// `x / v` for `v > 0` without a division: `x · (1/sqrt v) · (1/sqrt v)`, rounded twice.
 /// `None` when `v` is not positive (or below what the backend's inverse square root takes).
 pub(crate) fn divide<S: Scalar>(x: S, v: S) -> Option<S> {
@@ -124,7 +140,8 @@ pub(crate) fn reflected_ray<S: Scalar>(n: Vec3<S>, wr: Vec3<S>) -> Vec3<S> {
 /// The highlight of an area light by the representative-point method (Karis 2013): the
 /// specular BRDF evaluated toward `toward`, the point on the light closest to the reflected
 /// ray, times `strength = Le · Ω / l` (what a point light of the same power would give),
-/// divided by `1 + Ω / Ω_lobe`.
+/// divided by `1 + Ω / Ω_lobe`, with `Ω_lobe = 2π/(gamma + 1)` for Phong and
+/// `8π (n . wr)/(gamma + 2)` for Blinn (`n . wr ≥ 1/16`).
 ///
 /// The division is the normalisation: a lobe of solid angle `Ω_lobe` seen through a light of
 /// solid angle `Ω` is widened to about `Ω_lobe + Ω`, and keeps its energy, so its peak falls
@@ -138,7 +155,20 @@ pub(crate) fn highlight<S: Scalar>(
     n: Vec3<S>,
     wr: Vec3<S>,
 ) -> S {
-    let widening = S::ONE + omega * specular.inverse_lobe_solid_angle();
+    let mut inverse_lobe = specular.inverse_lobe_solid_angle();
+    if let Specular::Blinn(_) = specular {
+        // Blinn's lobe, seen from wr, covers 8π (n . wr)/(gamma + 2) of the directions lx
+        // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr ≥ 1/16.
+        let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
+        let facing = n.dot(wr);
+        let facing = if facing > sixteenth {
+            facing
+        } else {
+            sixteenth
+        };
+        inverse_lobe = divide(inverse_lobe, facing).unwrap_or(inverse_lobe);
+    }
+    let widening = S::ONE + omega * inverse_lobe;
     let lobe = specular.factor(toward, n, wr);
     divide(strength * lobe, widening).unwrap_or(S::ZERO)
 }
@@ -170,7 +200,7 @@ mod tests {
     fn both_backends_follow_the_edge_vector() {
         for i in 1..=2000 {
             // a and b in the plane x-y tilted toward n, the angle between them up to ~π.
-            let theta = i as f64 / 2000.0 * 3.14;
+            let theta = i as f64 / 2000.0 * (core::f64::consts::PI - 0.0016);
             let tilt = 0.3f64;
             let a = [tilt.cos(), 0.0, tilt.sin()];
             let b = [
@@ -209,7 +239,7 @@ mod tests {
                 "f32 at θ = {theta}: {f} vs {exact}"
             );
             let bound = 2f64.powi(-17)
-                + if theta > 1.5708 {
+                + if theta > core::f64::consts::FRAC_PI_2 {
                     2f64.powi(-18) / sine
                 } else {
                     0.0

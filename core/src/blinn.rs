@@ -69,7 +69,7 @@ impl<S: Scalar> Blinn<S> {
     }
 
     /// `1/Ω_lobe = (gamma + 2) / (8π)`, the inverse of the lobe's solid angle:
-    /// `∫ clamp(n . h)^gamma dω ≈ 8π/(gamma + 2)` over the directions `lx` (seen from the normal; the half vector moves at half the angle of `lx`, so the lobe is four times as wide in solid angle as Phong's). The area lights divide their
+    /// `∫ clamp(n . h)^gamma dω ≈ 8π/(gamma + 2)` over the directions `lx` (seen from the normal; the half vector moves at half the angle of `lx`, so the lobe is four times as wide in solid angle as Phong's; seen from `wr` it is `n . wr` times that, which the area lights take into account). The area lights divide their
     /// highlight by `1 + Ω/Ω_lobe` for a light of solid angle `Ω`.
     ///
     /// ```

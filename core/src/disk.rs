@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    divide, highlight, horizon_cosine, radius, reflected, reflected_ray, sqrt_and_inverse,
-    target_distance,
+    divide, highlight, horizon_cosine, positive, radius, reflected, reflected_ray,
+    sqrt_and_inverse, target_distance, Seen,
 };
 use crate::error::{color, direction, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
@@ -143,11 +143,11 @@ impl<S: Scalar> DiskLight<S> {
     /// (`a = H/h`, `b = ρ/h`, `r = R/h`, `H` the height over the disk's plane, `ρ` the
     /// distance from its axis, `q = sqrt(1 − 4 r² b²)`):
     /// `V = −f (1 − 2b²/(1 + q))/q + (p/h) · 2a/(q (1 + q))`, `p` the offset in the plane.
-    fn seen_from(&self, x: Vec3<S>) -> Option<(Vec3<S>, Vec3<S>, S, S, S)> {
+    fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let f = self.facing;
         let offset = self.center - x;
         let height = -offset.dot(f);
-        if !(height > S::ZERO) {
+        if !positive(height) {
             return None;
         }
         let in_plane = offset + f.scale(height);
@@ -175,7 +175,13 @@ impl<S: Scalar> DiskLight<S> {
         let h = d * d.mul_inv_length(inv_h) + self.radius * r;
         let inv_s = h.mul_inv_length(self.inv_radius).mul_inv_length(inv_root);
         let g = self.target_distance.mul_inv_length(inv_h);
-        Some((offset, direction, g * g * v_length, r * root, inv_s))
+        Some(Seen {
+            offset,
+            direction,
+            strength: g * g * v_length,
+            sine: r * root,
+            inverse_sine: inv_s,
+        })
     }
 
     /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
@@ -185,7 +191,13 @@ impl<S: Scalar> DiskLight<S> {
         specular: &Specular<S>,
     ) -> Option<(S, Option<S>)> {
         let (n, wr) = (p.normal, p.view);
-        let (offset, direction, strength, s, inv_s) = self.seen_from(p.position)?;
+        let Seen {
+            offset,
+            direction,
+            strength,
+            sine: s,
+            inverse_sine: inv_s,
+        } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(direction.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
             let r = reflected_ray(n, wr);
@@ -228,9 +240,9 @@ impl<S: Scalar> LightModel<S> for DiskLight<S> {
     /// integral.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         match self.seen_from(x) {
-            Some((_, lx, strength, _, _)) => Illumination {
-                direction: lx,
-                intensity: self.color.scale(strength),
+            Some(seen) => Illumination {
+                direction: seen.direction,
+                intensity: self.color.scale(seen.strength),
             },
             None => Illumination::NONE,
         }

@@ -104,8 +104,8 @@ impl Scalar for f32 {
     }
 
     fn inv_sqrt(self) -> Option<Self> {
-        // `!(..)` so that NaN is refused too; subnormals would lose the seed's accuracy.
-        if !(self >= f32::MIN_POSITIVE && self <= f32::MAX) {
+        // NaN is refused too; subnormals would lose the seed's accuracy.
+        if !(f32::MIN_POSITIVE..=f32::MAX).contains(&self) {
             return None;
         }
         Some(inv_sqrt(self))

@@ -96,7 +96,7 @@ impl<S: Scalar> QuadLight<S> {
         let g = target_distance::<S>(target_distance_g)?;
         let area = length_u * length_v;
         let radiance = g.to_f64() * g.to_f64() / area;
-        if !(radiance <= S::MAX_VALUE as f64) {
+        if radiance.is_nan() || radiance > S::MAX_VALUE as f64 {
             return Err(err(Parameter::TargetDistance, Reason::OutOfRange));
         }
         Ok(QuadLight {

@@ -1,6 +1,8 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{highlight, horizon_cosine, radius, reflected, reflected_ray, target_distance};
+use crate::area::{
+    highlight, horizon_cosine, radius, reflected, reflected_ray, target_distance, Seen,
+};
 use crate::error::{color, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
@@ -111,7 +113,7 @@ impl<S: Scalar> SphereLight<S> {
     }
 
     /// `lx` toward the centre, `(g/d)²` (with `d ≥ R`), `sin α` and `1/sin α`.
-    fn seen_from(&self, x: Vec3<S>) -> Option<(Vec3<S>, Vec3<S>, S, S, S)> {
+    fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let offset = self.center - x;
         let (lx, inv_d) = offset.normalize_with_inv_length()?;
         let d = offset.dot(lx);
@@ -125,7 +127,13 @@ impl<S: Scalar> SphereLight<S> {
             let a = self.target_distance.mul_inv_length(self.inv_radius);
             (a, S::ONE, S::ONE)
         };
-        Some((offset, lx, a * a, s, inv_s))
+        Some(Seen {
+            offset,
+            direction: lx,
+            strength: a * a,
+            sine: s,
+            inverse_sine: inv_s,
+        })
     }
 
     /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
@@ -135,7 +143,13 @@ impl<S: Scalar> SphereLight<S> {
         specular: &Specular<S>,
     ) -> Option<(S, Option<S>)> {
         let (n, wr) = (p.normal, p.view);
-        let (offset, lx, strength, s, inv_s) = self.seen_from(p.position)?;
+        let Seen {
+            offset,
+            direction: lx,
+            strength,
+            sine: s,
+            inverse_sine: inv_s,
+        } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
             let r = reflected_ray(n, wr);
@@ -168,9 +182,9 @@ impl<S: Scalar> LightModel<S> for SphereLight<S> {
     /// is the area integral.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         match self.seen_from(x) {
-            Some((_, lx, strength, _, _)) => Illumination {
-                direction: lx,
-                intensity: self.color.scale(strength),
+            Some(seen) => Illumination {
+                direction: seen.direction,
+                intensity: self.color.scale(seen.strength),
             },
             None => Illumination::NONE,
         }

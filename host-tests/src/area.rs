@@ -68,7 +68,13 @@ pub fn horizon_cosine(c: f64, s: f64) -> f64 {
 
 /// The highlight: `strength · lobe(toward) / (1 + Ω/Ω_lobe)`.
 fn highlight(spec: &SpecularParams, strength: f64, omega: f64, toward: V3, n: V3, wr: V3) -> f64 {
-    strength * lobe(spec, toward, n, wr) / (1.0 + omega * inverse_lobe(spec))
+    // Blinn's lobe, seen from `wr`, covers `8π (n . wr)/(gamma + 2)` of the directions `lx`
+    // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes; n . wr is taken as ≥ 1/16.
+    let k = match spec {
+        SpecularParams::Blinn { .. } => 1.0 / dot(n, wr).max(0.0625),
+        _ => 1.0,
+    };
+    strength * lobe(spec, toward, n, wr) / (1.0 + omega * inverse_lobe(spec) * k)
 }
 
 fn reflected_ray(n: V3, wr: V3) -> V3 {
@@ -302,12 +308,12 @@ pub fn factors(
 fn gauss8() -> [(f64, f64); 8] {
     const X: [f64; 4] = [
         0.1834346424956498,
-        0.5255324099163290,
+        0.525532409916329,
         0.7966664774136267,
         0.9602898564975363,
     ];
     const W: [f64; 4] = [
-        0.3626837833783620,
+        0.362683783378362,
         0.3137066458778873,
         0.2223810344533745,
         0.1012285362903763,
@@ -433,4 +439,241 @@ pub fn integral(
         _ => {}
     }
     (diffuse, specular)
+}
+
+/// Seeded random configurations of area lights, for the tests and `area-report`.
+pub mod sample {
+    use super::*;
+
+    /// A small seeded generator (xorshift64*), so that every run checks the same
+    /// configurations.
+    pub struct Rng(pub u64);
+
+    impl Rng {
+        /// Uniform in [0, 1).
+        pub fn uniform(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+        }
+        /// Uniform in [a, b).
+        pub fn range(&mut self, a: f64, b: f64) -> f64 {
+            a + (b - a) * self.uniform()
+        }
+        /// A unit vector, uniform on the sphere, rounded to f32.
+        pub fn unit(&mut self) -> V3 {
+            loop {
+                let v = [
+                    self.range(-1.0, 1.0),
+                    self.range(-1.0, 1.0),
+                    self.range(-1.0, 1.0),
+                ];
+                let l2 = dot(v, v);
+                if l2 > 0.01 && l2 <= 1.0 {
+                    return narrow(normalize(v).unwrap_or([0.0, 0.0, 1.0]));
+                }
+            }
+        }
+        /// A unit vector with `v . n >= min`.
+        pub fn above(&mut self, n: V3, min: f64) -> V3 {
+            loop {
+                let v = self.unit();
+                if dot(v, n) >= min {
+                    return v;
+                }
+            }
+        }
+    }
+
+    /// `v` rounded to f32 and back: what lightcore will be given.
+    pub fn narrow(v: V3) -> V3 {
+        [v[0] as f32 as f64, v[1] as f32 as f64, v[2] as f32 as f64]
+    }
+
+    /// `v` as f32.
+    pub fn f32x3(v: V3) -> [f32; 3] {
+        [v[0] as f32, v[1] as f32, v[2] as f32]
+    }
+
+    /// The three area lights.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub enum Shape {
+        /// [`LightParams::Sphere`].
+        Sphere,
+        /// [`LightParams::Disk`].
+        Disk,
+        /// [`LightParams::Quad`].
+        Quad,
+    }
+
+    impl Shape {
+        /// All three.
+        pub const ALL: [Shape; 3] = [Shape::Sphere, Shape::Disk, Shape::Quad];
+    }
+
+    /// The two size classes of the measurements: `size` is the sphere's `sin α`, the disk's
+    /// `R/d`, or each of the quad's half-edges over `d`.
+    pub const SIZES: [(f64, f64); 2] = [(0.02, 0.25), (0.25, 0.9)];
+
+    /// A random area light near `x` (distance 1 to 8, any direction; a disk or quad facing
+    /// `x` within 85°), of the given size class, colour 1 and `g` from 0.5 to 3.
+    pub fn light(rng: &mut Rng, shape: Shape, size: (f64, f64), x: V3) -> LightParams {
+        let d = rng.range(1.0, 8.0);
+        let toward = rng.unit();
+        let center = f32x3(add(x, scale(toward, d)));
+        let g = rng.range(0.5, 3.0) as f32;
+        let color = [1.0; 3];
+        match shape {
+            Shape::Sphere => LightParams::Sphere {
+                center,
+                radius: (d * rng.range(size.0, size.1)) as f32,
+                color,
+                g,
+            },
+            Shape::Disk => {
+                let facing = rng.above(scale(toward, -1.0), 0.09);
+                LightParams::Disk {
+                    center,
+                    facing: f32x3(facing),
+                    radius: (d * rng.range(size.0, size.1)) as f32,
+                    color,
+                    g,
+                }
+            }
+            Shape::Quad => {
+                let facing = rng.above(scale(toward, -1.0), 0.09);
+                let a = normalize(cross(facing, rng.unit())).unwrap_or([1.0, 0.0, 0.0]);
+                let b = cross(facing, a); // a × b = facing
+                let (w, h) = (
+                    2.0 * d * rng.range(size.0, size.1),
+                    2.0 * d * rng.range(size.0, size.1),
+                );
+                LightParams::Quad {
+                    center,
+                    u: f32x3(scale(a, w)),
+                    v: f32x3(scale(b, h)),
+                    color,
+                    // Le/l = g²/A at most 500, within fixed point's range.
+                    g: g.min((500.0 * w * h).sqrt() as f32),
+                }
+            }
+        }
+    }
+
+    /// Phong or Blinn, `ms = 1`, with `gamma` one of 1, 4, 16, 64, 256.
+    pub fn specular(rng: &mut Rng) -> SpecularParams {
+        let gamma = [1u16, 4, 16, 64, 256][(rng.uniform() * 5.0) as usize % 5];
+        if rng.uniform() < 0.5 {
+            SpecularParams::Phong {
+                ms: [1.0; 3],
+                gamma,
+            }
+        } else {
+            SpecularParams::Blinn {
+                ms: [1.0; 3],
+                gamma,
+            }
+        }
+    }
+
+    /// The scale of the approximations' errors: what the light gives a surface facing it,
+    /// seen face on, at its distance: `(g/d)²` for the sphere (`d ≥ R`), `(g/h)²` for the
+    /// disk, `g²/(d² + A/π)` for the quad.
+    pub fn face_on(l: &LightParams, x: V3) -> f64 {
+        let c = wide(l.position().unwrap_or([0.0; 3]));
+        let d2 = dot(sub(c, x), sub(c, x));
+        match *l {
+            LightParams::Sphere { radius, g, .. } => {
+                (g as f64).powi(2) / d2.max((radius as f64).powi(2))
+            }
+            LightParams::Disk { radius, g, .. } => {
+                (g as f64).powi(2) / (d2 + (radius as f64).powi(2))
+            }
+            LightParams::Quad { u, v, g, .. } => {
+                (g as f64).powi(2) / (d2 + length(wide(u)) * length(wide(v)) / PI)
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Whether every point of the light is above the horizon of `n` at `x`.
+    pub fn wholly_above(l: &LightParams, x: V3, n: V3) -> bool {
+        match *l {
+            LightParams::Sphere { center, radius, .. } => {
+                let o = sub(wide(center), x);
+                dot(o, n) >= radius as f64
+            }
+            LightParams::Disk {
+                center,
+                facing,
+                radius,
+                ..
+            } => {
+                // The lowest point of the rim: n . (c − x) − R |n projected on the disk|.
+                let f = normalize(wide(facing)).unwrap_or([0.0; 3]);
+                let o = sub(wide(center), x);
+                let along = dot(n, f);
+                let across = (1.0 - along * along).max(0.0).sqrt();
+                dot(o, n) - radius as f64 * across > 0.0
+            }
+            LightParams::Quad { center, u, v, .. } => quad_corners(center, u, v, x)
+                .iter()
+                .all(|&c| dot(c, n) > 0.0),
+            _ => false,
+        }
+    }
+
+    /// The errors of one shape and size class over `configs` configurations, as fractions
+    /// of [`face_on`]: the diffuse part everywhere, the diffuse part where the light is
+    /// wholly above the horizon, and the specular part.
+    #[derive(Clone, Debug, Default)]
+    pub struct Errors {
+        /// `|kd − ∫| / face_on`, every configuration.
+        pub diffuse: Vec<f64>,
+        /// The same, where the light is wholly above the horizon.
+        pub diffuse_above: Vec<f64>,
+        /// `|ks − ∫| / face_on`, every configuration.
+        pub specular: Vec<f64>,
+    }
+
+    /// Measures [`Errors`]: seeded by `seed`, quadrature with `panels`² cells.
+    pub fn measure(
+        shape: Shape,
+        size: (f64, f64),
+        configs: usize,
+        seed: u64,
+        panels: usize,
+    ) -> Errors {
+        let mut rng = Rng(seed);
+        let mut e = Errors::default();
+        let x = [0.0; 3];
+        for _ in 0..configs {
+            let l = light(&mut rng, shape, size, x);
+            let n = rng.unit();
+            let wr = rng.above(n, 0.05);
+            let spec = specular(&mut rng);
+            let (kd, ks) = factors(&l, x, n, wr, &spec).unwrap_or((0.0, 0.0));
+            let (td, ts) = integral(&l, x, n, wr, &spec, panels);
+            let scale = face_on(&l, x);
+            let ed = (kd - td).abs() / scale;
+            e.diffuse.push(ed);
+            if wholly_above(&l, x, n) {
+                e.diffuse_above.push(ed);
+            }
+            e.specular.push((ks - ts).abs() / scale);
+        }
+        for v in [&mut e.diffuse, &mut e.diffuse_above, &mut e.specular] {
+            v.sort_by(f64::total_cmp);
+        }
+        e
+    }
+
+    /// The `p`-quantile of sorted values (0 for none).
+    pub fn quantile(sorted: &[f64], p: f64) -> f64 {
+        if sorted.is_empty() {
+            return 0.0;
+        }
+        sorted[((sorted.len() - 1) as f64 * p).round() as usize]
+    }
 }
