@@ -8,9 +8,9 @@
 //! at a few points (the light's own position among them) gives finite, non-negative colours.
 
 use lightcore::{
-    Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Fx,
-    Lambert, Light, LightModel, LightSet, Material, Parameter, Phong, PointLight, Reason, Rgb,
-    Scalar, SpotLight, SurfacePoint, Vec3,
+    Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, DiskLight,
+    Error, Fx, Lambert, Light, LightModel, LightSet, Material, Parameter, Phong, PointLight,
+    QuadLight, Reason, Rgb, Scalar, SphereLight, SpotLight, SurfacePoint, Vec3,
 };
 
 type Scene<S> = (LightSet<S, 2>, Material<S>);
@@ -30,8 +30,10 @@ enum Kind {
     Distance,
     /// `c_in` or `c_out`.
     Cosine,
-    /// A point or spot light's range `r`.
+    /// A point or spot light's range `r`, or an area light's radius `R`: a length.
     Range,
+    /// A quad light's edge: a vector whose length matters (zero is refused).
+    Edge,
 }
 
 struct Slot<S: Scalar> {
@@ -45,6 +47,9 @@ const OK: [f32; 3] = [1.0; 3];
 const UP: [f32; 3] = [0.0, 1.0, 0.0];
 const DOWN: [f32; 3] = [0.0, -1.0, 0.0];
 const ABOVE: [f32; 3] = [0.0, 2.0, 0.0];
+/// A quad light's edges: `u × v` points down, toward the points shaded.
+const QUAD_U: [f32; 3] = [1.0, 0.0, 0.0];
+const QUAD_V: [f32; 3] = [0.0, 0.0, 1.0];
 
 fn lit<S: Scalar>(light: Result<impl Into<Light<S>>, Error>) -> Result<Scene<S>, Error> {
     let mut set = LightSet::new();
@@ -207,6 +212,48 @@ fn slots<S: Scalar>() -> Vec<Slot<S>> {
         slot("spot range r", K::Range, P::Range, |v| {
             lit(SpotLight::new(ABOVE, DOWN, OK, cone(), Decay::CONSTANT)?.with_range(v))
         }),
+        slot("sphere centre", K::Point, P::Position, |v| {
+            lit(SphereLight::new(x(v, ABOVE), 0.5, OK, 1.0))
+        }),
+        slot("sphere radius R", K::Range, P::Radius, |v| {
+            lit(SphereLight::new(ABOVE, v, OK, 1.0))
+        }),
+        slot("sphere colour", K::Colour, P::LightColor, |v| {
+            lit(SphereLight::new(ABOVE, 0.5, x(v, OK), 1.0))
+        }),
+        slot("sphere g", K::Distance, P::TargetDistance, |v| {
+            lit(SphereLight::new(ABOVE, 0.5, OK, v))
+        }),
+        slot("disk centre", K::Point, P::Position, |v| {
+            lit(DiskLight::new(x(v, ABOVE), DOWN, 0.5, OK, 1.0))
+        }),
+        slot("disk facing", K::Direction, P::Facing, |v| {
+            lit(DiskLight::new(ABOVE, x(v, DOWN), 0.5, OK, 1.0))
+        }),
+        slot("disk radius R", K::Range, P::Radius, |v| {
+            lit(DiskLight::new(ABOVE, DOWN, v, OK, 1.0))
+        }),
+        slot("disk colour", K::Colour, P::LightColor, |v| {
+            lit(DiskLight::new(ABOVE, DOWN, 0.5, x(v, OK), 1.0))
+        }),
+        slot("disk g", K::Distance, P::TargetDistance, |v| {
+            lit(DiskLight::new(ABOVE, DOWN, 0.5, OK, v))
+        }),
+        slot("quad centre", K::Point, P::Position, |v| {
+            lit(QuadLight::new(x(v, ABOVE), QUAD_U, QUAD_V, OK, 1.0))
+        }),
+        slot("quad edge u", K::Edge, P::EdgeU, |v| {
+            lit(QuadLight::new(ABOVE, [v, 0.0, 0.0], QUAD_V, OK, 1.0))
+        }),
+        slot("quad edge v", K::Edge, P::EdgeV, |v| {
+            lit(QuadLight::new(ABOVE, QUAD_U, [0.0, 0.0, v], OK, 1.0))
+        }),
+        slot("quad colour", K::Colour, P::LightColor, |v| {
+            lit(QuadLight::new(ABOVE, QUAD_U, QUAD_V, x(v, OK), 1.0))
+        }),
+        slot("quad g", K::Distance, P::TargetDistance, |v| {
+            lit(QuadLight::new(ABOVE, QUAD_U, QUAD_V, OK, v))
+        }),
         slot("hemisphere sky", K::Colour, P::SkyColor, |v| {
             let (mut set, m) = with_material(Material::lambert(OK))?;
             set.set_hemisphere_ambient(x(v, OK), OK, UP)?;
@@ -317,7 +364,9 @@ fn infinities_in_every_parameter_are_refused_as_not_finite() {
 fn huge_numbers_in_every_parameter_are_refused_or_normalised() {
     for huge in [1e7, 1e30, f32::MAX] {
         both(huge, |kind| match kind {
-            Kind::Point | Kind::Colour | Kind::Distance | Kind::Range => Some(Reason::OutOfRange),
+            Kind::Point | Kind::Colour | Kind::Distance | Kind::Range | Kind::Edge => {
+                Some(Reason::OutOfRange)
+            }
             Kind::Cosine => Some(Reason::NotACosine),
             // A direction may have any length; a far target is a direction too.
             Kind::Direction | Kind::Target => None,
@@ -325,7 +374,7 @@ fn huge_numbers_in_every_parameter_are_refused_or_normalised() {
     }
     // Negative: a position out of range, a direction fine, a colour negative.
     both(-1e30, |kind| match kind {
-        Kind::Point | Kind::Distance | Kind::Range => Some(Reason::OutOfRange),
+        Kind::Point | Kind::Distance | Kind::Range | Kind::Edge => Some(Reason::OutOfRange),
         Kind::Colour => Some(Reason::Negative),
         Kind::Cosine => Some(Reason::NotACosine),
         Kind::Direction | Kind::Target => None,
@@ -349,18 +398,23 @@ fn subnormal_numbers_in_every_parameter_are_accepted_as_the_tiny_values_they_are
         // f32 keeps a subnormal target distance (the light then fades at once); fixed point
         // rounds it to 0, which is refused as not positive rather than kept as a zero.
         // A range below the smallest distance is refused as out of range in both.
-        feed::<f32>(sub, |kind| {
-            (kind == Kind::Range).then_some(Reason::OutOfRange)
+        // A quad's edge that short has no direction: zero length.
+        feed::<f32>(sub, |kind| match kind {
+            Kind::Range => Some(Reason::OutOfRange),
+            Kind::Edge => Some(Reason::ZeroLength),
+            _ => None,
         });
         feed::<Fx>(sub, |kind| match kind {
             Kind::Distance => Some(Reason::NotPositive),
             Kind::Range => Some(Reason::OutOfRange),
+            Kind::Edge => Some(Reason::ZeroLength),
             _ => None,
         });
         // Negative subnormals: colours are negative, distances and ranges not positive.
         both(-sub, |kind| match kind {
             Kind::Colour => Some(Reason::Negative),
             Kind::Distance | Kind::Range => Some(Reason::NotPositive),
+            Kind::Edge => Some(Reason::ZeroLength),
             _ => None,
         });
     }
@@ -450,10 +504,12 @@ fn negative_colours_are_refused_in_every_colour_parameter() {
         Kind::Distance | Kind::Range => Some(Reason::NotPositive),
         _ => None,
     });
-    // Minus zero is zero, not negative: accepted everywhere but as a target distance or a
-    // range.
-    both(-0.0, |kind| {
-        matches!(kind, Kind::Distance | Kind::Range).then_some(Reason::NotPositive)
+    // Minus zero is zero, not negative: accepted everywhere but as a target distance, a
+    // range or radius, or a quad's edge (then of zero length). A negative edge flips the quad.
+    both(-0.0, |kind| match kind {
+        Kind::Distance | Kind::Range => Some(Reason::NotPositive),
+        Kind::Edge => Some(Reason::ZeroLength),
+        _ => None,
     });
 }
 
@@ -692,4 +748,30 @@ fn fuzz_regression_from_f32_maps_nan_to_zero_and_saturates_in_both_backends() {
     assert_eq!(v, Vec3::new(0.0, f32::MAX, -0.0));
     let v = Vec3::<Fx>::from_f32([f32::NAN, f32::INFINITY, f32::NEG_INFINITY]);
     assert_eq!(v, Vec3::new(Fx::ZERO, Fx::MAX, Fx::MIN));
+}
+
+#[test]
+fn quad_edges_must_be_perpendicular_and_its_radiance_must_fit_the_backend() {
+    fn check<S: Scalar>() {
+        let e = QuadLight::<S>::new(ABOVE, QUAD_U, [0.1, 0.0, 1.0], OK, 1.0).unwrap_err();
+        assert_eq!(
+            (e.parameter, e.reason),
+            (Parameter::EdgeV, Reason::NotPerpendicular)
+        );
+        // Parallel edges too (no area).
+        let e = QuadLight::<S>::new(ABOVE, QUAD_U, [2.0, 0.0, 0.0], OK, 1.0).unwrap_err();
+        assert_eq!(e.reason, Reason::NotPerpendicular);
+        // Within 1e-3 of perpendicular is a rectangle.
+        assert!(QuadLight::<S>::new(ABOVE, QUAD_U, [0.0005, 0.0, 1.0], OK, 1.0).is_ok());
+    }
+    check::<f32>();
+    check::<Fx>();
+    // Le/l = g²/A must fit: a tiny quad with a far target distance does not in fixed point.
+    let tiny = [0.01, 0.0, 0.0];
+    let e = QuadLight::<Fx>::new(ABOVE, tiny, [0.0, 0.0, 0.01], OK, 10.0).unwrap_err();
+    assert_eq!(
+        (e.parameter, e.reason),
+        (Parameter::TargetDistance, Reason::OutOfRange)
+    );
+    assert!(QuadLight::<f32>::new(ABOVE, tiny, [0.0, 0.0, 0.01], OK, 10.0).is_ok());
 }
