@@ -81,16 +81,25 @@ flash_ram() { # prints "FLASH RAM" of an ELF: flash = text (with rodata) + data,
 }
 sizes=$(mktemp -d)
 measure() { # measure TARGET FEATURE LABEL
-    # One target directory: only this crate is rebuilt between the two feature sets.
+    # One target directory: only this crate is rebuilt between the feature sets. Twice: with
+    # lightcore's default features (area lights) and without them (`default-features = false`).
+    local f1 r1 f0 r0 n1 m1 n0 m0
     cargo build -q --release --target "$1" --bin size --features "$2"
     cp "target/$1/release/size" "$sizes/with"
     cargo build -q --release --target "$1" --bin size
     cp "target/$1/release/size" "$sizes/without"
+    cargo build -q --release --target "$1" --bin size --no-default-features --features "$2"
+    cp "target/$1/release/size" "$sizes/with-punctual"
+    cargo build -q --release --target "$1" --bin size --no-default-features
+    cp "target/$1/release/size" "$sizes/without-punctual"
     read -r f1 r1 < <(flash_ram "$sizes/with")
     read -r f0 r0 < <(flash_ram "$sizes/without")
+    read -r n1 m1 < <(flash_ram "$sizes/with-punctual")
+    read -r n0 m0 < <(flash_ram "$sizes/without-punctual")
     echo "figure flash_${1}_${2} $((f1 - f0)) bytes"
     echo "figure ram_${1}_${2} $((r1 - r0)) bytes"
-    printf '| %s | %s | %d | %d |\n' "$1" "$3" $((f1 - f0)) $((r1 - r0)) >> "$table"
+    echo "figure flash_${1}_${2}_without_area_lights $((n1 - n0)) bytes"
+    printf '| %s | %s | %d | %d | %d |\n' "$1" "$3" $((f1 - f0)) $((n1 - n0)) $((r1 - r0)) >> "$table"
 }
 table=$(mktemp)
 measure thumbv6m-none-eabi probe-fixed "fixed point"
@@ -99,6 +108,6 @@ measure thumbv7em-none-eabihf probe-fixed "fixed point"
 measure thumbv7em-none-eabihf probe-float "f32"
 measure riscv32imc-unknown-none-elf probe-fixed "fixed point"
 echo
-echo "| target | backend | flash (bytes) | RAM (bytes) |"
-echo "| --- | --- | --- | --- |"
+echo "| target | backend | flash (bytes) | flash without area lights (bytes) | RAM (bytes) |"
+echo "| --- | --- | --- | --- | --- |"
 cat "$table"

@@ -120,6 +120,7 @@ impl Neg for Fx {
 }
 
 /// `v` rounded to the nearest Q12.20 number, at compile time (for constants within range).
+#[cfg(feature = "area-lights")]
 pub(crate) const fn fx_const(v: f64) -> Fx {
     let scaled = v * 1_048_576.0;
     let rounded = if scaled >= 0.0 {

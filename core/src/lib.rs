@@ -18,6 +18,16 @@
 //! | [`DirectionalSpotLight`] (`directional_spot.rs`) | `d` | `l · clamp(((p − x)/\|p − x\| . d − c_out)/(c_in − c_out))` |
 //! | [`CosineLight`] (`cosine.rs`) | `(p − x)/\|p − x\|` | `l · clamp(lx . d)` |
 //!
+//! The area lights integrate over their surface, `∫ Le · fr(x, lx, wr) dω`, which no single
+//! `lx` gives ([`LightModel::reflected`]); each has a radiance `Le` that makes it, from afar,
+//! the point light of colour `l` and target distance `g`:
+//!
+//! | area light (file) | diffuse (Lambert) | specular (Phong, Blinn) |
+//! | --- | --- | --- |
+//! | [`SphereLight`] (`sphere.rs`) | exact above the horizon, UE4's wrap where it cuts the sphere | representative point, normalised |
+//! | [`DiskLight`] (`disk.rs`) | exact vector irradiance; the wrap of the sphere with the same one at the horizon | representative point, normalised |
+//! | [`QuadLight`] (`quad.rs`) | Lambert's polygon formula, clipped to the horizon: exact | representative point, normalised |
+//!
 //! | BRDF (file) | `fr` |
 //! | --- | --- |
 //! | [`Lambert`] (`lambert.rs`) | `md · clamp(lx . n)` |
@@ -66,7 +76,8 @@
 //!
 //! ## Accuracy
 //! Measured against the f64 formulas by `lightcore-host-tests`, which asserts, absolute for
-//! values up to 1 and relative above:
+//! values up to 1 and relative above (for the area lights, against the f64 form of their
+//! approximations; how close those come to the integral is on each area light's page):
 //! - `f32`: within 1e-5, plus `4 · 2^-24 · A` where the formula amplifies the rounding of a
 //!   cosine by `A` (a strong light in a narrow cone, a high specular exponent);
 //! - `Fx`: within 2^-9, plus `4 · 2^-20 · A`, for `c_in − c_out ≥ 0.01` and exponents up to 256;
@@ -83,6 +94,9 @@
 //! ([`shade_with`] lists the edge cases).
 //!
 //! ## Features
+//! - `area-lights` (default): [`SphereLight`], [`DiskLight`] and [`QuadLight`]. Every light set
+//!   then links their code, used or not (README gives the flash it takes); firmware without
+//!   area lights leaves it out with `default-features = false`.
 //! - `defmt`: `defmt::Format` on every public type.
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
 //! - `rgb`: [`Rgb::to_rgb8_pixel`], giving the `rgb` crate's `RGB8` that `smart-leds` takes.
@@ -96,6 +110,7 @@
 pub struct ReadmeDoctests;
 
 mod ambient;
+#[cfg(feature = "area-lights")]
 mod area;
 mod blinn;
 mod brdf;
@@ -105,6 +120,7 @@ mod cosine;
 mod decay;
 mod directional;
 mod directional_spot;
+#[cfg(feature = "area-lights")]
 mod disk;
 mod encode;
 mod error;
@@ -117,11 +133,13 @@ mod light_model;
 mod material;
 mod phong;
 mod point;
+#[cfg(feature = "area-lights")]
 mod quad;
 mod range_window;
 mod scalar;
 mod shade;
 mod shader;
+#[cfg(feature = "area-lights")]
 mod sphere;
 mod spot;
 mod vec3;
@@ -135,6 +153,7 @@ pub use cosine::CosineLight;
 pub use decay::Decay;
 pub use directional::DirectionalLight;
 pub use directional_spot::DirectionalSpotLight;
+#[cfg(feature = "area-lights")]
 pub use disk::DiskLight;
 pub use encode::Encoding;
 pub use error::{Error, Parameter, Reason};
@@ -146,11 +165,13 @@ pub use light_model::{Illumination, LightModel};
 pub use material::{Material, Specular};
 pub use phong::Phong;
 pub use point::PointLight;
+#[cfg(feature = "area-lights")]
 pub use quad::QuadLight;
 pub use range_window::RangeWindow;
 pub use scalar::{powi, Scalar};
 pub use shade::{shade_with, SurfacePoint};
 pub use shader::{Shader, SurfacePoints};
+#[cfg(feature = "area-lights")]
 pub use sphere::SphereLight;
 pub use spot::SpotLight;
 pub use vec3::Vec3;

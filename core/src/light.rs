@@ -2,13 +2,17 @@
 
 use crate::error::{color, err, Error, Parameter, Reason};
 use crate::{
-    shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, DiskLight,
-    HemisphereAmbient, Illumination, Lambert, LightModel, Material, PointLight, QuadLight, Rgb,
-    Scalar, Specular, SphereLight, SpotLight, SurfacePoint, Vec3,
+    shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight,
+    HemisphereAmbient, Illumination, Lambert, LightModel, Material, PointLight, Rgb, Scalar,
+    Specular, SpotLight, SurfacePoint, Vec3,
 };
+#[cfg(feature = "area-lights")]
+use crate::{DiskLight, QuadLight, SphereLight};
 
-/// One light of any of the eight models: five punctual, three area lights.
+/// One light of any of the eight models: five punctual, three area lights (those with the
+/// default feature `area-lights`). Non-exhaustive, so that the feature stays additive.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Light<S: Scalar> {
     /// [`DirectionalLight`].
@@ -21,11 +25,14 @@ pub enum Light<S: Scalar> {
     DirectionalSpot(DirectionalSpotLight<S>),
     /// [`CosineLight`].
     Cosine(CosineLight<S>),
-    /// [`SphereLight`], an area light.
+    /// [`SphereLight`], an area light (feature `area-lights`).
+    #[cfg(feature = "area-lights")]
     Sphere(SphereLight<S>),
-    /// [`DiskLight`], an area light.
+    /// [`DiskLight`], an area light (feature `area-lights`).
+    #[cfg(feature = "area-lights")]
     Disk(DiskLight<S>),
-    /// [`QuadLight`], an area light.
+    /// [`QuadLight`], an area light (feature `area-lights`).
+    #[cfg(feature = "area-lights")]
     Quad(QuadLight<S>),
 }
 
@@ -44,8 +51,11 @@ impl<S: Scalar> Light<S> {
             Light::Spot(l) => l.color(),
             Light::DirectionalSpot(l) => l.color(),
             Light::Cosine(l) => l.color(),
+            #[cfg(feature = "area-lights")]
             Light::Sphere(l) => l.color(),
+            #[cfg(feature = "area-lights")]
             Light::Disk(l) => l.color(),
+            #[cfg(feature = "area-lights")]
             Light::Quad(l) => l.color(),
         }
     }
@@ -67,8 +77,11 @@ impl<S: Scalar> Light<S> {
             Light::Spot(l) => l.toward(point.position)?,
             Light::DirectionalSpot(l) => l.toward(point.position)?,
             Light::Cosine(l) => l.toward(point.position)?,
+            #[cfg(feature = "area-lights")]
             Light::Sphere(l) => return l.factors(point, specular),
+            #[cfg(feature = "area-lights")]
             Light::Disk(l) => return l.factors(point, specular),
+            #[cfg(feature = "area-lights")]
             Light::Quad(l) => return l.factors(point, specular),
         };
         let (n, wr) = (point.normal, point.view);
@@ -86,8 +99,11 @@ impl<S: Scalar> LightModel<S> for Light<S> {
             Light::Spot(l) => l.illuminate(x),
             Light::DirectionalSpot(l) => l.illuminate(x),
             Light::Cosine(l) => l.illuminate(x),
+            #[cfg(feature = "area-lights")]
             Light::Sphere(l) => l.illuminate(x),
+            #[cfg(feature = "area-lights")]
             Light::Disk(l) => l.illuminate(x),
+            #[cfg(feature = "area-lights")]
             Light::Quad(l) => l.illuminate(x),
         }
     }
@@ -99,8 +115,11 @@ impl<S: Scalar> LightModel<S> for Light<S> {
             Light::Spot(l) => l.reflected(material, point),
             Light::DirectionalSpot(l) => l.reflected(material, point),
             Light::Cosine(l) => l.reflected(material, point),
+            #[cfg(feature = "area-lights")]
             Light::Sphere(l) => l.reflected(material, point),
+            #[cfg(feature = "area-lights")]
             Light::Disk(l) => l.reflected(material, point),
+            #[cfg(feature = "area-lights")]
             Light::Quad(l) => l.reflected(material, point),
         }
     }
@@ -120,11 +139,10 @@ light_from!(
     Point(PointLight),
     Spot(SpotLight),
     DirectionalSpot(DirectionalSpotLight),
-    Cosine(CosineLight),
-    Sphere(SphereLight),
-    Disk(DiskLight),
-    Quad(QuadLight)
+    Cosine(CosineLight)
 );
+#[cfg(feature = "area-lights")]
+light_from!(Sphere(SphereLight), Disk(DiskLight), Quad(QuadLight));
 
 /// The lights of a scene, at most `N` of them, and the ambient light colour `La`.
 ///

@@ -12,12 +12,15 @@ pub(crate) mod sealed {
     /// backend's own representation, evaluated at compile time (a conversion per shaded
     /// point would be a soft-float call on a core without an FPU).
     pub trait Sealed: Sized {
+        #[cfg(feature = "area-lights")]
         /// `θ / sin θ` as a polynomial in `cos θ` on [0, 1] ([`crate::area::THETA_OVER_SINE`]).
         const THETA_OVER_SINE: [Self; 9];
+        #[cfg(feature = "area-lights")]
         /// π.
         const PI: Self;
     }
     impl Sealed for f32 {
+        #[cfg(feature = "area-lights")]
         const THETA_OVER_SINE: [f32; 9] = {
             let c = crate::area::THETA_OVER_SINE;
             let mut out = [0.0; 9];
@@ -28,9 +31,11 @@ pub(crate) mod sealed {
             }
             out
         };
+        #[cfg(feature = "area-lights")]
         const PI: f32 = core::f32::consts::PI;
     }
     impl Sealed for crate::Fx {
+        #[cfg(feature = "area-lights")]
         const THETA_OVER_SINE: [crate::Fx; 9] = {
             let c = crate::area::THETA_OVER_SINE;
             let mut out = [crate::Fx::from_bits(0); 9];
@@ -41,6 +46,7 @@ pub(crate) mod sealed {
             }
             out
         };
+        #[cfg(feature = "area-lights")]
         const PI: crate::Fx = crate::fixed_point::fx_const(core::f64::consts::PI);
     }
 }

@@ -96,6 +96,46 @@ fn light(l: &LightParams) -> String {
             v3(aim),
             v3(color)
         ),
+        LightParams::Sphere {
+            center,
+            radius,
+            color,
+            g,
+        } => format!(
+            "LightParams::Sphere {{ center: {}, radius: {}, color: {}, g: {} }}",
+            v3(center),
+            f(radius),
+            v3(color),
+            f(g)
+        ),
+        LightParams::Disk {
+            center,
+            facing,
+            radius,
+            color,
+            g,
+        } => format!(
+            "LightParams::Disk {{ center: {}, facing: {}, radius: {}, color: {}, g: {} }}",
+            v3(center),
+            v3(facing),
+            f(radius),
+            v3(color),
+            f(g)
+        ),
+        LightParams::Quad {
+            center,
+            u,
+            v,
+            color,
+            g,
+        } => format!(
+            "LightParams::Quad {{ center: {}, u: {}, v: {}, color: {}, g: {} }}",
+            v3(center),
+            v3(u),
+            v3(v),
+            v3(color),
+            f(g)
+        ),
     }
 }
 
@@ -148,8 +188,13 @@ fn main() {
     let text = fs::read_to_string(&fixture).expect("host-tests/fixtures/golden.json");
     let cases = golden::from_json(&text).expect("the golden fixture parses");
 
+    // Without the area lights (the size probes' second build) their cases cannot be built.
+    let area = env::var_os("CARGO_FEATURE_AREA_LIGHTS").is_some();
     let mut code = String::from("pub static CASES: &[Case] = &[\n");
-    for g in &cases {
+    for g in cases
+        .iter()
+        .filter(|g| area || !g.case.lights.iter().any(|l| l.is_area()))
+    {
         let case = &g.case;
         let lights: Vec<String> = case.lights.iter().map(light).collect();
         writeln!(

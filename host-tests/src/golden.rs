@@ -159,6 +159,70 @@ pub fn range_and_hemisphere_cases() -> Vec<ShadeCase> {
     ]
 }
 
+/// Cases of area lights: a sphere, a disk and a quad over points that see them whole, cut
+/// by the horizon, from behind (disk and quad give nothing there) and at a grazing view,
+/// with Blinn and Phong highlights.
+pub fn area_light_cases() -> Vec<ShadeCase> {
+    let lights = vec![
+        LightParams::Sphere {
+            center: [0.0, 3.0, 0.0],
+            radius: 0.8,
+            color: [2.0, 1.6, 1.2],
+            g: 2.0,
+        },
+        LightParams::Disk {
+            center: [2.5, 2.0, 0.5],
+            facing: [-1.0, -1.0, 0.0],
+            radius: 0.7,
+            color: [1.0, 1.2, 2.0],
+            g: 1.5,
+        },
+        LightParams::Quad {
+            center: [-2.0, 2.5, 0.0],
+            u: [0.0, 0.0, 1.5],
+            v: [0.6, -1.2, 0.0],
+            color: [1.5; 3],
+            g: 1.2,
+        },
+    ];
+    let blinn = MaterialParams {
+        diffuse: Some([0.7, 0.6, 0.5]),
+        specular: SpecularParams::Blinn {
+            ms: [0.4; 3],
+            gamma: 24,
+        },
+        emission: [0.0; 3],
+        ambient: [0.5; 3],
+    };
+    let phong = MaterialParams {
+        specular: SpecularParams::Phong {
+            ms: [0.5; 3],
+            gamma: 40,
+        },
+        ..blinn
+    };
+    let case = |x: [f32; 3], n: [f32; 3], wr: [f32; 3], material| ShadeCase {
+        lights: lights.clone(),
+        ambient_light: [0.05; 3],
+        hemisphere: None,
+        material,
+        position: x,
+        normal: n,
+        view: wr,
+    };
+    let up = [0.0, 1.0, 0.0];
+    vec![
+        case([0.0; 3], up, [0.0, 0.6, 0.8], blinn),
+        case([0.5, 0.0, -0.5], [0.6, 0.8, 0.0], [-0.6, 0.8, 0.0], blinn),
+        case([0.0, 2.6, 1.5], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8], blinn), // the sphere at the horizon
+        case([4.0, 3.5, 0.0], up, [0.0, 1.0, 0.0], blinn), // behind the disk
+        case([1.0, 0.0, 0.0], up, [0.995, 0.1, 0.0], blinn), // grazing view
+        case([-1.0, 0.0, 0.3], [-0.6, 0.8, 0.0], [0.6, 0.8, 0.0], phong),
+        case([0.0; 3], up, [0.0, 0.6, 0.8], phong),
+        case([-2.0, 4.0, 0.0], up, up, phong), // behind the quad, above it
+    ]
+}
+
 /// The golden cases, with this machine's fixed-point bits.
 pub fn generate() -> Vec<GoldenCase> {
     let strategy = shade_case(MAX_LIGHTS);
@@ -171,7 +235,10 @@ pub fn generate() -> Vec<GoldenCase> {
         (case, true)
     });
     let edges = edge_cases().into_iter().map(|c| (c, false));
-    let extensions = range_and_hemisphere_cases().into_iter().map(|c| (c, true));
+    let extensions = range_and_hemisphere_cases()
+        .into_iter()
+        .chain(area_light_cases())
+        .map(|c| (c, true));
     random
         .chain(edges)
         .chain(extensions)

@@ -5,9 +5,11 @@
 #![no_std]
 
 use lightcore::{
-    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, DiskLight, Error, Light,
-    LightSet, Material, PointLight, QuadLight, Scalar, SphereLight, SpotLight,
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, Light, LightSet,
+    Material, PointLight, Scalar, SpotLight,
 };
+#[cfg(feature = "area-lights")]
+use lightcore::{DiskLight, QuadLight, SphereLight};
 
 /// One light's parameters, named as in CONVENTIONS.md.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -73,6 +75,7 @@ pub enum LightParams {
         /// `l`.
         color: [f32; 3],
     },
+    #[cfg(feature = "area-lights")]
     /// Sphere light (an area light).
     Sphere {
         /// `c`, the centre.
@@ -84,6 +87,7 @@ pub enum LightParams {
         /// `g`.
         g: f32,
     },
+    #[cfg(feature = "area-lights")]
     /// Disk light (an area light).
     Disk {
         /// `c`, the centre.
@@ -97,6 +101,7 @@ pub enum LightParams {
         /// `g`.
         g: f32,
     },
+    #[cfg(feature = "area-lights")]
     /// Quad light (an area light): centre and perpendicular edges `u`, `v`, facing `u × v`.
     Quad {
         /// `c`, the centre.
@@ -121,8 +126,11 @@ impl LightParams {
             LightParams::Spot { .. } => "spot",
             LightParams::DirectionalSpot { .. } => "directional spot",
             LightParams::Cosine { .. } => "cosine",
+            #[cfg(feature = "area-lights")]
             LightParams::Sphere { .. } => "sphere",
+            #[cfg(feature = "area-lights")]
             LightParams::Disk { .. } => "disk",
+            #[cfg(feature = "area-lights")]
             LightParams::Quad { .. } => "quad",
         }
     }
@@ -140,10 +148,13 @@ impl LightParams {
 
     /// Whether it is an area light (sphere, disk, quad).
     pub fn is_area(&self) -> bool {
-        matches!(
+        #[cfg(feature = "area-lights")]
+        return matches!(
             self,
             LightParams::Sphere { .. } | LightParams::Disk { .. } | LightParams::Quad { .. }
-        )
+        );
+        #[cfg(not(feature = "area-lights"))]
+        false
     }
 
     /// The light's position `p` (an area light's centre), if it has one.
@@ -154,6 +165,7 @@ impl LightParams {
             | LightParams::Spot { position, .. }
             | LightParams::DirectionalSpot { position, .. }
             | LightParams::Cosine { position, .. } => Some(position),
+            #[cfg(feature = "area-lights")]
             LightParams::Sphere { center, .. }
             | LightParams::Disk { center, .. }
             | LightParams::Quad { center, .. } => Some(center),
@@ -210,12 +222,14 @@ impl LightParams {
                 aim,
                 color,
             } => CosineLight::new(position, aim, color)?.into(),
+            #[cfg(feature = "area-lights")]
             LightParams::Sphere {
                 center,
                 radius,
                 color,
                 g,
             } => SphereLight::new(center, radius, color, g)?.into(),
+            #[cfg(feature = "area-lights")]
             LightParams::Disk {
                 center,
                 facing,
@@ -223,6 +237,7 @@ impl LightParams {
                 color,
                 g,
             } => DiskLight::new(center, facing, radius, color, g)?.into(),
+            #[cfg(feature = "area-lights")]
             LightParams::Quad {
                 center,
                 u,

@@ -11,9 +11,10 @@ use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
 use cortex_m::peripheral::SYST;
 use lightcore::{
-    Cone, Decay, DirectionalLight, Fx, LightSet, Material, PointLight, Scalar, SpotLight,
-    SurfacePoint,
+    Cone, Decay, DirectionalLight, DiskLight, Fx, LightSet, Material, PointLight, QuadLight,
+    Scalar, SphereLight, SpotLight, SurfacePoint,
 };
+// The bench firmware is built with the default features (the area lights among them).
 use lightcore_firmware::{print, print_u32};
 
 /// Shades per measurement: 1000, or 200 for the profile (every executed block is logged then).
@@ -45,6 +46,27 @@ fn case<S: Scalar>(which: u8) -> Option<(LightSet<S, 1>, Material<S>)> {
                 .ok()?
                 .with_ambient([1.0; 3])
                 .ok()?
+        }
+        4 => {
+            set.push(SphereLight::new([0.5, 2.0, 0.5], 0.5, [2.0; 3], 1.5).ok()?)
+                .ok()?;
+            lambert.with_blinn([0.5; 3], 32).ok()?
+        }
+        5 => {
+            let disk = DiskLight::new([0.5, 2.0, 0.5], [0.0, -1.0, 0.0], 0.5, [2.0; 3], 1.5);
+            set.push(disk.ok()?).ok()?;
+            lambert.with_blinn([0.5; 3], 32).ok()?
+        }
+        6 => {
+            let quad = QuadLight::new(
+                [0.5, 2.0, 0.5],
+                [1.0, 0.0, 0.0],
+                [0.0, 0.0, 0.6],
+                [2.0; 3],
+                1.5,
+            );
+            set.push(quad.ok()?).ok()?;
+            lambert.with_blinn([0.5; 3], 32).ok()?
         }
         _ => {
             let cone = Cone::new(0.95, 0.8).ok()?;
@@ -126,6 +148,9 @@ fn run() -> bool {
         (1, b"point+lambert+blinn"),
         (2, b"spot+lambert+blinn"),
         (3, b"ranged-point+hemisphere+lambert+blinn"),
+        (4, b"sphere+lambert+blinn"),
+        (5, b"disk+lambert+blinn"),
+        (6, b"quad+lambert+blinn"),
     ] {
         let mut fixed_name = [0u8; 48];
         let mut float_name = [0u8; 48];
