@@ -215,8 +215,8 @@ pub fn area_light_cases() -> Vec<ShadeCase> {
         case([0.0; 3], up, [0.0, 0.6, 0.8], blinn),
         case([0.5, 0.0, -0.5], [0.6, 0.8, 0.0], [-0.6, 0.8, 0.0], blinn),
         case([0.0, 2.6, 1.5], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8], blinn), // the sphere at the horizon
-        case([4.0, 3.5, 0.0], up, [0.0, 1.0, 0.0], blinn), // behind the disk
-        case([1.0, 0.0, 0.0], up, [0.995, 0.1, 0.0], blinn), // grazing view
+        case([4.0, 3.5, 0.0], up, [0.0, 1.0, 0.0], blinn),              // behind the disk
+        case([1.0, 0.0, 0.0], up, [0.995, 0.1, 0.0], blinn),            // grazing view
         case([-1.0, 0.0, 0.3], [-0.6, 0.8, 0.0], [0.6, 0.8, 0.0], phong),
         case([0.0; 3], up, [0.0, 0.6, 0.8], phong),
         case([-2.0, 4.0, 0.0], up, up, phong), // behind the quad, above it

@@ -1,5 +1,5 @@
 //! The built-in gallery: one panel per light model and one per BRDF, on a sphere over a floor,
-//! and one each for a range window and a hemisphere ambient light.
+//! one each for a range window and a hemisphere ambient light, and one per area light.
 
 use crate::scene::{from_json, Scene};
 use serde_json::{json, Value};
@@ -29,6 +29,14 @@ pub fn panels() -> Vec<(&'static str, Scene)> {
         json!({ "sky": [0.35, 0.5, 0.85], "ground": [0.35, 0.22, 0.1], "up": [0.0, 1.0, 0.0] });
     let dim_sun = json!({ "type": "directional", "d": [-0.4, 1.0, 0.6], "l": [0.25, 0.25, 0.22] });
     let ambient_lambert = json!({ "md": [0.8, 0.8, 0.8], "ma": [0.9, 0.9, 0.9] });
+    // The area lights over a glossy sphere: the highlight takes the light's shape.
+    let glossy =
+        json!({ "md": [0.6, 0.6, 0.6], "specular": "blinn", "ms": [0.5, 0.5, 0.5], "gamma": 200 });
+    let sphere_light = json!({ "type": "sphere", "p": [1.2, 1.6, 1.8], "radius": 0.5, "l": [1.0, 0.95, 0.85], "g": 2.0 });
+    let disk_light = json!({ "type": "disk", "p": [0.0, 2.1, 1.3], "facing": [0.0, -1.0, -0.4],
+        "radius": 0.7, "l": [0.9, 0.95, 1.1], "g": 2.0 });
+    let quad_light = json!({ "type": "quad", "p": [0.0, 2.3, 0.9], "u": [1.8, 0.0, 0.0],
+        "v": [0.0, 0.0, 0.7], "l": [1.1, 1.0, 0.9], "g": 2.0 });
     let none = Value::Null;
     let specs: Vec<(&'static str, Value, Value, Value)> = vec![
         ("directional", json!([sun]), lambert.clone(), none.clone()),
@@ -70,6 +78,24 @@ pub fn panels() -> Vec<(&'static str, Scene)> {
             none.clone(),
         ),
         ("hemisphere ambient", json!([dim_sun]), ambient_lambert, sky),
+        (
+            "sphere light, R = 0.5",
+            json!([sphere_light]),
+            glossy.clone(),
+            none.clone(),
+        ),
+        (
+            "disk light, R = 0.7",
+            json!([disk_light]),
+            glossy.clone(),
+            none.clone(),
+        ),
+        (
+            "quad light, 1.8 x 0.7",
+            json!([quad_light]),
+            glossy,
+            none.clone(),
+        ),
         ("Lambert", brdf_lights.clone(), lambert, none.clone()),
         (
             "Phong, gamma = 32",

@@ -287,8 +287,8 @@ fn render(
                 .map(|(label, scene)| render_row(scene, label, choice, w, h, &mut progress))
                 .collect();
             progress.finish();
-            // One backend: a grid of six columns; all: one row per panel.
-            let columns = if choice == BackendChoice::All { 1 } else { 6 };
+            // One backend: a grid of five columns; all: one row per panel.
+            let columns = if choice == BackendChoice::All { 1 } else { 5 };
             let (cell_w, cell_h) = (rows[0].0.width, rows[0].0.height);
             let grid_rows = rows.len().div_ceil(columns) as u32;
             let mut grid = Image::new(cell_w * columns as u32, cell_h * grid_rows, BACKGROUND);

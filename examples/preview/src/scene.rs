@@ -124,6 +124,46 @@ pub enum LightFile {
         /// Colour.
         l: [f32; 3],
     },
+    /// A sphere light (an area light): from afar, the point light with `l` and `g`.
+    Sphere {
+        /// Centre.
+        p: [f32; 3],
+        /// Radius.
+        radius: f32,
+        /// Colour.
+        l: [f32; 3],
+        /// Target distance.
+        #[serde(default = "one")]
+        g: f32,
+    },
+    /// A one-sided disk light facing `facing`.
+    Disk {
+        /// Centre.
+        p: [f32; 3],
+        /// The direction it faces (emits toward).
+        facing: [f32; 3],
+        /// Radius.
+        radius: f32,
+        /// Colour.
+        l: [f32; 3],
+        /// Target distance.
+        #[serde(default = "one")]
+        g: f32,
+    },
+    /// A one-sided rectangle with perpendicular edges `u` and `v`, facing `u × v`.
+    Quad {
+        /// Centre.
+        p: [f32; 3],
+        /// First edge (full length).
+        u: [f32; 3],
+        /// Second edge (full length).
+        v: [f32; 3],
+        /// Colour.
+        l: [f32; 3],
+        /// Target distance.
+        #[serde(default = "one")]
+        g: f32,
+    },
 }
 
 fn one() -> f32 {
@@ -279,6 +319,10 @@ fn field(p: Parameter) -> &'static str {
         Parameter::SkyColor => "sky",
         Parameter::GroundColor => "ground",
         Parameter::Up => "up",
+        Parameter::Radius => "radius",
+        Parameter::Facing => "facing",
+        Parameter::EdgeU => "u",
+        Parameter::EdgeV => "v",
         _ => "",
     }
 }
@@ -375,6 +419,32 @@ fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError
             position: p,
             aim: aim_of(p, aim, target, path)?,
             color: l,
+        },
+        LightFile::Sphere { p, radius, l, g } => LightParams::Sphere {
+            center: p,
+            radius,
+            color: l,
+            g,
+        },
+        LightFile::Disk {
+            p,
+            facing,
+            radius,
+            l,
+            g,
+        } => LightParams::Disk {
+            center: p,
+            facing,
+            radius,
+            color: l,
+            g,
+        },
+        LightFile::Quad { p, u, v, l, g } => LightParams::Quad {
+            center: p,
+            u,
+            v,
+            color: l,
+            g,
         },
     })
 }

@@ -77,9 +77,9 @@ fn gallery_renders_every_model_and_the_physics_shows() {
     // Not a terminal: no progress bar on stderr.
     assert!(assert.get_output().stderr.is_empty());
     let png = Png::read(&out);
-    // Twelve panels of 240x180 (plus a 14-pixel label) in six columns.
-    assert_eq!((png.width, png.height), (6 * 240, 2 * (180 + 14)));
-    let panel = |k: u32| ((k % 6) * 240, (k / 6) * 194 + 14);
+    // Fifteen panels of 240x180 (plus a 14-pixel label) in five columns.
+    assert_eq!((png.width, png.height), (5 * 240, 3 * (180 + 14)));
+    let panel = |k: u32| ((k % 5) * 240, (k / 5) * 194 + 14);
     // Inverse-squared decay falls off faster with distance than no decay: compare the floor
     // far from the light (just below the horizon) with the floor near it (bottom of the panel).
     let falloff = |k: u32| {
@@ -128,8 +128,21 @@ fn gallery_renders_every_model_and_the_physics_shows() {
         blueness(underside) < blueness(floor) - 20,
         "{underside:?} vs {floor:?}"
     );
+    // The area lights (panels 9 to 11) light the sphere and the floor below them.
+    for k in 9..12 {
+        let (x0, y0) = panel(k);
+        let brightest = (0..180)
+            .flat_map(|y| (0..240).map(move |x| (x, y)))
+            .map(|(x, y)| png.at(x0 + x, y0 + y)[1])
+            .max();
+        assert!(brightest.unwrap() > 150, "panel {k}");
+        assert!(
+            png.at(x0 + 120, y0 + 170)[1] > 40,
+            "panel {k}: the floor in front"
+        );
+    }
     // Every panel differs from every other.
-    let panels: Vec<Vec<[u8; 3]>> = (0..12)
+    let panels: Vec<Vec<[u8; 3]>> = (0..15)
         .map(|k| {
             let (x0, y0) = panel(k);
             (0..180)
@@ -138,8 +151,8 @@ fn gallery_renders_every_model_and_the_physics_shows() {
                 .collect()
         })
         .collect();
-    for a in 0..12 {
-        for b in a + 1..12 {
+    for a in 0..15 {
+        for b in a + 1..15 {
             assert_ne!(panels[a], panels[b], "panels {a} and {b} are the same");
         }
     }
@@ -157,7 +170,7 @@ fn gallery_with_every_backend_and_heat_map() {
     let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
     assert!(stdout.contains("heat map white"), "{stdout}");
     let png = Png::read(&out);
-    assert_eq!((png.width, png.height), (4 * 64, 12 * (48 + 14)));
+    assert_eq!((png.width, png.height), (4 * 64, 15 * (48 + 14)));
 }
 
 #[test]
@@ -420,6 +433,30 @@ fn bad_scene_files_are_refused_and_nothing_is_written() {
                 "\"md\": [0.5, 0.5, 0.5], \"specular\": \"phong\", \"gamma\": 0",
             ),
             "material.gamma: must lie in 1..=1024",
+        ),
+        (
+            "area light with a zero radius",
+            GOOD.replace(
+                "\"lights\": [",
+                "\"lights\": [ { \"type\": \"sphere\", \"p\": [0, 3, 0], \"radius\": 0, \"l\": [1, 1, 1] },",
+            ),
+            "lights[0].radius: must be greater than zero",
+        ),
+        (
+            "quad light with edges not perpendicular",
+            GOOD.replace(
+                "\"lights\": [",
+                "\"lights\": [ { \"type\": \"quad\", \"p\": [0, 3, 0], \"u\": [1, 0, 0], \"v\": [1, 0, 1], \"l\": [1, 1, 1] },",
+            ),
+            "lights[0].v: must be perpendicular to the other edge",
+        ),
+        (
+            "disk light facing nowhere",
+            GOOD.replace(
+                "\"lights\": [",
+                "\"lights\": [ { \"type\": \"disk\", \"p\": [0, 3, 0], \"facing\": [0, 0, 0], \"radius\": 1, \"l\": [1, 1, 1] },",
+            ),
+            "lights[0].facing: must not have zero length",
         ),
         (
             "range not positive",
