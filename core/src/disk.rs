@@ -185,6 +185,9 @@ impl<S: Scalar> DiskLight<S> {
     }
 
     /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
+    /// Not inlined: the light set, the shader and the batch all call it, and one copy of
+    /// this much code is smaller (and no slower to call) than three.
+    #[inline(never)]
     pub(crate) fn factors(
         &self,
         p: &SurfacePoint<S>,

@@ -50,7 +50,17 @@ function params() {
   const aim = type === 0 ? pos : sub3([0, 0.5, 0], pos); // directional: toward the light
   const strength = Number($('strength').value);
   const deg = (id) => Math.cos((Number($(id).value) * Math.PI) / 180);
-  p.set([type, ...pos, ...aim, ...hex($('colour').value).map((c) => c * strength), deg('inner'), deg('outer'), Number($('beta').value), Number($('g').value), Number($('range').value)], 18);
+  const colour = hex($('colour').value).map((c) => c * strength);
+  const size = Number($('size').value);
+  if (type === 5 || type === 6) {
+    // Sphere (5) or disk (6, facing the point it is aimed at): the radius in slot 10.
+    p.set([type, ...pos, ...aim, ...colour, size, 0, 0, Number($('g').value), 0], 18);
+  } else if (type === 7) {
+    // A quad facing down (u × v = −y): u along x, v along z, in slots 4..7 and 10..13.
+    p.set([type, ...pos, 2 * size, 0, 0, ...colour, 0, 0, size, Number($('g').value), 0], 18);
+  } else {
+    p.set([type, ...pos, ...aim, ...colour, deg('inner'), deg('outer'), Number($('beta').value), Number($('g').value), Number($('range').value)], 18);
+  }
   // A dim blue fill from the left, so that the unlit side is not black.
   p.set([0, 0, 0, 0, -1, 0.3, 0.4, 0.05, 0.07, 0.12, 0, 0, 0, 1], 34);
   // The ambient light: the constant La above, or sky and ground blended by the normal.

@@ -131,6 +131,35 @@ test('a range ends the light on the floor, and the hemisphere ambient light tint
   for (const [k, id] of ids.entries()) await set(id, saved[k]); // as the other tests left it
 });
 
+test('area lights: each lights the scene, larger is softer, and wasm matches the JavaScript f64', async () => {
+  const set = async (id, v) => page.$eval(`#${id}`, (el, v) => { el.value = v; el.dispatchEvent(new Event('input', { bubbles: true })); }, v);
+  const ids = ['light-type', 'lx', 'ly', 'lz', 'size', 'strength'];
+  const saved = await Promise.all(ids.map((id) => page.$eval(`#${id}`, (el) => el.value)));
+  await set('lx', '0.6'); await set('ly', '3'); await set('lz', '1');
+  for (const type of ['5', '6', '7']) {
+    await set('light-type', type);
+    assert.equal(await page.$eval('#error', (el) => el.textContent), '', `type ${type}`);
+    const lit = await brightness('fixed', 110, 90, 20, 20); // the top of the sphere
+    assert.ok(lit > 60, `type ${type}: the sphere's top ${lit}`);
+    for (let y = 8; y < 256; y += 24) for (let x = 8; x < 256; x += 24) {
+      const want = await pixel('js', x, y);
+      for (const b of ['fixed', 'f32']) {
+        const got = await pixel(b, x, y);
+        for (let c = 0; c < 4; c++) assert.ok(Math.abs(got[c] - want[c]) <= 1, `type ${type}, ${b} at (${x}, ${y}): ${got} vs f64 ${want}`);
+      }
+    }
+  }
+  // A large sphere light softens the terminator: the sphere's side away from the light gets
+  // more light from a large sphere than from a small one of the same power.
+  await set('light-type', '5');
+  await set('size', '0.1');
+  const small = await brightness('fixed', 70, 120, 12, 12);
+  await set('size', '1.4');
+  const large = await brightness('fixed', 70, 120, 12, 12);
+  assert.ok(large > small, `terminator: small ${small}, large ${large}`);
+  for (const [k, id] of ids.entries()) await set(id, saved[k]); // as the other tests left it
+});
+
 test('switching backend shows that backend, and every backend has a frame time', async () => {
   for (const b of ['f32', 'js', 'fixed']) {
     await page.selectOption('#backend', b);

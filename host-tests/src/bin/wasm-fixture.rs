@@ -6,7 +6,7 @@
 //!
 //! `cargo run -p lightcore-host-tests --release --bin wasm-fixture -- OUT.json [CASES]`
 
-use lightcore_host_tests::domain::shade_case;
+use lightcore_host_tests::domain::{shade_case, ShadeCase};
 use lightcore_host_tests::golden;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
 use lightcore_host_tests::reference::{self, amplification, Amplified};
@@ -144,6 +144,49 @@ fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
     p
 }
 
+/// Seeded scenes of one area light of each kind (any size) over a point, with a dim sun.
+fn area_cases(count: usize) -> Vec<ShadeCase> {
+    use lightcore_host_tests::area::sample::{f32x3, light, Rng, Shape};
+    let mut rng = Rng(0xa5ea_0001);
+    (0..count)
+        .map(|k| {
+            let x = [
+                rng.range(-3.0, 3.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-3.0, 3.0),
+            ];
+            let n = rng.unit();
+            let wr = rng.above(n, 0.05);
+            let area = light(&mut rng, Shape::ALL[k % 3], (0.05, 0.8), x);
+            let (ms, gamma) = ([0.4, 0.5, 0.6], [4u16, 16, 64, 200][k % 4]);
+            ShadeCase {
+                lights: vec![
+                    area,
+                    LightParams::Directional {
+                        toward: [0.3, 1.0, 0.2],
+                        color: [0.2; 3],
+                    },
+                ],
+                ambient_light: [0.02; 3],
+                hemisphere: None,
+                material: lightcore_host_tests::params::MaterialParams {
+                    diffuse: Some([0.7, 0.6, 0.5]),
+                    specular: if k % 2 == 0 {
+                        SpecularParams::Blinn { ms, gamma }
+                    } else {
+                        SpecularParams::Phong { ms, gamma }
+                    },
+                    emission: [0.0; 3],
+                    ambient: [0.5; 3],
+                },
+                position: f32x3(x),
+                normal: f32x3(n),
+                view: f32x3(wr),
+            }
+        })
+        .collect()
+}
+
 fn list<T: std::fmt::Display>(v: impl IntoIterator<Item = T>) -> String {
     let items: Vec<String> = v.into_iter().map(|x| x.to_string()).collect();
     format!("[{}]", items.join(","))
@@ -158,8 +201,18 @@ fn main() {
     let strategy = shade_case(8);
     let mut runner = TestRunner::deterministic();
     let mut json = String::from("{\"cases\":[\n");
-    for k in 0..cases {
-        let case = strategy.new_tree(&mut runner).unwrap().current();
+    // The domain's scenes, then scenes with area lights (the golden ones and seeded random
+    // ones), so that the module and the JavaScript baseline are checked on those too.
+    let random: Vec<ShadeCase> = (0..cases)
+        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+        .collect();
+    let all: Vec<ShadeCase> = random
+        .into_iter()
+        .chain(golden::area_light_cases())
+        .chain(area_cases(60))
+        .collect();
+    let cases = all.len();
+    for (k, case) in all.into_iter().enumerate() {
         let want = reference::shade(
             &case.lights,
             reference::AmbientLight::of(case.ambient_light, case.hemisphere),
