@@ -39,7 +39,8 @@ pub(crate) fn reflected<S: Scalar>(
     if let Some(ks) = ks {
         f = f + material.specular().color().scale(ks);
     }
-    color * f
+    // Finite and non-negative whatever the point (a huge normal or view in f32 can overflow).
+    (color * f).sanitize()
 }
 
 /// `θ / sin θ ≈ Σ c_k y^k` for `y = cos θ` in [0, 1], degree 8, fitted by Lawson's iteration
@@ -100,7 +101,8 @@ pub(crate) fn sqrt_and_inverse<S: Scalar>(v: S) -> Option<(S, S::InvLength)> {
 /// host-tests (`area_lights.rs`) and on [`SphereLight`](crate::SphereLight).
 pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
     if c >= s {
-        return c;
+        // A cosine: at most 1 (a normal longer than a unit cannot brighten the light).
+        return c.clamp01();
     }
     // max0 also maps a NaN (from a NaN normal) to 0.
     let t = (c + s).max0();
@@ -141,7 +143,7 @@ pub(crate) fn reflected_ray<S: Scalar>(n: Vec3<S>, wr: Vec3<S>) -> Vec3<S> {
 /// specular BRDF evaluated toward `toward`, the point on the light closest to the reflected
 /// ray, times `strength = Le · Ω / l` (what a point light of the same power would give),
 /// divided by `1 + Ω / Ω_lobe`, with `Ω_lobe = 2π/(gamma + 1)` for Phong and
-/// `8π (n . wr)/(gamma + 2)` for Blinn (`n . wr ≥ 1/16`).
+/// `8π (n . wr)/(gamma + 2)` for Blinn (`n . wr` taken in [1/16, 1]).
 ///
 /// The division is the normalisation: a lobe of solid angle `Ω_lobe` seen through a light of
 /// solid angle `Ω` is widened to about `Ω_lobe + Ω`, and keeps its energy, so its peak falls
@@ -158,9 +160,10 @@ pub(crate) fn highlight<S: Scalar>(
     let mut inverse_lobe = specular.inverse_lobe_solid_angle();
     if let Specular::Blinn(_) = specular {
         // Blinn's lobe, seen from wr, covers 8π (n . wr)/(gamma + 2) of the directions lx
-        // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr ≥ 1/16.
+        // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr in [1/16, 1] (a
+        // cosine, and a long normal must not make the lobe wider than it can be).
         let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
-        let facing = n.dot(wr);
+        let facing = n.dot(wr).clamp01();
         let facing = if facing > sixteenth {
             facing
         } else {

@@ -62,7 +62,8 @@ pub trait LightModel<S: Scalar> {
     /// lights; the area lights ([`SphereLight`](crate::SphereLight),
     /// [`DiskLight`](crate::DiskLight), [`QuadLight`](crate::QuadLight)) replace it with their
     /// approximation of the integral `∫ Le · fr(x, lx, wr) dω` over the light, which no single
-    /// `lx` gives. [`shade_with`](crate::shade_with) sums it over the lights.
+    /// `lx` gives. [`shade_with`](crate::shade_with) sums it over the lights. For the lights
+    /// of this crate it accepts any point and returns a finite, non-negative colour.
     ///
     /// ```
     /// use lightcore::{DirectionalLight, LightModel, Material, SurfacePoint};

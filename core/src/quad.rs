@@ -259,10 +259,11 @@ impl<S: Scalar> QuadLight<S> {
         let (n, wr) = (p.normal, p.view);
         let offset = self.in_front(p.position)?;
         let (phi, cosine_integral) = self.lambert(offset, n);
-        let kd = self.radiance * cosine_integral;
+        // |Φ| is the light's solid angle (for a small light; less for a large one), and the
+        // most a unit normal gets: a longer normal does not brighten the light.
+        let omega = phi.dot(phi.normalize_or_zero());
+        let kd = self.radiance * min(cosine_integral, omega);
         let ks = (!matches!(specular, Specular::None)).then(|| {
-            // |Φ| is the light's solid angle (for a small light; less for a large one).
-            let omega = phi.dot(phi.normalize_or_zero());
             let d = offset.dot(offset.normalize_or_zero());
             let r = reflected_ray(n, wr);
             let toward = self.representative_point(offset, d, r);
@@ -275,6 +276,14 @@ impl<S: Scalar> QuadLight<S> {
     fn in_front(&self, x: Vec3<S>) -> Option<Vec3<S>> {
         let offset = self.center - x;
         (offset.dot(self.facing) < S::ZERO).then_some(offset)
+    }
+}
+
+fn min<S: Scalar>(a: S, b: S) -> S {
+    if a < b {
+        a
+    } else {
+        b
     }
 }
 

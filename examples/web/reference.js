@@ -52,7 +52,7 @@ function lobe(s, lx, n, wr) {
 }
 function inverseLobe(s, n, wr) {
   if (s.spec === 1) return (s.gamma + 1) / (2 * Math.PI);
-  if (s.spec === 2) return (s.gamma + 2) / (8 * Math.PI) / Math.max(dot(n, wr), 0.0625);
+  if (s.spec === 2) return (s.gamma + 2) / (8 * Math.PI) / Math.min(1, Math.max(dot(n, wr), 0.0625));
   return 0;
 }
 

@@ -69,9 +69,9 @@ pub fn horizon_cosine(c: f64, s: f64) -> f64 {
 /// The highlight: `strength · lobe(toward) / (1 + Ω/Ω_lobe)`.
 fn highlight(spec: &SpecularParams, strength: f64, omega: f64, toward: V3, n: V3, wr: V3) -> f64 {
     // Blinn's lobe, seen from `wr`, covers `8π (n . wr)/(gamma + 2)` of the directions `lx`
-    // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes; n . wr is taken as ≥ 1/16.
+    // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes; n . wr is taken in [1/16, 1].
     let k = match spec {
-        SpecularParams::Blinn { .. } => 1.0 / dot(n, wr).max(0.0625),
+        SpecularParams::Blinn { .. } => 1.0 / dot(n, wr).clamp(0.0625, 1.0),
         _ => 1.0,
     };
     strength * lobe(spec, toward, n, wr) / (1.0 + omega * inverse_lobe(spec) * k)

@@ -393,3 +393,47 @@ fn nothing_behind_a_disk_or_quad_and_nothing_at_a_sphere_centre() {
         }
     }
 }
+
+/// Found by the fuzz target `constructors` (its input is kept in
+/// host-tests/fuzz/regressions/constructors/area-light-huge-normal): a normal with a component
+/// of `f32::MAX` gave an infinite colour, as the area lights' cosine was not clamped.
+#[test]
+fn fuzz_regression_a_huge_normal_cannot_brighten_an_area_light() {
+    fn check<S: Scalar>() {
+        let m = Material::<S>::lambert([0.5; 3])
+            .unwrap()
+            .with_blinn([0.5; 3], 521)
+            .unwrap();
+        let lights: [lightcore::Light<S>; 3] = [
+            SphereLight::new([0.5; 3], 0.5, [1.0; 3], 1000.0)
+                .unwrap()
+                .into(),
+            DiskLight::new([0.5, 2.0, 0.5], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 100.0)
+                .unwrap()
+                .into(),
+            QuadLight::new(
+                [0.5, 2.0, 0.5],
+                [1.0, 0.0, 0.0],
+                [0.0, 0.0, 1.0],
+                [1.0; 3],
+                10.0,
+            )
+            .unwrap()
+            .into(),
+        ];
+        for l in lights {
+            // The most md + ms can give: the light seen as a point, times md + ms.
+            let most = l.illuminate(lightcore::Vec3::ZERO).intensity.r.to_f64() * (0.5 + 0.5);
+            let huge =
+                SurfacePoint::from_f32([0.0; 3], [0.5, f32::MAX, -0.0], [9.5e-7, 4.0, 4.9e-4]);
+            let c = l.reflected(&m, &huge);
+            for y in [c.r, c.g, c.b] {
+                let y = y.to_f64();
+                assert!(y.is_finite() && y >= 0.0, "{l:?}: {c:?}");
+                assert!(y <= most * 1.02 + 1e-3, "{l:?}: {c:?} brighter than {most}");
+            }
+        }
+    }
+    check::<f32>();
+    check::<Fx>();
+}

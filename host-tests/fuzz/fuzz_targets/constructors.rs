@@ -6,9 +6,10 @@
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use lightcore::{
-    Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
-    Fx, HemisphereAmbient, Lambert, Light, LightModel, LightSet, Material, Phong, PointLight,
-    RangeWindow, Rgb, Scalar, Shader, SpotLight, SurfacePoint, Vec3,
+    Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, DiskLight,
+    Encoding, Error, Fx, HemisphereAmbient, Lambert, Light, LightModel, LightSet, Material, Phong,
+    PointLight, QuadLight, RangeWindow, Rgb, Scalar, Shader, SphereLight, SpotLight, SurfacePoint,
+    Vec3,
 };
 use lightcore_fuzz::{check_colour, check_finite, check_illumination, number, triple};
 
@@ -56,7 +57,7 @@ fn cone_of<S: Scalar>(u: &mut Unstructured) -> Result<Cone<S>> {
 }
 
 fn one<S: Scalar>(u: &mut Unstructured) -> Result<()> {
-    match u.int_in_range(0u8..=13)? {
+    match u.int_in_range(0u8..=14)? {
         0 => {
             let l = DirectionalLight::<S>::new(triple(u)?, triple(u)?);
             lit(u, l)?
@@ -213,6 +214,36 @@ fn one<S: Scalar>(u: &mut Unstructured) -> Result<()> {
             }
             Err(e) => refused(e),
         },
+        13 => {
+            // The area lights: their constructors, then `reflected` (the area integral) with
+            // a Lambert + Phong or Blinn material at arbitrary points.
+            let light: Result<Light<S>, Error> = match u.int_in_range(0u8..=2)? {
+                0 => SphereLight::new(triple(u)?, number(u)?, triple(u)?, number(u)?)
+                    .map(Light::from),
+                1 => DiskLight::new(triple(u)?, triple(u)?, number(u)?, triple(u)?, number(u)?)
+                    .map(Light::from),
+                _ => QuadLight::new(triple(u)?, triple(u)?, triple(u)?, triple(u)?, number(u)?)
+                    .map(Light::from),
+            };
+            match light {
+                Ok(l) => {
+                    let gamma = u.int_in_range(1u16..=1024)?;
+                    let base = Material::<S>::lambert([0.5; 3]).expect("valid");
+                    let m = if u.arbitrary()? {
+                        base.with_phong([0.5; 3], gamma)
+                    } else {
+                        base.with_blinn([0.5; 3], gamma)
+                    }
+                    .expect("valid");
+                    for _ in 0..3 {
+                        let p = SurfacePoint::<S>::from_f32(triple(u)?, triple(u)?, triple(u)?);
+                        check_colour(l.reflected(&m, &p), "area light reflected");
+                        check_illumination(l.illuminate(p.position), "area light illuminate");
+                    }
+                }
+                Err(e) => refused(e),
+            }
+        }
         _ => {
             let v = Vec3::<S>::from_f32(triple(u)?);
             check_finite(v, "Vec3::from_f32");

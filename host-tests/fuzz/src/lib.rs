@@ -61,7 +61,7 @@ fn range(u: &mut Unstructured) -> Result<Option<f32>> {
 
 /// Any light's parameters, valid or not.
 pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
-    Ok(match u.int_in_range(0u8..=4)? {
+    Ok(match u.int_in_range(0u8..=7)? {
         0 => LightParams::Directional {
             toward: triple(u)?,
             color: triple(u)?,
@@ -90,10 +90,30 @@ pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
             c_in: number(u)?,
             c_out: number(u)?,
         },
-        _ => LightParams::Cosine {
+        4 => LightParams::Cosine {
             position: triple(u)?,
             aim: triple(u)?,
             color: triple(u)?,
+        },
+        5 => LightParams::Sphere {
+            center: triple(u)?,
+            radius: number(u)?,
+            color: triple(u)?,
+            g: number(u)?,
+        },
+        6 => LightParams::Disk {
+            center: triple(u)?,
+            facing: triple(u)?,
+            radius: number(u)?,
+            color: triple(u)?,
+            g: number(u)?,
+        },
+        _ => LightParams::Quad {
+            center: triple(u)?,
+            u: triple(u)?,
+            v: triple(u)?,
+            color: triple(u)?,
+            g: number(u)?,
         },
     })
 }
