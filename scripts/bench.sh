@@ -85,6 +85,9 @@ one point through \`LightSet::shade\`, minus the same loop without the shading
 | point (beta 2) + Lambert + Blinn (32) | $(value instructions_cortex-m0_point+lambert+blinn_fixed) | $(value instructions_cortex-m0_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_f32) | $(value instructions_cortex-m4f_point+lambert+blinn_fixed) |
 | spot + Lambert + Blinn (32) | $(value instructions_cortex-m0_spot+lambert+blinn_fixed) | $(value instructions_cortex-m0_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_f32) | $(value instructions_cortex-m4f_spot+lambert+blinn_fixed) |
 | point with range + hemisphere ambient + Lambert + Blinn (32) | $(value instructions_cortex-m0_ranged-point+hemisphere+lambert+blinn_fixed) | $(value instructions_cortex-m0_ranged-point+hemisphere+lambert+blinn_f32) | $(value instructions_cortex-m4f_ranged-point+hemisphere+lambert+blinn_f32) | $(value instructions_cortex-m4f_ranged-point+hemisphere+lambert+blinn_fixed) |
+| sphere light + Lambert + Blinn (32) | $(value instructions_cortex-m0_sphere+lambert+blinn_fixed) | $(value instructions_cortex-m0_sphere+lambert+blinn_f32) | $(value instructions_cortex-m4f_sphere+lambert+blinn_f32) | $(value instructions_cortex-m4f_sphere+lambert+blinn_fixed) |
+| disk light + Lambert + Blinn (32) | $(value instructions_cortex-m0_disk+lambert+blinn_fixed) | $(value instructions_cortex-m0_disk+lambert+blinn_f32) | $(value instructions_cortex-m4f_disk+lambert+blinn_f32) | $(value instructions_cortex-m4f_disk+lambert+blinn_fixed) |
+| quad light + Lambert + Blinn (32) | $(value instructions_cortex-m0_quad+lambert+blinn_fixed) | $(value instructions_cortex-m0_quad+lambert+blinn_f32) | $(value instructions_cortex-m4f_quad+lambert+blinn_f32) | $(value instructions_cortex-m4f_quad+lambert+blinn_fixed) |
 
 ## Host throughput, one core
 
@@ -106,6 +109,15 @@ culled by the box test) and a hemisphere ambient light:
 | 1 | $(value host_f32_batch_ranged_1_lights) | $(value host_fixed_batch_ranged_1_lights) |
 | 4 | $(value host_f32_batch_ranged_4_lights) | $(value host_fixed_batch_ranged_4_lights) |
 | 8 | $(value host_f32_batch_ranged_8_lights) | $(value host_fixed_batch_ranged_8_lights) |
+
+With area lights instead of the point lights (a sphere of radius 0.3, a disk of radius 0.3
+and a 0.6 × 0.4 quad in turn, of the same power, facing down):
+
+| lights | f32 batch | fixed batch |
+| --- | --- | --- |
+| 1 | $(value host_f32_batch_area_1_lights) | $(value host_fixed_batch_area_1_lights) |
+| 4 | $(value host_f32_batch_area_4_lights) | $(value host_fixed_batch_area_4_lights) |
+| 8 | $(value host_f32_batch_area_8_lights) | $(value host_fixed_batch_area_8_lights) |
 
 ## wasm against JavaScript, Node $(node --version)
 

@@ -1,14 +1,19 @@
 //! Host throughput, one core: shades per second over a 1024 × 1024 G-buffer with 1, 4 and 8
 //! point lights (beta 2) and a Lambert + Blinn (32) material, for lightcore's f32 and
 //! fixed-point batch paths (`Shader::shade_batch`) and for a straightforward scalar loop over
-//! `glam::Vec3` with std's `sqrt` and `powi`, as a user would write it.
+//! `glam::Vec3` with std's `sqrt` and `powi`, as a user would write it. Then the same with
+//! ranged lights under a hemisphere ambient light, and with area lights (sphere, disk and
+//! quad in turn) in place of the point lights.
 //!
 //! `cargo bench -p lightcore-host-tests --bench throughput` runs them and prints
 //! `figure NAME VALUE UNIT` lines; with `-- --test` each runs once (the smoke mode).
 
 use criterion::{BenchmarkId, Criterion, Throughput};
 use glam::Vec3;
-use lightcore::{Decay, Fx, LightSet, Material, PointLight, Scalar, Shader, SurfacePoints};
+use lightcore::{
+    Decay, DiskLight, Fx, Light, LightSet, Material, PointLight, QuadLight, Scalar, Shader,
+    SphereLight, SurfacePoints,
+};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -47,20 +52,35 @@ fn light_positions(count: usize) -> Vec<[f32; 3]> {
         .collect()
 }
 
-fn scene<S: Scalar>(count: usize, ranged: bool) -> (LightSet<S, 8>, Material<S>) {
+/// The lights of a benchmark scene.
+#[derive(Clone, Copy, PartialEq)]
+enum Lights {
+    Point,
+    Ranged,
+    Area,
+}
+
+fn scene<S: Scalar>(count: usize, kind: Lights) -> (LightSet<S, 8>, Material<S>) {
     let mut set = LightSet::new();
-    for p in light_positions(count) {
-        let bulb =
-            PointLight::new(p, [0.8, 0.7, 0.6], Decay::inverse_squared(1.5).unwrap()).unwrap();
+    let (l, g) = ([0.8, 0.7, 0.6], 1.5);
+    for (k, p) in light_positions(count).into_iter().enumerate() {
+        let bulb = PointLight::new(p, l, Decay::inverse_squared(g).unwrap()).unwrap();
         // Ranged: each light reaches a part of the G-buffer only, under a sky-and-ground light.
-        set.push(if ranged {
-            bulb.with_range(2.5).unwrap()
-        } else {
-            bulb
-        })
-        .unwrap();
+        // Area: a sphere, a disk and a quad in turn, of the same power, facing down.
+        let light: Light<S> = match kind {
+            Lights::Point => bulb.into(),
+            Lights::Ranged => bulb.with_range(2.5).unwrap().into(),
+            Lights::Area => match k % 3 {
+                0 => SphereLight::new(p, 0.3, l, g).unwrap().into(),
+                1 => DiskLight::new(p, [0.0, -1.0, 0.0], 0.3, l, g).unwrap().into(),
+                _ => QuadLight::new(p, [0.6, 0.0, 0.0], [0.0, 0.0, 0.4], l, g)
+                    .unwrap()
+                    .into(),
+            },
+        };
+        set.push(light).unwrap();
     }
-    if ranged {
+    if kind == Lights::Ranged {
         set.set_hemisphere_ambient([0.3, 0.4, 0.6], [0.2, 0.15, 0.1], [0.0, 1.0, 0.0])
             .unwrap();
     }
@@ -90,7 +110,7 @@ fn glam_loop(lights: &[(Vec3, Vec3)], x: &[Vec3], n: &[Vec3], w: &[Vec3], out: &
     }
 }
 
-fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9], ranged: bool) {
+fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9], kind: Lights) {
     let cols: Vec<Vec<S>> = cols
         .iter()
         .map(|c| c.iter().map(|&v| S::from_f32(v)).collect())
@@ -98,7 +118,7 @@ fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9], ranged:
     let mut group = c.benchmark_group(name);
     group.throughput(Throughput::Elements(PIXELS as u64));
     for count in [1, 4, 8] {
-        let (set, m) = scene::<S>(count, ranged);
+        let (set, m) = scene::<S>(count, kind);
         let shader = Shader::new(&set, &m).unwrap();
         let points = SurfacePoints {
             positions: [&cols[0], &cols[1], &cols[2]],
@@ -168,10 +188,12 @@ fn main() {
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2))
         .configure_from_args();
-    batch::<f32>(&mut c, "f32 batch", &cols, false);
-    batch::<Fx>(&mut c, "fixed batch", &cols, false);
-    batch::<f32>(&mut c, "f32 batch ranged", &cols, true);
-    batch::<Fx>(&mut c, "fixed batch ranged", &cols, true);
+    batch::<f32>(&mut c, "f32 batch", &cols, Lights::Point);
+    batch::<Fx>(&mut c, "fixed batch", &cols, Lights::Point);
+    batch::<f32>(&mut c, "f32 batch ranged", &cols, Lights::Ranged);
+    batch::<Fx>(&mut c, "fixed batch ranged", &cols, Lights::Ranged);
+    batch::<f32>(&mut c, "f32 batch area", &cols, Lights::Area);
+    batch::<Fx>(&mut c, "fixed batch area", &cols, Lights::Area);
     glam_scalar(&mut c, &cols);
     c.final_summary();
     for (group, key) in [
@@ -180,6 +202,8 @@ fn main() {
         ("glam scalar loop", "glam_scalar"),
         ("f32 batch ranged", "f32_batch_ranged"),
         ("fixed batch ranged", "fixed_batch_ranged"),
+        ("f32 batch area", "f32_batch_area"),
+        ("fixed batch area", "fixed_batch_area"),
     ] {
         for lights in [1, 4, 8] {
             if let Some(v) = shades_per_second(group, lights) {
