@@ -17,6 +17,7 @@ cargo fmt --all --check
 step "clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy -p lightcore --all-targets --all-features -- -D warnings
+cargo clippy -p lightcore --all-targets --no-default-features -- -D warnings
 (cd host-tests/fuzz && cargo fmt --check && cargo clippy --all-targets -- -D warnings)
 
 step "docs (broken links fail)"
@@ -27,10 +28,12 @@ for target in thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-e
     echo "-- $target"
     cargo build -p lightcore --target "$target"
     cargo build -p lightcore --target "$target" --release --all-features
+    cargo build -p lightcore --target "$target" --release --no-default-features
 done
 
 step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
 cargo test --workspace --all-features
+cargo test -p lightcore --no-default-features
 
 step "README's main command: the gallery, which must match the image README shows"
 gallery="$(mktemp -d)/gallery.png"
@@ -58,6 +61,9 @@ bash scripts/bench.sh --smoke
 
 step "measured errors against f64 (the figures README quotes; 20000 samples per row here)"
 cargo run -p lightcore-host-tests --release --bin error-report 20000
+
+step "the area lights against the rendering integral (the table README quotes)"
+cargo run -p lightcore-host-tests --release --bin area-report
 
 echo
 echo "All checks passed."

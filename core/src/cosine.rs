@@ -97,6 +97,7 @@ impl<S: Scalar> CosineLight<S> {
 
 impl<S: Scalar> CosineLight<S> {
     /// `lx` and the factor `clamp(lx . d)` that scales `l`.
+    #[inline(always)]
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
         let (direction, _) = (self.position - x).normalize_with_inv_length()?;
         Some((direction, direction.dot(self.axis).clamp01()))

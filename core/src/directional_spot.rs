@@ -119,6 +119,7 @@ impl<S: Scalar> DirectionalSpotLight<S> {
 
 impl<S: Scalar> DirectionalSpotLight<S> {
     /// `lx = d` and the cone factor that scales `l`.
+    #[inline(always)]
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
         let (toward_spot, _) = (self.position - x).normalize_with_inv_length()?;
         Some((self.axis, self.cone.factor(toward_spot.dot(self.axis))))

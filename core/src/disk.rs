@@ -13,22 +13,28 @@ use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePo
 /// its axis it gives what a [`PointLight`](crate::PointLight) of colour `l` with
 /// [`Decay::inverse_squared(g)`](crate::Decay::inverse_squared) gives.
 ///
-/// An area light (`L(x, wr) = ∫ Le · fr(x, lx, wr) dω`). With `lx` toward `c`, `d = |c − x|`,
-/// the emitter's cosine `e = −lx . f` (nothing behind the disk), `h = sqrt(d² + R²)`,
-/// `sin σ = R/h` and `cos θ = lx . n`:
+/// An area light (`L(x, wr) = ∫ Le · fr(x, lx, wr) dω`). With `d = |c − x|`,
+/// `h = sqrt(d² + R²)`, and nothing behind the disk:
 ///
-/// - diffuse (Lambert): `md · l · (g/h)² · e · cos θ`, with `cos θ` wrapped at the horizon as
-///   for the [`SphereLight`](crate::SphereLight) (angular radius `σ`). Exact on the axis of a
-///   disk wholly above the horizon (`R²/(d² + R²)` is the disk's form factor there); off the
-///   axis it is Frostbite's approximation (Lagarde and de Rousiers 2014): the disk seen as a
-///   sphere of angular radius `σ`, dimmed by `e`.
+/// - diffuse (Lambert): `md · l · (g²/(π R²)) · n . Φ`, with `Φ = ∫ lx dω` the disk's vector
+///   irradiance in closed form (from the form factors of a parallel and a perpendicular
+///   receiver, Hottel; Howell's catalogue B-12, B-13), exact while the disk is above the
+///   horizon. At the horizon, the disk is treated as the sphere with the same `Φ` (angular
+///   radius `sin² α = |Φ|/π`, centred on `Φ/|Φ|`) and `cos θ = n . Φ/|Φ|` wrapped as for the
+///   [`SphereLight`](crate::SphereLight) (Heitz et al. use this sphere for their polygon lights).
+///   On the axis, `(g/h)² · cos θ`: `R²/(d² + R²)` is the disk's form factor there.
 /// - specular (Phong, Blinn): the representative point, where the reflected ray
 ///   `2 (wr . n) n − wr` meets the disk's plane, moved to the disk's rim if it falls outside
 ///   (or, for a ray that does not meet the plane, the disk's point nearest where the ray is at
-///   distance `d`), lit as by a point light of the same power, divided by `1 + Ω/Ω_lobe`
-///   with `Ω = π sin² σ · e`.
+///   distance `d`), lit as by a point light of the same power (`Le |Φ|`), divided by
+///   `1 + Ω/Ω_lobe` with `Ω = |Φ|`.
 ///
-/// Measured against the integral: `lightcore-host-tests`, `tests/area_lights.rs`.
+/// # Accuracy against the integral
+/// Measured as for the [`SphereLight`](crate::SphereLight) (fractions of `(g/h)²`, what the
+/// disk gives face on): the diffuse part is exact where the sphere of the same `Φ` is above
+/// the horizon, within 1e-3 (`R/d ≤ 0.25`) and 2.5e-3 (up to 0.9) wherever the disk itself is,
+/// and within 1% and 7% where the horizon cuts it. The highlight: within 5% (20%) in 90% of
+/// configurations, at worst 70% (80%), weakest as for the sphere.
 ///
 /// ```
 /// use lightcore::{DiskLight, LightModel, Material, SurfacePoint};
@@ -238,9 +244,9 @@ impl<S: Scalar> DiskLight<S> {
 }
 
 impl<S: Scalar> LightModel<S> for DiskLight<S> {
-    /// The disk seen as a point light at its centre: `lx` toward `c`, `L = l · (g/h)² · e`.
-    /// What a BRDF of your own gets; [`reflected`](LightModel::reflected) is the area
-    /// integral.
+    /// The disk seen as a point light in the direction of its vector irradiance:
+    /// `lx = Φ/|Φ|`, `L = l · (g²/(π R²)) · |Φ|`. What a BRDF of your own gets;
+    /// [`reflected`](LightModel::reflected) is the area integral.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         match self.seen_from(x) {
             Some(seen) => Illumination {

@@ -32,6 +32,7 @@ use crate::scalar::Scalar;
 /// computed from the small residual, which lands within 1.25 ulp of the true value and on the
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
 /// 2.8e5 values from 1e-6 to 1e6.
+#[inline]
 fn inv_sqrt(x: f32) -> f32 {
     let mut y = micromath::F32(x).invsqrt().0;
     let half = 0.5 * x;
@@ -48,6 +49,7 @@ impl Scalar for f32 {
     const MAX_VALUE: f32 = 1_048_576.0;
     const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
 
+    #[inline]
     fn from_f32(value: f32) -> Self {
         // As the trait promises for every backend: NaN as 0, the infinities saturated to
         // ±f32::MAX (found by the fuzz target `constructors`: it was the value as it came).
@@ -58,14 +60,17 @@ impl Scalar for f32 {
         }
     }
 
+    #[inline]
     fn to_f32(self) -> f32 {
         self
     }
 
+    #[inline]
     fn to_f64(self) -> f64 {
         self as f64
     }
 
+    #[inline]
     fn clamp01(self) -> Self {
         // Written so that NaN fails both comparisons and lands on 0.
         if self > 0.0 {
@@ -79,6 +84,7 @@ impl Scalar for f32 {
         }
     }
 
+    #[inline]
     fn max0(self) -> Self {
         if self > 0.0 {
             self
@@ -89,6 +95,7 @@ impl Scalar for f32 {
 
     type InvLength = f32;
 
+    #[inline]
     fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
         let d2 = x * x + y * y + z * z;
         let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
@@ -99,10 +106,12 @@ impl Scalar for f32 {
         Some(inv_sqrt(d2))
     }
 
+    #[inline]
     fn mul_inv_length(self, inv: f32) -> Self {
         self * inv
     }
 
+    #[inline]
     fn inv_sqrt(self) -> Option<Self> {
         // NaN is refused too; subnormals would lose the seed's accuracy.
         if !(f32::MIN_POSITIVE..=f32::MAX).contains(&self) {
@@ -111,6 +120,7 @@ impl Scalar for f32 {
         Some(inv_sqrt(self))
     }
 
+    #[inline]
     fn recip(self) -> Option<Self> {
         let r = 1.0 / self;
         if r.is_finite() {
@@ -120,11 +130,13 @@ impl Scalar for f32 {
         }
     }
 
+    #[inline]
     fn unit_q24(self) -> u32 {
         // Scaling by a power of two is exact; `as` saturates and maps NaN to 0.
         (self.clamp01() * 16_777_216.0) as u32
     }
 
+    #[inline]
     fn sanitize(self) -> Self {
         if self > 0.0 {
             if self <= f32::MAX {

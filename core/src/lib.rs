@@ -68,7 +68,9 @@
 //!
 //! What does not depend on the shaded point is computed when a light is built (unit
 //! directions, `1/(c_in − c_out)`), so the per-point work is one inverse square root per
-//! positional light (plus one for Blinn's half vector) and no division. To shade many points
+//! positional light (plus one for Blinn's half vector) and no division. The area lights take
+//! more (a sphere about five inverse square roots, a quad with its clipping up to a dozen)
+//! and no division either: their reciprocals come from [`Scalar::inv_sqrt`]. To shade many points
 //! with one material, [`Shader`] also computes the colour products `l * md`, `l * ms` and the
 //! constant `Le + La * ma` once. The decay is computed per point as `(g · (1/|p − x|))^beta`
 //! rather than from a precomputed `g^beta`: in fixed point `g^beta` overflows for `g > 45` and

@@ -1,5 +1,6 @@
 //! [`Light`], any of the eight light models, and [`LightSet`], the scene's lights.
 
+use crate::brdf::Brdf;
 use crate::error::{color, err, Error, Parameter, Reason};
 use crate::{
     shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight,
@@ -66,6 +67,7 @@ impl<S: Scalar> Light<S> {
     /// gives `kd = k · clamp(lx . n)`, `ks = k · specular factor` from its `(lx, k)`; an area
     /// light its own. `ks` is `None` without a specular BRDF; `None` where the light gives
     /// nothing.
+    #[inline(always)]
     pub(crate) fn factors(
         &self,
         point: &SurfacePoint<S>,
@@ -84,11 +86,28 @@ impl<S: Scalar> Light<S> {
             #[cfg(feature = "area-lights")]
             Light::Quad(l) => return l.factors(point, specular),
         };
-        let (n, wr) = (point.normal, point.view);
-        let kd = k * Lambert::cosine(lx, n);
-        let ks = (!matches!(specular, Specular::None)).then(|| k * specular.factor(lx, n, wr));
-        Some((kd, ks))
+        Some(punctual(lx, k, point, specular))
     }
+}
+
+/// A punctual light's `(kd, ks)` from its `(lx, k)`: `kd = k · clamp(lx . n)`,
+/// `ks = k · specular factor` (`None` without a specular BRDF).
+#[inline(always)]
+pub(crate) fn punctual<S: Scalar>(
+    lx: Vec3<S>,
+    k: S,
+    point: &SurfacePoint<S>,
+    specular: &Specular<S>,
+) -> (S, Option<S>) {
+    let (n, wr) = (point.normal, point.view);
+    let kd = k * Lambert::cosine(lx, n);
+    // An `if`, not `bool::then` with a closure: the closure would not be inlined.
+    let ks = if matches!(specular, Specular::None) {
+        None
+    } else {
+        Some(k * specular.factor(lx, n, wr))
+    };
+    (kd, ks)
 }
 
 impl<S: Scalar> LightModel<S> for Light<S> {
@@ -110,17 +129,17 @@ impl<S: Scalar> LightModel<S> for Light<S> {
 
     fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
         match self {
-            Light::Directional(l) => l.reflected(material, point),
-            Light::Point(l) => l.reflected(material, point),
-            Light::Spot(l) => l.reflected(material, point),
-            Light::DirectionalSpot(l) => l.reflected(material, point),
-            Light::Cosine(l) => l.reflected(material, point),
             #[cfg(feature = "area-lights")]
             Light::Sphere(l) => l.reflected(material, point),
             #[cfg(feature = "area-lights")]
             Light::Disk(l) => l.reflected(material, point),
             #[cfg(feature = "area-lights")]
             Light::Quad(l) => l.reflected(material, point),
+            // The punctual lights: their (lx, L) through one shared BRDF evaluation.
+            _ => {
+                let lit = self.illuminate(point.position);
+                lit.intensity * material.reflectance(lit.direction, point.normal, point.view)
+            }
         }
     }
 }

@@ -114,6 +114,7 @@ impl<S: Scalar> PointLight<S> {
 
 impl<S: Scalar> PointLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta` (times the range window) that scales `l`.
+    #[inline(always)]
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
         let offset = self.position - x;
         let (direction, inv_distance) = RangeWindow::cull(&self.window, offset)?;

@@ -22,11 +22,18 @@ use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePo
 ///   `2 (wr . n) n − wr` meets the light's plane, clamped into the rectangle (or, for a ray that
 ///   does not meet the plane, the rectangle's point nearest where the ray is at distance
 ///   `d = |c − x|`), lit as by a point light of the same power, divided by `1 + Ω/Ω_lobe`,
-///   with `Ω = A e / (d² + A/π)` (`e = −lx . f` toward the centre; the solid angle of a disk
-///   of the same area).
+///   with `Ω = |Φ|`, `Φ = ½ Σ θ_i ĉ_i` over the unclipped rectangle (its vector irradiance,
+///   about its solid angle).
 ///
-/// Nothing reaches a point behind the light's plane. Measured against the integral:
-/// `lightcore-host-tests`, `tests/area_lights.rs`.
+/// Nothing reaches a point behind the light's plane.
+///
+/// # Accuracy against the integral
+/// Measured as for the [`SphereLight`](crate::SphereLight) (fractions of `g²/(d² + A/π)`,
+/// what the quad gives face on): the diffuse part is exact, horizon included (within 1e-4,
+/// which is the quadrature's own error). The highlight: within 5% (half-edges up to 0.25 of
+/// the distance) or 20% (up to 0.9) in 90% of configurations, at worst 70% (80%), weakest
+/// as for the sphere. In fixed point the diffuse part carries about `g²/A · 2^-18` of
+/// rounding (the edge terms nearly cancel for a small, far quad).
 ///
 /// ```
 /// use lightcore::{LightModel, Material, QuadLight, SurfacePoint};
@@ -288,8 +295,8 @@ fn min<S: Scalar>(a: S, b: S) -> S {
 }
 
 impl<S: Scalar> LightModel<S> for QuadLight<S> {
-    /// The rectangle seen as a point light at its centre: `lx` toward `c`,
-    /// `L = l · (g / sqrt(d² + A/π))² · e`. What a BRDF of your own gets;
+    /// The rectangle seen as a point light in the direction of its vector irradiance:
+    /// `lx = Φ/|Φ|`, `L = l · (g²/A) · |Φ|`. What a BRDF of your own gets;
     /// [`reflected`](LightModel::reflected) is the area integral.
     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
         let Some(offset) = self.in_front(x) else {

@@ -1,6 +1,7 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
 use crate::error::{err, Error, Parameter, Reason};
+use crate::light::punctual;
 use crate::{Ambient, Light, LightSet, Material, Rgb, Scalar, SurfacePoint, Vec3};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
@@ -181,9 +182,7 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
             .min(out_b.len());
         // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
         let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
-        let [px, py, pz] = points.positions;
         let [nx, ny, nz] = points.normals;
-        let [vx, vy, vz] = points.views;
         match self.constant {
             Ambient::Constant(c) => {
                 for (o, v) in [(&mut *out_r, c.r), (&mut *out_g, c.g), (&mut *out_b, c.b)] {
@@ -199,35 +198,82 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
             }
         }
         let specular = self.material.specular();
-        for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
-            for i in 0..n {
-                let x = Vec3::new(at(px, i), at(py, i), at(pz, i));
-                let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
-                let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
-                if let Some((kd, ks)) =
-                    light.factors(&SurfacePoint::new(x, normal, view), &specular)
-                {
-                    // (sum + l*md·kd) + l*ms·ks, in the order `shade` adds them.
-                    let a = lmd.scale(kd);
-                    let b = ks.map(|ks| lms.scale(ks));
-                    if let (Some(r), Some(g), Some(bl)) =
-                        (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
-                    {
-                        *r = *r + a.r;
-                        *g = *g + a.g;
-                        *bl = *bl + a.b;
-                        if let Some(b) = b {
-                            *r = *r + b.r;
-                            *g = *g + b.g;
-                            *bl = *bl + b.b;
-                        }
-                    }
-                }
+        let spec = &specular;
+        for (light, &(lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
+            let outs = [&mut *out_r, &mut *out_g, &mut *out_b];
+            // One loop per light model, chosen once per light: each loop is then the model's
+            // own code, which the compiler keeps tight (a match per pixel would not be).
+            let punctual = |t: Option<(Vec3<S>, S)>, p: &SurfacePoint<S>| {
+                t.map(|(lx, k)| punctual(lx, k, p, spec))
+            };
+            match light {
+                Light::Directional(l) => accumulate(points, n, outs, lmd, lms, |p| {
+                    punctual(Some((l.direction(), S::ONE)), p)
+                }),
+                Light::Point(l) => accumulate(points, n, outs, lmd, lms, |p| {
+                    punctual(l.toward(p.position), p)
+                }),
+                Light::Spot(l) => accumulate(points, n, outs, lmd, lms, |p| {
+                    punctual(l.toward(p.position), p)
+                }),
+                Light::DirectionalSpot(l) => accumulate(points, n, outs, lmd, lms, |p| {
+                    punctual(l.toward(p.position), p)
+                }),
+                Light::Cosine(l) => accumulate(points, n, outs, lmd, lms, |p| {
+                    punctual(l.toward(p.position), p)
+                }),
+                #[cfg(feature = "area-lights")]
+                Light::Sphere(l) => accumulate(points, n, outs, lmd, lms, |p| l.factors(p, spec)),
+                #[cfg(feature = "area-lights")]
+                Light::Disk(l) => accumulate(points, n, outs, lmd, lms, |p| l.factors(p, spec)),
+                #[cfg(feature = "area-lights")]
+                Light::Quad(l) => accumulate(points, n, outs, lmd, lms, |p| l.factors(p, spec)),
             }
         }
         for o in [out_r, out_g, out_b] {
             o.iter_mut().take(n).for_each(|v| *v = v.sanitize());
         }
         n
+    }
+}
+
+/// Adds one light's `l*md · kd + l*ms · ks` to the first `n` outputs, `(kd, ks)` from
+/// `factors` at each point: `(sum + l*md·kd) + l*ms·ks`, in the order `Shader::shade` adds
+/// them, so that both give the same bits.
+#[inline(always)]
+fn accumulate<S: Scalar>(
+    points: &SurfacePoints<'_, S>,
+    n: usize,
+    out: [&mut [S]; 3],
+    lmd: Rgb<S>,
+    lms: Rgb<S>,
+    factors: impl Fn(&SurfacePoint<S>) -> Option<(S, Option<S>)>,
+) {
+    // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
+    let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
+    let [px, py, pz] = points.positions;
+    let [nx, ny, nz] = points.normals;
+    let [vx, vy, vz] = points.views;
+    let [out_r, out_g, out_b] = out;
+    for i in 0..n {
+        let x = Vec3::new(at(px, i), at(py, i), at(pz, i));
+        let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
+        let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
+        if let Some((kd, ks)) = factors(&SurfacePoint::new(x, normal, view)) {
+            let a = lmd.scale(kd);
+            if let (Some(r), Some(g), Some(bl)) =
+                (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
+            {
+                *r = *r + a.r;
+                *g = *g + a.g;
+                *bl = *bl + a.b;
+                if let Some(ks) = ks {
+                    let b = lms.scale(ks);
+                    *r = *r + b.r;
+                    *g = *g + b.g;
+                    *bl = *bl + b.b;
+                }
+            }
+        }
     }
 }

@@ -22,8 +22,17 @@ use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePo
 ///   `1 + Ω/Ω_lobe` with `Ω = π sin² α` (see [`Phong::inverse_lobe_solid_angle`](crate::Phong::inverse_lobe_solid_angle)).
 ///
 /// Inside the sphere `d` is taken as `R`; at its centre the point receives nothing.
-/// Measured against the integral: `lightcore-host-tests`, `tests/area_lights.rs`; README
-/// gives the figures.
+///
+/// # Accuracy against the integral
+/// Measured by `lightcore-host-tests` (`tests/area_lights.rs` asserts, `area-report` prints)
+/// over 2000 seeded configurations per size class, as fractions of what the sphere gives a
+/// surface facing it (`(g/d)²`): the diffuse part is exact (to 1e-12) wherever the sphere is
+/// wholly above the horizon; where the horizon cuts it, within 1% for `sin α ≤ 0.25` and 7%
+/// up to 0.9 (the wrap is weakest for large spheres at the horizon). The highlight is within
+/// 5% in 90% of configurations for `sin α ≤ 0.25` (20% up to 0.9), and at worst 70% (80%):
+/// the representative point is weakest for broad lobes (`gamma ≤ 16`, Blinn) at grazing
+/// views with the sphere near the horizon. The backends compute these formulas within the
+/// punctual lights' plain bounds (1e-5 in f32, 2^-9 in fixed point).
 ///
 /// ```
 /// use lightcore::{Decay, LightModel, Material, PointLight, SphereLight, SurfacePoint};

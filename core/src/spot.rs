@@ -202,6 +202,7 @@ impl<S: Scalar> SpotLight<S> {
 
 impl<S: Scalar> SpotLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
+    #[inline(always)]
     pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
         let offset = self.position - x;
         let (direction, inv_distance) = RangeWindow::cull(&self.window, offset)?;

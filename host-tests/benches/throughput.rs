@@ -72,7 +72,9 @@ fn scene<S: Scalar>(count: usize, kind: Lights) -> (LightSet<S, 8>, Material<S>)
             Lights::Ranged => bulb.with_range(2.5).unwrap().into(),
             Lights::Area => match k % 3 {
                 0 => SphereLight::new(p, 0.3, l, g).unwrap().into(),
-                1 => DiskLight::new(p, [0.0, -1.0, 0.0], 0.3, l, g).unwrap().into(),
+                1 => DiskLight::new(p, [0.0, -1.0, 0.0], 0.3, l, g)
+                    .unwrap()
+                    .into(),
                 _ => QuadLight::new(p, [0.6, 0.0, 0.0], [0.0, 0.0, 0.4], l, g)
                     .unwrap()
                     .into(),

@@ -18,7 +18,7 @@
 //! | 11..14 | `Le` |
 //! | 14..17 | `ma` |
 //! | 17 | number of lights, 0 to [`MAX_LIGHTS`] |
-//! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine), `p` (3), `d` toward the light for a directional light or the aim for the others (3), `l` (3), `c_in`, `c_out`, `beta`, `g`, `r` the range of a point or spot light (0: none), one unused |
+//! | 18 + 16 i .. | light i: `type` (0 directional, 1 point, 2 spot, 3 directional spot, 4 cosine, 5 sphere, 6 disk, 7 quad), `p` (3; an area light's centre), `d` toward the light for a directional light, the aim for the others, a disk's facing or a quad's edge `u` (3), `l` (3), `c_in` (an area light's radius), `c_out`, `beta`, `g`, `r` the range of a point or spot light (0: none), one unused; a quad's edge `v` is in the `c_in`, `c_out`, `beta` slots |
 //! | 146 ([`AMBIENT`]) | ambient light: 0 the constant `La` above, 1 a hemisphere |
 //! | 147..150, 150..153, 153..156 | the hemisphere's sky colour, ground colour, and `up` (any length) |
 //!

@@ -11,10 +11,11 @@ use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
 use cortex_m::peripheral::SYST;
 use lightcore::{
-    Cone, Decay, DirectionalLight, DiskLight, Fx, LightSet, Material, PointLight, QuadLight,
-    Scalar, SphereLight, SpotLight, SurfacePoint,
+    Cone, Decay, DirectionalLight, Fx, LightSet, Material, PointLight, Scalar, SpotLight,
+    SurfacePoint,
 };
-// The bench firmware is built with the default features (the area lights among them).
+#[cfg(feature = "area-lights")]
+use lightcore::{DiskLight, QuadLight, SphereLight};
 use lightcore_firmware::{print, print_u32};
 
 /// Shades per measurement: 1000, or 200 for the profile (every executed block is logged then).
@@ -47,16 +48,19 @@ fn case<S: Scalar>(which: u8) -> Option<(LightSet<S, 1>, Material<S>)> {
                 .with_ambient([1.0; 3])
                 .ok()?
         }
+        #[cfg(feature = "area-lights")]
         4 => {
             set.push(SphereLight::new([0.5, 2.0, 0.5], 0.5, [2.0; 3], 1.5).ok()?)
                 .ok()?;
             lambert.with_blinn([0.5; 3], 32).ok()?
         }
+        #[cfg(feature = "area-lights")]
         5 => {
             let disk = DiskLight::new([0.5, 2.0, 0.5], [0.0, -1.0, 0.0], 0.5, [2.0; 3], 1.5);
             set.push(disk.ok()?).ok()?;
             lambert.with_blinn([0.5; 3], 32).ok()?
         }
+        #[cfg(feature = "area-lights")]
         6 => {
             let quad = QuadLight::new(
                 [0.5, 2.0, 0.5],
@@ -148,8 +152,11 @@ fn run() -> bool {
         (1, b"point+lambert+blinn"),
         (2, b"spot+lambert+blinn"),
         (3, b"ranged-point+hemisphere+lambert+blinn"),
+        #[cfg(feature = "area-lights")]
         (4, b"sphere+lambert+blinn"),
+        #[cfg(feature = "area-lights")]
         (5, b"disk+lambert+blinn"),
+        #[cfg(feature = "area-lights")]
         (6, b"quad+lambert+blinn"),
     ] {
         let mut fixed_name = [0u8; 48];
