@@ -128,19 +128,22 @@ impl<S: Scalar> LightModel<S> for Light<S> {
     }
 
     fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        match self {
+        let x = point.position;
+        // The punctual lights: their (lx, L), then one shared BRDF evaluation.
+        let lit = match self {
+            Light::Directional(l) => l.illuminate(x),
+            Light::Point(l) => l.illuminate(x),
+            Light::Spot(l) => l.illuminate(x),
+            Light::DirectionalSpot(l) => l.illuminate(x),
+            Light::Cosine(l) => l.illuminate(x),
             #[cfg(feature = "area-lights")]
-            Light::Sphere(l) => l.reflected(material, point),
+            Light::Sphere(l) => return l.reflected(material, point),
             #[cfg(feature = "area-lights")]
-            Light::Disk(l) => l.reflected(material, point),
+            Light::Disk(l) => return l.reflected(material, point),
             #[cfg(feature = "area-lights")]
-            Light::Quad(l) => l.reflected(material, point),
-            // The punctual lights: their (lx, L) through one shared BRDF evaluation.
-            _ => {
-                let lit = self.illuminate(point.position);
-                lit.intensity * material.reflectance(lit.direction, point.normal, point.view)
-            }
-        }
+            Light::Quad(l) => return l.reflected(material, point),
+        };
+        lit.intensity * material.reflectance(lit.direction, point.normal, point.view)
     }
 }
 
