@@ -147,8 +147,8 @@ $profile_m4f
 Five light models built at run time, Lambert + Blinn, one shaded point, gamma to 8 bits
 (\`scripts/firmware.sh --sizes-only\`):
 
-| target | backend | flash (bytes) | RAM (bytes) |
-| --- | --- | --- | --- |
+| target | backend | flash (bytes) | flash without area lights (bytes) | RAM (bytes) |
+| --- | --- | --- | --- | --- |
 $sizes
 
 ## Against the goals of issue 6
