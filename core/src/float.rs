@@ -27,17 +27,18 @@
 
 use crate::scalar::Scalar;
 
-// `inline` hints on hosted targets only: there the caller's crate must be allowed to inline
+// `inline` hints on the host only: there the caller's crate must be allowed to inline
 // these small functions (host builds have no LTO, and the batch paths run at half speed
-// without them); firmware builds with LTO inline on their own, and on the Cortex-M4F with
-// `opt-level = "s"` the hints made the per-point path longer (BENCHMARKS.md).
+// without them); firmware and the wasm module build with LTO and inline on their own (on
+// the Cortex-M4F with `opt-level = "s"` the hints made the per-point path longer, and the
+// wasm module 4 KB bigger).
 
 /// `1/sqrt(x)` for finite `x > 0`: micromath's estimate (within 3.5%), two Newton steps
 /// `y ← y (1.5 − 0.5 x y²)` (to about 5e-6), then one correction `y ← y + y (1 − x y²) / 2`
 /// computed from the small residual, which lands within 1.25 ulp of the true value and on the
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
 /// 2.8e5 values from 1e-6 to 1e6.
-#[cfg_attr(not(target_os = "none"), inline)]
+#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inv_sqrt(x: f32) -> f32 {
     let mut y = micromath::F32(x).invsqrt().0;
     let half = 0.5 * x;
@@ -54,7 +55,7 @@ impl Scalar for f32 {
     const MAX_VALUE: f32 = 1_048_576.0;
     const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn from_f32(value: f32) -> Self {
         // As the trait promises for every backend: NaN as 0, the infinities saturated to
         // ±f32::MAX (found by the fuzz target `constructors`: it was the value as it came).
@@ -65,17 +66,17 @@ impl Scalar for f32 {
         }
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn to_f32(self) -> f32 {
         self
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn to_f64(self) -> f64 {
         self as f64
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn clamp01(self) -> Self {
         // Written so that NaN fails both comparisons and lands on 0.
         if self > 0.0 {
@@ -89,7 +90,7 @@ impl Scalar for f32 {
         }
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn max0(self) -> Self {
         if self > 0.0 {
             self
@@ -100,7 +101,7 @@ impl Scalar for f32 {
 
     type InvLength = f32;
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
         let d2 = x * x + y * y + z * z;
         let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
@@ -111,12 +112,12 @@ impl Scalar for f32 {
         Some(inv_sqrt(d2))
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn mul_inv_length(self, inv: f32) -> Self {
         self * inv
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_sqrt(self) -> Option<Self> {
         // NaN is refused too; subnormals would lose the seed's accuracy.
         if !(f32::MIN_POSITIVE..=f32::MAX).contains(&self) {
@@ -125,7 +126,7 @@ impl Scalar for f32 {
         Some(inv_sqrt(self))
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn recip(self) -> Option<Self> {
         let r = 1.0 / self;
         if r.is_finite() {
@@ -135,13 +136,13 @@ impl Scalar for f32 {
         }
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn unit_q24(self) -> u32 {
         // Scaling by a power of two is exact; `as` saturates and maps NaN to 0.
         (self.clamp01() * 16_777_216.0) as u32
     }
 
-    #[cfg_attr(not(target_os = "none"), inline)]
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn sanitize(self) -> Self {
         if self > 0.0 {
             if self <= f32::MAX {
