@@ -5,19 +5,12 @@
 //! `L(x, wr) += l * md · kd + l * ms · ks`: `kd` is `∫ (Le/l) clamp(lx . n) dω` over the light
 //! (closed form or its approximation), `ks` the highlight by the representative-point method.
 
-use crate::error::{err, number, Error, Parameter, Reason};
+use crate::error::{positive_length, Error, Parameter};
 use crate::{Decay, Material, Rgb, Scalar, Specular, Vec3};
 
-/// `R` and `1/R` (as an inverse length, full precision in fixed point) for a radius, or the
-/// refusal: not finite, not positive, or beyond the backend's distances.
+/// `R` and `1/R` for a radius, refused as a range is ([`positive_length`]).
 pub(crate) fn radius<S: Scalar>(r: f32) -> Result<(S, S::InvLength), Error> {
-    let radius: S = number(r, Parameter::Radius)?;
-    if r <= 0.0 {
-        return Err(err(Parameter::Radius, Reason::NotPositive));
-    }
-    let inv = S::inv_length(radius, S::ZERO, S::ZERO)
-        .ok_or(err(Parameter::Radius, Reason::OutOfRange))?;
-    Ok((radius, inv))
+    positive_length(r, Parameter::Radius)
 }
 
 /// `g`, refused as [`Decay::new`] refuses it.
@@ -132,13 +125,6 @@ pub(crate) fn divide<S: Scalar>(x: S, v: S) -> Option<S> {
     Some(x.mul_inv_length(inv).mul_inv_length(inv))
 }
 
-/// The mirror direction of the view about the normal, `r = 2 (wr . n) n − wr`: the
-/// reflected ray the representative point is taken on.
-pub(crate) fn reflected_ray<S: Scalar>(n: Vec3<S>, wr: Vec3<S>) -> Vec3<S> {
-    let c = wr.dot(n);
-    n.scale(c + c) - wr
-}
-
 /// The highlight of an area light by the representative-point method (Karis 2013): the
 /// specular BRDF evaluated toward `toward`, the point on the light closest to the reflected
 /// ray, times `strength = Le · Ω / l` (what a point light of the same power would give),
@@ -157,23 +143,25 @@ pub(crate) fn highlight<S: Scalar>(
     n: Vec3<S>,
     wr: Vec3<S>,
 ) -> S {
-    let mut inverse_lobe = specular.inverse_lobe_solid_angle();
-    if let Specular::Blinn(_) = specular {
-        // Blinn's lobe, seen from wr, covers 8π (n . wr)/(gamma + 2) of the directions lx
-        // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr in [1/16, 1] (a
-        // cosine, and a long normal must not make the lobe wider than it can be).
-        let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
-        let facing = n.dot(wr).clamp01();
-        let facing = if facing > sixteenth {
-            facing
-        } else {
-            sixteenth
-        };
-        inverse_lobe = divide(inverse_lobe, facing).unwrap_or(inverse_lobe);
-    }
-    let widening = S::ONE + omega * inverse_lobe;
+    // Blinn's lobe, seen from wr, covers 8π (n . wr)/(gamma + 2) of the directions lx
+    // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr in [1/16, 1] (a cosine,
+    // and a long normal must not make the lobe wider than it can be). With Ω_lobe = Ω_n · f,
+    // `1 / (1 + Ω/Ω_lobe) = f / (f + Ω/Ω_n)`: one division, for Phong (f = 1) and Blinn alike.
+    let facing = match specular {
+        Specular::Blinn(_) => {
+            let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
+            let f = n.dot(wr).clamp01();
+            if f > sixteenth {
+                f
+            } else {
+                sixteenth
+            }
+        }
+        _ => S::ONE,
+    };
+    let widening = facing + omega * specular.inverse_lobe_solid_angle();
     let lobe = specular.factor(toward, n, wr);
-    divide(strength * lobe, widening).unwrap_or(S::ZERO)
+    divide(strength * lobe * facing, widening).unwrap_or(S::ZERO)
 }
 
 #[cfg(test)]

@@ -2,11 +2,10 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    divide, highlight, horizon_cosine, positive, radius, reflected, reflected_ray,
-    sqrt_and_inverse, target_distance, Seen,
+    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance, Seen,
 };
 use crate::error::{color, direction, point, Error, Parameter};
-use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
+use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
 /// A disk light: a one-sided disk of radius `R` around `c`, facing `f` (it emits toward the
 /// side `f` points to), with the uniform radiance `Le = l · g² / (π R²)`, so that far along
@@ -170,9 +169,11 @@ impl<S: Scalar> DiskLight<S> {
         let four_r2b2 = (r * r) * b2 * (S::ONE + S::ONE + S::ONE + S::ONE);
         let inv_q = (S::ONE - four_r2b2).inv_sqrt()?;
         let q = (S::ONE - four_r2b2).mul_inv_length(inv_q);
-        let one_plus_q = S::ONE + q;
-        let parallel = (S::ONE - divide(b2 + b2, one_plus_q)?).mul_inv_length(inv_q);
-        let perpendicular = divide(a + a, one_plus_q)?.mul_inv_length(inv_q);
+        // Both parts divide by 1 + q: one inverse square root, squared in the applying.
+        let inv = (S::ONE + q).inv_sqrt()?;
+        let over = |x: S| x.mul_inv_length(inv).mul_inv_length(inv);
+        let parallel = (S::ONE - over(b2 + b2)).mul_inv_length(inv_q);
+        let perpendicular = over(a + a).mul_inv_length(inv_q);
         let v = pb.scale(perpendicular) - f.scale(parallel);
         let (direction, _) = v.normalize_with_inv_length()?;
         let v_length = v.dot(direction);
@@ -209,7 +210,7 @@ impl<S: Scalar> DiskLight<S> {
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(direction.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
-            let r = reflected_ray(n, wr);
+            let r = Phong::reflect(wr, n); // the view's mirror direction
             let toward = self.representative_point(offset, r);
             highlight(specular, strength, S::PI * s * s, toward, n, wr)
         });

@@ -198,6 +198,21 @@ pub(crate) fn number<S: Scalar>(v: f32, parameter: Parameter) -> Result<S, Error
 }
 
 /// A finite point within ±`S::MAX_VALUE` per component.
+/// A length that must be positive: the value and `1/value` as an inverse length (full
+/// precision in fixed point at any length). Refused: not finite, `NotFinite`; `<= 0`,
+/// `NotPositive`; above [`Scalar::MAX_VALUE`] or below [`Scalar::MIN_DISTANCE`], `OutOfRange`.
+pub(crate) fn positive_length<S: Scalar>(
+    v: f32,
+    parameter: Parameter,
+) -> Result<(S, S::InvLength), Error> {
+    let length: S = number(v, parameter)?;
+    if v <= 0.0 {
+        return Err(err(parameter, Reason::NotPositive));
+    }
+    let inv = S::inv_length(length, S::ZERO, S::ZERO).ok_or(err(parameter, Reason::OutOfRange))?;
+    Ok((length, inv))
+}
+
 pub(crate) fn point<S: Scalar>(v: [f32; 3], parameter: Parameter) -> Result<crate::Vec3<S>, Error> {
     Ok(crate::Vec3::new(
         number(v[0], parameter)?,

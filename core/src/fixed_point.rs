@@ -214,6 +214,17 @@ fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     (y, k)
 }
 
+/// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
+/// `x · (1/sqrt a)` has bits `x_bits · y · 2^(k − 22) / 2^20 = (x_bits · y) >> (42 − k)`.
+#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+fn inverse_root(a: u64) -> InvLength {
+    let (y, k) = inv_sqrt_q38(a);
+    InvLength {
+        mantissa: y as u32,
+        shift: 42 - k,
+    }
+}
+
 impl Scalar for Fx {
     const ZERO: Self = Fx(I12F20::ZERO);
     const ONE: Self = Fx(I12F20::ONE);
@@ -272,12 +283,7 @@ impl Scalar for Fx {
         if a <= 1 << 16 {
             return None;
         }
-        let (y, k) = inv_sqrt_q38(a);
-        // x · (1/|v|) has bits x_bits · y · 2^(k − 22) / 2^20 = (x_bits · y) >> (42 − k).
-        Some(InvLength {
-            mantissa: y as u32,
-            shift: 42 - k,
-        })
+        Some(inverse_root(a))
     }
 
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
@@ -296,11 +302,7 @@ impl Scalar for Fx {
             return None;
         }
         // Q12.20 to Q26.38 is a shift by 18; a ≥ 2^18 and a < 2^49, so the shift is 20..=35.
-        let (y, k) = inv_sqrt_q38((bits as u64) << 18);
-        Some(InvLength {
-            mantissa: y as u32,
-            shift: 42 - k,
-        })
+        Some(inverse_root((bits as u64) << 18))
     }
 
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]

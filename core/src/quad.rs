@@ -1,8 +1,8 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
-use crate::area::{divide, edge_vector, highlight, reflected, reflected_ray, target_distance};
+use crate::area::{edge_vector, highlight, reflected, target_distance};
 use crate::error::{color, err, point, Error, Parameter, Reason};
-use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
+use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
 /// A quad light: a one-sided rectangle with centre `c` and perpendicular edges `u` and `v`
 /// (corners `c ± u/2 ± v/2`), emitting toward `f = u × v / |u × v|`, with the uniform radiance
@@ -53,6 +53,9 @@ pub struct QuadLight<S: Scalar> {
     half_v: Vec3<S>,
     axis_u: Vec3<S>,
     axis_v: Vec3<S>,
+    /// `|u|/2` and `|v|/2`, for the representative point's clamp.
+    half_width: S,
+    half_height: S,
     facing: Vec3<S>,
     /// `g² / A`.
     radiance: S,
@@ -112,6 +115,8 @@ impl<S: Scalar> QuadLight<S> {
             half_v,
             axis_u,
             axis_v,
+            half_width: half_u.dot(axis_u),
+            half_height: half_v.dot(axis_v),
             facing,
             radiance: S::from_f32(radiance as f32),
             color: color(color_l, Parameter::LightColor)?,
@@ -222,10 +227,10 @@ impl<S: Scalar> QuadLight<S> {
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
-    fn representative_point(&self, offset: Vec3<S>, d: S, r: Vec3<S>) -> Vec3<S> {
+    fn representative_point(&self, offset: Vec3<S>, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
         let (eu, ev) = (self.axis_u, self.axis_v);
-        let (w, h) = (self.half_u.dot(eu), self.half_v.dot(ev));
+        let (w, h) = (self.half_width, self.half_height);
         let clamp = |t: S, limit: S| {
             if t >= -limit && t <= limit {
                 t
@@ -244,9 +249,15 @@ impl<S: Scalar> QuadLight<S> {
             if clamp(su, w * reach) == su && clamp(sv, h * reach) == sv {
                 return r; // the ray meets the rectangle
             }
-            let unscale = |t: S| divide(-t, reach).unwrap_or(-t);
+            // Both coordinates divide by the reach: one inverse square root.
+            let unscale = |t: S| match reach.inv_sqrt() {
+                Some(inv) => (-t).mul_inv_length(inv).mul_inv_length(inv),
+                None => -t,
+            };
             (unscale(su), unscale(sv))
         } else {
+            // The ray leaves the light's plane: where it is at the light's distance.
+            let d = offset.dot(offset.normalize_or_zero());
             let q = r.scale(d) - offset;
             (q.dot(eu), q.dot(ev))
         };
@@ -271,9 +282,8 @@ impl<S: Scalar> QuadLight<S> {
         let omega = phi.dot(phi.normalize_or_zero());
         let kd = self.radiance * min(cosine_integral, omega);
         let ks = (!matches!(specular, Specular::None)).then(|| {
-            let d = offset.dot(offset.normalize_or_zero());
-            let r = reflected_ray(n, wr);
-            let toward = self.representative_point(offset, d, r);
+            let r = Phong::reflect(wr, n); // the view's mirror direction
+            let toward = self.representative_point(offset, r);
             highlight(specular, self.radiance * omega, omega, toward, n, wr)
         });
         Some((kd, ks))

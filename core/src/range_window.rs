@@ -1,6 +1,6 @@
 //! [`RangeWindow`]: a point or spot light's optional range `r`, beyond which it gives nothing.
 
-use crate::error::{err, number, Error, Parameter, Reason};
+use crate::error::{positive_length, Error, Parameter};
 use crate::{Scalar, Vec3};
 
 /// The smooth range window of glTF's `KHR_lights_punctual` and Filament:
@@ -48,13 +48,8 @@ impl<S: Scalar> RangeWindow<S> {
     /// assert_eq!((e.parameter, e.reason), (Parameter::Range, Reason::NotPositive));
     /// ```
     pub fn new(r: f32) -> Result<Self, Error> {
-        let range: S = number(r, Parameter::Range)?;
-        if r <= 0.0 {
-            return Err(err(Parameter::Range, Reason::NotPositive));
-        }
         // 1/r as an inverse length: full precision in fixed point at any range.
-        let inv_range = S::inv_length(range, S::ZERO, S::ZERO)
-            .ok_or(err(Parameter::Range, Reason::OutOfRange))?;
+        let (range, inv_range) = positive_length(r, Parameter::Range)?;
         Ok(RangeWindow { range, inv_range })
     }
 

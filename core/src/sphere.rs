@@ -1,10 +1,8 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{
-    highlight, horizon_cosine, radius, reflected, reflected_ray, target_distance, Seen,
-};
+use crate::area::{highlight, horizon_cosine, radius, reflected, target_distance, Seen};
 use crate::error::{color, point, Error, Parameter};
-use crate::{Illumination, LightModel, Material, Rgb, Scalar, Specular, SurfacePoint, Vec3};
+use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
 /// A sphere light: a ball of radius `R` around `c` that glows with the uniform radiance
 /// `Le = l · g² / (π R²)`, so that from afar it gives what a [`PointLight`](crate::PointLight)
@@ -164,8 +162,8 @@ impl<S: Scalar> SphereLight<S> {
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
-            let r = reflected_ray(n, wr);
-            // The point of the ray nearest the centre, then the sphere's point nearest it.
+            let r = Phong::reflect(wr, n); // the view's mirror direction
+                                           // The point of the ray nearest the centre, then the sphere's point nearest it.
             let on_ray = r.scale(offset.dot(r).max0());
             let to_ray = on_ray - offset;
             let closest = match to_ray.normalize_with_inv_length() {

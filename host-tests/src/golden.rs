@@ -220,6 +220,9 @@ pub fn area_light_cases() -> Vec<ShadeCase> {
         case([-1.0, 0.0, 0.3], [-0.6, 0.8, 0.0], [0.6, 0.8, 0.0], phong),
         case([0.0; 3], up, [0.0, 0.6, 0.8], phong),
         case([-2.0, 4.0, 0.0], up, up, phong), // behind the quad, above it
+        // In the highlights: looking up the mirror direction into the sphere, and into the quad.
+        case([0.0; 3], up, up, blinn),
+        case([-2.0, 0.0, 0.0], up, [0.0, 1.0, 0.0], phong),
     ]
 }
 

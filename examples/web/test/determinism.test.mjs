@@ -17,7 +17,7 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
   test(`${file}: fixed point gives the golden fixture's bits`, async (t) => {
     const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
     const g = lc.gbuffer();
-    assert.equal(golden.cases.length, 115);
+    assert.equal(golden.cases.length, 117);
     let checked = 0;
     let f32Same = 0;
     for (const [k, c] of golden.cases.entries()) {
@@ -34,7 +34,7 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
       const same = (a, b) => Object.is(a, b) || (Number.isNaN(a) && Number.isNaN(b));
       if (c.f32.map(num).every((v, ch) => same(Math.fround(v), f[ch]))) f32Same++;
     }
-    assert.equal(checked, 115);
+    assert.equal(checked, 117);
     t.diagnostic(`fixed point bit-identical: ${checked} of ${checked}; f32 bit-identical to x86_64 (information): ${f32Same} of ${checked}`);
   });
 }
