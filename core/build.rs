@@ -34,5 +34,15 @@ fn main() {
     thresholds("GAMMA22_THRESHOLDS", gamma22_to_linear, &mut out);
     let path = PathBuf::from(env::var_os("OUT_DIR").unwrap()).join("encode_tables.rs");
     fs::write(path, out).unwrap();
+
+    // ARMv6-M (Cortex-M0, M0+, M1) and ARMv8-M Baseline (Cortex-M23) have only a 32 × 32 → 32
+    // multiply: there a 64-bit product is a call to `__aeabi_lmul`, so the fixed-point backend
+    // builds its wide products from 16-bit halves (the same bits; `fixed_point::wide`). Stable
+    // Rust does not expose ARM target features to `cfg`, hence the target name.
+    println!("cargo::rustc-check-cfg=cfg(lightcore_short_multiplier)");
+    let target = env::var("TARGET").unwrap_or_default();
+    if target.starts_with("thumbv6m") || target.starts_with("thumbv8m.base") {
+        println!("cargo::rustc-cfg=lightcore_short_multiplier");
+    }
     println!("cargo::rerun-if-changed=build.rs");
 }

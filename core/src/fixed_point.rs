@@ -45,6 +45,8 @@ use crate::scalar::Scalar;
 use core::ops::{Add, Mul, Neg, Sub};
 use fixed::types::I12F20;
 
+mod wide;
+
 // `inline` hints on the host only, as in the f32 backend: firmware and wasm build with LTO
 // and inline on their own, and the hints cost the Cortex-M0 about 10 KB of flash.
 
@@ -116,7 +118,9 @@ impl Mul for Fx {
     /// Rounded down to the 2^-20 grid, saturated at the ends of the range.
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn mul(self, rhs: Fx) -> Fx {
-        Fx(self.0.saturating_mul(rhs.0))
+        // `fixed`'s `saturating_mul` gives the same bits (tested), but through a plain 64-bit
+        // product, which is a call to `__aeabi_lmul` on a Cortex-M0 ([`wide`]).
+        Fx::from_bits(wide::mul_q20(self.to_bits(), rhs.to_bits()))
     }
 }
 
@@ -194,24 +198,25 @@ impl InvLength {
 #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
-    let k = a.leading_zeros() / 2;
-    let a_norm = a << (2 * k);
-    let index = ((a_norm >> 58) as usize).saturating_sub(16);
+    let k = wide::leading_zeros(a) / 2;
+    let m = wide::upper_after_shift(a, 2 * k); // Q2.30
+    let index = ((m >> 26) as usize).saturating_sub(16);
     let seed = match INV_SQRT_SEED.get(index) {
         Some(&s) => s as u64,
         None => 1 << 14, // unreachable for a > 0: the top bits of a' are 16..=63
     };
-    let m = a_norm >> 32; // Q2.30
-    let mut y = seed << 15; // Q2.30
-                            // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
+    let mut y = (seed as u32) << 15; // Q2.30, below 2^31 (1/sqrt(m) ≤ 1 and Newton stays below 2)
+                                     // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
+                                     // Every factor fits 32 bits, so each product is one `wide::mul_u32`.
     let mut step = 0;
     while step < 2 {
-        let y2 = (y * y) >> 30;
-        let my2 = (m * y2) >> 30;
-        y = (y * (3u64 << 30).saturating_sub(my2)) >> 31;
+        let y2 = (wide::mul_u32(y, y) >> 30) as u32;
+        let my2 = wide::mul_u32(m, y2) >> 30;
+        let factor = (3u64 << 30).saturating_sub(my2) as u32;
+        y = (wide::mul_u32(y, factor) >> 31) as u32;
         step += 1;
     }
-    (y, k)
+    (y as u64, k)
 }
 
 /// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
@@ -277,7 +282,7 @@ impl Scalar for Fx {
     fn inv_length(x: Self, y: Self, z: Self) -> Option<InvLength> {
         // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
         // add without overflow, whatever the inputs.
-        let sq = |v: Fx| ((v.to_bits() as i64 * v.to_bits() as i64) as u64) >> 2;
+        let sq = |v: Fx| (wide::mul_i32(v.to_bits(), v.to_bits()) as u64) >> 2;
         let a = sq(x) + sq(y) + sq(z);
         // |v| > 2^-11  ⟺  a > 2^-22 · 2^38 = 2^16.
         if a <= 1 << 16 {
@@ -289,10 +294,8 @@ impl Scalar for Fx {
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn mul_inv_length(self, inv: InvLength) -> Self {
         // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
-        let product = self.to_bits() as i64 * inv.mantissa as i64;
-        let half = 1i64 << (inv.shift - 1);
-        let bits = (product + half) >> inv.shift;
-        Fx::from_bits(bits.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+        let product = wide::mul_i32(self.to_bits(), inv.mantissa as i32);
+        Fx::from_bits(wide::round_shift(product, inv.shift))
     }
 
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
@@ -324,6 +327,25 @@ impl Scalar for Fx {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn products_round_as_fixed_does() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut values = std::vec![0, 1, -1, i32::MAX, i32::MIN, 1 << 20, -(1 << 20), 0xFFFFF];
+        for _ in 0..3000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            values.push((state as i32) >> (state >> 59));
+        }
+        for &a in &values {
+            for &b in values.iter().step_by(3) {
+                let ours = Fx::from_bits(a) * Fx::from_bits(b);
+                let theirs = I12F20::from_bits(a).saturating_mul(I12F20::from_bits(b));
+                assert_eq!(ours.0, theirs, "{a} * {b}");
+            }
+        }
+    }
 
     #[test]
     fn inv_sqrt_is_accurate_over_the_range() {

@@ -1,0 +1,295 @@
+//! Exact 32 × 32 → 64-bit products, and the 64-bit shifts and counts around them, for the
+//! fixed-point backend.
+//!
+//! On a core with a long multiply (Cortex-M3/M4/M7 `smull`/`umull`, RISC-V `mulh`, x86_64,
+//! wasm32) a widening product is one or two instructions, and these functions are just that.
+//! ARMv6-M (Cortex-M0/M0+) and ARMv8-M Baseline have only `muls`, 32 × 32 → 32: there LLVM
+//! calls `__aeabi_lmul`, a general 64 × 64 routine of about 80 instructions, for every Q12.20
+//! product. There (`cfg(lightcore_short_multiplier)`, set by `build.rs` from the target name)
+//! the product is built from four 16 × 16-bit products instead, each exact in 32 bits.
+//! These cores have no `clz` either, and shift 64-bit values by a variable amount through
+//! calls (`__aeabi_llsl`, `__aeabi_lasr`, `__clzsi2`), so the shifts and the count of leading
+//! zeros are written in 32-bit halves there too. Both forms give the same bits on every input
+//! (tested here on the host, where both are compiled), so fixed point stays bit-identical
+//! across targets.
+
+/// `a · b`, exactly.
+#[inline(always)]
+pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_i32(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        a as i64 * b as i64
+    }
+}
+
+/// `a · b`, exactly.
+#[inline(always)]
+pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_u32(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        a as u64 * b as u64
+    }
+}
+
+/// `floor(a · b / 2^20)` saturated to `i32`: the Q12.20 product.
+#[inline(always)]
+pub(crate) fn mul_q20(a: i32, b: i32) -> i32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_q20(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        saturate((a as i64 * b as i64) >> 20)
+    }
+}
+
+/// The number of leading zeros of `a`.
+#[inline(always)]
+pub(crate) fn leading_zeros(a: u64) -> u32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::leading_zeros(a)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        a.leading_zeros()
+    }
+}
+
+/// The upper 32 bits of `a << s`, for `s` in 0..=63.
+#[inline(always)]
+pub(crate) fn upper_after_shift(a: u64, s: u32) -> u32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::upper_after_shift(a, s)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        ((a << (s & 63)) >> 32) as u32
+    }
+}
+
+/// `(p + 2^(s−1)) >> s` (`p / 2^s` rounded to nearest, ties up), saturated to `i32`, for `s`
+/// in 1..=63.
+#[inline(always)]
+pub(crate) fn round_shift(p: i64, s: u32) -> i32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::round_shift(p, s)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        // floor((p + 2^(s−1)) / 2^s) = floor((floor(p / 2^(s−1)) + 1) / 2), which cannot overflow.
+        let v = p >> (s.wrapping_sub(1) & 63);
+        saturate((v >> 1) + (v & 1))
+    }
+}
+
+/// `v` saturated to the `i32` range.
+#[cfg(not(lightcore_short_multiplier))]
+#[inline(always)]
+fn saturate(v: i64) -> i32 {
+    v.clamp(i32::MIN as i64, i32::MAX as i64) as i32
+}
+
+/// The products from 16-bit halves: `a = ah · 2^16 + al` with `al` in [0, 2^16), so
+/// `a · b = ah·bh · 2^32 + (ah·bl + al·bh) · 2^16 + al·bl`, each partial product exact in 32
+/// bits (`|ah·bl| ≤ 2^15 · (2^16 − 1) < 2^31`), summed in 64 bits (adds and shifts only).
+#[cfg(any(lightcore_short_multiplier, test))]
+mod halves {
+    #[inline(always)]
+    pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+        let (ah, al) = (a >> 16, a & 0xFFFF);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let low = (al as u32 * bl as u32) as i64;
+        let cross = (ah * bl) as i64 + (al * bh) as i64;
+        (((ah * bh) as i64) << 32) + (cross << 16) + low
+    }
+
+    #[inline(always)]
+    pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+        let (ah, al) = (a >> 16, a & 0xFFFF);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let cross = (ah * bl) as u64 + (al * bh) as u64;
+        (((ah * bh) as u64) << 32) + (cross << 16) + (al * bl) as u64
+    }
+
+    /// The product as two words, `high · 2^32 + low`, with the carries made explicit, then
+    /// shifted and saturated in 32 bits: a 64-bit clamp would be two 64-bit comparisons.
+    #[inline(always)]
+    pub(crate) fn mul_q20(a: i32, b: i32) -> i32 {
+        let (ah, al) = (a >> 16, a & 0xFFFF);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let (c1, c2) = (ah * bl, al * bh);
+        let (low, carry1) = (al as u32 * bl as u32).overflowing_add((c1 as u32) << 16);
+        let (low, carry2) = low.overflowing_add((c2 as u32) << 16);
+        // |a · b| ≤ 2^62, so the high word cannot overflow.
+        let high = (ah * bh)
+            .wrapping_add(c1 >> 16)
+            .wrapping_add(c2 >> 16)
+            .wrapping_add(carry1 as i32 + carry2 as i32);
+        // The result fits i32 exactly when bits 51..=63 of the product are all equal.
+        if high >> 19 == high >> 31 {
+            (high << 12) | (low >> 20) as i32
+        } else if high < 0 {
+            i32::MIN
+        } else {
+            i32::MAX
+        }
+    }
+
+    /// Of the high word, or 32 plus that of the low word.
+    #[inline(always)]
+    pub(crate) fn leading_zeros(a: u64) -> u32 {
+        let (high, low) = ((a >> 32) as u32, a as u32);
+        if high != 0 {
+            leading_zeros_u32(high)
+        } else {
+            32 + leading_zeros_u32(low)
+        }
+    }
+
+    /// By halving the search five times (written out: `opt-level = "s"` keeps a loop over the
+    /// widths as a loop): a few instructions where `__clzsi2` is a call.
+    #[inline(always)]
+    fn leading_zeros_u32(mut x: u32) -> u32 {
+        if x == 0 {
+            return 32;
+        }
+        let mut n = 0;
+        if x >> 16 == 0 {
+            n += 16;
+            x <<= 16;
+        }
+        if x >> 24 == 0 {
+            n += 8;
+            x <<= 8;
+        }
+        if x >> 28 == 0 {
+            n += 4;
+            x <<= 4;
+        }
+        if x >> 30 == 0 {
+            n += 2;
+            x <<= 2;
+        }
+        if x >> 31 == 0 {
+            n += 1;
+        }
+        n
+    }
+
+    #[inline(always)]
+    pub(crate) fn upper_after_shift(a: u64, s: u32) -> u32 {
+        let (high, low) = ((a >> 32) as u32, a as u32);
+        match s {
+            0 => high,
+            1..=31 => (high << s) | (low >> (32 - s)),
+            _ => low.wrapping_shl(s - 32),
+        }
+    }
+
+    /// `floor((p + 2^(s−1)) / 2^s) = floor((floor(p / 2^(s−1)) + 1) / 2)`: one arithmetic shift
+    /// by `t = s − 1` of the two words, then a halving that rounds.
+    #[inline(always)]
+    pub(crate) fn round_shift(p: i64, s: u32) -> i32 {
+        let t = s.wrapping_sub(1) & 63;
+        let (high, low) = ((p >> 32) as i32, p as u32);
+        // v = floor(p / 2^t), as its upper part (v >> 32) and its low word.
+        let (upper, word) = match t {
+            0 => (high, low),
+            1..=31 => (high >> t, ((high as u32) << (32 - t)) | (low >> t)),
+            _ => (high >> 31, (high >> (t - 32)) as u32),
+        };
+        // r = floor((v + 1) / 2) fits i32 exactly when v >> 32 is 0 or −1.
+        match upper {
+            0 => ((word >> 1) + (word & 1)).min(i32::MAX as u32) as i32,
+            -1 => (((word >> 1) | 0x8000_0000) as i32).saturating_add((word & 1) as i32),
+            u if u > 0 => i32::MAX,
+            _ => i32::MIN,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::halves;
+
+    /// Edge values and a pseudo-random walk over both signs and every magnitude.
+    fn samples() -> impl Iterator<Item = u32> {
+        let edges: [u32; 8] = [
+            0,
+            1,
+            2,
+            0xFFFF,
+            0x1_0000,
+            0x7FFF_FFFF,
+            0x8000_0000,
+            0xFFFF_FFFF,
+        ];
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let random = (0..4000).map(move |_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            // Vary the magnitude too, so that small values are drawn as often as large ones.
+            (state as u32) >> (state >> 59)
+        });
+        edges
+            .into_iter()
+            .chain(edges.map(|e| e.wrapping_neg()))
+            .chain(random)
+    }
+
+    #[test]
+    fn halves_give_the_exact_product() {
+        for a in samples() {
+            for b in samples().step_by(7) {
+                assert_eq!(
+                    halves::mul_i32(a as i32, b as i32),
+                    a as i32 as i64 * b as i32 as i64,
+                    "{a:#x} * {b:#x}"
+                );
+                assert_eq!(
+                    halves::mul_u32(a, b),
+                    a as u64 * b as u64,
+                    "{a:#x} * {b:#x}"
+                );
+                let q20 = (a as i32 as i64 * b as i32 as i64) >> 20;
+                let q20 = q20.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+                assert_eq!(halves::mul_q20(a as i32, b as i32), q20, "{a:#x} * {b:#x}");
+            }
+        }
+    }
+
+    #[test]
+    fn halves_shift_and_count_as_64_bit_integers_do() {
+        for a in samples() {
+            for b in samples().step_by(61) {
+                let wide = ((a as u64) << 32) | b as u64;
+                for v in [wide, a as u64, wide >> 13] {
+                    assert_eq!(halves::leading_zeros(v), v.leading_zeros(), "{v:#x}");
+                    for s in 0..64 {
+                        assert_eq!(halves::upper_after_shift(v, s), ((v << s) >> 32) as u32);
+                    }
+                    let p = v as i64;
+                    for s in 1..64 {
+                        let exact = (p as i128 + (1i128 << (s - 1))) >> s;
+                        let expected = exact.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
+                        assert_eq!(halves::round_shift(p, s), expected, "{p:#x} >> {s}");
+                        assert_eq!(super::round_shift(p, s), expected, "{p:#x} >> {s}");
+                    }
+                }
+            }
+        }
+    }
+}
