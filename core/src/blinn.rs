@@ -100,7 +100,19 @@ impl<S: Scalar> Blinn<S> {
     /// assert_eq!(b.factor(up, up, up), 1.0);
     /// ```
     pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
-        powi(n.dot(Self::half_vector(lx, wr)).clamp01(), self.exponent)
+        powi(Self::cosine(lx, n, wr), self.exponent)
+    }
+
+    /// `clamp(n . h)`, the cosine the exponent is applied to (0 where `h` is undefined).
+    ///
+    /// ```
+    /// use lightcore::{Blinn, Vec3};
+    /// let up = Vec3::new(0.0f32, 1.0, 0.0);
+    /// assert_eq!(Blinn::cosine(up, up, up), 1.0);
+    /// ```
+    #[inline(always)]
+    pub fn cosine(lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+        n.dot(Self::half_vector(lx, wr)).clamp01()
     }
 }
 

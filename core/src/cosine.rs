@@ -98,9 +98,10 @@ impl<S: Scalar> CosineLight<S> {
 impl<S: Scalar> CosineLight<S> {
     /// `lx` and the factor `clamp(lx . d)` that scales `l`.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
-        let (direction, _) = (self.position - x).normalize_with_inv_length()?;
-        Some((direction, direction.dot(self.axis).clamp01()))
+    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        // A point at the light gets a zero direction, so a zero factor.
+        let (direction, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
+        (direction, direction.dot(self.axis).clamp01(), lit)
     }
 }
 

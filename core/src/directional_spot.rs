@@ -120,9 +120,10 @@ impl<S: Scalar> DirectionalSpotLight<S> {
 impl<S: Scalar> DirectionalSpotLight<S> {
     /// `lx = d` and the cone factor that scales `l`.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
-        let (toward_spot, _) = (self.position - x).normalize_with_inv_length()?;
-        Some((self.axis, self.cone.factor(toward_spot.dot(self.axis))))
+    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        let (toward_spot, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
+        let factor = self.cone.factor(toward_spot.dot(self.axis));
+        (self.axis, if lit { factor } else { S::ZERO }, lit)
     }
 }
 

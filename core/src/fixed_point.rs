@@ -180,6 +180,12 @@ pub struct InvLength {
 }
 
 impl InvLength {
+    /// Zero: anything scaled by it is 0.
+    const ZERO: InvLength = InvLength {
+        mantissa: 0,
+        shift: 42,
+    };
+
     /// The value as a (rounded, saturated) Q12.20 number.
     ///
     /// ```
@@ -289,6 +295,14 @@ impl Scalar for Fx {
             return None;
         }
         Some(inverse_root(a))
+    }
+
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (InvLength, bool) {
+        match Self::inv_length(x, y, z) {
+            Some(inv) => (inv, true),
+            None => (InvLength::ZERO, false),
+        }
     }
 
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]

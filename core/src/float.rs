@@ -112,6 +112,16 @@ impl Scalar for f32 {
         Some(inv_sqrt(d2))
     }
 
+    #[inline(always)]
+    fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (Self, bool) {
+        let d2 = x * x + y * y + z * z;
+        let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
+        let ok = d2 >= min && d2 <= f32::MAX;
+        // Selects, not branches: the root of a stand-in where the length is refused.
+        let y = inv_sqrt(if ok { d2 } else { 1.0 });
+        (if ok { y } else { 0.0 }, ok)
+    }
+
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn mul_inv_length(self, inv: f32) -> Self {
         self * inv

@@ -1,11 +1,11 @@
 //! [`Light`], any of the eight light models, and [`LightSet`], the scene's lights.
 
-use crate::brdf::Brdf;
 use crate::error::{color, err, Error, Parameter, Reason};
+use crate::range_window::Reach;
 use crate::{
-    shade::shade_under, Ambient, CosineLight, DirectionalLight, DirectionalSpotLight,
-    HemisphereAmbient, Illumination, Lambert, LightModel, Material, PointLight, Rgb, Scalar,
-    Specular, SpotLight, SurfacePoint, Vec3,
+    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, HemisphereAmbient, Illumination,
+    Lambert, LightModel, Material, PointLight, Rgb, Scalar, Specular, SpotLight, SurfacePoint,
+    Vec3,
 };
 #[cfg(feature = "area-lights")]
 use crate::{DiskLight, QuadLight, SphereLight};
@@ -61,53 +61,172 @@ impl<S: Scalar> Light<S> {
         }
     }
 
-    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` at `point`: every model here gives its
-    /// colour times one number for the diffuse and one for the specular part, which lets
-    /// [`Shader`](crate::Shader) use colour products computed in advance. A punctual light
-    /// gives `kd = k · clamp(lx . n)`, `ks = k · specular factor` from its `(lx, k)`; an area
-    /// light its own. `ks` is `None` without a specular BRDF; `None` where the light gives
-    /// nothing.
+    /// What the light gives at `point` as two numbers, `L(l, lx) * fr = l * md · diffuse +
+    /// l * ms · specular`: every model here gives its colour times one number for the
+    /// diffuse and one for the specular part, which lets [`Shader`](crate::Shader) use colour
+    /// products computed in advance. A punctual light gives `diffuse = k · clamp(lx . n)`,
+    /// `specular = k · specular factor` from its `(lx, k)`; an area light its own. Both are 0
+    /// where the light gives nothing, `specular` also without a specular BRDF.
     #[inline(always)]
-    pub(crate) fn factors(
-        &self,
-        point: &SurfacePoint<S>,
-        specular: &Specular<S>,
-    ) -> Option<(S, Option<S>)> {
+    pub(crate) fn factors(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
         let (lx, k) = match self {
-            Light::Directional(l) => (l.direction(), S::ONE),
-            Light::Point(l) => l.toward(point.position)?,
-            Light::Spot(l) => l.toward(point.position)?,
-            Light::DirectionalSpot(l) => l.toward(point.position)?,
-            Light::Cosine(l) => l.toward(point.position)?,
+            // k = 1: no product by it (in fixed point a product is a routine on some cores).
+            Light::Directional(l) => return unit_punctual(l.direction(), point, specular),
+            Light::Point(l) => drop_lit(l.toward(point.position)),
+            Light::Spot(l) => drop_lit(l.toward(point.position)),
+            Light::DirectionalSpot(l) => drop_lit(l.toward(point.position)),
+            Light::Cosine(l) => drop_lit(l.toward(point.position)),
             #[cfg(feature = "area-lights")]
-            Light::Sphere(l) => return l.factors(point, specular),
+            Light::Sphere(l) => return Factors::from_area(l.factors(point, specular)),
             #[cfg(feature = "area-lights")]
-            Light::Disk(l) => return l.factors(point, specular),
+            Light::Disk(l) => return Factors::from_area(l.factors(point, specular)),
             #[cfg(feature = "area-lights")]
-            Light::Quad(l) => return l.factors(point, specular),
+            Light::Quad(l) => return Factors::from_area(l.factors(point, specular)),
         };
-        Some(punctual(lx, k, point, specular))
+        punctual(lx, k, point, specular)
     }
 }
 
-/// A punctual light's `(kd, ks)` from its `(lx, k)`: `kd = k · clamp(lx . n)`,
-/// `ks = k · specular factor` (`None` without a specular BRDF).
+/// A punctual light model: at `x`, the direction `lx`, the factor `k` of `L(l, lx) = l · k`,
+/// and whether `x` is lit at all (`k` is 0 where not). Written with selects rather than
+/// branches, so that the batch loops over points vectorise.
+pub(crate) trait Punctual<S: Scalar>: Copy {
+    /// `(lx, k, lit)` at `x`.
+    fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool);
+}
+
+impl<S: Scalar> Punctual<S> for DirectionalLight<S> {
+    #[inline(always)]
+    fn toward(&self, _x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        (self.direction(), S::ONE, true)
+    }
+}
+
+macro_rules! punctual_forwards {
+    ($($model:ident),*) => {$(
+        impl<S: Scalar> Punctual<S> for $model<S> {
+            #[inline(always)]
+            fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+                $model::toward(self, x)
+            }
+        }
+    )*};
+}
+punctual_forwards!(PointLight, SpotLight, DirectionalSpotLight, CosineLight);
+
+/// A point or spot light with its reach as a type (`R`: [`Everywhere`] or a [`RangeWindow`]),
+/// for the batch loops: [`Punctual::toward`] then has no run-time test of the window.
+#[derive(Clone, Copy)]
+pub(crate) struct Within<L, R>(pub(crate) L, pub(crate) R);
+
+impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<PointLight<S>, R> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        self.0.toward_within(x, &self.1)
+    }
+}
+
+impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<SpotLight<S>, R> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        self.0.toward_within(x, &self.1)
+    }
+}
+
+/// `(lx, k)` of a punctual light's `(lx, k, lit)`: `k` is zero where the point is not lit.
+#[inline(always)]
+fn drop_lit<S>((lx, k, _): (Vec3<S>, S, bool)) -> (Vec3<S>, S) {
+    (lx, k)
+}
+
+/// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = l * md · diffuse + l * ms ·
+/// specular`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Factors<S> {
+    /// `k · clamp(lx . n)` for a punctual light.
+    pub(crate) diffuse: S,
+    /// `k · specular factor` for a punctual light; 0 without a specular BRDF.
+    pub(crate) specular: S,
+}
+
+impl<S: Scalar> Factors<S> {
+    /// An area light's `(kd, ks)`, `None` where it gives nothing.
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    fn from_area(f: Option<(S, Option<S>)>) -> Self {
+        match f {
+            Some((diffuse, specular)) => Factors {
+                diffuse,
+                specular: specular.unwrap_or(S::ZERO),
+            },
+            None => Factors {
+                diffuse: S::ZERO,
+                specular: S::ZERO,
+            },
+        }
+    }
+}
+
+/// A punctual light's factors from its `(lx, k)`: `diffuse = k · clamp(lx . n)`,
+/// `specular = k · clamp(c)^gamma` with `c` the specular BRDF's cosine.
 #[inline(always)]
 pub(crate) fn punctual<S: Scalar>(
     lx: Vec3<S>,
     k: S,
     point: &SurfacePoint<S>,
     specular: &Specular<S>,
-) -> (S, Option<S>) {
+) -> Factors<S> {
     let (n, wr) = (point.normal, point.view);
-    let kd = k * Lambert::cosine(lx, n);
-    // An `if`, not `bool::then` with a closure: the closure would not be inlined.
-    let ks = if matches!(specular, Specular::None) {
-        None
-    } else {
-        Some(k * specular.factor(lx, n, wr))
-    };
-    (kd, ks)
+    Factors {
+        diffuse: k * Lambert::cosine(lx, n),
+        specular: match specular {
+            Specular::None => S::ZERO,
+            s => k * s.factor(lx, n, wr),
+        },
+    }
+}
+
+/// [`punctual`] for `k = 1`, with the same bits (`1 · y = y` exactly in both backends).
+#[inline(always)]
+fn unit_punctual<S: Scalar>(
+    lx: Vec3<S>,
+    point: &SurfacePoint<S>,
+    specular: &Specular<S>,
+) -> Factors<S> {
+    let (n, wr) = (point.normal, point.view);
+    Factors {
+        diffuse: Lambert::cosine(lx, n),
+        specular: specular.factor(lx, n, wr),
+    }
+}
+
+/// The rendering equation at one point in the order every shading path adds it, so that
+/// they give the same bits: `C + Σ_l (l * md) · diffuse_l + (l * ms) · specular_l`, light by
+/// light, the specular term left out without a specular BRDF. `constant` is
+/// `Le + La(n) * ma` ([`Ambient::times_plus`]); `products` gives each light with
+/// `(l * md, l * ms)`.
+#[inline(always)]
+pub(crate) fn shade_point<'a, S: Scalar + 'a>(
+    products: impl IntoIterator<Item = (&'a Light<S>, (Rgb<S>, Rgb<S>))>,
+    constant: &Ambient<S>,
+    specular: &Specular<S>,
+    point: &SurfacePoint<S>,
+) -> Rgb<S> {
+    let mut sum = constant.at(point.normal);
+    for (light, (lmd, lms)) in products {
+        let f = light.factors(point, specular);
+        sum = sum + lmd.scale(f.diffuse);
+        if !matches!(specular, Specular::None) {
+            sum = sum + lms.scale(f.specular);
+        }
+    }
+    sum.sanitize()
+}
+
+/// `(md, ms)` of a material, black where it has no such part.
+pub(crate) fn material_colors<S: Scalar>(material: &Material<S>) -> (Rgb<S>, Rgb<S>) {
+    let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
+    (md, material.specular().color())
 }
 
 impl<S: Scalar> LightModel<S> for Light<S> {
@@ -127,23 +246,18 @@ impl<S: Scalar> LightModel<S> for Light<S> {
         }
     }
 
+    /// `(l * md) · diffuse + (l * ms) · specular` from [`Light::factors`]: the order of
+    /// [`LightSet::shade`] and [`Shader`](crate::Shader), so the same bits.
     fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        let x = point.position;
-        // The punctual lights: their (lx, L), then one shared BRDF evaluation.
-        let lit = match self {
-            Light::Directional(l) => l.illuminate(x),
-            Light::Point(l) => l.illuminate(x),
-            Light::Spot(l) => l.illuminate(x),
-            Light::DirectionalSpot(l) => l.illuminate(x),
-            Light::Cosine(l) => l.illuminate(x),
-            #[cfg(feature = "area-lights")]
-            Light::Sphere(l) => return l.reflected(material, point),
-            #[cfg(feature = "area-lights")]
-            Light::Disk(l) => return l.reflected(material, point),
-            #[cfg(feature = "area-lights")]
-            Light::Quad(l) => return l.reflected(material, point),
-        };
-        lit.intensity * material.reflectance(lit.direction, point.normal, point.view)
+        let (md, ms) = material_colors(material);
+        let specular = material.specular();
+        let f = self.factors(point, &specular);
+        let l = self.color();
+        let diffuse = (l * md).scale(f.diffuse);
+        match specular {
+            Specular::None => diffuse,
+            _ => diffuse + (l * ms).scale(f.specular),
+        }
     }
 }
 
@@ -330,6 +444,21 @@ impl<S: Scalar, const N: usize> LightSet<S, N> {
     /// assert!((c.r - 0.6).abs() < 1e-6); // 0.1 · 1 + 4 · (1/2)^2 · 0.5
     /// ```
     pub fn shade(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        shade_under(&self.lights, self.ambient.at(point.normal), material, point)
+        let (md, ms) = material_colors(material);
+        let constant = self
+            .ambient
+            .times_plus(material.ambient(), material.emission());
+        let specular = material.specular();
+        let with_specular = !matches!(specular, Specular::None);
+        let products = self.lights.iter().map(|l| {
+            // Without a specular BRDF, `l * ms` is never used.
+            let lms = if with_specular {
+                l.color() * ms
+            } else {
+                Rgb::BLACK
+            };
+            (l, (l.color() * md, lms))
+        });
+        shade_point(products, &constant, &specular, point)
     }
 }

@@ -23,15 +23,16 @@ impl<S: Scalar> Illumination<S> {
         intensity: Rgb::BLACK,
     };
 
-    /// The illumination of a light of colour `l` whose model gave a direction and a scalar
-    /// factor (`None`: no light).
-    pub(crate) fn from_factor(color: Rgb<S>, toward: Option<(Vec3<S>, S)>) -> Self {
-        match toward {
-            Some((direction, factor)) => Illumination {
+    /// The illumination of a light of colour `l` whose model gave a direction, a scalar
+    /// factor and whether the point is lit at all ([`Illumination::NONE`] where not).
+    pub(crate) fn from_factor(color: Rgb<S>, (direction, factor, lit): (Vec3<S>, S, bool)) -> Self {
+        if lit {
+            Illumination {
                 direction,
                 intensity: color.scale(factor),
-            },
-            None => Illumination::NONE,
+            }
+        } else {
+            Illumination::NONE
         }
     }
 }

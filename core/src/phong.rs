@@ -101,7 +101,19 @@ impl<S: Scalar> Phong<S> {
     /// assert_eq!(p.factor(up, up, up), 1.0);
     /// ```
     pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
-        powi(wr.dot(Self::reflect(lx, n)).clamp01(), self.exponent)
+        powi(Self::cosine(lx, n, wr), self.exponent)
+    }
+
+    /// `clamp(wr . r)`, the cosine the exponent is applied to.
+    ///
+    /// ```
+    /// use lightcore::{Phong, Vec3};
+    /// let up = Vec3::new(0.0f32, 1.0, 0.0);
+    /// assert_eq!(Phong::cosine(up, up, up), 1.0);
+    /// ```
+    #[inline(always)]
+    pub fn cosine(lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+        wr.dot(Self::reflect(lx, n)).clamp01()
     }
 }
 

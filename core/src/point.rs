@@ -1,6 +1,7 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
 use crate::error::{color, point, Error, Parameter};
+use crate::range_window::{cull, Everywhere, Reach};
 use crate::{Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A point light at `p` with colour `l` and a [`Decay`].
@@ -113,16 +114,24 @@ impl<S: Scalar> PointLight<S> {
 }
 
 impl<S: Scalar> PointLight<S> {
-    /// `lx` and the factor `(g/|p − x|)^beta` (times the range window) that scales `l`.
+    /// `lx`, the factor `(g/|p − x|)^beta` (times the range window) that scales `l`, and
+    /// whether `x` is lit (the factor is zero where not). Selects, not branches, so that a
+    /// loop over points vectorises.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        match &self.window {
+            None => self.toward_within(x, &Everywhere),
+            Some(w) => self.toward_within(x, w),
+        }
+    }
+
+    /// [`toward`](Self::toward) with the light's reach given as a type.
+    #[inline(always)]
+    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> (Vec3<S>, S, bool) {
         let offset = self.position - x;
-        let (direction, inv_distance) = RangeWindow::cull(&self.window, offset)?;
-        let factor = self.decay.factor(inv_distance);
-        Some((
-            direction,
-            RangeWindow::apply(&self.window, factor, offset, direction),
-        ))
+        let (direction, inv_distance, lit) = cull(reach, offset);
+        let factor = reach.apply(self.decay.factor(inv_distance), offset, direction);
+        (direction, if lit { factor } else { S::ZERO }, lit)
     }
 }
 

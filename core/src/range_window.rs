@@ -91,32 +91,53 @@ impl<S: Scalar> RangeWindow<S> {
         let within = |v: S| v < self.range && v > -self.range;
         within(offset.x) && within(offset.y) && within(offset.z)
     }
+}
 
-    /// The direction and inverse distance of `offset = p − x`, or `None` when the point is
-    /// too close to the light or, with a window, out of its box. The box test comes first,
-    /// so an out-of-range point costs no square root.
-    #[inline]
-    pub(crate) fn cull(window: &Option<Self>, offset: Vec3<S>) -> Option<(Vec3<S>, S::InvLength)> {
-        if let Some(w) = window {
-            if !w.reaches(offset) {
-                return None;
-            }
-        }
-        offset.normalize_with_inv_length()
-    }
+/// Where a positional light reaches: everywhere ([`Everywhere`]) or within a [`RangeWindow`].
+/// A type rather than an `Option`, so that the batch loop of a light without a range has no
+/// window code in it at all.
+pub(crate) trait Reach<S: Scalar>: Copy {
+    /// Whether a point at `offset = p − x` can be reached (a box test).
+    fn reaches(&self, offset: Vec3<S>) -> bool;
+    /// `factor · w`, `w` the window at distance `offset · lx = |p − x|`.
+    fn apply(&self, factor: S, offset: Vec3<S>, direction: Vec3<S>) -> S;
+}
 
-    /// `factor · w` with `w` the window at distance `offset · lx = |p − x|`; `factor` itself
-    /// when there is no window (the same bits as a light without a range).
-    #[inline]
-    pub(crate) fn apply(
-        window: &Option<Self>,
-        factor: S,
-        offset: Vec3<S>,
-        direction: Vec3<S>,
-    ) -> S {
-        match window {
-            Some(w) => factor * w.factor(offset.dot(direction)),
-            None => factor,
-        }
+/// A light without a range: it reaches every point, and its factor is unchanged.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Everywhere;
+
+impl<S: Scalar> Reach<S> for Everywhere {
+    #[inline(always)]
+    fn reaches(&self, _offset: Vec3<S>) -> bool {
+        true
     }
+    #[inline(always)]
+    fn apply(&self, factor: S, _offset: Vec3<S>, _direction: Vec3<S>) -> S {
+        factor
+    }
+}
+
+impl<S: Scalar> Reach<S> for RangeWindow<S> {
+    #[inline(always)]
+    fn reaches(&self, offset: Vec3<S>) -> bool {
+        RangeWindow::reaches(self, offset)
+    }
+    #[inline(always)]
+    fn apply(&self, factor: S, offset: Vec3<S>, direction: Vec3<S>) -> S {
+        factor * self.factor(offset.dot(direction))
+    }
+}
+
+/// The direction and inverse distance of `offset = p − x`, and whether the point is lit: not
+/// when it is too close to the light or out of its reach (the direction and inverse distance
+/// are then zero, or left as they are).
+#[inline(always)]
+pub(crate) fn cull<S: Scalar>(
+    reach: &impl Reach<S>,
+    offset: Vec3<S>,
+) -> (Vec3<S>, S::InvLength, bool) {
+    let reached = reach.reaches(offset);
+    let (direction, inv_distance, near) = offset.normalize_or_zero_with_inv_length();
+    (direction, inv_distance, reached && near)
 }

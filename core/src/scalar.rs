@@ -123,6 +123,12 @@ pub trait Scalar:
     /// Newton steps in 32-bit integers).
     fn inv_length(x: Self, y: Self, z: Self) -> Option<Self::InvLength>;
 
+    /// [`Self::inv_length`] without the `Option`: `(1/|v|, true)`, or `(0, false)` where that
+    /// gives `None` (a zero inverse length, so that anything scaled by it is 0). Written
+    /// without a branch in `f32`, so that a loop over many points that calls it can
+    /// vectorise; the same bits as [`Self::inv_length`] where that gives a value.
+    fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (Self::InvLength, bool);
+
     /// `self · inv`: a value scaled by an inverse length, rounded once (to nearest for `Fx`,
     /// saturated).
     fn mul_inv_length(self, inv: Self::InvLength) -> Self;

@@ -1,8 +1,14 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::light::punctual;
-use crate::{Ambient, Light, LightSet, Material, Rgb, Scalar, SurfacePoint, Vec3};
+#[cfg(feature = "area-lights")]
+use crate::light::Factors;
+use crate::light::{material_colors, shade_point, Punctual, Within};
+use crate::range_window::Everywhere;
+use crate::{
+    Ambient, Blinn, Lambert, Light, LightSet, Material, Phong, Rgb, Scalar, Specular, SurfacePoint,
+    Vec3,
+};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
 /// as [`LightSet::shade`], with everything that does not depend on the point computed once.
@@ -54,8 +60,7 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
     /// assert_eq!(Shader::new(&lights, &m).unwrap_err().reason, Reason::OutOfRange);
     /// ```
     pub fn new(lights: &'a LightSet<S, N>, material: &Material<S>) -> Result<Self, Error> {
-        let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
-        let ms = material.specular().color();
+        let (md, ms) = material_colors(material);
         let mut products = heapless::Vec::new();
         for light in lights.lights() {
             let l = light.color();
@@ -97,18 +102,8 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
     /// assert_eq!(c.g, 0.25);
     /// ```
     pub fn shade(&self, point: &SurfacePoint<S>) -> Rgb<S> {
-        let n = point.normal;
-        let specular = self.material.specular();
-        let mut sum = self.constant.at(n);
-        for (light, (lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
-            if let Some((kd, ks)) = light.factors(point, &specular) {
-                sum = sum + lmd.scale(kd);
-                if let Some(ks) = ks {
-                    sum = sum + lms.scale(ks);
-                }
-            }
-        }
-        sum.sanitize()
+        let products = self.lights.iter().zip(self.products.iter().copied());
+        shade_point(products, &self.constant, &self.material.specular(), point)
     }
 }
 
@@ -203,31 +198,39 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
             let outs = [&mut *out_r, &mut *out_g, &mut *out_b];
             // One loop per light model, chosen once per light: each loop is then the model's
             // own code, which the compiler keeps tight (a match per pixel would not be).
-            let punctual = |t: Option<(Vec3<S>, S)>, p: &SurfacePoint<S>| {
-                t.map(|(lx, k)| punctual(lx, k, p, spec))
-            };
             match light {
-                Light::Directional(l) => accumulate(points, n, outs, lmd, lms, |p| {
-                    punctual(Some((l.direction(), S::ONE)), p)
-                }),
-                Light::Point(l) => accumulate(points, n, outs, lmd, lms, |p| {
-                    punctual(l.toward(p.position), p)
-                }),
-                Light::Spot(l) => accumulate(points, n, outs, lmd, lms, |p| {
-                    punctual(l.toward(p.position), p)
-                }),
-                Light::DirectionalSpot(l) => accumulate(points, n, outs, lmd, lms, |p| {
-                    punctual(l.toward(p.position), p)
-                }),
-                Light::Cosine(l) => accumulate(points, n, outs, lmd, lms, |p| {
-                    punctual(l.toward(p.position), p)
-                }),
+                Light::Directional(l) => accumulate_punctual(points, n, outs, lmd, lms, spec, l),
+                // With the reach as a type, so that a light without a range has no window code.
+                Light::Point(l) => match l.range_window() {
+                    None => accumulate_punctual(
+                        points,
+                        n,
+                        outs,
+                        lmd,
+                        lms,
+                        spec,
+                        &Within(*l, Everywhere),
+                    ),
+                    Some(w) => accumulate_punctual(points, n, outs, lmd, lms, spec, &Within(*l, w)),
+                },
+                Light::Spot(l) => match l.range_window() {
+                    None => accumulate_punctual(
+                        points,
+                        n,
+                        outs,
+                        lmd,
+                        lms,
+                        spec,
+                        &Within(*l, Everywhere),
+                    ),
+                    Some(w) => accumulate_punctual(points, n, outs, lmd, lms, spec, &Within(*l, w)),
+                },
+                Light::DirectionalSpot(l) => {
+                    accumulate_punctual(points, n, outs, lmd, lms, spec, l)
+                }
+                Light::Cosine(l) => accumulate_punctual(points, n, outs, lmd, lms, spec, l),
                 #[cfg(feature = "area-lights")]
-                Light::Sphere(l) => accumulate(points, n, outs, lmd, lms, |p| l.factors(p, spec)),
-                #[cfg(feature = "area-lights")]
-                Light::Disk(l) => accumulate(points, n, outs, lmd, lms, |p| l.factors(p, spec)),
-                #[cfg(feature = "area-lights")]
-                Light::Quad(l) => accumulate(points, n, outs, lmd, lms, |p| l.factors(p, spec)),
+                _ => accumulate(points, n, outs, lmd, lms, spec, |p| light.factors(p, spec)),
             }
         }
         for o in [out_r, out_g, out_b] {
@@ -237,9 +240,135 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
     }
 }
 
+/// How many points a batch stage handles at a time: each stage is a loop over this many
+/// points that the compiler can vectorise, with its results in four arrays on the stack
+/// (`4 · 64 · 4` = 1 KiB), and the checks before each vectorised loop are paid per chunk.
+const CHUNK: usize = 64;
+
+/// Adds one punctual light's `l*md · kd + l*ms · ks` to the first `n` outputs, from its
+/// `(lx, k)` at each point ([`Punctual::toward`]), as [`punctual`] and [`shade_point`] compute it, so that
+/// the bits are the same. In three stages per chunk of points, each a loop without branches:
+/// the directions, factors and the specular cosine; the cosine raised to the exponent, bit by
+/// bit of the exponent over the whole chunk (a loop over the exponent inside the loop over
+/// points would keep that loop from vectorising); the sums.
+#[inline(always)]
+fn accumulate_punctual<S: Scalar>(
+    points: &SurfacePoints<'_, S>,
+    n: usize,
+    out: [&mut [S]; 3],
+    lmd: Rgb<S>,
+    lms: Rgb<S>,
+    specular: &Specular<S>,
+    light: &impl Punctual<S>,
+) {
+    match specular {
+        Specular::None => stages(points, n, out, lmd, lms, 0, light, |_, _, _| S::ZERO),
+        Specular::Phong(p) => stages(points, n, out, lmd, lms, p.exponent(), light, Phong::cosine),
+        Specular::Blinn(b) => stages(points, n, out, lmd, lms, b.exponent(), light, Blinn::cosine),
+    }
+}
+
+/// [`accumulate_punctual`] for one specular BRDF, given by its cosine and exponent (0: none).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn stages<S: Scalar>(
+    points: &SurfacePoints<'_, S>,
+    n: usize,
+    out: [&mut [S]; 3],
+    lmd: Rgb<S>,
+    lms: Rgb<S>,
+    exponent: u16,
+    light: &impl Punctual<S>,
+    cosine: impl Fn(Vec3<S>, Vec3<S>, Vec3<S>) -> S,
+) {
+    let [px, py, pz] = points.positions.map(|s| s.get(..n).unwrap_or(&[]));
+    let [nx, ny, nz] = points.normals.map(|s| s.get(..n).unwrap_or(&[]));
+    let [vx, vy, vz] = points.views.map(|s| s.get(..n).unwrap_or(&[]));
+    let [out_r, out_g, out_b] = out.map(|s| s.get_mut(..n).unwrap_or(&mut []));
+    let columns = [px, py, pz, nx, ny, nz, vx, vy, vz];
+    // A copy, so that its fields are values the loops keep in registers rather than memory
+    // that the stores to the stage arrays might alias.
+    let light = *light;
+    let (mut kd, mut k) = ([S::ZERO; CHUNK], [S::ZERO; CHUNK]);
+    let (mut base, mut power) = ([S::ZERO; CHUNK], [S::ZERO; CHUNK]);
+    let mut start = 0;
+    while start < n {
+        let end = n.min(start + CHUNK);
+        let m = end - start;
+        let chunk = columns.map(|c| c.get(start..end).unwrap_or(&[]));
+        let [px, py, pz, nx, ny, nz, vx, vy, vz] = chunk;
+        // Stage 1: (lx, k), the diffuse factor and the specular cosine.
+        let inputs = px
+            .iter()
+            .zip(py)
+            .zip(pz)
+            .zip(nx)
+            .zip(ny)
+            .zip(nz)
+            .zip(vx)
+            .zip(vy)
+            .zip(vz);
+        let results = kd.iter_mut().zip(k.iter_mut()).zip(base.iter_mut());
+        for (((((((((x, y), z), a), b), c), d), e), f), ((kd, k), base)) in inputs.zip(results) {
+            let normal = Vec3::new(*a, *b, *c);
+            let (lx, factor, _) = light.toward(Vec3::new(*x, *y, *z));
+            *kd = factor * Lambert::cosine(lx, normal);
+            *k = factor;
+            // Unconditional (a conditional store would keep the loop from vectorising).
+            *base = cosine(lx, normal, Vec3::new(*d, *e, *f));
+        }
+        // Stage 2: k · base^exponent by repeated squaring, the products of `powi` (whose first
+        // one, 1 · base^(2^i), is exact, so it is a copy here).
+        if exponent != 0 {
+            let base = base.get_mut(..m).unwrap_or(&mut []);
+            let power = power.get_mut(..m).unwrap_or(&mut []);
+            let mut e = exponent;
+            while e & 1 == 0 {
+                base.iter_mut().for_each(|b| *b = *b * *b);
+                e >>= 1;
+            }
+            power.iter_mut().zip(base.iter()).for_each(|(p, b)| *p = *b);
+            e >>= 1;
+            while e != 0 {
+                base.iter_mut().for_each(|b| *b = *b * *b);
+                if e & 1 == 1 {
+                    power
+                        .iter_mut()
+                        .zip(base.iter())
+                        .for_each(|(p, b)| *p = *p * *b);
+                }
+                e >>= 1;
+            }
+            k.iter_mut()
+                .zip(power.iter())
+                .for_each(|(k, p)| *k = *k * *p);
+        }
+        // Stage 3: the sums, in the order of `shade_point`.
+        let outs = out_r.get_mut(start..end).unwrap_or(&mut []).iter_mut();
+        let outs = outs
+            .zip(out_g.get_mut(start..end).unwrap_or(&mut []))
+            .zip(out_b.get_mut(start..end).unwrap_or(&mut []));
+        if exponent != 0 {
+            for (((r, g), b), (kd, ks)) in outs.zip(kd.iter().zip(&k)) {
+                *r = (*r + lmd.r * *kd) + lms.r * *ks;
+                *g = (*g + lmd.g * *kd) + lms.g * *ks;
+                *b = (*b + lmd.b * *kd) + lms.b * *ks;
+            }
+        } else {
+            for (((r, g), b), kd) in outs.zip(&kd) {
+                *r = *r + lmd.r * *kd;
+                *g = *g + lmd.g * *kd;
+                *b = *b + lmd.b * *kd;
+            }
+        }
+        start = end;
+    }
+}
+
 /// Adds one light's `l*md · kd + l*ms · ks` to the first `n` outputs, `(kd, ks)` from
-/// `factors` at each point: `(sum + l*md·kd) + l*ms·ks`, in the order `Shader::shade` adds
-/// them, so that both give the same bits.
+/// `factors` at each point, in the order of [`shade_point`], so that both give the same bits.
+/// For the area lights, point by point.
+#[cfg(feature = "area-lights")]
 #[inline(always)]
 fn accumulate<S: Scalar>(
     points: &SurfacePoints<'_, S>,
@@ -247,7 +376,8 @@ fn accumulate<S: Scalar>(
     out: [&mut [S]; 3],
     lmd: Rgb<S>,
     lms: Rgb<S>,
-    factors: impl Fn(&SurfacePoint<S>) -> Option<(S, Option<S>)>,
+    specular: &Specular<S>,
+    factors: impl Fn(&SurfacePoint<S>) -> Factors<S>,
 ) {
     // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
     let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
@@ -255,24 +385,23 @@ fn accumulate<S: Scalar>(
     let [nx, ny, nz] = points.normals;
     let [vx, vy, vz] = points.views;
     let [out_r, out_g, out_b] = out;
+    let with_specular = !matches!(specular, Specular::None);
     for i in 0..n {
         let x = Vec3::new(at(px, i), at(py, i), at(pz, i));
         let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
         let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
-        if let Some((kd, ks)) = factors(&SurfacePoint::new(x, normal, view)) {
-            let a = lmd.scale(kd);
-            if let (Some(r), Some(g), Some(bl)) =
-                (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
-            {
-                *r = *r + a.r;
-                *g = *g + a.g;
-                *bl = *bl + a.b;
-                if let Some(ks) = ks {
-                    let b = lms.scale(ks);
-                    *r = *r + b.r;
-                    *g = *g + b.g;
-                    *bl = *bl + b.b;
-                }
+        let f = factors(&SurfacePoint::new(x, normal, view));
+        if let (Some(r), Some(g), Some(bl)) = (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
+        {
+            let a = lmd.scale(f.diffuse);
+            *r = *r + a.r;
+            *g = *g + a.g;
+            *bl = *bl + a.b;
+            if with_specular {
+                let b = lms.scale(f.specular);
+                *r = *r + b.r;
+                *g = *g + b.g;
+                *bl = *bl + b.b;
             }
         }
     }

@@ -1,6 +1,7 @@
 //! The spot light model built on the point light: a projector at `p` lighting a cone.
 
 use crate::error::{color, direction, err, point, Error, Parameter, Reason};
+use crate::range_window::{cull, Everywhere, Reach};
 use crate::{Cone, Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A spot's position and its axis `d`, which points from the lit area back toward the spot
@@ -203,14 +204,21 @@ impl<S: Scalar> SpotLight<S> {
 impl<S: Scalar> SpotLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Option<(Vec3<S>, S)> {
+    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+        match &self.window {
+            None => self.toward_within(x, &Everywhere),
+            Some(w) => self.toward_within(x, w),
+        }
+    }
+
+    /// [`toward`](Self::toward) with the light's reach given as a type.
+    #[inline(always)]
+    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> (Vec3<S>, S, bool) {
         let offset = self.position - x;
-        let (direction, inv_distance) = RangeWindow::cull(&self.window, offset)?;
+        let (direction, inv_distance, lit) = cull(reach, offset);
         let factor = self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
-        Some((
-            direction,
-            RangeWindow::apply(&self.window, factor, offset, direction),
-        ))
+        let factor = reach.apply(factor, offset, direction);
+        (direction, if lit { factor } else { S::ZERO }, lit)
     }
 }
 

@@ -122,10 +122,23 @@ impl<S: Scalar> Vec3<S> {
     /// assert_eq!(Vec3::<f32>::ZERO.normalize_or_zero(), Vec3::ZERO);
     /// ```
     pub fn normalize_or_zero(self) -> Self {
-        match self.normalize_with_inv_length() {
-            Some((v, _)) => v,
-            None => Vec3::ZERO,
-        }
+        self.normalize_or_zero_with_inv_length().0
+    }
+
+    /// `(v / |v|, 1/|v|, true)`, or zeros and `false` where
+    /// [`normalize_with_inv_length`](Self::normalize_with_inv_length) gives `None`; the same
+    /// bits where it gives a value. Without a branch in `f32`, so that loops over points
+    /// vectorise.
+    #[inline(always)]
+    pub(crate) fn normalize_or_zero_with_inv_length(self) -> (Self, S::InvLength, bool) {
+        let (inv, ok) = S::inv_length_or_zero(self.x, self.y, self.z);
+        let dir = Vec3::new(
+            self.x.mul_inv_length(inv),
+            self.y.mul_inv_length(inv),
+            self.z.mul_inv_length(inv),
+        );
+        // A select: a refused length may be infinite, and ∞ · 0 is NaN.
+        (if ok { dir } else { Vec3::ZERO }, inv, ok)
     }
 }
 
