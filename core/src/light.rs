@@ -246,7 +246,7 @@ impl<S: Scalar> LightModel<S> for Light<S> {
         }
     }
 
-    /// `(l * md) · diffuse + (l * ms) · specular` from [`Light::factors`]: the order of
+    /// `(l * md) · diffuse + (l * ms) · specular` from the light's factors: the order of
     /// [`LightSet::shade`] and [`Shader`](crate::Shader), so the same bits.
     fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
         let (md, ms) = material_colors(material);

@@ -1,6 +1,5 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
-use crate::error::{err, Error, Parameter, Reason};
 #[cfg(feature = "area-lights")]
 use crate::light::Factors;
 use crate::light::{material_colors, shade_point, Punctual, Within};
@@ -29,7 +28,7 @@ use crate::{
 /// let mut lights = LightSet::<f32, 2>::new();
 /// lights.push(PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap()).unwrap();
 /// let m = Material::lambert([0.5; 3]).unwrap();
-/// let shader = Shader::new(&lights, &m).unwrap();
+/// let shader = Shader::new(&lights, &m);
 /// let up = Vec3::new(0.0, 1.0, 0.0);
 /// let p = SurfacePoint::new(Vec3::ZERO, up, up);
 /// assert_eq!(shader.shade(&p), lights.shade(&m, &p));
@@ -46,47 +45,35 @@ pub struct Shader<'a, S: Scalar, const N: usize> {
 }
 
 impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
-    /// Prepares `material` under `lights`.
-    ///
-    /// Refused with [`Reason::OutOfRange`] on [`Parameter::LightColor`] when a colour product
-    /// `l * md` or `l * ms` exceeds [`Scalar::MAX_VALUE`] (in fixed point it would saturate
-    /// where the general form would not).
+    /// Prepares `material` under `lights`: the colour products `l * md`, `l * ms` and the
+    /// constant `Le + La * ma`, computed as [`LightSet::shade`] computes them (so in fixed
+    /// point a product beyond [`Fx::MAX`](crate::Fx::MAX) saturates in both alike), with
+    /// integer or float arithmetic of the backend only.
     ///
     /// ```
-    /// use lightcore::{DirectionalLight, Fx, LightSet, Material, Reason, Shader};
+    /// use lightcore::{DirectionalLight, Fx, LightSet, Material, Shader, SurfacePoint, Vec3};
     /// let mut lights = LightSet::<Fx, 1>::new();
-    /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [2000.0; 3]).unwrap()).unwrap();
-    /// let m = Material::lambert([2.0; 3]).unwrap();
-    /// assert_eq!(Shader::new(&lights, &m).unwrap_err().reason, Reason::OutOfRange);
+    /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [2.0; 3]).unwrap()).unwrap();
+    /// let m = Material::lambert([0.5; 3]).unwrap();
+    /// let up = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+    /// assert_eq!(Shader::new(&lights, &m).shade(&up), lights.shade(&m, &up));
     /// ```
-    pub fn new(lights: &'a LightSet<S, N>, material: &Material<S>) -> Result<Self, Error> {
+    pub fn new(lights: &'a LightSet<S, N>, material: &Material<S>) -> Self {
         let (md, ms) = material_colors(material);
         let mut products = heapless::Vec::new();
         for light in lights.lights() {
             let l = light.color();
-            for (a, b) in [
-                (l.r, md.r),
-                (l.g, md.g),
-                (l.b, md.b),
-                (l.r, ms.r),
-                (l.g, ms.g),
-                (l.b, ms.b),
-            ] {
-                if a.to_f64() * b.to_f64() > S::MAX_VALUE as f64 {
-                    return Err(err(Parameter::LightColor, Reason::OutOfRange));
-                }
-            }
             // Cannot fail: the light set holds at most N lights.
             let _ = products.push((l * md, l * ms));
         }
-        Ok(Shader {
+        Shader {
             lights: lights.lights(),
             products,
             constant: lights
                 .ambient()
                 .times_plus(material.ambient(), material.emission()),
             material: *material,
-        })
+        }
     }
 
     /// The rendering equation at one point; see [`LightSet::shade`] for what it accepts and
@@ -98,7 +85,7 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
     /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()).unwrap();
     /// let m = Material::lambert([0.25; 3]).unwrap();
     /// let up = Vec3::new(0.0, 1.0, 0.0);
-    /// let c = Shader::new(&lights, &m).unwrap().shade(&SurfacePoint::new(Vec3::ZERO, up, up));
+    /// let c = Shader::new(&lights, &m).shade(&SurfacePoint::new(Vec3::ZERO, up, up));
     /// assert_eq!(c.g, 0.25);
     /// ```
     pub fn shade(&self, point: &SurfacePoint<S>) -> Rgb<S> {
@@ -161,7 +148,7 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
     /// let mut lights = LightSet::<f32, 1>::new();
     /// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()).unwrap();
     /// let m = Material::lambert([0.5; 3]).unwrap();
-    /// let shader = Shader::new(&lights, &m).unwrap();
+    /// let shader = Shader::new(&lights, &m);
     /// let (zero, one) = ([0.0f32; 2], [1.0f32; 2]);
     /// let points = SurfacePoints { positions: [&zero, &zero, &zero], normals: [&zero, &one, &zero], views: [&zero, &one, &zero] };
     /// let (mut r, mut g, mut b) = ([0.0f32; 2], [0.0f32; 2], [0.0f32; 2]);
@@ -241,17 +228,27 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
 }
 
 /// How many points a batch stage handles at a time: each stage is a loop over this many
-/// points that the compiler can vectorise, with its results in four arrays on the stack
-/// (`4 · 64 · 4` = 1 KiB), and the checks before each vectorised loop are paid per chunk.
-const CHUNK: usize = 64;
+/// points that the compiler can vectorise, its results in arrays on the stack (seven of
+/// `32 · 4` bytes, under 1 KiB), and the checks before each vectorised loop are paid per chunk.
+const CHUNK: usize = 32;
+
+/// One chunk's intermediate results: `lx`, `k`, `kd = k · clamp(lx . n)`, the specular
+/// cosine and its power.
+struct Stage<S> {
+    lx: [[S; CHUNK]; 3],
+    k: [S; CHUNK],
+    kd: [S; CHUNK],
+    base: [S; CHUNK],
+    power: [S; CHUNK],
+}
 
 /// Adds one punctual light's `l*md · kd + l*ms · ks` to the first `n` outputs, from its
-/// `(lx, k)` at each point ([`Punctual::toward`]), as [`punctual`] and [`shade_point`] compute it, so that
-/// the bits are the same. In three stages per chunk of points, each a loop without branches:
-/// the directions, factors and the specular cosine; the cosine raised to the exponent, bit by
-/// bit of the exponent over the whole chunk (a loop over the exponent inside the loop over
-/// points would keep that loop from vectorising); the sums.
-#[inline(always)]
+/// `(lx, k)` at each point ([`Punctual::toward`]), as [`punctual`](crate::light::punctual) and
+/// [`shade_point`] compute it, so that the bits are the same. In stages per chunk of points,
+/// each a loop without branches: the light model's `(lx, k)` and `kd` (the only stage that
+/// depends on the model, so the only code there is once per model); the specular cosine; its
+/// power, bit by bit of the exponent over the whole chunk (a loop over the exponent inside the
+/// loop over points would keep that loop from vectorising); the sums.
 fn accumulate_punctual<S: Scalar>(
     points: &SurfacePoints<'_, S>,
     n: usize,
@@ -261,109 +258,153 @@ fn accumulate_punctual<S: Scalar>(
     specular: &Specular<S>,
     light: &impl Punctual<S>,
 ) {
-    match specular {
-        Specular::None => stages(points, n, out, lmd, lms, 0, light, |_, _, _| S::ZERO),
-        Specular::Phong(p) => stages(points, n, out, lmd, lms, p.exponent(), light, Phong::cosine),
-        Specular::Blinn(b) => stages(points, n, out, lmd, lms, b.exponent(), light, Blinn::cosine),
-    }
-}
-
-/// [`accumulate_punctual`] for one specular BRDF, given by its cosine and exponent (0: none).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn stages<S: Scalar>(
-    points: &SurfacePoints<'_, S>,
-    n: usize,
-    out: [&mut [S]; 3],
-    lmd: Rgb<S>,
-    lms: Rgb<S>,
-    exponent: u16,
-    light: &impl Punctual<S>,
-    cosine: impl Fn(Vec3<S>, Vec3<S>, Vec3<S>) -> S,
-) {
-    let [px, py, pz] = points.positions.map(|s| s.get(..n).unwrap_or(&[]));
-    let [nx, ny, nz] = points.normals.map(|s| s.get(..n).unwrap_or(&[]));
-    let [vx, vy, vz] = points.views.map(|s| s.get(..n).unwrap_or(&[]));
-    let [out_r, out_g, out_b] = out.map(|s| s.get_mut(..n).unwrap_or(&mut []));
-    let columns = [px, py, pz, nx, ny, nz, vx, vy, vz];
     // A copy, so that its fields are values the loops keep in registers rather than memory
     // that the stores to the stage arrays might alias.
     let light = *light;
-    let (mut kd, mut k) = ([S::ZERO; CHUNK], [S::ZERO; CHUNK]);
-    let (mut base, mut power) = ([S::ZERO; CHUNK], [S::ZERO; CHUNK]);
+    let [px, py, pz] = points.positions.map(|s| s.get(..n).unwrap_or(&[]));
+    let [nx, ny, nz] = points.normals.map(|s| s.get(..n).unwrap_or(&[]));
+    let [out_r, out_g, out_b] = out.map(|s| s.get_mut(..n).unwrap_or(&mut []));
+    let zero = [S::ZERO; CHUNK];
+    let mut stage = Stage {
+        lx: [zero; 3],
+        k: zero,
+        kd: zero,
+        base: zero,
+        power: zero,
+    };
     let mut start = 0;
     while start < n {
         let end = n.min(start + CHUNK);
-        let m = end - start;
-        let chunk = columns.map(|c| c.get(start..end).unwrap_or(&[]));
-        let [px, py, pz, nx, ny, nz, vx, vy, vz] = chunk;
-        // Stage 1: (lx, k), the diffuse factor and the specular cosine.
-        let inputs = px
-            .iter()
-            .zip(py)
-            .zip(pz)
-            .zip(nx)
-            .zip(ny)
-            .zip(nz)
-            .zip(vx)
-            .zip(vy)
-            .zip(vz);
-        let results = kd.iter_mut().zip(k.iter_mut()).zip(base.iter_mut());
-        for (((((((((x, y), z), a), b), c), d), e), f), ((kd, k), base)) in inputs.zip(results) {
-            let normal = Vec3::new(*a, *b, *c);
+        let [px, py, pz, nx, ny, nz] =
+            [px, py, pz, nx, ny, nz].map(|c| c.get(start..end).unwrap_or(&[]));
+        // Stage 1, the light model: (lx, k) and the diffuse factor.
+        let [lx_x, lx_y, lx_z] = &mut stage.lx;
+        let results = lx_x.iter_mut().zip(lx_y.iter_mut()).zip(lx_z.iter_mut());
+        let results = results.zip(stage.k.iter_mut()).zip(stage.kd.iter_mut());
+        let inputs = px.iter().zip(py).zip(pz).zip(nx).zip(ny).zip(nz);
+        for ((((((x, y), z), a), b), c), ((((lx_x, lx_y), lx_z), k), kd)) in inputs.zip(results) {
             let (lx, factor, _) = light.toward(Vec3::new(*x, *y, *z));
-            *kd = factor * Lambert::cosine(lx, normal);
-            *k = factor;
-            // Unconditional (a conditional store would keep the loop from vectorising).
-            *base = cosine(lx, normal, Vec3::new(*d, *e, *f));
+            *kd = factor * Lambert::cosine(lx, Vec3::new(*a, *b, *c));
+            (*lx_x, *lx_y, *lx_z, *k) = (lx.x, lx.y, lx.z, factor);
         }
-        // Stage 2: k · base^exponent by repeated squaring, the products of `powi` (whose first
-        // one, 1 · base^(2^i), is exact, so it is a copy here).
-        if exponent != 0 {
-            let base = base.get_mut(..m).unwrap_or(&mut []);
-            let power = power.get_mut(..m).unwrap_or(&mut []);
-            let mut e = exponent;
-            while e & 1 == 0 {
-                base.iter_mut().for_each(|b| *b = *b * *b);
-                e >>= 1;
-            }
-            power.iter_mut().zip(base.iter()).for_each(|(p, b)| *p = *b);
-            e >>= 1;
-            while e != 0 {
-                base.iter_mut().for_each(|b| *b = *b * *b);
-                if e & 1 == 1 {
-                    power
-                        .iter_mut()
-                        .zip(base.iter())
-                        .for_each(|(p, b)| *p = *p * *b);
-                }
-                e >>= 1;
-            }
-            k.iter_mut()
-                .zip(power.iter())
-                .for_each(|(k, p)| *k = *k * *p);
-        }
-        // Stage 3: the sums, in the order of `shade_point`.
-        let outs = out_r.get_mut(start..end).unwrap_or(&mut []).iter_mut();
-        let outs = outs
-            .zip(out_g.get_mut(start..end).unwrap_or(&mut []))
-            .zip(out_b.get_mut(start..end).unwrap_or(&mut []));
-        if exponent != 0 {
-            for (((r, g), b), (kd, ks)) in outs.zip(kd.iter().zip(&k)) {
-                *r = (*r + lmd.r * *kd) + lms.r * *ks;
-                *g = (*g + lmd.g * *kd) + lms.g * *ks;
-                *b = (*b + lmd.b * *kd) + lms.b * *ks;
-            }
-        } else {
-            for (((r, g), b), kd) in outs.zip(&kd) {
-                *r = *r + lmd.r * *kd;
-                *g = *g + lmd.g * *kd;
-                *b = *b + lmd.b * *kd;
-            }
-        }
+        let outs = [&mut *out_r, &mut *out_g, &mut *out_b]
+            .map(|o| o.get_mut(start..end).unwrap_or(&mut []));
+        specular_and_sums(points, start, end, &mut stage, specular, outs, lmd, lms);
         start = end;
     }
 }
+
+/// The stages after the light model's, for the points `start..end` (one chunk): the specular
+/// factor `k · clamp(c)^gamma` and the sums, in the order of [`shade_point`].
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn specular_and_sums<S: Scalar>(
+    points: &SurfacePoints<'_, S>,
+    start: usize,
+    end: usize,
+    stage: &mut Stage<S>,
+    specular: &Specular<S>,
+    out: [&mut [S]; 3],
+    lmd: Rgb<S>,
+    lms: Rgb<S>,
+) {
+    let [nx, ny, nz, vx, vy, vz] = [
+        points.normals[0],
+        points.normals[1],
+        points.normals[2],
+        points.views[0],
+        points.views[1],
+        points.views[2],
+    ]
+    .map(|c| c.get(start..end).unwrap_or(&[]));
+    let [lx_x, lx_y, lx_z] = &stage.lx;
+    let m = end - start;
+    let exponent = match specular {
+        Specular::None => 0,
+        Specular::Phong(p) => p.exponent(),
+        Specular::Blinn(b) => b.exponent(),
+    };
+    // The specular cosine, one loop per BRDF.
+    let inputs = lx_x
+        .iter()
+        .zip(lx_y)
+        .zip(lx_z)
+        .zip(nx)
+        .zip(ny)
+        .zip(nz)
+        .zip(vx)
+        .zip(vy)
+        .zip(vz);
+    let cosines = inputs.zip(stage.base.iter_mut());
+    let vectors = |((((((((x, y), z), a), b), c), d), e), f): Columns<'_, S>| {
+        let v = |x: &S, y: &S, z: &S| Vec3::new(*x, *y, *z);
+        (v(x, y, z), v(a, b, c), v(d, e, f))
+    };
+    match specular {
+        Specular::None => {}
+        Specular::Phong(_) => cosines.for_each(|(i, base)| {
+            let (lx, n, wr) = vectors(i);
+            *base = Phong::cosine(lx, n, wr);
+        }),
+        Specular::Blinn(_) => cosines.for_each(|(i, base)| {
+            let (lx, n, wr) = vectors(i);
+            *base = Blinn::cosine(lx, n, wr);
+        }),
+    }
+    // k · base^exponent by repeated squaring, the products of `powi` (whose first one,
+    // 1 · base^(2^i), is exact, so it is a copy here).
+    if exponent != 0 {
+        let base = stage.base.get_mut(..m).unwrap_or(&mut []);
+        let power = stage.power.get_mut(..m).unwrap_or(&mut []);
+        let mut e = exponent;
+        while e & 1 == 0 {
+            base.iter_mut().for_each(|b| *b = *b * *b);
+            e >>= 1;
+        }
+        power.iter_mut().zip(base.iter()).for_each(|(p, b)| *p = *b);
+        e >>= 1;
+        while e != 0 {
+            base.iter_mut().for_each(|b| *b = *b * *b);
+            if e & 1 == 1 {
+                power
+                    .iter_mut()
+                    .zip(base.iter())
+                    .for_each(|(p, b)| *p = *p * *b);
+            }
+            e >>= 1;
+        }
+        stage
+            .k
+            .iter_mut()
+            .zip(power.iter())
+            .for_each(|(k, p)| *k = *k * *p);
+    }
+    // The sums, in the order of `shade_point`.
+    let [out_r, out_g, out_b] = out;
+    let outs = out_r.iter_mut().zip(out_g.iter_mut()).zip(out_b.iter_mut());
+    if exponent != 0 {
+        for (((r, g), b), (kd, ks)) in outs.zip(stage.kd.iter().zip(&stage.k)) {
+            *r = (*r + lmd.r * *kd) + lms.r * *ks;
+            *g = (*g + lmd.g * *kd) + lms.g * *ks;
+            *b = (*b + lmd.b * *kd) + lms.b * *ks;
+        }
+    } else {
+        for (((r, g), b), kd) in outs.zip(&stage.kd) {
+            *r = *r + lmd.r * *kd;
+            *g = *g + lmd.g * *kd;
+            *b = *b + lmd.b * *kd;
+        }
+    }
+}
+
+/// Nine zipped columns: `lx`, `n` and `wr` of one point.
+type Columns<'a, S> = (
+    (
+        ((((((&'a S, &'a S), &'a S), &'a S), &'a S), &'a S), &'a S),
+        &'a S,
+    ),
+    &'a S,
+);
 
 /// Adds one light's `l*md · kd + l*ms · ks` to the first `n` outputs, `(kd, ks)` from
 /// `factors` at each point, in the order of [`shade_point`], so that both give the same bits.

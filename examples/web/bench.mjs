@@ -43,4 +43,5 @@ const ms = best(() => {
 });
 figures.javascript = (CHUNK * CHUNKS) / (ms / 1000);
 for (const [k, v] of Object.entries(figures)) console.log(`figure node_${k} ${v.toFixed(0)} shades/s`);
+console.log(`figure node_wasm_simd128_f32_over_wasm_f32 ${(figures.wasm_simd128_f32 / figures.wasm_f32).toFixed(2)} times`);
 console.log(`figure node_wasm_simd128_f32_over_javascript ${(figures.wasm_simd128_f32 / figures.javascript).toFixed(2)} times`);

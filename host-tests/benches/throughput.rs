@@ -93,7 +93,9 @@ fn scene<S: Scalar>(count: usize, kind: Lights) -> (LightSet<S, 8>, Material<S>)
     (set, m)
 }
 
-/// What a user would write with glam: the same formulas, AoS, std's sqrt and powi.
+/// What a user would write with glam: the same formulas, AoS, std's sqrt and powi (glam
+/// with its default `std` feature: lightcore's `glam` feature turns on glam's `nostd-libm`,
+/// which leaves std's maths in place wherever std is on, as here).
 fn glam_loop(lights: &[(Vec3, Vec3)], x: &[Vec3], n: &[Vec3], w: &[Vec3], out: &mut [Vec3]) {
     let (md, ms, g) = (Vec3::splat(0.7), Vec3::splat(0.4), 1.5f32);
     for i in 0..x.len() {
@@ -121,7 +123,7 @@ fn batch<S: Scalar>(c: &mut Criterion, name: &str, cols: &[Vec<f32>; 9], kind: L
     group.throughput(Throughput::Elements(PIXELS as u64));
     for count in [1, 4, 8] {
         let (set, m) = scene::<S>(count, kind);
-        let shader = Shader::new(&set, &m).unwrap();
+        let shader = Shader::new(&set, &m);
         let points = SurfacePoints {
             positions: [&cols[0], &cols[1], &cols[2]],
             normals: [&cols[3], &cols[4], &cols[5]],
@@ -183,8 +185,87 @@ fn shades_per_second(group: &str, id: usize) -> Option<f64> {
     Some(PIXELS as f64 / (ns * 1e-9))
 }
 
+/// The ratios the goals of the fast-kernel issue name, measured in one run with both sides
+/// alternating (best of `rounds` each, so that a slow moment of the machine hits both):
+/// lightcore's batch over the glam loop, shades per second over shades per second.
+fn ratios(cols: &[Vec<f32>; 9], rounds: usize) {
+    let v3 = |k: usize| -> Vec<Vec3> {
+        (0..PIXELS)
+            .map(|i| Vec3::new(cols[k][i], cols[k + 1][i], cols[k + 2][i]))
+            .collect()
+    };
+    let (x, n, w) = (v3(0), v3(3), v3(6));
+    let mut glam_out = vec![Vec3::ZERO; PIXELS];
+    let cols_fx: Vec<Vec<Fx>> = cols
+        .iter()
+        .map(|c| c.iter().map(|&v| Fx::from_f32(v)).collect())
+        .collect();
+    let time = |f: &mut dyn FnMut()| {
+        let t = std::time::Instant::now();
+        f();
+        t.elapsed().as_secs_f64()
+    };
+    for (count, name) in [(1, "1_light"), (8, "8_lights")] {
+        let lights: Vec<(Vec3, Vec3)> = light_positions(count)
+            .into_iter()
+            .map(|p| (Vec3::from_array(p), Vec3::new(0.8, 0.7, 0.6)))
+            .collect();
+        let (set, m) = scene::<f32>(count, Lights::Point);
+        let shader = Shader::new(&set, &m);
+        let points = SurfacePoints {
+            positions: [&cols[0], &cols[1], &cols[2]],
+            normals: [&cols[3], &cols[4], &cols[5]],
+            views: [&cols[6], &cols[7], &cols[8]],
+        };
+        let (set_fx, m_fx) = scene::<Fx>(count, Lights::Point);
+        let shader_fx = Shader::new(&set_fx, &m_fx);
+        let points_fx = SurfacePoints {
+            positions: [&cols_fx[0], &cols_fx[1], &cols_fx[2]],
+            normals: [&cols_fx[3], &cols_fx[4], &cols_fx[5]],
+            views: [&cols_fx[6], &cols_fx[7], &cols_fx[8]],
+        };
+        let mut out = [
+            vec![0.0f32; PIXELS],
+            vec![0.0f32; PIXELS],
+            vec![0.0f32; PIXELS],
+        ];
+        let mut out_fx = [
+            vec![Fx::ZERO; PIXELS],
+            vec![Fx::ZERO; PIXELS],
+            vec![Fx::ZERO; PIXELS],
+        ];
+        let (mut glam, mut f32_batch, mut fixed_batch) = (f64::MAX, f64::MAX, f64::MAX);
+        for _ in 0..rounds {
+            glam = glam.min(time(&mut || {
+                glam_loop(black_box(&lights), &x, &n, &w, &mut glam_out)
+            }));
+            f32_batch = f32_batch.min(time(&mut || {
+                let [r, g, b] = &mut out;
+                black_box(shader.shade_batch(black_box(&points), [r, g, b]));
+            }));
+            fixed_batch = fixed_batch.min(time(&mut || {
+                let [r, g, b] = &mut out_fx;
+                black_box(shader_fx.shade_batch(black_box(&points_fx), [r, g, b]));
+            }));
+        }
+        println!(
+            "figure host_f32_batch_over_glam_{name} {:.2} times",
+            glam / f32_batch
+        );
+        if count == 8 {
+            println!(
+                "figure host_fixed_batch_over_glam_{name} {:.2} times",
+                glam / fixed_batch
+            );
+        }
+    }
+}
+
 fn main() {
     let cols = gbuffer();
+    // `-- --test` (the smoke mode): one round of each, so the figures are printed there too.
+    let smoke = std::env::args().any(|a| a == "--test");
+    ratios(&cols, if smoke { 1 } else { 7 });
     let mut c = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))

@@ -118,9 +118,7 @@ pub fn shade_by<S: Scalar>(case: &ShadeCase, path: Path) -> (Rgb<S>, V3) {
     let point = SurfacePoint::from_f32(case.position, case.normal, case.view);
     let got = match path {
         Path::LightSet => set.shade(&material, &point),
-        Path::Shader => lightcore::Shader::new(&set, &material)
-            .expect("domain colour products are in range")
-            .shade(&point),
+        Path::Shader => lightcore::Shader::new(&set, &material).shade(&point),
     };
     let want = reference::shade(
         &case.lights,

@@ -259,7 +259,7 @@ fn shade_paths_agree<S: Scalar>() {
         .unwrap()
         .with_blinn([0.3; 3], 24)
         .unwrap();
-    let shader = Shader::new(&set, &m).unwrap();
+    let shader = Shader::new(&set, &m);
     let mut rng = Rng(7);
     let mut coords: [Vec<S>; 9] = Default::default();
     let mut points = vec![];

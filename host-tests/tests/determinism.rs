@@ -48,7 +48,7 @@ fn golden_cases_shader_equals_its_batch_bit_for_bit() {
             set.push(l.build().unwrap()).unwrap();
         }
         let m = c.material.build::<Fx>().unwrap();
-        let shader = Shader::new(&set, &m).unwrap();
+        let shader = Shader::new(&set, &m);
         let p = SurfacePoint::<Fx>::from_f32(c.position, c.normal, c.view);
         let one: Rgb<Fx> = shader.shade(&p);
         assert_eq!(shade_batch_of(&shader, &[p]), [one], "case {k}");

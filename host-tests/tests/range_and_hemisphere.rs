@@ -193,7 +193,7 @@ fn shader_batch_equals_shader_with_ranges_and_hemisphere() {
             .unwrap()
             .with_ambient([1.0; 3])
             .unwrap();
-        let shader = Shader::new(&set, &m).unwrap();
+        let shader = Shader::new(&set, &m);
         let count = 64;
         let point = |i: usize| {
             let t = i as f32 / count as f32;

@@ -159,7 +159,7 @@ fn batch_equals_per_point_bit_for_bit() {
             }
             set.set_ambient(case.ambient_light).unwrap();
             let m = case.material.build::<S>().unwrap();
-            let shader = lightcore::Shader::new(&set, &m).unwrap();
+            let shader = lightcore::Shader::new(&set, &m);
             // 33 points around the case's: the case's own and nudged copies.
             let mut cols: Vec<Vec<S>> = vec![Vec::new(); 9];
             for k in 0..33 {

@@ -79,7 +79,8 @@ pub fn exercise<S: Scalar>(case: &Case) -> u32 {
     };
     fold(set.shade(&m, &p));
     fold(lightcore::shade_with(set.lights(), set.ambient(), &m, &p));
-    if let Ok(shader) = Shader::new(&set, &m) {
+    {
+        let shader = Shader::new(&set, &m);
         fold(shader.shade(&p));
         // The batch path, over four copies of the point.
         let c = |v: S| [v; 4];

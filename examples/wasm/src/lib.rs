@@ -31,7 +31,7 @@ pub mod block;
 
 pub use block::{scene, Refusal, AMBIENT, MAX_LIGHTS, PARAMS};
 use core::cell::UnsafeCell;
-use lightcore::{Encoding, Fx, LightSet, Material, Rgb, Scalar, SurfacePoint};
+use lightcore::{Encoding, Fx, LightSet, Material, Rgb, Scalar, Shader, SurfacePoints};
 
 /// Most pixels shaded by one call (a 256 × 256 canvas).
 pub const MAX_PIXELS: usize = 256 * 256;
@@ -157,6 +157,9 @@ pub extern "C" fn lc_configure() -> i32 {
     }
 }
 
+/// Points shaded by one call of the batch path: its columns and results are on the stack.
+const BATCH: usize = 256;
+
 fn shade_into<S: Scalar>(
     scene: &(LightSet<S, MAX_LIGHTS>, Material<S>),
     g: &[f32; 9 * MAX_PIXELS],
@@ -167,32 +170,56 @@ fn shade_into<S: Scalar>(
     mut raw: impl FnMut(usize, Rgb<S>),
 ) {
     let (lights, material) = scene;
+    let shader = Shader::new(lights, material);
     // Element k of column c, or 0: `get` keeps the loop free of bounds-check panics.
     let at = |c: usize, i: usize| g.get(c * MAX_PIXELS + i).copied().unwrap_or(0.0);
-    let pixels = rgba
-        .chunks_exact_mut(4)
-        .zip(linear.chunks_exact_mut(3))
-        .take(n);
-    for (i, (out, lin)) in pixels.enumerate() {
-        let normal = [at(3, i), at(4, i), at(5, i)];
-        let (colour, alpha) = if normal == [0.0; 3] && !every {
-            (Rgb::BLACK, 0)
-        } else {
-            let p = SurfacePoint::<S>::from_f32(
-                [at(0, i), at(1, i), at(2, i)],
-                normal,
-                [at(6, i), at(7, i), at(8, i)],
-            );
-            (lights.shade(material, &p), 255)
+    let n = n.min(MAX_PIXELS);
+    let mut start = 0;
+    while start < n {
+        let count = (n - start).min(BATCH);
+        let mut columns = [[S::ZERO; BATCH]; 9];
+        for (c, column) in columns.iter_mut().enumerate() {
+            for (j, v) in column.iter_mut().take(count).enumerate() {
+                *v = S::from_f32(at(c, start + j));
+            }
+        }
+        let mut out = [[S::ZERO; BATCH]; 3];
+        let [px, py, pz, nx, ny, nz, vx, vy, vz] = &columns;
+        fn first<S>(c: &[S], count: usize) -> &[S] {
+            c.get(..count).unwrap_or(&[])
+        }
+        let points = SurfacePoints {
+            positions: [first(px, count), first(py, count), first(pz, count)],
+            normals: [first(nx, count), first(ny, count), first(nz, count)],
+            views: [first(vx, count), first(vy, count), first(vz, count)],
         };
-        let [r, gg, b] = colour.to_rgb8(Encoding::Srgb);
-        for (slot, v) in out.iter_mut().zip([r, gg, b, alpha]) {
-            *slot = v;
+        let [r, gg, b] = &mut out;
+        shader.shade_batch(&points, [r, gg, b]);
+        let pixels = rgba
+            .chunks_exact_mut(4)
+            .zip(linear.chunks_exact_mut(3))
+            .skip(start)
+            .take(count);
+        for (j, (px, lin)) in pixels.enumerate() {
+            let i = start + j;
+            let normal = [at(3, i), at(4, i), at(5, i)];
+            let get = |o: &[S; BATCH]| o.get(j).copied().unwrap_or(S::ZERO);
+            let shaded = Rgb::new(get(&out[0]), get(&out[1]), get(&out[2]));
+            let (colour, alpha) = if normal == [0.0; 3] && !every {
+                (Rgb::BLACK, 0)
+            } else {
+                (shaded, 255)
+            };
+            let [r, gg, b] = colour.to_rgb8(Encoding::Srgb);
+            for (slot, v) in px.iter_mut().zip([r, gg, b, alpha]) {
+                *slot = v;
+            }
+            for (slot, v) in lin.iter_mut().zip(colour.to_f32()) {
+                *slot = v;
+            }
+            raw(i, colour);
         }
-        for (slot, v) in lin.iter_mut().zip(colour.to_f32()) {
-            *slot = v;
-        }
-        raw(i, colour);
+        start += count;
     }
 }
 

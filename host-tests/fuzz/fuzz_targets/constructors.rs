@@ -172,10 +172,7 @@ fn one<S: Scalar>(u: &mut Unstructured) -> Result<()> {
             if let Ok(m) = m {
                 let p = SurfacePoint::<S>::from_f32(triple(u)?, triple(u)?, triple(u)?);
                 check_colour(set.shade(&m, &p), "LightSet::shade");
-                match Shader::new(&set, &m) {
-                    Ok(s) => check_colour(s.shade(&p), "Shader::shade"),
-                    Err(e) => refused(e),
-                }
+                check_colour(Shader::new(&set, &m).shade(&p), "Shader::shade");
             }
         }
         11 => {

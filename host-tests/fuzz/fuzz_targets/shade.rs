@@ -1,7 +1,7 @@
 //! Shading with arbitrary points, normals and views against arbitrary valid light sets and
 //! materials, in both backends, along every path (`LightSet::shade`, `shade_with`,
 //! `Shader::shade`, `Shader::shade_batch`): no panic, every colour finite and non-negative,
-//! and the batch result equal to the per-point `Shader::shade` bit for bit.
+//! and `LightSet::shade`, `Shader::shade` and the batch equal bit for bit (one kernel).
 #![no_main]
 
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
@@ -80,24 +80,27 @@ fn run<S: Scalar>(input: &Input) {
             }
         })
         .collect();
+    // Bit for bit (compared through f64 bits, so that a NaN would be caught too).
+    let bits = |c: &lightcore::Rgb<S>| [c.r, c.g, c.b].map(|v| v.to_f64().to_bits());
     let mut singles = Vec::new();
     for p in &points {
-        check_colour(set.shade(&material, p), "LightSet::shade");
+        let general = set.shade(&material, p);
+        check_colour(general, "LightSet::shade");
         check_colour(
             shade_with(set.lights(), set.ambient(), &material, p),
             "shade_with",
         );
-        if let Ok(shader) = &shader {
-            let c = shader.shade(p);
-            check_colour(c, "Shader::shade");
-            singles.push(c);
-        }
+        let c = shader.shade(p);
+        check_colour(c, "Shader::shade");
+        // One kernel: the general form and the prepared one round alike.
+        assert!(
+            bits(&general) == bits(&c),
+            "LightSet::shade {general:?} differs from Shader::shade {c:?}"
+        );
+        singles.push(c);
     }
-    let Ok(shader) = shader else { return };
     let batch = shade_batch_of(&shader, &points);
     for (k, (one, many)) in singles.iter().zip(&batch).enumerate() {
-        // Bit for bit (compared through f64 bits, so that a NaN would be caught too).
-        let bits = |c: &lightcore::Rgb<S>| [c.r, c.g, c.b].map(|v| v.to_f64().to_bits());
         assert!(
             bits(one) == bits(many),
             "point {k}: batch {many:?} differs from Shader::shade {one:?}"
