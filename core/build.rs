@@ -40,6 +40,8 @@ fn main() {
     // builds its wide products from 16-bit halves (the same bits; `fixed_point::wide`). Stable
     // Rust does not expose ARM target features to `cfg`, hence the target name.
     println!("cargo::rustc-check-cfg=cfg(lightcore_short_multiplier)");
+    // Set by the user (RUSTFLAGS, on nightly): the f32 backend's `core::f32::math::sqrt`.
+    println!("cargo::rustc-check-cfg=cfg(lightcore_float_math)");
     let target = env::var("TARGET").unwrap_or_default();
     if target.starts_with("thumbv6m") || target.starts_with("thumbv8m.base") {
         println!("cargo::rustc-cfg=lightcore_short_multiplier");

@@ -18,17 +18,24 @@ figures="$work/figures"
 touch "$figures"
 cd "$here/../examples/firmware"
 
-# bench TARGET MACHINE CORE FACTOR: FACTOR instructions per SysTick tick under icount.
+# bench TARGET MACHINE CORE FACTOR [SUFFIX TARGET_DIR]: FACTOR instructions per SysTick tick
+# under icount; SUFFIX is added to each figure's name.
 bench() {
-    cargo build -q --release --target "$1" --bin bench --features bench
+    local dir=${6:-target}
+    cargo build -q --release --target "$1" --bin bench --features bench --target-dir "$dir"
     timeout 300 qemu-system-arm -machine "$2" -icount shift=0 -nographic \
-        -semihosting-config enable=on,target=native -kernel "target/$1/release/bench" > "$work/qemu.log" 2>&1
-    awk -v core="$3" -v k="$4" '$1 == "ticks" {
-        printf "figure instructions_%s_%s %.0f instructions\n", core, $2, ($3 - $4) * k / $5
+        -semihosting-config enable=on,target=native -kernel "$dir/$1/release/bench" > "$work/qemu.log" 2>&1
+    awk -v core="$3" -v k="$4" -v suffix="${5:-}" '$1 == "ticks" {
+        printf "figure instructions_%s_%s%s %.0f instructions\n", core, $2, suffix, ($3 - $4) * k / $5
     }' "$work/qemu.log" | tee -a "$figures"
 }
 bench thumbv6m-none-eabi microbit cortex-m0 62.5
 bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40
+# The f32 backend with the hardware square root (`--cfg lightcore_float_math`, which needs
+# nightly's `core_float_math`: RUSTC_BOOTSTRAP=1 lets the pinned stable compiler build it).
+RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \
+    bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40 _hardware_sqrt target/float-math \
+    | grep '_f32_hardware_sqrt'
 value() { awk -v n="$1" '$2 == n { print $3 }' "$figures"; }
 awk -v f="$(value instructions_cortex-m0_point+lambert+blinn_f32)" -v x="$(value instructions_cortex-m0_point+lambert+blinn_fixed)" \
     'BEGIN { printf "figure instructions_cortex-m0_point+lambert+blinn_fixed_speedup_over_f32 %.2f times\n", f / x }' | tee -a "$figures"

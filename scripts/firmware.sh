@@ -45,6 +45,12 @@ if ! $sizes_only; then
     run_qemu "Cortex-M4F, mps2-an386" qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "$(elf thumbv7em-none-eabihf golden)"
     run_qemu "RISC-V, virt" qemu-system-riscv32 -machine virt -bios none "${semihosting[@]}" -kernel "$(elf riscv32imc-unknown-none-elf golden)"
 
+    echo "-- the f32 backend with the hardware square root (--cfg lightcore_float_math, nightly's"
+    echo "   core_float_math through RUSTC_BOOTSTRAP=1): the golden cases within bound on the Cortex-M4F"
+    RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \
+        cargo build --release --target thumbv7em-none-eabihf --bin golden --target-dir target/float-math
+    run_qemu "Cortex-M4F, hardware square root" qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "target/float-math/thumbv7em-none-eabihf/release/golden"
+
     echo "-- the display example on Cortex-M4F: same RGB565 bits as on the host"
     cargo build --release --target thumbv7em-none-eabihf --bin display
     log=$(mktemp)

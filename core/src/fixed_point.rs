@@ -297,6 +297,27 @@ impl Scalar for Fx {
         Some(inverse_root(a))
     }
 
+    fn length(x: Self, y: Self, z: Self) -> Self {
+        // The squares in Q24.40, exact: each is below 2^62, so three add without overflow.
+        let sq = |v: Fx| wide::mul_i32(v.to_bits(), v.to_bits()) as u64;
+        let a = sq(x) + sq(y) + sq(z);
+        if a == 0 {
+            return Fx::ZERO;
+        }
+        // With m = a · 2^(2k) / 2^62 in [1, 4) (`inv_sqrt_q38` normalises any u64 alike),
+        // sqrt(a) = sqrt(m) · 2^(31 − k), and sqrt(m) = m · (1/sqrt(m)); |v| in Q12.20 is
+        // sqrt(a) for a in Q24.40.
+        let (y, k) = inv_sqrt_q38(a);
+        let m = wide::upper_after_shift(a, 2 * k); // Q2.30
+        let root = wide::mul_u32(m, y as u32) >> 30; // sqrt(m) in Q2.30, below 2^32
+                                                     // |v| bits = root · 2^(1 − k), rounded to nearest.
+        match k {
+            2.. => Fx::from_bits(wide::round_shift(root as i64, k - 1)),
+            1 => Fx::from_bits(root.min(i32::MAX as u64) as i32),
+            _ => Fx::MAX, // |v| ≥ 2^11 · sqrt(m): beyond the range
+        }
+    }
+
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (InvLength, bool) {
         match Self::inv_length(x, y, z) {
@@ -341,6 +362,32 @@ impl Scalar for Fx {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn length_is_within_a_step_over_the_range() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for i in 0..20000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let v = |s: u64| Fx::from_bits((s as i32) >> ((s >> 59) as u32 + i % 3).min(31));
+            let (x, y, z) = (v(state), v(state >> 21), v(state.rotate_left(17)));
+            let exact = (x.to_f64().powi(2) + y.to_f64().powi(2) + z.to_f64().powi(2)).sqrt();
+            let got = Fx::length(x, y, z).to_f64();
+            let want = exact.min(Fx::MAX.to_f64());
+            let step = 2f64.powi(-20);
+            assert!(
+                (got - want).abs() <= step + want * 2f64.powi(-21),
+                "|{x:?}, {y:?}, {z:?}| = {got}, want {want}"
+            );
+        }
+        assert_eq!(Fx::length(Fx::ZERO, Fx::ZERO, Fx::ZERO), Fx::ZERO);
+        assert_eq!(Fx::length(Fx::MIN, Fx::MIN, Fx::MIN), Fx::MAX);
+        assert_eq!(
+            Fx::length(Fx::from_bits(1), Fx::ZERO, Fx::ZERO),
+            Fx::from_bits(1)
+        );
+    }
 
     #[test]
     fn products_round_as_fixed_does() {

@@ -5,8 +5,17 @@
 //!
 //! Square roots: stable `core` has no `f32::sqrt`, and libm's `sqrtf` is software even on a
 //! Cortex-M4F, so the inverse square root starts from micromath's bit-trick estimate (about
-//! 3.5% off) and refines it with two Newton steps and a residual correction. micromath is called through its `F32`
-//! wrapper, never through a `sqrt` method, so a std host runs exactly the maths the MCU runs.
+//! 3.5% off) and refines it with two Newton steps and a residual correction. micromath is
+//! called through its `F32` wrapper, never through a `sqrt` method, so a std host runs exactly
+//! the maths the MCU runs.
+//!
+//! On a nightly compiler, `RUSTFLAGS="--cfg lightcore_float_math"` takes the inverse square
+//! root from `core::f32::math::sqrt` instead (unstable `core_float_math`; safe code), which is
+//! the hardware `vsqrt.f32` on a Cortex-M4F, and one division: within 1 ulp, and fewer
+//! instructions (BENCHMARKS.md, `_hardware_sqrt`). The f32 bits then differ from the
+//! default's by an ulp here and there, within the same bounds (the test command checks the
+//! golden cases on the Cortex-M4F that way). A cfg rather than a feature, so that
+//! `--all-features` builds on stable.
 //!
 //! # Domain
 //! Colours, target distances and material colours up to 2^20; distances from 2^-20 up to
@@ -38,6 +47,7 @@ use crate::scalar::Scalar;
 /// computed from the small residual, which lands within 1.25 ulp of the true value and on the
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
 /// 2.8e5 values from 1e-6 to 1e6.
+#[cfg(not(lightcore_float_math))]
 #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inv_sqrt(x: f32) -> f32 {
     let mut y = micromath::F32(x).invsqrt().0;
@@ -46,6 +56,15 @@ fn inv_sqrt(x: f32) -> f32 {
     y = y * (1.5 - half * y * y);
     let residual = 1.0 - x * y * y;
     y + 0.5 * y * residual
+}
+
+/// `1/sqrt(x)` from `core::f32::math::sqrt` (`--cfg lightcore_float_math`): the hardware
+/// square root where the core has one (`vsqrt.f32` on a Cortex-M4F), then one division;
+/// within 1 ulp (a correctly rounded root, then a correctly rounded quotient).
+#[cfg(lightcore_float_math)]
+#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+fn inv_sqrt(x: f32) -> f32 {
+    1.0 / core::f32::math::sqrt(x)
 }
 
 impl Scalar for f32 {
@@ -110,6 +129,19 @@ impl Scalar for f32 {
             return None;
         }
         Some(inv_sqrt(d2))
+    }
+
+    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    fn length(x: Self, y: Self, z: Self) -> Self {
+        let d2 = x * x + y * y + z * z;
+        // `!(..)` so that NaN gives 0 too.
+        if !(d2 >= f32::MIN_POSITIVE) {
+            return 0.0;
+        }
+        if d2 > f32::MAX {
+            return f32::MAX;
+        }
+        d2 * inv_sqrt(d2)
     }
 
     #[inline(always)]

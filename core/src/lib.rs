@@ -103,6 +103,10 @@
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
 //! - `rgb`: [`Rgb::to_rgb8_pixel`], giving the `rgb` crate's `RGB8` that `smart-leds` takes.
 #![cfg_attr(not(test), no_std)]
+// `RUSTFLAGS="--cfg lightcore_float_math"` on a nightly compiler: the f32 inverse square root
+// from the hardware square root (see `float`). A cfg, not a feature, so that
+// `--all-features` stays buildable on stable.
+#![cfg_attr(lightcore_float_math, feature(core_float_math))]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 

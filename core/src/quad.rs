@@ -279,7 +279,9 @@ impl<S: Scalar> QuadLight<S> {
         let (phi, cosine_integral) = self.lambert(offset, n);
         // |Φ| is the light's solid angle (for a small light; less for a large one), and the
         // most a unit normal gets: a longer normal does not brighten the light.
-        let omega = phi.dot(phi.normalize_or_zero());
+        // Its length, not `Φ . Φ/|Φ|`: a light that is small or far away has a |Φ| below
+        // MIN_DISTANCE, where a direction would be refused (it went black: issue 14).
+        let omega = S::length(phi.x, phi.y, phi.z);
         let kd = self.radiance * min(cosine_integral, omega);
         let ks = (!matches!(specular, Specular::None)).then(|| {
             let r = Phong::reflect(wr, n); // the view's mirror direction

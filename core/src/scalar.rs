@@ -129,6 +129,21 @@ pub trait Scalar:
     /// vectorise; the same bits as [`Self::inv_length`] where that gives a value.
     fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (Self::InvLength, bool);
 
+    /// `|v| = sqrt(x² + y² + z²)` for any `v`, also shorter than [`Self::MIN_DISTANCE`] (0 for
+    /// the zero vector; saturated where it does not fit; NaN gives 0). For magnitudes, such as
+    /// an area light's solid angle far away, where a direction is not needed.
+    ///
+    /// Accuracy: `f32`, a few ulp (above `1e-19`, below which the squares underflow);
+    /// `Fx`, within one step of 2^-20 plus 2^-22 relative (the squares are exact in 64 bits).
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(f32::length(3.0, 4.0, 0.0), 5.0);
+    /// let tiny = Fx::from_bits(300); // 2.9e-4: below MIN_DISTANCE, still measured
+    /// assert_eq!(Fx::length(tiny, Fx::ZERO, Fx::ZERO), tiny);
+    /// ```
+    fn length(x: Self, y: Self, z: Self) -> Self;
+
     /// `self · inv`: a value scaled by an inverse length, rounded once (to nearest for `Fx`,
     /// saturated).
     fn mul_inv_length(self, inv: Self::InvLength) -> Self;

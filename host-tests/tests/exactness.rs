@@ -1,0 +1,114 @@
+//! Wrong results found inside what the constructors accept (the exactness issue), each a named
+//! regression test against the f64 reference, in both backends and through every shading path.
+
+use lightcore::{Fx, LightSet, Scalar, Shader, SurfacePoint};
+use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
+use lightcore_host_tests::reference::{self, wide};
+use lightcore_host_tests::{F32_PLAIN, FX_PLAIN};
+
+/// A Lambert material of diffuse colour `md`.
+fn lambert(md: f32) -> MaterialParams {
+    MaterialParams {
+        diffuse: Some([md; 3]),
+        specular: SpecularParams::None,
+        emission: [0.0; 3],
+        ambient: [0.0; 3],
+    }
+}
+
+/// The red channel of `LightSet::shade` and `Shader::shade` (which must agree bit for bit)
+/// in backend `S`, and the f64 reference.
+fn shade<S: Scalar>(
+    light: &LightParams,
+    m: &MaterialParams,
+    x: [f32; 3],
+    n: [f32; 3],
+    wr: [f32; 3],
+) -> (f64, f64) {
+    let mut set = LightSet::<S, 1>::new();
+    set.push(light.build::<S>().expect("a light the constructors accept"))
+        .unwrap();
+    let material = m.build::<S>().expect("a valid material");
+    let point = SurfacePoint::from_f32(x, n, wr);
+    let general = set.shade(&material, &point);
+    let prepared = Shader::new(&set, &material).shade(&point);
+    assert_eq!(
+        general, prepared,
+        "LightSet::shade and Shader::shade differ"
+    );
+    let want = reference::shade(&[*light], [0.0f32; 3], m, wide(x), wide(n), wide(wr));
+    (general.r.to_f64(), want[0])
+}
+
+/// Asserts `|got − want| ≤ bound · max(1, |want|)`.
+fn within(got: f64, want: f64, bound: f64, what: &str) {
+    let e = (got - want).abs() / want.abs().max(1.0);
+    assert!(
+        e <= bound,
+        "{what}: got {got}, want {want} (error {e:e}, bound {bound:e})"
+    );
+}
+
+/// A small quad light went black in fixed point beyond about 2.7 units (and a 2 mm one in
+/// f32 beyond 2 units): its solid angle `|Φ|` was measured as `Φ . Φ/|Φ|`, and a `Φ` shorter
+/// than the backend's `MIN_DISTANCE` has no direction. It is now a length.
+#[test]
+fn a_small_or_distant_quad_light_is_not_black() {
+    let quad = |edge: f32, g: f32| LightParams::Quad {
+        center: [0.0; 3],
+        u: [edge, 0.0, 0.0],
+        v: [0.0, 0.0, edge],
+        color: [1.0; 3],
+        g,
+    };
+    let up = [0.0, 1.0, 0.0];
+    for d in [2.0f32, 2.7, 2.8, 5.0, 20.0] {
+        let light = quad(0.06, 1.0);
+        let x = [0.0, -d, 0.0];
+        let n = [0.0, 1.0, 0.0];
+        let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, up);
+        within(fixed, want, FX_PLAIN.base, &format!("fixed point at {d}"));
+        assert!(fixed > 0.0, "fixed point black at {d}");
+        let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, up);
+        within(single, want, F32_PLAIN.base, &format!("f32 at {d}"));
+    }
+    // 78 degrees off the axis with g = 2.7 (f64 0.176).
+    let light = quad(0.06, 2.7);
+    let (s, c) = 78f32.to_radians().sin_cos();
+    let x = [2.8 * s, -2.8 * c, 0.0];
+    let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, [-s, c, 0.0], [-s, c, 0.0]);
+    within(fixed, want, FX_PLAIN.base, "fixed point off axis");
+    assert!(want > 0.1 && fixed > 0.1);
+    // A 2 mm quad with g = 2 in f32: lit at 2, black at 2.1 before.
+    for d in [2.0f32, 2.1, 3.0] {
+        let light = quad(0.002, 2.0);
+        let (single, want) = shade::<f32>(&light, &lambert(1.0), [0.0, -d, 0.0], up, up);
+        within(
+            single,
+            want,
+            F32_PLAIN.base,
+            &format!("2 mm quad in f32 at {d}"),
+        );
+        assert!(single > 0.1, "2 mm quad black in f32 at {d}");
+    }
+}
+
+/// `LightSet::shade` saturated `l · (g/d)^beta` at 2048 before the BRDF in fixed point: a
+/// point light `l = 50, g = 10, beta = 2` at distance 1 over `md = 0.1` gave 204.8, not 500.
+/// It now adds `(l · md) · (k · cos)`, as `Shader` does.
+#[test]
+fn a_strong_light_over_a_dark_material_is_not_clipped_before_the_brdf() {
+    let light = LightParams::Point {
+        position: [0.0, 1.0, 0.0],
+        color: [50.0; 3],
+        beta: 2,
+        g: 10.0,
+        range: None,
+    };
+    let up = [0.0, 1.0, 0.0];
+    let (fixed, want) = shade::<Fx>(&light, &lambert(0.1), [0.0; 3], up, up);
+    within(fixed, want, FX_PLAIN.base, "fixed point");
+    let (single, want) = shade::<f32>(&light, &lambert(0.1), [0.0; 3], up, up);
+    within(single, want, F32_PLAIN.base, "f32");
+    assert!((want - 500.0).abs() < 1e-4, "the reference gives {want}");
+}
