@@ -134,8 +134,7 @@ impl Scalar for f32 {
     #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn length(x: Self, y: Self, z: Self) -> Self {
         let d2 = x * x + y * y + z * z;
-        // `!(..)` so that NaN gives 0 too.
-        if !(d2 >= f32::MIN_POSITIVE) {
+        if d2.is_nan() || d2 < f32::MIN_POSITIVE {
             return 0.0;
         }
         if d2 > f32::MAX {
