@@ -21,7 +21,7 @@ use crate::{
 /// specular BRDF. Per light and point that is two scalar products and six colour products,
 /// instead of the nine colour products of the general form.
 ///
-/// Results equal [`LightSet::shade`]'s up to rounding (tested in `host-tests`).
+/// Results equal [`LightSet::shade`]'s bit for bit: one kernel (tested in `host-tests`).
 ///
 /// ```
 /// use lightcore::{Decay, LightSet, Material, PointLight, Shader, SurfacePoint, Vec3};

@@ -1,7 +1,7 @@
 //! The golden fixture (`fixtures/golden.json`) on x86_64: it is what the generator writes
 //! from the domain today, and this machine computes exactly its fixed-point bits, along
-//! `LightSet::shade` (the fixture's path) and along `Shader::shade` and `shade_batch` (which
-//! round differently, so they are checked against each other, not against the fixture).
+//! `LightSet::shade` (the fixture's path), `Shader::shade` and `shade_batch`: one kernel, so
+//! all three give the fixture's bits.
 //! The same fixture is checked under QEMU by scripts/firmware.sh (thumbv6m, thumbv7em,
 //! riscv32) and in Node by examples/web/test/determinism.test.mjs (wasm32).
 
@@ -39,11 +39,14 @@ fn x86_64_reproduces_the_golden_fixed_point_bits() {
 }
 
 #[test]
-fn golden_cases_shader_equals_its_batch_bit_for_bit() {
+fn golden_cases_shader_and_its_batch_give_the_fixture_bits() {
     for (k, g) in from_json(&fixture()).unwrap().iter().enumerate() {
         let c = &g.case;
         let mut set = LightSet::<Fx, 8>::new();
         set.set_ambient(c.ambient_light).unwrap();
+        if let Some(h) = c.hemisphere {
+            h.apply(&mut set).unwrap();
+        }
         for l in &c.lights {
             set.push(l.build().unwrap()).unwrap();
         }
@@ -51,6 +54,7 @@ fn golden_cases_shader_equals_its_batch_bit_for_bit() {
         let shader = Shader::new(&set, &m);
         let p = SurfacePoint::<Fx>::from_f32(c.position, c.normal, c.view);
         let one: Rgb<Fx> = shader.shade(&p);
+        assert_eq!([one.r, one.g, one.b].map(Fx::to_bits), g.fixed_bits, "case {k}");
         assert_eq!(shade_batch_of(&shader, &[p]), [one], "case {k}");
     }
 }
