@@ -18,11 +18,11 @@ figures="$work/figures"
 touch "$figures"
 cd "$here/../examples/firmware"
 
-# bench TARGET MACHINE CORE FACTOR [SUFFIX TARGET_DIR]: FACTOR instructions per SysTick tick
-# under icount; SUFFIX is added to each figure's name.
+# bench TARGET MACHINE CORE FACTOR [SUFFIX TARGET_DIR FEATURES]: FACTOR instructions per
+# SysTick tick under icount; SUFFIX is added to each figure's name.
 bench() {
     local dir=${6:-target}
-    cargo build -q --release --target "$1" --bin bench --features bench --target-dir "$dir"
+    cargo build -q --release --target "$1" --bin bench --features "bench${7:-}" --target-dir "$dir"
     timeout 300 qemu-system-arm -machine "$2" -icount shift=0 -nographic \
         -semihosting-config enable=on,target=native -kernel "$dir/$1/release/bench" > "$work/qemu.log" 2>&1
     awk -v core="$3" -v k="$4" -v suffix="${5:-}" '$1 == "ticks" {
@@ -36,6 +36,14 @@ bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40
 RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \
     bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40 _hardware_sqrt target/float-math \
     | grep '_f32_hardware_sqrt'
+# As a user's own firmware may build it: the compiler's default release profile (opt-level 3,
+# no LTO, 16 codegen units). Without LTO the no-panic proof does not hold (panic paths of
+# other crates stay in), so this build's panic handler exits instead (`exit-on-panic`).
+for core in "thumbv6m-none-eabi microbit cortex-m0 62.5" "thumbv7em-none-eabihf mps2-an386 cortex-m4f 40"; do
+    # shellcheck disable=SC2086
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+        bench $core _default_profile target/default-profile ,exit-on-panic
+done
 value() { awk -v n="$1" '$2 == n { print $3 }' "$figures"; }
 awk -v f="$(value instructions_cortex-m0_point+lambert+blinn_f32)" -v x="$(value instructions_cortex-m0_point+lambert+blinn_fixed)" \
     'BEGIN { printf "figure instructions_cortex-m0_point+lambert+blinn_fixed_speedup_over_f32 %.2f times\n", f / x }' | tee -a "$figures"
@@ -53,8 +61,8 @@ else
     cargo bench -q -p lightcore-host-tests --bench throughput | grep '^figure' | tee -a "$figures"
 fi
 
-# wasm against JavaScript in Node (the modules are built by scripts/web.sh).
-[ -f examples/web/pkg/lightcore.wasm ] || bash "$here/web.sh" build
+# wasm against JavaScript in Node; the modules (and their sizes) from scripts/web.sh.
+bash "$here/web.sh" build | grep '^figure' | tee -a "$figures"
 if $smoke; then
     node examples/web/bench.mjs --smoke | tee -a "$figures"
     exit 0

@@ -47,8 +47,11 @@ use fixed::types::I12F20;
 
 mod wide;
 
-// `inline` hints on the host only, as in the f32 backend: firmware and wasm build with LTO
-// and inline on their own, and the hints cost the Cortex-M0 about 10 KB of flash.
+// `inline` hints on the small arithmetic only (+, −, ×, negation, clamps, bit conversions),
+// so that a build without LTO inlines it across crates; on ARMv6-M the product behind `×`
+// stays a call (`wide`). The routines (inverse square roots, lengths, the conversion from
+// f32) have none: hinting them cost the Cortex-M0 much flash. The policy, and what was
+// measured, is in docs/ARCHITECTURE.md.
 
 /// A saturating Q12.20 fixed-point number: 12 integer bits (with sign), 20 fractional bits.
 ///
@@ -80,7 +83,7 @@ impl Fx {
     /// assert_eq!(lightcore::Fx::from_bits(1 << 20), lightcore::Fx::from_f32(1.0));
     /// # use lightcore::Scalar;
     /// ```
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     pub const fn from_bits(bits: i32) -> Fx {
         Fx(I12F20::from_bits(bits))
     }
@@ -91,7 +94,7 @@ impl Fx {
     /// use lightcore::{Fx, Scalar};
     /// assert_eq!(Fx::from_f32(0.5).to_bits(), 1 << 19);
     /// ```
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     pub const fn to_bits(self) -> i32 {
         self.0.to_bits()
     }
@@ -99,7 +102,7 @@ impl Fx {
 
 impl Add for Fx {
     type Output = Fx;
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn add(self, rhs: Fx) -> Fx {
         Fx(self.0.saturating_add(rhs.0))
     }
@@ -107,7 +110,7 @@ impl Add for Fx {
 
 impl Sub for Fx {
     type Output = Fx;
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn sub(self, rhs: Fx) -> Fx {
         Fx(self.0.saturating_sub(rhs.0))
     }
@@ -116,7 +119,7 @@ impl Sub for Fx {
 impl Mul for Fx {
     type Output = Fx;
     /// Rounded down to the 2^-20 grid, saturated at the ends of the range.
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn mul(self, rhs: Fx) -> Fx {
         // `fixed`'s `saturating_mul` gives the same bits (tested), but through a plain 64-bit
         // product, which is a call to `__aeabi_lmul` on a Cortex-M0 ([`wide`]).
@@ -126,7 +129,7 @@ impl Mul for Fx {
 
 impl Neg for Fx {
     type Output = Fx;
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn neg(self) -> Fx {
         Fx(self.0.saturating_neg())
     }
@@ -193,7 +196,7 @@ impl InvLength {
     /// let inv = Fx::inv_length(Fx::from_f32(3.0), Fx::from_f32(4.0), Fx::ZERO).unwrap();
     /// assert_eq!(inv.to_fx(), Fx::from_f32(0.2));
     /// ```
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     pub fn to_fx(self) -> Fx {
         Fx::ONE.mul_inv_length(self)
     }
@@ -201,7 +204,6 @@ impl InvLength {
 
 /// `1 / sqrt(a)` for `a` a squared length in Q26.38, as a mantissa y in Q2.30 of `1/sqrt(m)`
 /// and the even normalising shift k: the inverse length in Q12.20 is `y · 2^(k − 22)`.
-#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
     let k = wide::leading_zeros(a) / 2;
@@ -227,7 +229,6 @@ fn inv_sqrt_q38(a: u64) -> (u64, u32) {
 
 /// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
 /// `x · (1/sqrt a)` has bits `x_bits · y · 2^(k − 22) / 2^20 = (x_bits · y) >> (42 − k)`.
-#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inverse_root(a: u64) -> InvLength {
     let (y, k) = inv_sqrt_q38(a);
     InvLength {
@@ -243,7 +244,6 @@ impl Scalar for Fx {
     const MAX_VALUE: f32 = 2047.0;
     const MIN_DISTANCE: f32 = 1.0 / 2048.0;
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn from_f32(value: f32) -> Self {
         // `as` casts saturate and map NaN to 0, so this cannot panic (unlike
         // `fixed`'s `saturating_from_num(f32)`, which keeps a NaN panic path).
@@ -261,30 +261,29 @@ impl Scalar for Fx {
         Fx::from_bits(bits)
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn to_f32(self) -> f32 {
         self.0.to_num::<f32>()
     }
 
     /// Exact: every Q12.20 number is an `f64`.
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn to_f64(self) -> f64 {
         self.0.to_num::<f64>()
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn clamp01(self) -> Self {
         Fx(self.0.clamp(I12F20::ZERO, I12F20::ONE))
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn max0(self) -> Self {
         Fx(self.0.max(I12F20::ZERO))
     }
 
     type InvLength = InvLength;
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_length(x: Self, y: Self, z: Self) -> Option<InvLength> {
         // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
         // add without overflow, whatever the inputs.
@@ -318,7 +317,6 @@ impl Scalar for Fx {
         }
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (InvLength, bool) {
         match Self::inv_length(x, y, z) {
             Some(inv) => (inv, true),
@@ -326,14 +324,12 @@ impl Scalar for Fx {
         }
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn mul_inv_length(self, inv: InvLength) -> Self {
         // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
         let product = wide::mul_i32(self.to_bits(), inv.mantissa as i32);
         Fx::from_bits(wide::round_shift(product, inv.shift))
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_sqrt(self) -> Option<InvLength> {
         let bits = self.to_bits();
         if bits <= 0 {
@@ -343,17 +339,16 @@ impl Scalar for Fx {
         Some(inverse_root((bits as u64) << 18))
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn recip(self) -> Option<Self> {
         I12F20::ONE.checked_div(self.0).map(Fx)
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn unit_q24(self) -> u32 {
         (self.clamp01().to_bits() as u32) << 4
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
+    #[inline]
     fn sanitize(self) -> Self {
         self.max0()
     }

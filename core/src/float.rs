@@ -36,11 +36,9 @@
 
 use crate::scalar::Scalar;
 
-// `inline` hints on the host only: there the caller's crate must be allowed to inline
-// these small functions (host builds have no LTO, and the batch paths run at half speed
-// without them); firmware and the wasm module build with LTO and inline on their own (on
-// the Cortex-M4F with `opt-level = "s"` the hints made the per-point path longer, and the
-// wasm module 4 KB bigger).
+// No `inline` hints: these are a few instructions each, which every build inlines on its
+// own, across crates too, with LTO or without; hints only lengthened the Cortex-M4F's path.
+// The policy, and what was measured, is in docs/ARCHITECTURE.md.
 
 /// `1/sqrt(x)` for finite `x > 0`: micromath's estimate (within 3.5%), two Newton steps
 /// `y ← y (1.5 − 0.5 x y²)` (to about 5e-6), then one correction `y ← y + y (1 − x y²) / 2`
@@ -48,7 +46,6 @@ use crate::scalar::Scalar;
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
 /// 2.8e5 values from 1e-6 to 1e6.
 #[cfg(not(lightcore_float_math))]
-#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inv_sqrt(x: f32) -> f32 {
     let mut y = micromath::F32(x).invsqrt().0;
     let half = 0.5 * x;
@@ -62,7 +59,6 @@ fn inv_sqrt(x: f32) -> f32 {
 /// square root where the core has one (`vsqrt.f32` on a Cortex-M4F), then one division;
 /// within 1 ulp (a correctly rounded root, then a correctly rounded quotient).
 #[cfg(lightcore_float_math)]
-#[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
 fn inv_sqrt(x: f32) -> f32 {
     1.0 / core::f32::math::sqrt(x)
 }
@@ -74,7 +70,6 @@ impl Scalar for f32 {
     const MAX_VALUE: f32 = 1_048_576.0;
     const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn from_f32(value: f32) -> Self {
         // As the trait promises for every backend: NaN as 0, the infinities saturated to
         // ±f32::MAX (found by the fuzz target `constructors`: it was the value as it came).
@@ -85,17 +80,14 @@ impl Scalar for f32 {
         }
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn to_f32(self) -> f32 {
         self
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn to_f64(self) -> f64 {
         self as f64
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn clamp01(self) -> Self {
         // Written so that NaN fails both comparisons and lands on 0.
         if self > 0.0 {
@@ -109,7 +101,6 @@ impl Scalar for f32 {
         }
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn max0(self) -> Self {
         if self > 0.0 {
             self
@@ -120,7 +111,6 @@ impl Scalar for f32 {
 
     type InvLength = f32;
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
         let d2 = x * x + y * y + z * z;
         let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
@@ -131,7 +121,6 @@ impl Scalar for f32 {
         Some(inv_sqrt(d2))
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn length(x: Self, y: Self, z: Self) -> Self {
         let d2 = x * x + y * y + z * z;
         if d2.is_nan() || d2 < f32::MIN_POSITIVE {
@@ -153,12 +142,10 @@ impl Scalar for f32 {
         (if ok { y } else { 0.0 }, ok)
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn mul_inv_length(self, inv: f32) -> Self {
         self * inv
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn inv_sqrt(self) -> Option<Self> {
         // NaN is refused too; subnormals would lose the seed's accuracy.
         if !(f32::MIN_POSITIVE..=f32::MAX).contains(&self) {
@@ -167,7 +154,6 @@ impl Scalar for f32 {
         Some(inv_sqrt(self))
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn recip(self) -> Option<Self> {
         let r = 1.0 / self;
         if r.is_finite() {
@@ -177,13 +163,11 @@ impl Scalar for f32 {
         }
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn unit_q24(self) -> u32 {
         // Scaling by a power of two is exact; `as` saturates and maps NaN to 0.
         (self.clamp01() * 16_777_216.0) as u32
     }
 
-    #[cfg_attr(not(any(target_os = "none", target_arch = "wasm32")), inline)]
     fn sanitize(self) -> Self {
         if self > 0.0 {
             if self <= f32::MAX {

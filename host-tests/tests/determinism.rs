@@ -54,7 +54,11 @@ fn golden_cases_shader_and_its_batch_give_the_fixture_bits() {
         let shader = Shader::new(&set, &m);
         let p = SurfacePoint::<Fx>::from_f32(c.position, c.normal, c.view);
         let one: Rgb<Fx> = shader.shade(&p);
-        assert_eq!([one.r, one.g, one.b].map(Fx::to_bits), g.fixed_bits, "case {k}");
+        assert_eq!(
+            [one.r, one.g, one.b].map(Fx::to_bits),
+            g.fixed_bits,
+            "case {k}"
+        );
         assert_eq!(shade_batch_of(&shader, &[p]), [one], "case {k}");
     }
 }

@@ -125,7 +125,9 @@ mod halves {
 
     /// The product as two words, `high · 2^32 + low`, with the carries made explicit, then
     /// shifted and saturated in 32 bits: a 64-bit clamp would be two 64-bit comparisons.
-    #[inline(always)]
+    // Not inlined: this routine at every product costs the Cortex-M0 much flash for a few
+    // percent of speed (docs/ARCHITECTURE.md).
+    #[inline(never)]
     pub(crate) fn mul_q20(a: i32, b: i32) -> i32 {
         let (ah, al) = (a >> 16, a & 0xFFFF);
         let (bh, bl) = (b >> 16, b & 0xFFFF);

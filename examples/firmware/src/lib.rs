@@ -227,8 +227,8 @@ pub fn exit(ok: bool) -> ! {
 
 /// Any panic the firmware can reach calls this symbol, which is defined nowhere: a build whose
 /// code can panic does not link. That is the proof that what the firmware calls cannot panic.
-/// (Not in the `defmt` build: see below.)
-#[cfg(not(feature = "defmt"))]
+/// (Not in the `defmt` build, nor with `exit-on-panic`: see below.)
+#[cfg(not(any(feature = "defmt", feature = "exit-on-panic")))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
     extern "Rust" {
@@ -267,8 +267,11 @@ pub fn size_probe<S: Scalar>(inputs: &[f32; 16]) -> u32 {
 }
 
 /// With defmt, the logging stack itself (defmt 1 over defmt-semihosting) keeps a reachable
-/// panic, so the defmt build cannot carry the link-time proof: it exits with status 101.
-#[cfg(feature = "defmt")]
+/// panic, so the defmt build cannot carry the link-time proof: it exits with status 101. So
+/// does `exit-on-panic`, for builds without LTO (the benchmark with the compiler's default
+/// release profile), where the proof does not hold: without whole-program optimisation,
+/// bounds checks the optimiser would remove stay in.
+#[cfg(any(feature = "defmt", feature = "exit-on-panic"))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
     semihosting::process::exit(101)
