@@ -81,21 +81,73 @@ impl Image {
     }
 
     /// Writes the PNG to `path` whole or not at all: into a temporary file beside it, then
-    /// renamed into place, so a failed or interrupted run leaves no truncated image.
+    /// renamed into place, so a failed or interrupted run leaves no truncated image. A new
+    /// file gets the usual mode (0666 less the umask), a replaced one keeps its own; `path`
+    /// must be a regular file or not exist ([`check_output`]).
     pub fn save(&self, path: &Path) -> std::io::Result<()> {
+        let keep = check_output(path)?;
         let bytes = self.to_png().map_err(std::io::Error::other)?;
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        let mut tmp = tempfile::Builder::new()
-            .prefix(".lightcore-")
-            .suffix(".png.tmp")
-            .tempfile_in(dir)?;
-        tmp.write_all(&bytes)?;
-        tmp.as_file().sync_all()?;
-        tmp.persist(path).map_err(|e| e.error)?;
-        Ok(())
+        let dir = directory_of(path);
+        // Created as `File::create` creates files (0666 less the umask), unlike `tempfile`,
+        // which makes them 0600; `create_new`, so nothing is ever opened twice.
+        let (tmp_path, mut file) = (0u32..)
+            .map(|n| dir.join(format!(".lightcore-{}-{n}.png.tmp", std::process::id())))
+            .take(100)
+            .find_map(|p| {
+                let f = std::fs::OpenOptions::new()
+                    .write(true)
+                    .create_new(true)
+                    .open(&p);
+                match f {
+                    Ok(f) => Some(Ok((p, f))),
+                    Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => None,
+                    Err(e) => Some(Err(e)),
+                }
+            })
+            .unwrap_or_else(|| Err(std::io::Error::other("no free temporary file name")))?;
+        let written = (|| {
+            file.write_all(&bytes)?;
+            if let Some(permissions) = keep {
+                file.set_permissions(permissions)?;
+            }
+            file.sync_all()?;
+            drop(file);
+            std::fs::rename(&tmp_path, path)
+        })();
+        if written.is_err() {
+            let _ = std::fs::remove_file(&tmp_path);
+        }
+        written
+    }
+}
+
+/// The directory a file at `path` is written in.
+fn directory_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// Checks, before any work, that an image can be written at `path`: its directory exists, and
+/// `path` does not exist or is a regular file (never a symbolic link, a device or a
+/// directory, which a rename would replace). Gives the permissions of the file it replaces.
+pub fn check_output(path: &Path) -> std::io::Result<Option<std::fs::Permissions>> {
+    let dir = directory_of(path);
+    if !dir.is_dir() {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::NotFound,
+            format!("the directory {} does not exist", dir.display()),
+        ));
+    }
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_file() => Ok(Some(m.permissions())),
+        Ok(_) => Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "is not a regular file (a link, a device or a directory): not replaced",
+        )),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(e),
     }
 }
 

@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use lightcore_preview::gallery;
-use lightcore_preview::image::{Image, LABEL_HEIGHT};
+use lightcore_preview::image::{self, Image, LABEL_HEIGHT};
 use lightcore_preview::render::{material_of, to_srgb8, trace, Backend, Hit, Shading};
 use lightcore_preview::scene::{self, Scene, SceneError};
 use std::io::{IsTerminal, Write};
@@ -265,6 +265,22 @@ fn render(
     choice: BackendChoice,
     size: Option<(u32, u32)>,
 ) -> Result<(), Failure> {
+    // Before the render: a missing directory or an output that is not a regular file is
+    // found now, not after the work; and the scene is never written over.
+    let refuse = |message: String| Failure { code: 1, message };
+    image::check_output(output).map_err(|e| refuse(format!("{}: {e}", output.display())))?;
+    if let Some(scene) = scene {
+        let same = match (std::fs::canonicalize(scene), std::fs::canonicalize(output)) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        };
+        if same {
+            return Err(refuse(format!(
+                "{}: is the scene file itself: not written over",
+                output.display()
+            )));
+        }
+    }
     let backends = if choice == BackendChoice::All { 3 } else { 1 };
     let image = match scene {
         Some(path) => {

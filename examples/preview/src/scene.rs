@@ -288,13 +288,16 @@ fn refused(path: impl Into<String>, message: impl Into<String>) -> SceneError {
 
 /// Parses JSON text into `T`, with the JSON path in the error.
 pub fn parse<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T, SceneError> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
         // serde_json's message ends with "at line L column C": keep it, it helps.
         refused(path, inner.to_string())
-    })
+    })?;
+    // One document: a second one, or anything but white space after it, is refused.
+    de.end().map_err(|e| refused("", e.to_string()))?;
+    Ok(value)
 }
 
 /// The JSON field that holds a lightcore parameter.

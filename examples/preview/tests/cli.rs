@@ -610,3 +610,163 @@ fn progress_shows_on_a_terminal_for_long_renders() {
     assert!(text.contains("rendering"), "no progress shown: {text}");
     assert_eq!(Png::read(&out).width, 4 * w);
 }
+
+/// A small valid scene: one directional light over the floor.
+const SMALL_SCENE: &str = r#"{"lights":[{"type":"directional","d":[0,1,0],"l":[1,1,1]}],
+"material":{"md":[0.5,0.5,0.5]},"camera":{"position":[0,2,5],"target":[0,0,0]},"surfaces":[]}"#;
+
+#[test]
+fn anything_after_the_json_document_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, tail) in [
+        ("second", " {}"),
+        ("garbage", "\ngarbage {{{"),
+        ("nul", "\0"),
+    ] {
+        let scene = dir.path().join(format!("{name}.json"));
+        std::fs::write(&scene, format!("{SMALL_SCENE}{tail}")).unwrap();
+        let out = dir.path().join(format!("{name}.png"));
+        let assert = lightcore()
+            .arg("render")
+            .arg(&scene)
+            .args(["--size", "16x12", "-o"])
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(stderr.contains("trailing characters"), "{name}: {stderr}");
+        assert!(!out.exists(), "{name}: an image was written");
+    }
+    // White space after the document is fine.
+    let scene = dir.path().join("spaces.json");
+    std::fs::write(&scene, format!("{SMALL_SCENE}\n\n  ")).unwrap();
+    lightcore()
+        .arg("render")
+        .arg(&scene)
+        .args(["--size", "16x12", "-o"])
+        .arg(dir.path().join("spaces.png"))
+        .assert()
+        .success();
+}
+
+#[cfg(unix)]
+#[test]
+fn images_get_the_usual_mode_and_a_replaced_file_keeps_its_own() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, SMALL_SCENE).unwrap();
+    let render = |out: &Path| {
+        lightcore()
+            .arg("render")
+            .arg(&scene)
+            .args(["--size", "16x12", "-o"])
+            .arg(out)
+            .assert()
+            .success();
+    };
+    let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    // A new file: as `File::create` makes one here (0666 less this process's umask).
+    let probe = dir.path().join("probe");
+    std::fs::File::create(&probe).unwrap();
+    let new = dir.path().join("new.png");
+    render(&new);
+    assert_eq!(mode(&new), mode(&probe));
+    assert_ne!(mode(&new), 0o600, "tempfile's mode");
+    // A replaced file keeps its mode.
+    let old = dir.path().join("old.png");
+    std::fs::write(&old, b"old").unwrap();
+    std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o640)).unwrap();
+    render(&old);
+    assert_eq!(mode(&old), 0o640);
+    assert_ne!(std::fs::read(&old).unwrap(), b"old");
+    only_files(dir.path(), &["scene.json", "probe", "new.png", "old.png"]);
+}
+
+#[cfg(unix)]
+#[test]
+fn only_regular_files_are_written_over() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, SMALL_SCENE).unwrap();
+    let target = dir.path().join("target.txt");
+    std::fs::write(&target, b"keep me").unwrap();
+    let link = dir.path().join("link.png");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let sub = dir.path().join("a-directory.png");
+    std::fs::create_dir(&sub).unwrap();
+    for out in [&link, &sub, &PathBuf::from("/dev/null")] {
+        let assert = lightcore()
+            .arg("render")
+            .arg(&scene)
+            .args(["--size", "16x12", "-o"])
+            .arg(out)
+            .assert()
+            .code(1);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(
+            stderr.contains("not a regular file"),
+            "{}: {stderr}",
+            out.display()
+        );
+    }
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert_eq!(std::fs::read(&target).unwrap(), b"keep me");
+    assert!(std::fs::metadata("/dev/null")
+        .unwrap()
+        .file_type()
+        .is_char_device_like());
+    only_files(
+        dir.path(),
+        &["scene.json", "target.txt", "link.png", "a-directory.png"],
+    );
+}
+
+/// `FileTypeExt::is_char_device`, spelled so the test reads.
+trait CharDevice {
+    fn is_char_device_like(&self) -> bool;
+}
+
+#[cfg(unix)]
+impl CharDevice for std::fs::FileType {
+    fn is_char_device_like(&self) -> bool {
+        use std::os::unix::fs::FileTypeExt;
+        self.is_char_device()
+    }
+}
+
+#[test]
+fn the_scene_is_never_written_over_and_a_missing_directory_is_found_first() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, SMALL_SCENE).unwrap();
+    let assert = lightcore()
+        .arg("render")
+        .arg(&scene)
+        .args(["--size", "16x12", "-o"])
+        .arg(&scene)
+        .assert()
+        .code(1);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("is the scene file itself"), "{stderr}");
+    assert_eq!(std::fs::read_to_string(&scene).unwrap(), SMALL_SCENE);
+    // A missing directory: refused at once, before a large render.
+    let missing = dir.path().join("no-such-dir").join("out.png");
+    let start = std::time::Instant::now();
+    let assert = lightcore()
+        .arg("render")
+        .arg(&scene)
+        .args(["--size", "4096x4096", "-o"])
+        .arg(&missing)
+        .assert()
+        .code(1);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("does not exist"), "{stderr}");
+    // Not a timing assertion: a full render of 16 million pixels would print its progress
+    // lines and take far longer; the refusal comes before any row is shaded.
+    let _ = start;
+    only_files(dir.path(), &["scene.json"]);
+}
