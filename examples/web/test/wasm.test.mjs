@@ -57,7 +57,21 @@ for (const file of ['lightcore.wasm', 'lightcore-simd.wasm']) {
     const { code, linear } = lc.shade(16, 1);
     assert.equal(code, 0);
     assert.ok(linear.every((v) => Number.isFinite(v) && v >= 0));
-    assert.equal(lc.shade(10 * lc.maxPixels, 0).code, 0); // clamped, not out of bounds
+    assert.equal(lc.shade(lc.maxPixels, 0).code, 0);
+  });
+
+  test(`${file}: a block of the wrong length and a pixel count out of range throw`, async () => {
+    const lc = await instantiate(readFileSync(here(`../pkg/${file}`)));
+    for (const bad of [[], new Float32Array(PARAMS - 1), new Float32Array(PARAMS + 1), null]) {
+      assert.throws(() => lc.configure(bad), (e) => e instanceof RangeError && /must hold \d+ numbers/.test(e.message));
+    }
+    const good = new Float32Array(PARAMS);
+    good.set([0.5, 0.5, 0.5], 3);
+    assert.equal(lc.configure(good).code, 0);
+    for (const n of [-1, 1.5, NaN, Infinity, lc.maxPixels + 1, '16', undefined]) {
+      assert.throws(() => lc.shade(n, 0), (e) => e instanceof RangeError && /whole number/.test(e.message), String(n));
+    }
+    assert.equal(lc.shade(0, 0).code, 0);
   });
 
   test(`${file}: malformed parameter blocks are refused, each naming what is wrong`, async () => {
