@@ -109,7 +109,7 @@ def met(m):
     v = float(values[name])
     if (v <= limit) if op == "<=" else (v >= limit):
         return "yes"
-    return f"no: {v / limit:.1f} times the goal" if op == "<=" else f"no: {v / limit:.2f} of the goal"
+    return f"no: {v / limit:.2f} times the goal" if op == "<=" else f"no: {v / limit:.2f} of the goal"
 
 text = open(template).read()
 text = re.sub(r"\{\{met ([^ }]+) (<=|>=) ([0-9.]+)\}\}", met, text)

@@ -19,11 +19,13 @@ cd "$root/examples/wasm"
 cargo fmt --check
 cargo clippy --release -- -D warnings
 cargo build --release
-RUSTFLAGS="-C target-feature=+simd128" cargo build --release --target-dir target/simd
+# The simd128 module is built for speed: rustc vectorises loops only at opt-level 2 and 3
+# (not at "s"), so at "s" simd128 would change nothing. The plain module is built for size.
+CARGO_PROFILE_RELEASE_OPT_LEVEL=3 RUSTFLAGS="-C target-feature=+simd128" cargo build --release --target-dir target/simd
 raw="target/wasm32-unknown-unknown/release/lightcore_wasm.wasm"
 raw_simd="target/simd/wasm32-unknown-unknown/release/lightcore_wasm.wasm"
 wasm-opt -Oz $features "$raw" -o "$web/pkg/lightcore.wasm"
-wasm-opt -Oz $features --enable-simd "$raw_simd" -o "$web/pkg/lightcore-simd.wasm"
+wasm-opt -O3 $features --enable-simd "$raw_simd" -o "$web/pkg/lightcore-simd.wasm"
 size() { stat -c %s "$1"; }
 echo "figure wasm_size $(size "$web/pkg/lightcore.wasm") bytes"
 echo "figure wasm_size_simd128 $(size "$web/pkg/lightcore-simd.wasm") bytes"

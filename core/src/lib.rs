@@ -103,6 +103,8 @@
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
 //! - `rgb`: [`Rgb::to_rgb8_pixel`], giving the `rgb` crate's `RGB8` that `smart-leds` takes.
 #![cfg_attr(not(test), no_std)]
+// docs.rs (nightly) marks what each feature adds.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // `RUSTFLAGS="--cfg lightcore_float_math"` on a nightly compiler: the f32 inverse square root
 // from the hardware square root (see `float`). A cfg, not a feature, so that
 // `--all-features` stays buildable on stable.
