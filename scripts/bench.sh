@@ -72,15 +72,21 @@ node examples/web/bench.mjs | tee -a "$figures"
 # Where the instructions go: QEMU logs every executed block of a 200-shade run of the profile
 # build (point + Lambert + Blinn), and profile.py sums them per function.
 cd "$here/../examples/firmware"
-profile() { # profile TARGET MACHINE
+need addr2line binutils
+profile() { # profile TARGET MACHINE [--lines]: per function, or per source line
     cargo build -q --release --target "$1" --bin bench --features profile --target-dir target/profile
     timeout 600 qemu-system-arm -machine "$2" -icount shift=0 -nographic -semihosting-config enable=on,target=native \
         -d in_asm,exec,nochain -D "$work/trace.log" -kernel "target/profile/$1/release/bench" > /dev/null
-    python3 profile.py "$work/trace.log"
+    if [ "${3:-}" = --lines ]; then
+        python3 profile.py "$work/trace.log" --lines "target/profile/$1/release/bench"
+    else
+        python3 profile.py "$work/trace.log"
+    fi
     rm -f "$work/trace.log"
 }
 profile thumbv6m-none-eabi microbit > "$work/profile_m0"
-profile thumbv7em-none-eabihf mps2-an386 > "$work/profile_m4f"
+# On the Cortex-M4F everything is inlined into the benchmark loop: per source line.
+profile thumbv7em-none-eabihf mps2-an386 --lines > "$work/profile_m4f"
 
 # BENCHMARKS.md from its template: figures by name, and what describes this machine and run.
 {

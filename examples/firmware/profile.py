@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
 """Where the instructions go: reads QEMU's `-d in_asm,exec,nochain` log of the profile build
-of the bench firmware and prints each function's share of the executed instructions."""
-import collections, re, sys
+of the bench firmware and prints each function's share of the executed instructions.
+
+`profile.py LOG --lines ELF` prints each source line's share instead (through binutils'
+`addr2line` on the ELF's debug information), for code that is all inlined into one function.
+"""
+import collections, re, subprocess, sys
 
 sizes = {}      # translation block start -> instructions in it
+instructions = {}  # translation block start -> the addresses of its instructions
 counts = collections.Counter()
 names = {}
 block, start = None, None
@@ -12,12 +17,16 @@ with open(sys.argv[1], errors="replace") as log:
         if line.startswith("IN:"):
             block, start = 0, None
         elif block is not None and re.match(r"0x[0-9a-f]+:", line):
+            address = int(line.split(":")[0], 16)
             if start is None:
-                start = int(line.split(":")[0], 16)
+                start = address
+                addresses = []
+            addresses.append(address)
             block += 1
         elif block is not None and not line.strip():
             if start is not None:
                 sizes[start] = block
+                instructions[start] = addresses
             block = None
         elif line.startswith("Trace"):
             m = re.search(r"\[[0-9a-f]+/([0-9a-f]+)/[^\]]*\]\s*(\S*)", line)
@@ -44,6 +53,27 @@ def demangle(name):
         text = text.replace(code, ch)
     return text.lstrip("_")
 
+
+if "--lines" in sys.argv:
+    elf = sys.argv[sys.argv.index("--lines") + 1]
+    per_address = collections.Counter()
+    for pc, n in counts.items():
+        for address in instructions.get(pc, []):
+            per_address[address] += n
+    addresses = sorted(per_address)
+    where = subprocess.run(["addr2line", "-e", elf] + [hex(a) for a in addresses],
+                           capture_output=True, text=True, check=True).stdout.splitlines()
+    per_line = collections.Counter()
+    for address, line in zip(addresses, where):
+        line = re.sub(r" \(discriminator \d+\)", "", line)
+        line = re.sub(r"^.*?/(core/src/|library/core/src/|examples/firmware/src/)", r"\1", line)
+        per_line[line] += per_address[address]
+    total = sum(per_line.values())
+    print(f"| source line | share of {total} executed instructions |")
+    print("| --- | --- |")
+    for line, n in per_line.most_common(15):
+        print(f"| `{line}` | {100 * n / total:.1f}% |")
+    sys.exit(0)
 
 per_function = collections.Counter()
 for pc, n in counts.items():
