@@ -5,8 +5,8 @@ use crate::light::Factors;
 use crate::light::{material_colors, shade_point, Punctual, Within};
 use crate::range_window::Everywhere;
 use crate::{
-    Ambient, Blinn, Lambert, Light, LightSet, Material, Phong, Rgb, Scalar, Specular, SurfacePoint,
-    Vec3,
+    Ambient, Blinn, Lambert, Light, LightSet, Material, Phong, RangeWindow, Rgb, Scalar, Specular,
+    SurfacePoint, Vec3,
 };
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation
@@ -187,31 +187,12 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
             // own code, which the compiler keeps tight (a match per pixel would not be).
             match light {
                 Light::Directional(l) => accumulate_punctual(points, n, outs, lmd, lms, spec, l),
-                // With the reach as a type, so that a light without a range has no window code.
-                Light::Point(l) => match l.range_window() {
-                    None => accumulate_punctual(
-                        points,
-                        n,
-                        outs,
-                        lmd,
-                        lms,
-                        spec,
-                        &Within(*l, Everywhere),
-                    ),
-                    Some(w) => accumulate_punctual(points, n, outs, lmd, lms, spec, &Within(*l, w)),
-                },
-                Light::Spot(l) => match l.range_window() {
-                    None => accumulate_punctual(
-                        points,
-                        n,
-                        outs,
-                        lmd,
-                        lms,
-                        spec,
-                        &Within(*l, Everywhere),
-                    ),
-                    Some(w) => accumulate_punctual(points, n, outs, lmd, lms, spec, &Within(*l, w)),
-                },
+                Light::Point(l) => {
+                    accumulate_reaching(points, n, outs, lmd, lms, spec, *l, l.range_window())
+                }
+                Light::Spot(l) => {
+                    accumulate_reaching(points, n, outs, lmd, lms, spec, *l, l.range_window())
+                }
                 Light::DirectionalSpot(l) => {
                     accumulate_punctual(points, n, outs, lmd, lms, spec, l)
                 }
@@ -291,6 +272,37 @@ fn accumulate_punctual<S: Scalar>(
             .map(|o| o.get_mut(start..end).unwrap_or(&mut []));
         specular_and_sums(points, start, end, &mut stage, specular, outs, lmd, lms);
         start = end;
+    }
+}
+
+/// [`accumulate_punctual`] for a point or spot light, with its reach as a type, so that a
+/// light without a range has no window code in its loop.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn accumulate_reaching<S: Scalar, L: Copy>(
+    points: &SurfacePoints<'_, S>,
+    n: usize,
+    out: [&mut [S]; 3],
+    lmd: Rgb<S>,
+    lms: Rgb<S>,
+    specular: &Specular<S>,
+    light: L,
+    window: Option<RangeWindow<S>>,
+) where
+    Within<L, Everywhere>: Punctual<S>,
+    Within<L, RangeWindow<S>>: Punctual<S>,
+{
+    match window {
+        None => accumulate_punctual(
+            points,
+            n,
+            out,
+            lmd,
+            lms,
+            specular,
+            &Within(light, Everywhere),
+        ),
+        Some(w) => accumulate_punctual(points, n, out, lmd, lms, specular, &Within(light, w)),
     }
 }
 
