@@ -69,10 +69,18 @@ if "--lines" in sys.argv:
         line = re.sub(r"^.*?/(core/src/|library/core/src/|examples/firmware/src/)", r"\1", line)
         per_line[line] += per_address[address]
     total = sum(per_line.values())
-    print(f"| source line | share of {total} executed instructions |")
-    print("| --- | --- |")
+    def text(where):
+        # The line itself, for the lines of this repository (paths from its root).
+        path, _, number = where.rpartition(":")
+        try:
+            code = open("../../" + path).read().splitlines()[int(number) - 1].strip()
+        except (OSError, ValueError, IndexError):
+            return ""
+        return "`" + code.replace("|", "\\|") + "`"
+    print(f"| source line | code | share of {total} executed instructions |")
+    print("| --- | --- | --- |")
     for line, n in per_line.most_common(15):
-        print(f"| `{line}` | {100 * n / total:.1f}% |")
+        print(f"| `{line}` | {text(line)} | {100 * n / total:.1f}% |")
     sys.exit(0)
 
 per_function = collections.Counter()
