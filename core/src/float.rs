@@ -169,14 +169,12 @@ impl Scalar for f32 {
     }
 
     fn sanitize(self) -> Self {
-        // On the bits, in integer comparisons (on a Cortex-M4F each float comparison is also a
-        // `vmrs`): the non-negative finite numbers are exactly the bit patterns up to
-        // `f32::MAX`'s; +∞ becomes `f32::MAX`; NaN, −0 and the negative numbers become 0.
-        let bits = self.to_bits();
-        if bits <= f32::MAX.to_bits() {
-            self
-        } else if bits == f32::INFINITY.to_bits() {
-            f32::MAX
+        if self > 0.0 {
+            if self <= f32::MAX {
+                self
+            } else {
+                f32::MAX
+            }
         } else {
             0.0
         }
