@@ -18,10 +18,9 @@ use crate::{
 ///
 /// where `C = Le + La * ma`, `l * md` and `l * ms` are the colour products, `k_l` is the light
 /// model's scalar factor (decay, cone: `L(l, lx) = l · k_l`) and `f_s` the scalar part of the
-/// specular BRDF. Per light and point that is two scalar products and six colour products,
-/// instead of the nine colour products of the general form.
-///
-/// Results equal [`LightSet::shade`]'s bit for bit: one kernel (tested in `host-tests`).
+/// specular BRDF. Per light and point that is two scalar products and six colour products;
+/// [`LightSet::shade`] computes the same, with the colour products per call, so the results
+/// are equal bit for bit: one kernel (tested in `host-tests`).
 ///
 /// ```
 /// use lightcore::{Decay, LightSet, Material, PointLight, Shader, SurfacePoint, Vec3};
