@@ -105,3 +105,47 @@ impl<S: Scalar> From<[f32; 3]> for Rgb<S> {
         Rgb::from_f32(c)
     }
 }
+
+/// A colour product `a * b` held as `v · 2^s` per component
+/// ([`mul_split`](crate::scalar::sealed::Sealed::mul_split)): in fixed point `l * md` reaches
+/// 2047², so it keeps its value until the last product of the shading, which alone saturates.
+/// In f32 it is the product itself.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ColorProduct<S: Scalar> {
+    value: Rgb<S>,
+    pow2: [S::Pow2; 3],
+}
+
+impl<S: Scalar> ColorProduct<S> {
+    /// Black.
+    pub(crate) fn black() -> Self {
+        ColorProduct {
+            value: Rgb::BLACK,
+            pow2: [S::Pow2::default(); 3],
+        }
+    }
+
+    /// `a * b`.
+    #[inline(always)]
+    pub(crate) fn new(a: Rgb<S>, b: Rgb<S>) -> Self {
+        let (r, pr) = a.r.mul_split(b.r);
+        let (g, pg) = a.g.mul_split(b.g);
+        let (bl, pb) = a.b.mul_split(b.b);
+        ColorProduct {
+            value: Rgb::new(r, g, bl),
+            pow2: [pr, pg, pb],
+        }
+    }
+
+    /// `(a * b) · k · 2^s`, saturated only here: the same bits as `(a * b).scale(k)` where
+    /// nothing exceeds the range.
+    #[inline(always)]
+    pub(crate) fn times(self, k: S, s: S::Pow2) -> Rgb<S> {
+        let [pr, pg, pb] = self.pow2;
+        Rgb::new(
+            (self.value.r * k).times_pow2(S::pow2_product(pr, s)),
+            (self.value.g * k).times_pow2(S::pow2_product(pg, s)),
+            (self.value.b * k).times_pow2(S::pow2_product(pb, s)),
+        )
+    }
+}

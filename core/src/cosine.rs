@@ -1,6 +1,7 @@
 //! The cosine light model: a spot whose inner cone is zero and outer cone a hemisphere.
 
 use crate::error::{color, Error, Parameter};
+use crate::light_model::Toward;
 use crate::spot::{aim_at, position_and_axis};
 use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
 
@@ -98,10 +99,10 @@ impl<S: Scalar> CosineLight<S> {
 impl<S: Scalar> CosineLight<S> {
     /// `lx` and the factor `clamp(lx . d)` that scales `l`.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
         // A point at the light gets a zero direction, so a zero factor.
         let (direction, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
-        (direction, direction.dot(self.axis).clamp01(), lit)
+        Toward::new(direction, direction.dot(self.axis).clamp01(), lit)
     }
 }
 

@@ -97,18 +97,28 @@ impl<S: Scalar> Decay<S> {
     /// [`Scalar::inv_length`] gives it).
     ///
     /// In fixed point the factor saturates at [`Fx::MAX`](crate::Fx::MAX) (points nearer than
-    /// `g / 45` with `beta = 2`).
+    /// `g / 45` with `beta = 2`); the shading itself does not saturate it before it has
+    /// multiplied it by the light and material colours.
     ///
     /// ```
     /// let d = lightcore::Decay::<f32>::inverse_linear(3.0).unwrap();
     /// assert_eq!(d.factor(0.5), 1.5);
     /// ```
     pub fn factor(&self, inv_distance: S::InvLength) -> S {
-        let ratio = self.target_distance.mul_inv_length(inv_distance);
+        let (k, s) = self.factor_split(inv_distance);
+        k.times_pow2(s)
+    }
+
+    /// [`factor`](Self::factor) as `k · 2^s` with `k` at most 1024 where `s` is not 0, so
+    /// that the shading can multiply by `k` first and by `2^s` last: in fixed point the factor
+    /// reaches 2^44 (`g = 2047` at a distance of 2^-11), far beyond the range.
+    #[inline(always)]
+    pub(crate) fn factor_split(&self, inv_distance: S::InvLength) -> (S, S::Pow2) {
+        let (ratio, s) = self.target_distance.mul_inv_length_split(inv_distance);
         match self.beta {
-            0 => S::ONE,
-            1 => ratio,
-            _ => ratio * ratio,
+            0 => (S::ONE, S::Pow2::default()),
+            1 => (ratio, s),
+            _ => (ratio * ratio, S::pow2_product(s, s)),
         }
     }
 }

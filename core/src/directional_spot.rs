@@ -1,6 +1,7 @@
 //! The spot light model built on the directional light: a cone of parallel rays.
 
 use crate::error::{color, Error, Parameter};
+use crate::light_model::Toward;
 use crate::spot::{aim_at, position_and_axis};
 use crate::{Cone, Illumination, LightModel, Rgb, Scalar, Vec3};
 
@@ -120,10 +121,10 @@ impl<S: Scalar> DirectionalSpotLight<S> {
 impl<S: Scalar> DirectionalSpotLight<S> {
     /// `lx = d` and the cone factor that scales `l`.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
         let (toward_spot, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
         let factor = self.cone.factor(toward_spot.dot(self.axis));
-        (self.axis, if lit { factor } else { S::ZERO }, lit)
+        Toward::new(self.axis, if lit { factor } else { S::ZERO }, lit)
     }
 }
 

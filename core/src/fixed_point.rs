@@ -237,6 +237,60 @@ fn inverse_root(a: u64) -> InvLength {
     }
 }
 
+/// `a · b = v · 2^s` ([`Sealed::mul_split`](crate::scalar::sealed::Sealed::mul_split)):
+/// the saturating product where it fits, else 31 significant bits and the shift.
+pub(crate) fn mul_split(a: Fx, b: Fx) -> (Fx, u32) {
+    let v = a * b;
+    if v != Fx::MAX && v != Fx::MIN {
+        return (v, 0);
+    }
+    let p = wide::mul_i32(a.to_bits(), b.to_bits());
+    let s = significant_bits(p).saturating_sub(51);
+    if s == 0 {
+        return (v, 0);
+    }
+    (Fx::from_bits(wide::round_shift(p, 20 + s)), s)
+}
+
+/// `x · inv = v · 2^s`: [`Scalar::mul_inv_length`] below 32, else 25 significant bits
+/// (`v` in [16, 32]), so that `v²` fits.
+pub(crate) fn mul_inv_length_split(x: Fx, inv: InvLength) -> (Fx, u32) {
+    const LIMIT: i32 = 32 << 20;
+    let v = x.mul_inv_length(inv);
+    if v.to_bits() < LIMIT && v.to_bits() > -LIMIT {
+        return (v, 0);
+    }
+    let p = wide::mul_i32(x.to_bits(), inv.mantissa as i32);
+    let total = significant_bits(p).saturating_sub(25).max(inv.shift);
+    (
+        Fx::from_bits(wide::round_shift(p, total)),
+        total - inv.shift,
+    )
+}
+
+/// `x · 2^s`, saturated.
+#[inline]
+pub(crate) fn times_pow2(x: Fx, s: u32) -> Fx {
+    if s == 0 {
+        return x;
+    }
+    let bits = x.to_bits();
+    let limit = i32::MAX.checked_shr(s).unwrap_or(0);
+    if bits > limit {
+        Fx::MAX
+    } else if bits < -limit {
+        Fx::MIN
+    } else {
+        Fx::from_bits(bits << (s & 31))
+    }
+}
+
+/// How many bits `|p|` needs (for negative `p`, those of `!p`).
+fn significant_bits(p: i64) -> u32 {
+    let magnitude = if p < 0 { !p } else { p } as u64;
+    64 - wide::leading_zeros(magnitude)
+}
+
 impl Scalar for Fx {
     const ZERO: Self = Fx(I12F20::ZERO);
     const ONE: Self = Fx(I12F20::ONE);
@@ -399,6 +453,66 @@ mod tests {
                 let ours = Fx::from_bits(a) * Fx::from_bits(b);
                 let theirs = I12F20::from_bits(a).saturating_mul(I12F20::from_bits(b));
                 assert_eq!(ours.0, theirs, "{a} * {b}");
+            }
+        }
+    }
+
+    /// `mul_split` gives the product's bits where it fits and 31 significant bits with the
+    /// shift beyond; `times_pow2` applies the shift with one saturation.
+    #[test]
+    fn split_products_keep_their_value_beyond_the_range() {
+        let values = [0.0, 1e-6, 0.3, 1.0, 45.5, 100.0, 1000.0, 2047.0];
+        for a in values {
+            for b in values {
+                let (fa, fb) = (Fx::from_f32(a), Fx::from_f32(b));
+                let (v, s) = mul_split(fa, fb);
+                let exact = fa.to_f64() * fb.to_f64();
+                if s == 0 {
+                    assert!(exact < 2048.0, "{a} · {b}");
+                    assert_eq!(v, fa * fb, "{a} · {b}");
+                } else {
+                    let got = v.to_f64() * (s as f64).exp2();
+                    assert!(
+                        (got - exact).abs() <= exact * 2f64.powi(-30),
+                        "{a} · {b}: {got}"
+                    );
+                    assert!(v.to_f64() >= 1024.0 && v.to_f64() < 2048.0);
+                    assert_eq!(times_pow2(v, s), Fx::MAX);
+                }
+            }
+        }
+        assert_eq!(times_pow2(Fx::from_f32(3.0), 2), Fx::from_f32(12.0));
+        assert_eq!(times_pow2(Fx::from_f32(3.0), 40), Fx::MAX);
+        assert_eq!(times_pow2(Fx::from_f32(-3.0), 40), Fx::MIN);
+        assert_eq!(times_pow2(Fx::ZERO, 40), Fx::ZERO);
+    }
+
+    /// `g · (1/d)` beyond 32 keeps 25 significant bits and a shift: `g = 2047` at the
+    /// smallest distance is 2^22. Within 2^-18 relative: the inverse length of a vector only
+    /// 517 units of 2^-20 long is measured to about 2^-19 here.
+    #[test]
+    fn split_ratios_keep_their_value_beyond_the_range() {
+        for (g, d) in [
+            (1.0, 1.0),
+            (10.0, 0.5),
+            (100.0, 1.0),
+            (2047.0, 1.01 / 2048.0),
+            (5.0, 0.01),
+        ] {
+            let d = Fx::from_f32(d);
+            let inv = Fx::inv_length(d, Fx::ZERO, Fx::ZERO).unwrap();
+            let g = Fx::from_f32(g);
+            let (v, s) = mul_inv_length_split(g, inv);
+            let exact = g.to_f64() / d.to_f64();
+            let got = v.to_f64() * (s as f64).exp2();
+            assert!(
+                (got - exact).abs() <= exact * 2f64.powi(-18),
+                "{g:?}/{d:?}: {got} vs {exact}"
+            );
+            if exact < 32.0 {
+                assert_eq!((v, s), (g.mul_inv_length(inv), 0));
+            } else {
+                assert!(v.to_f64() >= 16.0 && v.to_f64() <= 32.0);
             }
         }
     }

@@ -1,6 +1,8 @@
 //! [`Light`], any of the eight light models, and [`LightSet`], the scene's lights.
 
+use crate::color::ColorProduct;
 use crate::error::{color, err, Error, Parameter, Reason};
+use crate::light_model::Toward;
 use crate::range_window::Reach;
 use crate::{
     Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, HemisphereAmbient, Illumination,
@@ -69,13 +71,13 @@ impl<S: Scalar> Light<S> {
     /// where the light gives nothing, `specular` also without a specular BRDF.
     #[inline(always)]
     pub(crate) fn factors(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
-        let (lx, k) = match self {
+        let toward = match self {
             // k = 1: no product by it (in fixed point a product is a routine on some cores).
             Light::Directional(l) => return unit_punctual(l.direction(), point, specular),
-            Light::Point(l) => drop_lit(l.toward(point.position)),
-            Light::Spot(l) => drop_lit(l.toward(point.position)),
-            Light::DirectionalSpot(l) => drop_lit(l.toward(point.position)),
-            Light::Cosine(l) => drop_lit(l.toward(point.position)),
+            Light::Point(l) => l.toward(point.position),
+            Light::Spot(l) => l.toward(point.position),
+            Light::DirectionalSpot(l) => l.toward(point.position),
+            Light::Cosine(l) => l.toward(point.position),
             #[cfg(feature = "area-lights")]
             Light::Sphere(l) => return Factors::from_area(l.factors(point, specular)),
             #[cfg(feature = "area-lights")]
@@ -83,7 +85,7 @@ impl<S: Scalar> Light<S> {
             #[cfg(feature = "area-lights")]
             Light::Quad(l) => return Factors::from_area(l.factors(point, specular)),
         };
-        punctual(lx, k, point, specular)
+        punctual(toward, point, specular)
     }
 }
 
@@ -91,14 +93,14 @@ impl<S: Scalar> Light<S> {
 /// and whether `x` is lit at all (`k` is 0 where not). Written with selects rather than
 /// branches, so that the batch loops over points vectorise.
 pub(crate) trait Punctual<S: Scalar>: Copy {
-    /// `(lx, k, lit)` at `x`.
-    fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool);
+    /// `lx`, `k` and whether `x` is lit.
+    fn toward(&self, x: Vec3<S>) -> Toward<S>;
 }
 
 impl<S: Scalar> Punctual<S> for DirectionalLight<S> {
     #[inline(always)]
-    fn toward(&self, _x: Vec3<S>) -> (Vec3<S>, S, bool) {
-        (self.direction(), S::ONE, true)
+    fn toward(&self, _x: Vec3<S>) -> Toward<S> {
+        Toward::new(self.direction(), S::ONE, true)
     }
 }
 
@@ -106,7 +108,7 @@ macro_rules! punctual_forwards {
     ($($model:ident),*) => {$(
         impl<S: Scalar> Punctual<S> for $model<S> {
             #[inline(always)]
-            fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+            fn toward(&self, x: Vec3<S>) -> Toward<S> {
                 $model::toward(self, x)
             }
         }
@@ -121,32 +123,29 @@ pub(crate) struct Within<L, R>(pub(crate) L, pub(crate) R);
 
 impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<PointLight<S>, R> {
     #[inline(always)]
-    fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
         self.0.toward_within(x, &self.1)
     }
 }
 
 impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<SpotLight<S>, R> {
     #[inline(always)]
-    fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
         self.0.toward_within(x, &self.1)
     }
 }
 
-/// `(lx, k)` of a punctual light's `(lx, k, lit)`: `k` is zero where the point is not lit.
-#[inline(always)]
-fn drop_lit<S>((lx, k, _): (Vec3<S>, S, bool)) -> (Vec3<S>, S) {
-    (lx, k)
-}
-
-/// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = l * md · diffuse + l * ms ·
-/// specular`.
+/// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = (l * md · diffuse + l * ms ·
+/// specular) · 2^pow2`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Factors<S> {
+pub(crate) struct Factors<S: Scalar> {
     /// `k · clamp(lx . n)` for a punctual light.
     pub(crate) diffuse: S,
     /// `k · specular factor` for a punctual light; 0 without a specular BRDF.
     pub(crate) specular: S,
+    /// The power of two of the light's factor ([`Toward`]), 1 but for a point or spot light
+    /// much nearer than `g` in fixed point.
+    pub(crate) pow2: S::Pow2,
 }
 
 impl<S: Scalar> Factors<S> {
@@ -158,10 +157,12 @@ impl<S: Scalar> Factors<S> {
             Some((diffuse, specular)) => Factors {
                 diffuse,
                 specular: specular.unwrap_or(S::ZERO),
+                pow2: S::Pow2::default(),
             },
             None => Factors {
                 diffuse: S::ZERO,
                 specular: S::ZERO,
+                pow2: S::Pow2::default(),
             },
         }
     }
@@ -171,11 +172,11 @@ impl<S: Scalar> Factors<S> {
 /// `specular = k · clamp(c)^gamma` with `c` the specular BRDF's cosine.
 #[inline(always)]
 pub(crate) fn punctual<S: Scalar>(
-    lx: Vec3<S>,
-    k: S,
+    toward: Toward<S>,
     point: &SurfacePoint<S>,
     specular: &Specular<S>,
 ) -> Factors<S> {
+    let (lx, k) = (toward.direction, toward.factor);
     let (n, wr) = (point.normal, point.view);
     Factors {
         diffuse: k * Lambert::cosine(lx, n),
@@ -183,6 +184,7 @@ pub(crate) fn punctual<S: Scalar>(
             Specular::None => S::ZERO,
             s => k * s.factor(lx, n, wr),
         },
+        pow2: toward.pow2,
     }
 }
 
@@ -197,6 +199,7 @@ fn unit_punctual<S: Scalar>(
     Factors {
         diffuse: Lambert::cosine(lx, n),
         specular: specular.factor(lx, n, wr),
+        pow2: S::Pow2::default(),
     }
 }
 
@@ -204,10 +207,10 @@ fn unit_punctual<S: Scalar>(
 /// they give the same bits: `C + Σ_l (l * md) · diffuse_l + (l * ms) · specular_l`, light by
 /// light, the specular term left out without a specular BRDF. `constant` is
 /// `Le + La(n) * ma` ([`Ambient::times_plus`]); `products` gives each light with
-/// `(l * md, l * ms)`.
+/// `(l * md, l * ms)`. Each light's term saturates once, at its last product.
 #[inline(always)]
 pub(crate) fn shade_point<'a, S: Scalar + 'a>(
-    products: impl IntoIterator<Item = (&'a Light<S>, (Rgb<S>, Rgb<S>))>,
+    products: impl IntoIterator<Item = (&'a Light<S>, (ColorProduct<S>, ColorProduct<S>))>,
     constant: &Ambient<S>,
     specular: &Specular<S>,
     point: &SurfacePoint<S>,
@@ -215,9 +218,9 @@ pub(crate) fn shade_point<'a, S: Scalar + 'a>(
     let mut sum = constant.at(point.normal);
     for (light, (lmd, lms)) in products {
         let f = light.factors(point, specular);
-        sum = sum + lmd.scale(f.diffuse);
+        sum = sum + lmd.times(f.diffuse, f.pow2);
         if !matches!(specular, Specular::None) {
-            sum = sum + lms.scale(f.specular);
+            sum = sum + lms.times(f.specular, f.pow2);
         }
     }
     sum.sanitize()
@@ -253,10 +256,10 @@ impl<S: Scalar> LightModel<S> for Light<S> {
         let specular = material.specular();
         let f = self.factors(point, &specular);
         let l = self.color();
-        let diffuse = (l * md).scale(f.diffuse);
+        let diffuse = ColorProduct::new(l, md).times(f.diffuse, f.pow2);
         match specular {
             Specular::None => diffuse,
-            _ => diffuse + (l * ms).scale(f.specular),
+            _ => diffuse + ColorProduct::new(l, ms).times(f.specular, f.pow2),
         }
     }
 }
@@ -453,11 +456,11 @@ impl<S: Scalar, const N: usize> LightSet<S, N> {
         let products = self.lights.iter().map(|l| {
             // Without a specular BRDF, `l * ms` is never used.
             let lms = if with_specular {
-                l.color() * ms
+                ColorProduct::new(l.color(), ms)
             } else {
-                Rgb::BLACK
+                ColorProduct::black()
             };
-            (l, (l.color() * md, lms))
+            (l, (ColorProduct::new(l.color(), md), lms))
         });
         shade_point(products, &constant, &specular, point)
     }

@@ -23,16 +23,48 @@ impl<S: Scalar> Illumination<S> {
         intensity: Rgb::BLACK,
     };
 
-    /// The illumination of a light of colour `l` whose model gave a direction, a scalar
-    /// factor and whether the point is lit at all ([`Illumination::NONE`] where not).
-    pub(crate) fn from_factor(color: Rgb<S>, (direction, factor, lit): (Vec3<S>, S, bool)) -> Self {
-        if lit {
+    /// The illumination of a light of colour `l` whose model gave `toward`
+    /// ([`Illumination::NONE`] where the point is not lit).
+    pub(crate) fn from_factor(color: Rgb<S>, toward: Toward<S>) -> Self {
+        if toward.lit {
+            let c = color.scale(toward.factor);
+            let s = toward.pow2;
             Illumination {
-                direction,
-                intensity: color.scale(factor),
+                direction: toward.direction,
+                intensity: Rgb::new(c.r.times_pow2(s), c.g.times_pow2(s), c.b.times_pow2(s)),
             }
         } else {
             Illumination::NONE
+        }
+    }
+}
+
+/// What a punctual light model gives at a point `x`: the direction `lx` toward the light, the
+/// factor `k · 2^pow2` of `L(l, lx) = l · k · 2^pow2`, and whether `x` is lit at all (`k` is 0
+/// where not). The power of two is the decay's beyond what fixed point holds (a point much
+/// nearer than `g`); it is applied to the last product only, so that a bright light over a dark
+/// material is as bright as it should be ([`crate::Decay::factor`]); `()` in f32.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Toward<S: Scalar> {
+    /// `lx`.
+    pub(crate) direction: Vec3<S>,
+    /// `k`: at most 1024 where `pow2` is not 0.
+    pub(crate) factor: S,
+    /// The power of two of the factor.
+    pub(crate) pow2: S::Pow2,
+    /// Whether `x` is lit.
+    pub(crate) lit: bool,
+}
+
+impl<S: Scalar> Toward<S> {
+    /// A factor without a power of two.
+    #[inline(always)]
+    pub(crate) fn new(direction: Vec3<S>, factor: S, lit: bool) -> Self {
+        Toward {
+            direction,
+            factor,
+            pow2: S::Pow2::default(),
+            lit,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
 use crate::error::{color, point, Error, Parameter};
+use crate::light_model::Toward;
 use crate::range_window::{cull, Everywhere, Reach};
 use crate::{Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
@@ -118,7 +119,7 @@ impl<S: Scalar> PointLight<S> {
     /// whether `x` is lit (the factor is zero where not). Selects, not branches, so that a
     /// loop over points vectorises.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
         match &self.window {
             None => self.toward_within(x, &Everywhere),
             Some(w) => self.toward_within(x, w),
@@ -127,11 +128,17 @@ impl<S: Scalar> PointLight<S> {
 
     /// [`toward`](Self::toward) with the light's reach given as a type.
     #[inline(always)]
-    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> (Vec3<S>, S, bool) {
+    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> Toward<S> {
         let offset = self.position - x;
         let (direction, inv_distance, lit) = cull(reach, offset);
-        let factor = reach.apply(self.decay.factor(inv_distance), offset, direction);
-        (direction, if lit { factor } else { S::ZERO }, lit)
+        let (decay, pow2) = self.decay.factor_split(inv_distance);
+        let factor = reach.apply(decay, offset, direction);
+        Toward {
+            direction,
+            factor: if lit { factor } else { S::ZERO },
+            pow2,
+            lit,
+        }
     }
 }
 

@@ -18,8 +18,47 @@ pub(crate) mod sealed {
         #[cfg(feature = "area-lights")]
         /// π.
         const PI: Self;
+
+        /// A power of two a value is to be multiplied by, `2^s`, so that a product of
+        /// colours and a decay can exceed the backend's range until the last product, which
+        /// alone saturates: `()` in f32 (its range is wide enough), `u32` in fixed point.
+        type Pow2: Copy + core::fmt::Debug + PartialEq + Default;
+
+        /// `self · rhs` as `(v, s)` with `self · rhs = v · 2^s`: the product itself where it
+        /// fits the range (in `Fx` the same bits as `*`), else `v` in [1024, 2048) rounded to
+        /// nearest.
+        fn mul_split(self, rhs: Self) -> (Self, Self::Pow2);
+
+        /// `self · inv` as `(v, s)` with `self · inv = v · 2^s`: the same bits as
+        /// [`mul_inv_length`](super::Scalar::mul_inv_length) below 32, else `v` in [16, 32].
+        /// So the square of `v` fits in fixed point.
+        fn mul_inv_length_split(self, inv: Self::InvLength) -> (Self, Self::Pow2)
+        where
+            Self: super::Scalar;
+
+        /// `2^a · 2^b`.
+        fn pow2_product(a: Self::Pow2, b: Self::Pow2) -> Self::Pow2;
+
+        /// `self · 2^s`, saturated; `self` for `s = 0`.
+        fn times_pow2(self, s: Self::Pow2) -> Self;
     }
     impl Sealed for f32 {
+        type Pow2 = ();
+        #[inline(always)]
+        fn mul_split(self, rhs: f32) -> (f32, ()) {
+            (self * rhs, ())
+        }
+        #[inline(always)]
+        fn mul_inv_length_split(self, inv: f32) -> (f32, ()) {
+            (super::Scalar::mul_inv_length(self, inv), ())
+        }
+        #[inline(always)]
+        fn pow2_product(_: (), _: ()) {}
+        #[inline(always)]
+        fn times_pow2(self, _: ()) -> f32 {
+            self
+        }
+
         #[cfg(feature = "area-lights")]
         const THETA_OVER_SINE: [f32; 9] = {
             let c = crate::area::THETA_OVER_SINE;
@@ -35,6 +74,21 @@ pub(crate) mod sealed {
         const PI: f32 = core::f32::consts::PI;
     }
     impl Sealed for crate::Fx {
+        type Pow2 = u32;
+        fn mul_split(self, rhs: crate::Fx) -> (crate::Fx, u32) {
+            crate::fixed_point::mul_split(self, rhs)
+        }
+        fn mul_inv_length_split(self, inv: crate::fixed_point::InvLength) -> (crate::Fx, u32) {
+            crate::fixed_point::mul_inv_length_split(self, inv)
+        }
+        #[inline]
+        fn pow2_product(a: u32, b: u32) -> u32 {
+            a.saturating_add(b)
+        }
+        #[inline]
+        fn times_pow2(self, s: u32) -> crate::Fx {
+            crate::fixed_point::times_pow2(self, s)
+        }
         #[cfg(feature = "area-lights")]
         const THETA_OVER_SINE: [crate::Fx; 9] = {
             let c = crate::area::THETA_OVER_SINE;

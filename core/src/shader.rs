@@ -1,5 +1,6 @@
 //! [`Shader`]: a material under a light set, prepared for shading many points.
 
+use crate::color::ColorProduct;
 #[cfg(feature = "area-lights")]
 use crate::light::Factors;
 use crate::light::{material_colors, shade_point, Punctual, Within};
@@ -37,7 +38,7 @@ use crate::{
 pub struct Shader<'a, S: Scalar, const N: usize> {
     lights: &'a [Light<S>],
     /// `(l * md, l * ms)` for each light.
-    products: heapless::Vec<(Rgb<S>, Rgb<S>), N>,
+    products: heapless::Vec<(ColorProduct<S>, ColorProduct<S>), N>,
     /// `Le + La(n) * ma`: a colour, or for a hemisphere ambient light a blend per point.
     constant: Ambient<S>,
     material: Material<S>,
@@ -63,7 +64,7 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
         for light in lights.lights() {
             let l = light.color();
             // Cannot fail: the light set holds at most N lights.
-            let _ = products.push((l * md, l * ms));
+            let _ = products.push((ColorProduct::new(l, md), ColorProduct::new(l, ms)));
         }
         Shader {
             lights: lights.lights(),
@@ -214,9 +215,11 @@ const CHUNK: usize = 32;
 
 /// One chunk's intermediate results: `lx`, `k`, `kd = k · clamp(lx . n)`, the specular
 /// cosine and its power.
-struct Stage<S> {
+struct Stage<S: Scalar> {
     lx: [[S; CHUNK]; 3],
     k: [S; CHUNK],
+    /// The power of two of `k` ([`Toward`]): zero-sized in f32.
+    pow2: [S::Pow2; CHUNK],
     kd: [S; CHUNK],
     base: [S; CHUNK],
     power: [S; CHUNK],
@@ -233,8 +236,8 @@ fn accumulate_punctual<S: Scalar>(
     points: &SurfacePoints<'_, S>,
     n: usize,
     out: [&mut [S]; 3],
-    lmd: Rgb<S>,
-    lms: Rgb<S>,
+    lmd: ColorProduct<S>,
+    lms: ColorProduct<S>,
     specular: &Specular<S>,
     light: &impl Punctual<S>,
 ) {
@@ -248,6 +251,7 @@ fn accumulate_punctual<S: Scalar>(
     let mut stage = Stage {
         lx: [zero; 3],
         k: zero,
+        pow2: [S::Pow2::default(); CHUNK],
         kd: zero,
         base: zero,
         power: zero,
@@ -261,11 +265,15 @@ fn accumulate_punctual<S: Scalar>(
         let [lx_x, lx_y, lx_z] = &mut stage.lx;
         let results = lx_x.iter_mut().zip(lx_y.iter_mut()).zip(lx_z.iter_mut());
         let results = results.zip(stage.k.iter_mut()).zip(stage.kd.iter_mut());
+        let results = results.zip(stage.pow2.iter_mut());
         let inputs = px.iter().zip(py).zip(pz).zip(nx).zip(ny).zip(nz);
-        for ((((((x, y), z), a), b), c), ((((lx_x, lx_y), lx_z), k), kd)) in inputs.zip(results) {
-            let (lx, factor, _) = light.toward(Vec3::new(*x, *y, *z));
-            *kd = factor * Lambert::cosine(lx, Vec3::new(*a, *b, *c));
-            (*lx_x, *lx_y, *lx_z, *k) = (lx.x, lx.y, lx.z, factor);
+        for ((((((x, y), z), a), b), c), (((((lx_x, lx_y), lx_z), k), kd), pow2)) in
+            inputs.zip(results)
+        {
+            let t = light.toward(Vec3::new(*x, *y, *z));
+            let lx = t.direction;
+            *kd = t.factor * Lambert::cosine(lx, Vec3::new(*a, *b, *c));
+            (*lx_x, *lx_y, *lx_z, *k, *pow2) = (lx.x, lx.y, lx.z, t.factor, t.pow2);
         }
         let outs = [&mut *out_r, &mut *out_g, &mut *out_b]
             .map(|o| o.get_mut(start..end).unwrap_or(&mut []));
@@ -282,8 +290,8 @@ fn accumulate_reaching<S: Scalar, L: Copy>(
     points: &SurfacePoints<'_, S>,
     n: usize,
     out: [&mut [S]; 3],
-    lmd: Rgb<S>,
-    lms: Rgb<S>,
+    lmd: ColorProduct<S>,
+    lms: ColorProduct<S>,
     specular: &Specular<S>,
     light: L,
     window: Option<RangeWindow<S>>,
@@ -316,8 +324,8 @@ fn specular_and_sums<S: Scalar>(
     stage: &mut Stage<S>,
     specular: &Specular<S>,
     out: [&mut [S]; 3],
-    lmd: Rgb<S>,
-    lms: Rgb<S>,
+    lmd: ColorProduct<S>,
+    lms: ColorProduct<S>,
 ) {
     let [nx, ny, nz, vx, vy, vz] = [
         points.normals[0],
@@ -393,17 +401,20 @@ fn specular_and_sums<S: Scalar>(
     // The sums, in the order of `shade_point`.
     let [out_r, out_g, out_b] = out;
     let outs = out_r.iter_mut().zip(out_g.iter_mut()).zip(out_b.iter_mut());
+    let factors = stage.kd.iter().zip(&stage.pow2);
     if exponent != 0 {
-        for (((r, g), b), (kd, ks)) in outs.zip(stage.kd.iter().zip(&stage.k)) {
-            *r = (*r + lmd.r * *kd) + lms.r * *ks;
-            *g = (*g + lmd.g * *kd) + lms.g * *ks;
-            *b = (*b + lmd.b * *kd) + lms.b * *ks;
+        for (((r, g), b), ((kd, s), ks)) in outs.zip(factors.zip(&stage.k)) {
+            let (d, sp) = (lmd.times(*kd, *s), lms.times(*ks, *s));
+            *r = (*r + d.r) + sp.r;
+            *g = (*g + d.g) + sp.g;
+            *b = (*b + d.b) + sp.b;
         }
     } else {
-        for (((r, g), b), kd) in outs.zip(&stage.kd) {
-            *r = *r + lmd.r * *kd;
-            *g = *g + lmd.g * *kd;
-            *b = *b + lmd.b * *kd;
+        for (((r, g), b), (kd, s)) in outs.zip(factors) {
+            let d = lmd.times(*kd, *s);
+            *r = *r + d.r;
+            *g = *g + d.g;
+            *b = *b + d.b;
         }
     }
 }
@@ -426,8 +437,8 @@ fn accumulate<S: Scalar>(
     points: &SurfacePoints<'_, S>,
     n: usize,
     out: [&mut [S]; 3],
-    lmd: Rgb<S>,
-    lms: Rgb<S>,
+    lmd: ColorProduct<S>,
+    lms: ColorProduct<S>,
     specular: &Specular<S>,
     factors: impl Fn(&SurfacePoint<S>) -> Factors<S>,
 ) {
@@ -445,12 +456,12 @@ fn accumulate<S: Scalar>(
         let f = factors(&SurfacePoint::new(x, normal, view));
         if let (Some(r), Some(g), Some(bl)) = (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
         {
-            let a = lmd.scale(f.diffuse);
+            let a = lmd.times(f.diffuse, f.pow2);
             *r = *r + a.r;
             *g = *g + a.g;
             *bl = *bl + a.b;
             if with_specular {
-                let b = lms.scale(f.specular);
+                let b = lms.times(f.specular, f.pow2);
                 *r = *r + b.r;
                 *g = *g + b.g;
                 *bl = *bl + b.b;

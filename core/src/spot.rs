@@ -1,6 +1,7 @@
 //! The spot light model built on the point light: a projector at `p` lighting a cone.
 
 use crate::error::{color, direction, err, point, Error, Parameter, Reason};
+use crate::light_model::Toward;
 use crate::range_window::{cull, Everywhere, Reach};
 use crate::{Cone, Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
@@ -204,7 +205,7 @@ impl<S: Scalar> SpotLight<S> {
 impl<S: Scalar> SpotLight<S> {
     /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> (Vec3<S>, S, bool) {
+    pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
         match &self.window {
             None => self.toward_within(x, &Everywhere),
             Some(w) => self.toward_within(x, w),
@@ -213,12 +214,18 @@ impl<S: Scalar> SpotLight<S> {
 
     /// [`toward`](Self::toward) with the light's reach given as a type.
     #[inline(always)]
-    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> (Vec3<S>, S, bool) {
+    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> Toward<S> {
         let offset = self.position - x;
         let (direction, inv_distance, lit) = cull(reach, offset);
-        let factor = self.decay.factor(inv_distance) * self.cone.factor(direction.dot(self.axis));
+        let (decay, pow2) = self.decay.factor_split(inv_distance);
+        let factor = decay * self.cone.factor(direction.dot(self.axis));
         let factor = reach.apply(factor, offset, direction);
-        (direction, if lit { factor } else { S::ZERO }, lit)
+        Toward {
+            direction,
+            factor: if lit { factor } else { S::ZERO },
+            pow2,
+            lit,
+        }
     }
 }
 

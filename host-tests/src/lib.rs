@@ -9,6 +9,7 @@
 //! The bounds asserted by the tests in `tests/` are the constants below; `cargo run -p
 //! lightcore-host-tests --release --bin error-report` prints the measured figures README quotes.
 
+pub mod accepted;
 pub mod area;
 pub mod domain;
 pub mod golden;

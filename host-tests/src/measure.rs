@@ -207,3 +207,31 @@ pub fn shade_batch_of<S: Scalar, const N: usize>(
     assert_eq!(shaded, n, "shade_batch shades every point");
     (0..n).map(|i| Rgb::new(r[i], g[i], b[i])).collect()
 }
+
+/// The largest value of Q12.20, where fixed point saturates.
+pub const FX_TOP: f64 = 2048.0 - 1.0 / 1_048_576.0;
+
+/// How much of the accuracy contract over the whole accepted domain a case uses in backend
+/// `S` (at most 1 passes), with lightcore's and the reference's colours.
+///
+/// The contract: f32 within [`crate::F32_BOUND`] of f64; fixed point within
+/// [`crate::FX_BOUND`] of `min(f64, top)` per channel, with the amplification
+/// `A + Q` ([`crate::reference::amplification`] and [`crate::reference::quantisation`]).
+/// Along [`Path::LightSet`].
+pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
+    let fixed = std::any::TypeId::of::<S>() == std::any::TypeId::of::<lightcore::Fx>();
+    let (got, want) = shade_by::<S>(case, Path::LightSet);
+    let got = rgb64(got);
+    let a = reference::amplification(reference::Amplified::Shade(
+        &case.lights,
+        &case.material,
+        case.position,
+    ));
+    let (bound, want, q) = if fixed {
+        let q = reference::quantisation(&case.lights, &case.material, case.position);
+        (crate::FX_BOUND, want.map(|w| w.min(FX_TOP)), q)
+    } else {
+        (crate::F32_BOUND, want, 0.0)
+    };
+    (bound.ratio(got, want, a + q), got, want)
+}

@@ -438,3 +438,54 @@ pub enum Amplified<'a> {
     /// A whole shaded point.
     Shade(&'a [LightParams], &'a MaterialParams, [f32; 3]),
 }
+
+/// The quantisation allowance `Q` of the fixed-point contract over the whole accepted domain:
+/// `Σ_l (1 + P_l) · max(1, D_l)`, with `D_l = (g/|p − x|)^beta` the decay (1 for lights
+/// without one) and `P_l` the largest colour product `l * md` or `l * ms`.
+///
+/// A light's term is `(l * m) · k · cos`, each factor held to 2^-20 in Q12.20: a unit in the
+/// colour product is multiplied by the decay, a unit in `k · cos` by the colour product (and
+/// by the decay beyond 1). Where both are moderate (a light of strength `l·m ≤ 1` no nearer
+/// than `g`), `4 · 2^-20 · Q` is below 2^-17 per light; it is large only where a dim colour
+/// product meets a decay far above 1 (a point much nearer than `g`) or a product of colours
+/// far above 1 meets a small factor, where the fixed-point term has few significant bits.
+pub fn quantisation(lights: &[LightParams], m: &MaterialParams, x: [f32; 3]) -> f64 {
+    let ms = match m.specular {
+        SpecularParams::None => [0.0; 3],
+        SpecularParams::Phong { ms, .. } | SpecularParams::Blinn { ms, .. } => ms,
+    };
+    let md = m.diffuse.unwrap_or([0.0; 3]);
+    lights
+        .iter()
+        .map(|l| {
+            let (color, d) = match *l {
+                LightParams::Point {
+                    position,
+                    color,
+                    beta,
+                    g,
+                    ..
+                }
+                | LightParams::Spot {
+                    position,
+                    color,
+                    beta,
+                    g,
+                    ..
+                } => (
+                    color,
+                    decay(beta, g as f64, length(sub(wide(position), wide(x)))),
+                ),
+                LightParams::Directional { color, .. }
+                | LightParams::DirectionalSpot { color, .. }
+                | LightParams::Cosine { color, .. } => (color, 1.0),
+                #[allow(unreachable_patterns)]
+                _ => ([0.0; 3], 1.0),
+            };
+            let p = (0..3)
+                .map(|i| color[i] as f64 * (md[i] as f64).max(ms[i] as f64))
+                .fold(0.0, f64::max);
+            (1.0 + p) * d.max(1.0)
+        })
+        .sum()
+}

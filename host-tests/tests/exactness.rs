@@ -112,3 +112,45 @@ fn a_strong_light_over_a_dark_material_is_not_clipped_before_the_brdf() {
     within(single, want, F32_PLAIN.base, "f32");
     assert!((want - 500.0).abs() < 1e-4, "the reference gives {want}");
 }
+
+/// Where `(g/d)^beta` itself exceeds fixed point's range, the decay saturated before any
+/// product: `l = 0.01, g = 100, beta = 2` at distance 1 (a decay of 10^4) over `md = 0.5` gave
+/// 0.01 · 2048 · 0.5 = 10.24, not 50; a light product `l * md` beyond 2048 (`l = 100` over
+/// `md = 100`) saturated before the cosine. The decay's power of two beyond the range and the
+/// colour product's are now applied by the last product only.
+#[test]
+fn a_decay_or_colour_product_beyond_the_range_is_not_clipped_before_the_last_product() {
+    let up = [0.0, 1.0, 0.0];
+    let near = LightParams::Point {
+        position: [0.0, 1.0, 0.0],
+        color: [0.01; 3],
+        beta: 2,
+        g: 100.0,
+        range: None,
+    };
+    let (fixed, want) = shade::<Fx>(&near, &lambert(0.5), [0.0; 3], up, up);
+    assert!((want - 50.0).abs() < 1e-3, "the reference gives {want}");
+    within(fixed, want, FX_PLAIN.base, "a decay of 10^4 in fixed point");
+    // 60 degrees off the normal: cos = 0.5, so l · md · cos = 100 · 100 · 0.5 = 5000, which
+    // saturates, while over md = 10 it is 500, which must not.
+    let slanted = LightParams::Directional {
+        toward: [0.0, 1.0, 3f32.sqrt()],
+        color: [100.0; 3],
+    };
+    let (fixed, want) = shade::<Fx>(&slanted, &lambert(10.0), [0.0; 3], up, up);
+    assert!((want - 500.0).abs() < 1e-2, "the reference gives {want}");
+    within(fixed, want, FX_PLAIN.base, "l * md = 1000 in fixed point");
+    let (fixed, _) = shade::<Fx>(&slanted, &lambert(100.0), [0.0; 3], up, up);
+    assert_eq!(fixed, Fx::MAX.to_f64(), "5000 saturates at the top");
+    // Very near (a decay of 2^26) a dim light still shades as bright as it is: 2^-18 · 2^26.
+    let very_near = LightParams::Point {
+        position: [0.0, 1.0 / 1024.0, 0.0],
+        color: [1.0 / 65536.0; 3],
+        beta: 2,
+        g: 8.0,
+        range: None,
+    };
+    let (fixed, want) = shade::<Fx>(&very_near, &lambert(0.25), [0.0; 3], up, up);
+    assert!((want - 256.0).abs() < 1e-3, "the reference gives {want}");
+    within(fixed, want, FX_PLAIN.base, "a decay of 2^26 in fixed point");
+}

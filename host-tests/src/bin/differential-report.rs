@@ -1,0 +1,83 @@
+//! The differential run over everything the constructors accept, long: `cargo run -p
+//! lightcore-host-tests --release --bin differential-report [CASES] [MAX_LIGHTS]`. Prints per
+//! light model and BRDF how many cases, the largest share of the contract used, and the worst
+//! case; exits 1 if any case is outside the contract.
+
+use lightcore::Fx;
+use lightcore_host_tests::accepted::shade_case;
+use lightcore_host_tests::domain::ShadeCase;
+use lightcore_host_tests::measure::contract_share;
+use lightcore_host_tests::params::{LightParams, SpecularParams};
+use proptest::strategy::{Strategy, ValueTree};
+use proptest::test_runner::TestRunner;
+use std::collections::BTreeMap;
+
+fn model(l: &LightParams) -> &'static str {
+    match l {
+        LightParams::Directional { .. } => "directional",
+        LightParams::Point { range: None, .. } => "point",
+        LightParams::Point { .. } => "point+range",
+        LightParams::Spot { range: None, .. } => "spot",
+        LightParams::Spot { .. } => "spot+range",
+        LightParams::DirectionalSpot { .. } => "directional spot",
+        LightParams::Cosine { .. } => "cosine",
+        #[allow(unreachable_patterns)]
+        _ => "area",
+    }
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let cases: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(100_000);
+    let max_lights: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
+    let strategy = shade_case(max_lights);
+    let mut runner = TestRunner::deterministic();
+    type Row = (usize, usize, f64, Option<(ShadeCase, [f64; 3], [f64; 3])>);
+    let mut rows: BTreeMap<(String, &str), Row> = BTreeMap::new();
+    let mut outside = 0usize;
+    for _ in 0..cases {
+        let case = strategy.new_tree(&mut runner).unwrap().current();
+        let brdf = match (case.material.diffuse.is_some(), case.material.specular) {
+            (_, SpecularParams::Phong { .. }) => "Phong",
+            (_, SpecularParams::Blinn { .. }) => "Blinn",
+            (true, SpecularParams::None) => "Lambert",
+            (false, SpecularParams::None) => "none",
+        };
+        let key = match case.lights.as_slice() {
+            [one] => model(one).to_string(),
+            many => format!("{} lights", many.len()),
+        };
+        for (backend, (u, got, want)) in [
+            ("f32", contract_share::<f32>(&case)),
+            ("fixed", contract_share::<Fx>(&case)),
+        ] {
+            let row = rows
+                .entry((format!("{backend} {key}"), brdf))
+                .or_insert((0, 0, 0.0, None));
+            row.0 += 1;
+            if u > 1.0 {
+                row.1 += 1;
+                outside += 1;
+            }
+            if u > row.2 {
+                row.2 = u;
+                row.3 = Some((case.clone(), got, want));
+            }
+        }
+    }
+    println!("| backend, lights | BRDF | cases | outside | largest share of the bound |");
+    println!("| --- | --- | --- | --- | --- |");
+    for ((k, brdf), (n, bad, worst, _)) in &rows {
+        println!("| {k} | {brdf} | {n} | {bad} | {worst:.3} |");
+    }
+    for ((k, brdf), (_, bad, worst, case)) in &rows {
+        if *bad > 0 {
+            let (case, got, want) = case.as_ref().unwrap();
+            println!("\nworst {k} {brdf} ({worst:.3}): got {got:?} want {want:?}\n{case:?}");
+        }
+    }
+    if outside > 0 {
+        println!("\n{outside} cases outside the contract");
+        std::process::exit(1);
+    }
+}
