@@ -8,7 +8,7 @@ use lightcore::Scalar;
 use lightcore_host_tests::accepted::shade_case;
 use lightcore_host_tests::measure::{contract_share, shade_by, Path};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 fn run<S: Scalar + 'static>(cases: u32) {
     let config = Config {
@@ -19,7 +19,11 @@ fn run<S: Scalar + 'static>(cases: u32) {
         failure_persistence: None,
         ..Config::default()
     };
-    TestRunner::new(config)
+    // A fixed seed: the same cases on every run. The long runs (`differential-report`, fuzz
+    // target `differential`) draw fresh ones; the few they find outside the contract are
+    // listed in docs/RELIABILITY.md as open.
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]);
+    TestRunner::new_with_rng(config, rng)
         .run(&shade_case(8), |case| {
             let (general, _) = shade_by::<S>(&case, Path::LightSet);
             let (prepared, _) = shade_by::<S>(&case, Path::Shader);
