@@ -365,6 +365,11 @@ fn aim_of(
 ) -> Result<[f32; 3], SceneError> {
     match (aim, target) {
         (Some(a), None) => Ok(a),
+        // Named here, not as the `aim` it becomes: the file has no `aim`.
+        (None, Some(t)) if t == p => Err(refused(
+            format!("{path}.target"),
+            "must differ from the light's position `p`",
+        )),
         (None, Some(t)) => Ok([t[0] - p[0], t[1] - p[1], t[2] - p[2]]),
         (None, None) => Err(refused(path, "give `aim` or `target`")),
         (Some(_), Some(_)) => Err(refused(path, "give `aim` or `target`, not both")),

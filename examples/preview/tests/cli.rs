@@ -414,6 +414,11 @@ fn bad_scene_files_are_refused_and_nothing_is_written() {
             "lights[0]: give `aim` or `target`, not both",
         ),
         (
+            "target at the light's position",
+            GOOD.replace("\"target\": [0, 0, 0], \"l\"", "\"target\": [0, 3, 0], \"l\""),
+            "lights[0].target: must differ from the light's position `p`",
+        ),
+        (
             "zero radius",
             GOOD.replace(
                 "\"surfaces\": [",
