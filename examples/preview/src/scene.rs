@@ -457,6 +457,10 @@ fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError
     })
 }
 
+/// What a non-finite number in the file is refused with (JSON numbers beyond f32, such as
+/// 1e39, are read as infinity).
+const NOT_FINITE: &str = "must be finite (got NaN or infinity, or a number beyond f32)";
+
 fn material_params(m: &MaterialFile) -> MaterialParams {
     MaterialParams {
         diffuse: m.md,
@@ -514,13 +518,17 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
         lights.push(light_params(l, &format!("lights[{i}]"))?);
     }
     let mut materials = vec![("material".to_string(), material_params(&file.material))];
+    let mut files = vec![("material".to_string(), &file.material)];
     for (i, s) in file.surfaces.iter().enumerate() {
         if let Some(m) = s.material() {
             materials.push((format!("surfaces[{i}].material"), material_params(m)));
+            files.push((format!("surfaces[{i}].material"), m));
         }
+        let finite = |v: &[f32; 3]| v.iter().all(|c| c.is_finite());
         let bad = match s {
-            Surface::Plane { normal, .. } => (!normal.iter().all(|v| v.is_finite())
-                || normal == &[0.0; 3])
+            Surface::Plane { point, .. } if !finite(point) => Some(("point", NOT_FINITE)),
+            Surface::Sphere { center, .. } if !finite(center) => Some(("center", NOT_FINITE)),
+            Surface::Plane { normal, .. } => (!finite(normal) || normal == &[0.0; 3])
                 .then_some(("normal", "must be finite and non-zero")),
             Surface::Sphere { radius, .. } => (!(radius.is_finite() && *radius > 0.0))
                 .then_some(("radius", "must be greater than zero")),
@@ -536,8 +544,31 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
     if !(c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {
         return Err(refused("camera.fov_y_degrees", "must lie in (0, 180)"));
     }
+    // `ms` and `gamma` without a specular BRDF are not used, but a wrong value there is as
+    // wrong as anywhere: checked as they would be with one.
+    for (path, m) in files {
+        if matches!(m.specular, SpecularModel::None) {
+            let unused = MaterialParams {
+                diffuse: None,
+                specular: SpecularParams::Phong {
+                    ms: m.ms,
+                    gamma: m.gamma,
+                },
+                emission: [0.0; 3],
+                ambient: [0.0; 3],
+            };
+            materials.push((path, unused));
+        }
+    }
     validate::<f32>(&file, &lights, &materials)?;
     validate::<Fx>(&file, &lights, &materials)?;
+    materials.truncate(
+        1 + file
+            .surfaces
+            .iter()
+            .filter(|s| s.material().is_some())
+            .count(),
+    );
     let default_material = materials[0].1;
     let surfaces = file
         .surfaces

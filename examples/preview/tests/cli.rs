@@ -419,6 +419,21 @@ fn bad_scene_files_are_refused_and_nothing_is_written() {
             "lights[0].target: must differ from the light's position `p`",
         ),
         (
+            "an unused but invalid exponent",
+            GOOD.replace("\"md\": [0.5, 0.5, 0.5]", "\"md\": [0.5, 0.5, 0.5], \"gamma\": 0"),
+            "material.gamma: must lie in 1..=1024",
+        ),
+        (
+            "an unused but negative specular colour",
+            GOOD.replace("\"md\": [0.5, 0.5, 0.5]", "\"md\": [0.5, 0.5, 0.5], \"ms\": [0, -1, 0]"),
+            "material.ms: must not be negative",
+        ),
+        (
+            "1e39 in a surface",
+            GOOD.replace("\"point\": [0, 0, 0]", "\"point\": [0, 1e39, 0]"),
+            "surfaces[0].point: must be finite",
+        ),
+        (
             "zero radius",
             GOOD.replace(
                 "\"surfaces\": [",
