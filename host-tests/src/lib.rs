@@ -44,6 +44,19 @@ pub const FX_BOUND: Bound = Bound {
     per_unit: 4.0 / 1_048_576.0,
 };
 
+/// The fixed-point bound over the whole accepted domain ([`measure::contract_share`]):
+/// `2^-9 · max(1, |f64|) + 6 · 2^-20 · (A + Q + H)`.
+///
+/// Six units of 2^-20 per unit of amplification rather than [`FX_BOUND`]'s four: with
+/// exponents to 1024, `clamp(c)^gamma` by repeated squaring rounds each of its ten squarings
+/// down by up to a unit, and each is magnified by the squarings after it: up to `2 · gamma`
+/// units in all, beside the cosine's own four. (The 1 million cases of the long run use up to
+/// 4.5 units.)
+pub const FX_WHOLE_DOMAIN: Bound = Bound {
+    base: 1.0 / 512.0,
+    per_unit: 6.0 / 1_048_576.0,
+};
+
 /// The plain bounds, without the amplification allowance: the bounds asked for, asserted
 /// where the formula does not amplify a cosine's rounding (or only a little).
 pub const F32_PLAIN: Bound = Bound {

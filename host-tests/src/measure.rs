@@ -214,10 +214,11 @@ pub const FX_TOP: f64 = 2048.0 - 1.0 / 1_048_576.0;
 /// How much of the accuracy contract over the whole accepted domain a case uses in backend
 /// `S` (at most 1 passes), with lightcore's and the reference's colours.
 ///
-/// The contract: f32 within [`crate::F32_BOUND`] of f64; fixed point within
-/// [`crate::FX_BOUND`] of `min(f64, top)` per channel, with the amplification
-/// `A + Q` ([`crate::reference::amplification`] and [`crate::reference::quantisation`]).
-/// Along [`Path::LightSet`].
+/// The contract, per channel: f32 within [`crate::F32_BOUND`] of f64; fixed point within
+/// [`crate::FX_WHOLE_DOMAIN`] of `min(f64, top)`. The amplification is `A + Q + H`
+/// ([`reference::amplification`], [`reference::quantisation`] in fixed point, and the
+/// half-vector part of [`reference::half_vector_allowance`]), plus that function's absolute
+/// allowance where a Blinn half vector is too short for the backend. Along [`Path::LightSet`].
 pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
     let fixed = std::any::TypeId::of::<S>() == std::any::TypeId::of::<lightcore::Fx>();
     let (got, want) = shade_by::<S>(case, Path::LightSet);
@@ -227,11 +228,25 @@ pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
         &case.material,
         case.position,
     ));
+    let (h, undefined) = reference::half_vector_allowance(
+        &case.lights,
+        &case.material,
+        case.position,
+        case.view,
+        S::MIN_DISTANCE as f64,
+    );
     let (bound, want, q) = if fixed {
         let q = reference::quantisation(&case.lights, &case.material, case.position);
-        (crate::FX_BOUND, want.map(|w| w.min(FX_TOP)), q)
+        (crate::FX_WHOLE_DOMAIN, want.map(|w| w.min(FX_TOP)), q)
     } else {
         (crate::F32_BOUND, want, 0.0)
     };
-    (bound.ratio(got, want, a + q), got, want)
+    let used = (0..3)
+        .map(|i| {
+            let allowed =
+                bound.base * want[i].abs().max(1.0) + bound.per_unit * (a + q + h) + undefined;
+            (got[i] - want[i]).abs() / allowed
+        })
+        .fold(0.0, f64::max);
+    (used, got, want)
 }

@@ -489,3 +489,49 @@ pub fn quantisation(lights: &[LightParams], m: &MaterialParams, x: [f32; 3]) -> 
         })
         .sum()
 }
+
+/// The half-vector allowance of the whole-domain contract, for a Blinn material: per light,
+/// with `s = |lx + wr|` (the unnormalised half vector, in f64) and `L = l · (g/|p − x|)^beta`
+/// (largest channel), returns `(extra amplification, absolute allowance)`.
+///
+/// Blinn's `n . h` moves by about `1/s` times a rounding of `lx`, so where the light is nearly
+/// opposite the view (`s` small) the amplification is `L · gamma · ms · (1/s − 1)` more than
+/// [`amplification`] counts. Where `s` is below four times the backend's `min_distance`, the
+/// backend may find no half vector at all (a vector that short has no direction in it: fixed
+/// point's 2^-11) and give no highlight: the allowance is then the whole highlight, `L · ms`.
+/// Both are zero without Blinn and for area lights (measured apart).
+pub fn half_vector_allowance(
+    lights: &[LightParams],
+    m: &MaterialParams,
+    x: [f32; 3],
+    wr: [f32; 3],
+    min_distance: f64,
+) -> (f64, f64) {
+    let (ms, gamma) = match m.specular {
+        SpecularParams::Blinn { ms, gamma } => (ms, gamma as f64),
+        _ => return (0.0, 0.0),
+    };
+    let ms = ms.iter().fold(0.0f64, |a, &b| a.max(b as f64));
+    let mut extra = 0.0;
+    let mut absolute = 0.0;
+    for light in lights {
+        if matches!(
+            light,
+            LightParams::Directional { .. }
+                | LightParams::Point { .. }
+                | LightParams::Spot { .. }
+                | LightParams::DirectionalSpot { .. }
+                | LightParams::Cosine { .. }
+        ) {
+            let lx = illuminate(light, wide(x)).direction;
+            let s = length(add(lx, wide(wr)));
+            let strength = unconed(light, wide(x));
+            if s < 4.0 * min_distance {
+                absolute += strength * ms;
+            } else {
+                extra += strength * gamma * ms * (1.0 / s - 1.0).max(0.0);
+            }
+        }
+    }
+    (extra, absolute)
+}

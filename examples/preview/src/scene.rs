@@ -47,9 +47,10 @@ fn y_up() -> [f32; 3] {
     [0.0, 1.0, 0.0]
 }
 
-/// One light, tagged by its model.
+/// One light, tagged by its model: `{"type": "spot", ...}` in the file, read through
+/// [`parse_scene`] (externally tagged here, so that an error inside a light keeps its path).
 #[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum LightFile {
     /// `lx = d`, `L = l`.
     Directional {
@@ -227,9 +228,9 @@ fn default_fov() -> f32 {
     40.0
 }
 
-/// An analytic surface.
+/// An analytic surface, tagged by its `type` as [`LightFile`] is.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Surface {
     /// The plane through `point` with normal `normal`.
     Plane {
@@ -281,9 +282,74 @@ impl fmt::Display for SceneError {
 
 fn refused(path: impl Into<String>, message: impl Into<String>) -> SceneError {
     SceneError {
-        path: path.into(),
-        message: message.into(),
+        path: cut(path.into()),
+        message: cut(message.into()),
     }
+}
+
+/// The longest path or message echoed, in bytes: a 10 MB field name in a file is not printed
+/// whole.
+const ECHOED: usize = 200;
+
+fn cut(mut text: String) -> String {
+    if text.len() > ECHOED {
+        let total = text.len();
+        let mut end = ECHOED;
+        while !text.is_char_boundary(end) {
+            end -= 1;
+        }
+        text.truncate(end);
+        text.push_str(&format!("… ({total} bytes in all)"));
+    }
+    text
+}
+
+/// Reads a scene file: as [`parse`], with each light and surface, written
+/// `{"type": "spot", ...}`, read as `{"spot": {...}}`. serde reads an internally tagged object
+/// into a buffer first and loses the JSON path inside it; so an error in a light's field is
+/// reported as `lights[0].p`, not `lights[0]` at the object's end.
+pub fn parse_scene(text: &str) -> Result<SceneFile, SceneError> {
+    use serde_json::Value;
+    let mut value: Value = parse(text)?;
+    for key in ["lights", "surfaces"] {
+        let items = value.get_mut(key).and_then(Value::as_array_mut);
+        for (i, item) in items.into_iter().flatten().enumerate() {
+            let Some(object) = item.as_object_mut() else {
+                continue; // not an object: serde names the type below
+            };
+            let tag = match object.remove("type") {
+                Some(Value::String(tag)) => tag,
+                Some(other) => {
+                    return Err(refused(
+                        format!("{key}[{i}].type"),
+                        format!("invalid type: {other}, expected a string"),
+                    ))
+                }
+                None => return Err(refused(format!("{key}[{i}]"), "missing field `type`")),
+            };
+            let fields = std::mem::take(object);
+            object.insert(tag, Value::Object(fields));
+        }
+    }
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        use serde_path_to_error::Segment;
+        let message = e.inner().to_string();
+        let mut path = String::new();
+        for segment in e.path().iter() {
+            match segment {
+                Segment::Seq { index } => path.push_str(&format!("[{index}]")),
+                Segment::Map { key } if path.is_empty() => path.push_str(key),
+                Segment::Map { key } => path.push_str(&format!(".{key}")),
+                // The model's name is the tag: not a level of the file.
+                Segment::Enum { .. } => {}
+                Segment::Unknown => path.push_str(".?"),
+            }
+        }
+        if message.starts_with("unknown variant") {
+            path.push_str(".type");
+        }
+        refused(path, message)
+    })
 }
 
 /// Parses JSON text into `T`, with the JSON path in the error.
@@ -596,7 +662,7 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
 
 /// Reads and checks a scene from JSON text.
 pub fn from_json(text: &str) -> Result<Scene, SceneError> {
-    check(parse::<SceneFile>(text)?)
+    check(parse_scene(text)?)
 }
 
 /// One point of a `--points` file.

@@ -388,7 +388,32 @@ fn bad_scene_files_are_refused_and_nothing_is_written() {
         (
             "wrong type",
             GOOD.replace("\"c_in\": 0.9", "\"c_in\": \"wide\""),
-            "lights[0]",
+            "lights[0].c_in: invalid type: string \"wide\"",
+        ),
+        (
+            "wrong type in a light's vector",
+            GOOD.replace("\"p\": [0, 3, 0]", "\"p\": \"abc\""),
+            "lights[0].p: invalid type",
+        ),
+        (
+            "wrong type in a surface",
+            GOOD.replace("\"normal\": [0, 1, 0]", "\"normal\": 7"),
+            "surfaces[0].normal: invalid type",
+        ),
+        (
+            "unknown field in a light",
+            GOOD.replace("\"c_in\": 0.9", "\"c_inner\": 0.9"),
+            "lights[0].c_inner: unknown field `c_inner`",
+        ),
+        (
+            "a light without a type",
+            GOOD.replace("\"type\": \"spot\", ", ""),
+            "lights[0]: missing field `type`",
+        ),
+        (
+            "a 10 MB unknown field name is not echoed whole",
+            GOOD.replace("\"md\"", &format!("\"{}\"", "m".repeat(10_000_000))),
+            "bytes in all)",
         ),
         (
             "c_in <= c_out",
