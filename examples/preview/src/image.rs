@@ -105,6 +105,7 @@ impl Image {
                 }
             })
             .unwrap_or_else(|| Err(std::io::Error::other("no free temporary file name")))?;
+        pending(Some(tmp_path.clone()));
         let written = (|| {
             file.write_all(&bytes)?;
             if let Some(permissions) = keep {
@@ -117,8 +118,43 @@ impl Image {
         if written.is_err() {
             let _ = std::fs::remove_file(&tmp_path);
         }
+        pending(None);
         written
     }
+}
+
+/// The temporary file being written, if any: removed by [`clean_up_on_signals`].
+static PENDING: std::sync::Mutex<Option<std::path::PathBuf>> = std::sync::Mutex::new(None);
+
+fn pending(path: Option<std::path::PathBuf>) {
+    // A poisoned lock only means a panic elsewhere: the path is still right.
+    *PENDING.lock().unwrap_or_else(|e| e.into_inner()) = path;
+}
+
+/// On SIGINT, SIGTERM, SIGHUP and SIGXFSZ (a write limit, `ulimit -f`), removes the
+/// temporary file [`Image::save`] is writing, if any, and exits with status 128 + the signal's
+/// number. (With SIGXFSZ caught, the write itself also fails, and `save` removes the file.)
+/// SIGKILL cannot be caught: killed by it during the write, `.lightcore-PID-N.png.tmp` is left
+/// beside the output (the output itself is never truncated).
+pub fn clean_up_on_signals() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM, SIGXFSZ};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP, SIGXFSZ])
+    else {
+        return; // without handlers the defaults apply: nothing worse than before
+    };
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            let removed = PENDING.lock().unwrap_or_else(|e| e.into_inner()).take();
+            let removed = removed.is_some_and(|path| std::fs::remove_file(path).is_ok());
+            let note = if removed {
+                "; its temporary file is removed"
+            } else {
+                ""
+            };
+            eprintln!("lightcore: stopped by signal {signal}{note}");
+            std::process::exit(128 + signal);
+        }
+    });
 }
 
 /// The directory a file at `path` is written in.

@@ -93,8 +93,22 @@ fn bad_file(path: &Path, e: impl std::fmt::Display) -> Failure {
     }
 }
 
+/// The largest scene file read, in bytes: a scene is a few lights and surfaces.
+const MAX_SCENE_BYTES: u64 = 16 << 20;
+
 fn read_scene(path: &Path) -> Result<Scene, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| bad_file(path, e))?;
+    use std::io::Read;
+    let mut text = String::new();
+    // At most one byte more than the limit is read, so a huge file is refused unread.
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_SCENE_BYTES + 1).read_to_string(&mut text))
+        .map_err(|e| bad_file(path, e))?;
+    if text.len() as u64 > MAX_SCENE_BYTES {
+        return Err(bad_file(
+            path,
+            format!("a scene file may be at most {MAX_SCENE_BYTES} bytes (16 MiB)"),
+        ));
+    }
     scene::from_json(&text).map_err(|e: SceneError| bad_file(path, e))
 }
 
@@ -346,15 +360,17 @@ struct ShadeLine {
     rgb: [f64; 3],
 }
 
+/// Shades the points file as it is read (any number of points, in constant memory), one
+/// output line per point; a bad point stops it with its path, after the lines of the points
+/// before it.
 fn shade(scene: &Path, points: &Path, backend: Backend) -> Result<(), Failure> {
     let scene = read_scene(scene)?;
-    let text = std::fs::read_to_string(points).map_err(|e| bad_file(points, e))?;
-    let points_list: Vec<scene::ShadePoint> =
-        scene::parse(&text).map_err(|e| bad_file(points, e))?;
+    let file = std::fs::File::open(points).map_err(|e| bad_file(points, e))?;
     let shading = Shading::new(&scene, backend);
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    for p in points_list {
+    let mut written = Ok(());
+    scene::for_each_point(std::io::BufReader::new(file), |p| {
         let rgb = shading.shade(0, p.x, p.n, p.wr);
         let line = ShadeLine {
             x: p.x,
@@ -363,12 +379,12 @@ fn shade(scene: &Path, points: &Path, backend: Backend) -> Result<(), Failure> {
             rgb,
         };
         let text = serde_json::to_string(&line).expect("numbers serialise");
-        writeln!(out, "{text}").map_err(|e| Failure {
-            code: 1,
-            message: format!("stdout: {e}"),
-        })?;
-    }
-    out.flush().map_err(|e| Failure {
+        if written.is_ok() {
+            written = writeln!(out, "{text}");
+        }
+    })
+    .map_err(|e| bad_file(points, e))?;
+    written.and_then(|()| out.flush()).map_err(|e| Failure {
         code: 1,
         message: format!("stdout: {e}"),
     })?;
@@ -377,6 +393,7 @@ fn shade(scene: &Path, points: &Path, backend: Backend) -> Result<(), Failure> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    image::clean_up_on_signals();
     let result = match &cli.command {
         Command::Render {
             scene,

@@ -10,6 +10,9 @@ use std::fmt;
 /// The largest number of lights a scene may have (the capacity of the light sets built).
 pub const MAX_LIGHTS: usize = 16;
 
+/// The largest number of surfaces a scene may have: every pixel is traced against each.
+pub const MAX_SURFACES: usize = 1024;
+
 /// A scene as written in the file.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -549,6 +552,15 @@ fn material_params(m: &MaterialFile) -> MaterialParams {
 /// Checks a parsed scene: every value lightcore would refuse, in either backend, is refused
 /// here with its JSON path.
 pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
+    if file.surfaces.len() > MAX_SURFACES {
+        return Err(refused(
+            "surfaces",
+            format!(
+                "at most {MAX_SURFACES} surfaces, got {}",
+                file.surfaces.len()
+            ),
+        ));
+    }
     if file.lights.len() > MAX_LIGHTS {
         return Err(refused(
             "lights",
@@ -663,6 +675,35 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
 /// Reads and checks a scene from JSON text.
 pub fn from_json(text: &str) -> Result<Scene, SceneError> {
     check(parse_scene(text)?)
+}
+
+/// Reads a `--points` file, a JSON array of points, calling `f` on each as it is read: the
+/// file is never held whole. Errors carry the JSON path (`[3].wr`), as [`parse`]'s do.
+pub fn for_each_point(
+    reader: impl std::io::Read,
+    f: impl FnMut(ShadePoint),
+) -> Result<(), SceneError> {
+    use serde::de::{Deserializer, SeqAccess, Visitor};
+    struct Points<F>(F);
+    impl<'de, F: FnMut(ShadePoint)> Visitor<'de> for Points<F> {
+        type Value = ();
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("an array of points")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(mut self, mut seq: A) -> Result<(), A::Error> {
+            while let Some(p) = seq.next_element::<ShadePoint>()? {
+                (self.0)(p);
+            }
+            Ok(())
+        }
+    }
+    let mut de = serde_json::Deserializer::from_reader(reader);
+    let mut track = serde_path_to_error::Track::new();
+    let tracked = serde_path_to_error::Deserializer::new(&mut de, &mut track);
+    tracked
+        .deserialize_seq(Points(f))
+        .map_err(|e| refused(track.path().to_string(), e.to_string()))?;
+    de.end().map_err(|e| refused("", e.to_string()))
 }
 
 /// One point of a `--points` file.

@@ -815,3 +815,161 @@ fn the_scene_is_never_written_over_and_a_missing_directory_is_found_first() {
     let _ = start;
     only_files(dir.path(), &["scene.json"]);
 }
+
+/// The files left in `dir` besides `keep`.
+fn others(dir: &Path, keep: &[&str]) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| !keep.contains(&n.as_str()))
+        .collect()
+}
+
+/// A write limit (`ulimit -f`, SIGXFSZ) during the PNG's write: the run fails, and neither the
+/// output nor its temporary file is left.
+#[test]
+fn a_write_limit_leaves_no_temporary_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.png");
+    let bin = assert_cmd::cargo::cargo_bin("lightcore");
+    let status = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -f 1 && exec \"$0\" render -o \"$1\" --size 160x120")
+        .arg(&bin)
+        .arg(&out)
+        .stderr(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(
+        !status.success(),
+        "a 1-block write limit must stop the write"
+    );
+    assert!(!out.exists());
+    assert!(
+        others(dir.path(), &[]).is_empty(),
+        "{:?}",
+        others(dir.path(), &[])
+    );
+}
+
+/// SIGTERM and SIGINT during a render: exit status 128 + the signal, and no file left.
+#[test]
+fn a_signal_during_a_render_leaves_no_file_and_exits_with_its_status() {
+    let bin = assert_cmd::cargo::cargo_bin("lightcore");
+    for (name, number) in [("TERM", 15), ("INT", 2)] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("out.png");
+        let mut child = std::process::Command::new(&bin)
+            .args(["render", "-o"])
+            .arg(&out)
+            .args(["--size", "4000x3000"])
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(700));
+        let killed = std::process::Command::new("kill")
+            .arg(format!("-{name}"))
+            .arg(child.id().to_string())
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        let status = child.wait().unwrap();
+        assert_eq!(status.code(), Some(128 + number), "SIG{name}: {status:?}");
+        assert!(
+            others(dir.path(), &[]).is_empty(),
+            "SIG{name}: {:?}",
+            others(dir.path(), &[])
+        );
+    }
+}
+
+/// `shade` streams its points: a long file is shaded line by line, and a bad point stops it
+/// with its path after the lines of the points before it.
+#[test]
+fn shade_streams_its_points() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, GOOD).unwrap();
+    let point = r#"{"x": [0, 0, 0], "n": [0, 1, 0], "wr": [0, 1, 0]}"#;
+    let points = dir.path().join("points.json");
+    let many = vec![point; 20_000].join(",\n");
+    std::fs::write(&points, format!("[{many}]")).unwrap();
+    let assert = lightcore()
+        .arg("shade")
+        .arg(&scene)
+        .arg("--points")
+        .arg(&points)
+        .args(["--backend", "fixed"])
+        .assert()
+        .success();
+    assert_eq!(
+        assert
+            .get_output()
+            .stdout
+            .split(|&b| b == b'\n')
+            .filter(|l| !l.is_empty())
+            .count(),
+        20_000
+    );
+    std::fs::write(&points, format!("[{point}, {point}, {{\"x\": [0, 0, 0]}}]")).unwrap();
+    let assert = lightcore()
+        .arg("shade")
+        .arg(&scene)
+        .arg("--points")
+        .arg(&points)
+        .args(["--backend", "fixed"])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("[2]: missing field `n`"), "{stderr}");
+    assert_eq!(
+        assert
+            .get_output()
+            .stdout
+            .split(|&b| b == b'\n')
+            .filter(|l| !l.is_empty())
+            .count(),
+        2
+    );
+}
+
+/// The documented input limits: a scene file over 16 MiB and more than 1024 surfaces are
+/// refused with the limit named.
+#[test]
+fn inputs_beyond_the_limits_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    let out = dir.path().join("out.png");
+    let padded = format!("{GOOD}{}", " ".repeat(17 << 20));
+    std::fs::write(&scene, padded).unwrap();
+    let assert = lightcore()
+        .arg("render")
+        .arg(&scene)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("at most 16777216 bytes"), "{stderr}");
+    let plane = r#"{ "type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0] }"#;
+    let surfaces = vec![plane; 1025].join(", ");
+    let many = GOOD.replace(
+        r#""surfaces": [ { "type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0] } ]"#,
+        &format!("\"surfaces\": [{surfaces}]"),
+    );
+    assert_ne!(many, GOOD);
+    std::fs::write(&scene, many).unwrap();
+    let assert = lightcore()
+        .arg("render")
+        .arg(&scene)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(
+        stderr.contains("surfaces: at most 1024 surfaces, got 1025"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+}
