@@ -4,7 +4,7 @@
 #
 #   scripts/fuzz.sh [--record] [--save-corpus] [SECONDS] [TARGET...]
 #
-# Targets: constructors, shade, scene, param_block (by default), differential. Each starts from its
+# Targets: constructors, shade, scene, param_block, differential (all by default). Each starts from its
 # seed corpus, host-tests/fuzz/corpus/TARGET.tar.gz (a minimised corpus, packed so that the
 # repo holds one file a target); new inputs go to a temporary copy. A crash stops the run
 # with its input saved under host-tests/fuzz/artifacts/ and the command that replays it
@@ -33,10 +33,7 @@ done
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-# `differential` (the accuracy contract) is run by name: it finds the few known cases outside
-# the contract listed in docs/RELIABILITY.md, so it is not in the default set until they are
-# fixed.
-[ ${#targets[@]} -gt 0 ] || targets=(constructors shade scene param_block)
+[ ${#targets[@]} -gt 0 ] || targets=(constructors shade scene param_block differential)
 
 if ! cargo fuzz --version > /dev/null 2>&1; then
     echo "-- installing cargo-fuzz"

@@ -19,9 +19,8 @@ fn run<S: Scalar + 'static>(cases: u32) {
         failure_persistence: None,
         ..Config::default()
     };
-    // A fixed seed: the same cases on every run. The long runs (`differential-report`, fuzz
-    // target `differential`) draw fresh ones; the few they find outside the contract are
-    // listed in docs/RELIABILITY.md as open.
+    // A fixed seed: the same cases on every run, in the test command. The long runs
+    // (`differential-report`, fuzz target `differential`) draw fresh ones.
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]);
     TestRunner::new_with_rng(config, rng)
         .run(&shade_case(8), |case| {
