@@ -22,9 +22,9 @@ pub(crate) fn target_distance<S: Scalar>(g: f32) -> Result<S, Error> {
 pub(crate) fn reflected<S: Scalar>(
     color: Rgb<S>,
     material: &Material<S>,
-    factors: Option<(S, Option<S>)>,
+    factors: Option<(S, Option<S>, S::Pow2)>,
 ) -> Rgb<S> {
-    let Some((kd, ks)) = factors else {
+    let Some((kd, ks, pow2)) = factors else {
         return Rgb::BLACK;
     };
     let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
@@ -33,7 +33,12 @@ pub(crate) fn reflected<S: Scalar>(
         f = f + material.specular().color().scale(ks);
     }
     // Finite and non-negative whatever the point (a huge normal or view in f32 can overflow).
-    (color * f).sanitize()
+    times_pow2(color * f, pow2).sanitize()
+}
+
+/// `c · 2^s` per component, saturated.
+pub(crate) fn times_pow2<S: Scalar>(c: Rgb<S>, s: S::Pow2) -> Rgb<S> {
+    Rgb::new(c.r.times_pow2(s), c.g.times_pow2(s), c.b.times_pow2(s))
 }
 
 /// `θ / sin θ ≈ Σ c_k y^k` for `y = cos θ` in [0, 1], degree 8, fitted by Lawson's iteration
@@ -108,7 +113,11 @@ pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
 pub(crate) struct Seen<S: Scalar> {
     pub offset: Vec3<S>,
     pub direction: Vec3<S>,
+    /// At most 1024 where `pow2` is not 0: the strength is `strength · 2^pow2`.
     pub strength: S,
+    /// The power of two of the strength beyond fixed point's range (`(g/d)²` reaches 2^44),
+    /// applied by the last product only, as a point light's decay is.
+    pub pow2: S::Pow2,
     pub sine: S,
     pub inverse_sine: S,
 }

@@ -2,7 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance, Seen,
+    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance,
+    times_pow2, Seen,
 };
 use crate::error::{color, direction, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
@@ -181,11 +182,12 @@ impl<S: Scalar> DiskLight<S> {
         // h = d · (d/h) + R · (R/h), again without a square.
         let h = d * d.mul_inv_length(inv_h) + self.radius * r;
         let inv_s = h.mul_inv_length(self.inv_radius).mul_inv_length(inv_root);
-        let g = self.target_distance.mul_inv_length(inv_h);
+        let (g, t) = self.target_distance.mul_inv_length_split(inv_h);
         Some(Seen {
             offset,
             direction,
             strength: g * g * v_length,
+            pow2: S::pow2_product(t, t),
             sine: r * root,
             inverse_sine: inv_s,
         })
@@ -199,12 +201,13 @@ impl<S: Scalar> DiskLight<S> {
         &self,
         p: &SurfacePoint<S>,
         specular: &Specular<S>,
-    ) -> Option<(S, Option<S>)> {
+    ) -> Option<(S, Option<S>, S::Pow2)> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
             offset,
             direction,
             strength,
+            pow2,
             sine: s,
             inverse_sine: inv_s,
         } = self.seen_from(p.position)?;
@@ -214,7 +217,7 @@ impl<S: Scalar> DiskLight<S> {
             let toward = self.representative_point(offset, r);
             highlight(specular, strength, S::PI * s * s, toward, n, wr)
         });
-        Some((kd, ks))
+        Some((kd, ks, pow2))
     }
 
     /// The unit direction toward the disk's point nearest the reflected ray `r`.
@@ -252,7 +255,7 @@ impl<S: Scalar> LightModel<S> for DiskLight<S> {
         match self.seen_from(x) {
             Some(seen) => Illumination {
                 direction: seen.direction,
-                intensity: self.color.scale(seen.strength),
+                intensity: times_pow2(self.color.scale(seen.strength), seen.pow2),
             },
             None => Illumination::NONE,
         }

@@ -152,12 +152,12 @@ impl<S: Scalar> Factors<S> {
     /// An area light's `(kd, ks)`, `None` where it gives nothing.
     #[cfg(feature = "area-lights")]
     #[inline(always)]
-    fn from_area(f: Option<(S, Option<S>)>) -> Self {
+    fn from_area(f: Option<(S, Option<S>, S::Pow2)>) -> Self {
         match f {
-            Some((diffuse, specular)) => Factors {
+            Some((diffuse, specular, pow2)) => Factors {
                 diffuse,
                 specular: specular.unwrap_or(S::ZERO),
-                pow2: S::Pow2::default(),
+                pow2,
             },
             None => Factors {
                 diffuse: S::ZERO,

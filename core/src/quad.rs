@@ -273,7 +273,7 @@ impl<S: Scalar> QuadLight<S> {
         &self,
         p: &SurfacePoint<S>,
         specular: &Specular<S>,
-    ) -> Option<(S, Option<S>)> {
+    ) -> Option<(S, Option<S>, S::Pow2)> {
         let (n, wr) = (p.normal, p.view);
         let offset = self.in_front(p.position)?;
         let (phi, cosine_integral) = self.lambert(offset, n);
@@ -288,7 +288,7 @@ impl<S: Scalar> QuadLight<S> {
             let toward = self.representative_point(offset, r);
             highlight(specular, self.radiance * omega, omega, toward, n, wr)
         });
-        Some((kd, ks))
+        Some((kd, ks, S::Pow2::default()))
     }
 
     /// `c − x` for a point in front of the light.

@@ -1,6 +1,8 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{highlight, horizon_cosine, radius, reflected, target_distance, Seen};
+use crate::area::{
+    highlight, horizon_cosine, radius, reflected, target_distance, times_pow2, Seen,
+};
 use crate::error::{color, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
@@ -19,7 +21,9 @@ use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, Su
 ///   reflected ray `2 (wr . n) n − wr`, lit as by a point light of the same power, divided by
 ///   `1 + Ω/Ω_lobe` with `Ω = π sin² α` (see [`Phong::inverse_lobe_solid_angle`](crate::Phong::inverse_lobe_solid_angle)).
 ///
-/// Inside the sphere `d` is taken as `R`; at its centre the point receives nothing.
+/// Inside the sphere (and on it) `d` is taken as `R`, and the representative point is along
+/// the mirror ray, which meets the light whatever its direction; at the centre the point
+/// receives nothing.
 ///
 /// # Accuracy against the integral
 /// Measured by `lightcore-host-tests` (`tests/area_lights.rs` asserts, `area-report` prints)
@@ -124,20 +128,21 @@ impl<S: Scalar> SphereLight<S> {
         let offset = self.center - x;
         let (lx, inv_d) = offset.normalize_with_inv_length()?;
         let d = offset.dot(lx);
-        let (a, s, inv_s) = if d > self.radius {
+        let ((a, t), s, inv_s) = if d > self.radius {
             (
-                self.target_distance.mul_inv_length(inv_d),
+                self.target_distance.mul_inv_length_split(inv_d),
                 self.radius.mul_inv_length(inv_d),
                 d.mul_inv_length(self.inv_radius),
             )
         } else {
-            let a = self.target_distance.mul_inv_length(self.inv_radius);
+            let a = self.target_distance.mul_inv_length_split(self.inv_radius);
             (a, S::ONE, S::ONE)
         };
         Some(Seen {
             offset,
             direction: lx,
             strength: a * a,
+            pow2: S::pow2_product(t, t),
             sine: s,
             inverse_sine: inv_s,
         })
@@ -151,38 +156,43 @@ impl<S: Scalar> SphereLight<S> {
         &self,
         p: &SurfacePoint<S>,
         specular: &Specular<S>,
-    ) -> Option<(S, Option<S>)> {
+    ) -> Option<(S, Option<S>, S::Pow2)> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
             offset,
             direction: lx,
             strength,
+            pow2,
             sine: s,
             inverse_sine: inv_s,
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
             let r = Phong::reflect(wr, n); // the view's mirror direction
-                                           // The point of the ray nearest the centre, then the sphere's point nearest it.
-            let on_ray = r.scale(offset.dot(r).max0());
-            let to_ray = on_ray - offset;
-            let closest = match to_ray.normalize_with_inv_length() {
-                Some((u, inv)) if self.radius.mul_inv_length(inv) < S::ONE => {
-                    offset + u.scale(self.radius)
-                }
-                _ => on_ray, // the ray passes through the sphere
-            };
             let omega = S::PI * s * s;
-            highlight(
-                specular,
-                strength,
-                omega,
-                closest.normalize_or_zero(),
-                n,
-                wr,
-            )
+            // Inside the sphere (or on it) the mirror ray meets the light whatever its
+            // direction: the representative point is along it. (As `seen_from` decides.)
+            let toward = if offset.dot(lx) > self.radius {
+                // The point of the ray nearest the centre, then the sphere's point nearest it.
+                let on_ray = r.scale(offset.dot(r).max0());
+                let to_ray = on_ray - offset;
+                let closest = match to_ray.normalize_with_inv_length() {
+                    Some((u, inv)) if self.radius.mul_inv_length(inv) < S::ONE => {
+                        offset + u.scale(self.radius)
+                    }
+                    _ => on_ray, // the ray passes through the sphere
+                };
+                // Just outside the surface the nearest point is nearly x itself, too near
+                // for a direction: then the direction toward the centre, which is where it
+                // lies (a zero direction would give Blinn the full highlight `n . wr`, even
+                // facing away from the light).
+                closest.normalize_with_inv_length().map_or(lx, |(u, _)| u)
+            } else {
+                r
+            };
+            highlight(specular, strength, omega, toward, n, wr)
         });
-        Some((kd, ks))
+        Some((kd, ks, pow2))
     }
 }
 
@@ -194,7 +204,7 @@ impl<S: Scalar> LightModel<S> for SphereLight<S> {
         match self.seen_from(x) {
             Some(seen) => Illumination {
                 direction: seen.direction,
-                intensity: self.color.scale(seen.strength),
+                intensity: times_pow2(self.color.scale(seen.strength), seen.pow2),
             },
             None => Illumination::NONE,
         }

@@ -253,7 +253,10 @@ pub fn factors(
             let on_ray = scale(r, dot(s.offset, r).max(0.0));
             let to_ray = sub(on_ray, s.offset);
             let rr = radius as f64;
-            let closest = if length(to_ray) > rr {
+            // Inside the sphere (or on it) the mirror ray meets the light in every direction.
+            let closest = if length(s.offset) <= rr {
+                r
+            } else if length(to_ray) > rr {
                 add(s.offset, scale(normalize(to_ray)?, rr))
             } else {
                 on_ray

@@ -154,3 +154,136 @@ fn a_decay_or_colour_product_beyond_the_range_is_not_clipped_before_the_last_pro
     assert!((want - 256.0).abs() < 1e-3, "the reference gives {want}");
     within(fixed, want, FX_PLAIN.base, "a decay of 2^26 in fixed point");
 }
+
+/// A sphere light over a Blinn (or Phong) material, seen from `x = 0` with centre `(0, d, 0)`:
+/// the red channel in fixed point and f32 (both paths agreeing) and the f64 reference.
+fn sphere_highlight(
+    r: f32,
+    d: f32,
+    g: f32,
+    spec: SpecularParams,
+    n: [f32; 3],
+    wr: [f32; 3],
+) -> (f64, f64, f64) {
+    let light = LightParams::Sphere {
+        center: [0.0, d, 0.0],
+        radius: r,
+        color: [1.0; 3],
+        g,
+    };
+    let m = MaterialParams {
+        diffuse: Some([1.0; 3]),
+        specular: spec,
+        emission: [0.0; 3],
+        ambient: [0.0; 3],
+    };
+    let (fixed, want) = shade::<Fx>(&light, &m, [0.0; 3], n, wr);
+    let (single, _) = shade::<f32>(&light, &m, [0.0; 3], n, wr);
+    (fixed, single, want)
+}
+
+/// Inside a sphere light the mirror ray meets the light in every direction, but the
+/// representative point was the ray's point nearest the centre: behind the view it was x
+/// itself, a zero direction, which gave Blinn `n . wr` (and the f64 reference too); and seen
+/// from just outside the surface, facing away, the nearest point was too near x for fixed
+/// point to find a direction, and the highlight came back whole. Now the representative point
+/// is along the mirror ray inside, and toward the centre where it is too near.
+#[test]
+fn a_point_inside_or_at_a_sphere_light_gets_its_highlight_from_the_mirror_ray() {
+    let blinn = SpecularParams::Blinn {
+        ms: [1.0; 3],
+        gamma: 32,
+    };
+    let phong = SpecularParams::Phong {
+        ms: [1.0; 3],
+        gamma: 32,
+    };
+    // Just outside (d = 1.0001 R), facing away, looking away: f64 gives no highlight.
+    let down = [0.0, -1.0, 0.0];
+    let (fixed, single, want) = sphere_highlight(1.0, 1.0001, 2.0, blinn, down, down);
+    assert!(want.abs() < 1e-9, "the reference gives {want}");
+    within(
+        fixed,
+        want,
+        FX_PLAIN.base,
+        "fixed point just outside, facing away",
+    );
+    within(
+        single,
+        want,
+        F32_PLAIN.base,
+        "f32 just outside, facing away",
+    );
+    // Inside, at 0.3 R and 0.9 R from the centre, views on both sides of the normal.
+    for (r, d, g) in [
+        (1.25f32, 0.375f32, 14.5f32),
+        (1.25, 1.125, 7.25),
+        (2.0, 0.6, 3.0),
+    ] {
+        for spec in [blinn, phong] {
+            for (n, wr) in [
+                ([0.0, 1.0, 0.0], [0.6, 0.8, 0.0]),
+                ([0.6, -0.8, 0.0], [0.0, 0.6, -0.8]),
+                ([0.0, 0.0, 1.0], [0.0, -0.6, 0.8]),
+            ] {
+                let (fixed, single, want) = sphere_highlight(r, d, g, spec, n, wr);
+                let what = format!("R {r}, d {d}, {spec:?}, n {n:?}, wr {wr:?}");
+                within(
+                    fixed,
+                    want,
+                    FX_PLAIN.base,
+                    &format!("fixed point inside: {what}"),
+                );
+                within(single, want, F32_PLAIN.base, &format!("f32 inside: {what}"));
+            }
+        }
+    }
+}
+
+/// A sphere light much nearer than its `g` saturated its strength `(g/d)²` at 2048 before the
+/// cosine and the highlight in fixed point (R = 0.05, g = 19.5 at 0.05: 43 894 in f64, 591 in
+/// fixed point); its power of two beyond the range is now applied last, as a point light's is.
+#[test]
+fn a_near_sphere_light_is_not_clipped_before_the_last_product() {
+    let blinn = SpecularParams::Blinn {
+        ms: [1.0; 3],
+        gamma: 1,
+    };
+    let (n, wr) = ([0.0, 1.0, 0.0], [0.6, 0.8, 0.0]);
+    let light = LightParams::Sphere {
+        center: [0.0, 0.5, 0.0],
+        radius: 0.05,
+        color: [0.01; 3],
+        g: 10.0,
+    };
+    let m = MaterialParams {
+        diffuse: Some([0.25; 3]),
+        specular: SpecularParams::None,
+        emission: [0.0; 3],
+        ambient: [0.0; 3],
+    };
+    // (g/d)² = 400 fits; the same at a tenth of the distance is 40 000, which does not.
+    let (fixed, want) = shade::<Fx>(&light, &m, [0.0; 3], n, wr);
+    within(fixed, want, FX_PLAIN.base, "(g/d)^2 = 400");
+    let near = LightParams::Sphere {
+        center: [0.0, 0.1, 0.0],
+        radius: 0.05,
+        color: [0.001; 3],
+        g: 20.0,
+    };
+    let (fixed, want) = shade::<Fx>(&near, &m, [0.0; 3], n, wr);
+    assert!((want - 10.0).abs() < 1e-2, "the reference gives {want}"); // 0.001 · 40 000 · 0.25
+    within(
+        fixed,
+        want,
+        FX_PLAIN.base,
+        "(g/d)^2 = 40 000 in fixed point",
+    );
+    let (fixed, _, want) = sphere_highlight(0.05, 0.050002, 19.5, blinn, n, wr);
+    assert!(want > 2048.0);
+    assert_eq!(
+        fixed,
+        Fx::MAX.to_f64(),
+        "saturated at the top, not clipped below it"
+    );
+}
