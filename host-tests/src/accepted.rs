@@ -195,6 +195,67 @@ pub fn punctual_light_for(x: [f32; 3]) -> BoxedStrategy<LightParams> {
     prop_oneof![directional, point, spot, directional_spot, cosine].boxed()
 }
 
+/// An area light (sphere, disk or quad) anywhere the constructors accept, for the point `x`:
+/// sizes from 2^-11 to 2047 (a quad's edges perpendicular), `x` inside a sphere too. Lights
+/// the constructors refuse in either backend (a quad whose radiance `g²/A` does not fit) are
+/// drawn again.
+pub fn area_light_for(x: [f32; 3]) -> BoxedStrategy<LightParams> {
+    let size = || magnitude(MIN_DISTANCE, MAX_VALUE);
+    let sphere = (position_for(x), size(), color(), length())
+        .prop_map(|(center, radius, color, g)| LightParams::Sphere {
+            center,
+            radius,
+            color,
+            g,
+        })
+        .boxed();
+    let disk = (position_for(x), unit64(), size(), color(), length())
+        .prop_map(|(center, f, radius, color, g)| LightParams::Disk {
+            center,
+            facing: f32x3(f),
+            radius,
+            color,
+            g,
+        })
+        .boxed();
+    let quad = (
+        position_for(x),
+        unit64(),
+        unit64(),
+        size(),
+        size(),
+        color(),
+        length(),
+    )
+        .prop_filter_map(
+            "two edges that are not parallel",
+            |(center, a, b, wu, wv, color, g)| {
+                // v: b without its part along a, so the edges are perpendicular.
+                let ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+                let w = [0, 1, 2].map(|i| b[i] - ab * a[i]);
+                let wl = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+                (wl > 1e-3).then(|| LightParams::Quad {
+                    center,
+                    u: f32x3(a.map(|c| c * wu as f64)),
+                    v: f32x3(w.map(|c| c / wl * wv as f64)),
+                    color,
+                    g,
+                })
+            },
+        )
+        .boxed();
+    prop_oneof![sphere, disk, quad]
+        .prop_filter("accepted by both backends", |l| {
+            l.build::<f32>().is_ok() && l.build::<lightcore::Fx>().is_ok()
+        })
+        .boxed()
+}
+
+/// Any light: punctual four times in five, else an area light.
+pub fn light_for(x: [f32; 3]) -> BoxedStrategy<LightParams> {
+    prop_oneof![4 => punctual_light_for(x), 1 => area_light_for(x)].boxed()
+}
+
 /// An exponent from 1 to 1024, the edges one draw in five.
 pub fn exponent() -> impl Strategy<Value = u16> {
     prop_oneof![1 => Just(1u16), 1 => Just(MAX_EXPONENT), 8 => log_uniform(1.0, 1024.0).prop_map(|g| g.round() as u16)]
@@ -247,28 +308,47 @@ fn toward(light: &LightParams, x: [f32; 3]) -> [f64; 3] {
         LightParams::Point { position, .. }
         | LightParams::Spot { position, .. }
         | LightParams::DirectionalSpot { position, .. }
-        | LightParams::Cosine { position, .. } => {
-            [0, 1, 2].map(|i| position[i] as f64 - x[i] as f64)
+        | LightParams::Cosine { position, .. }
+        | LightParams::Sphere {
+            center: position, ..
         }
-        #[allow(unreachable_patterns)]
-        _ => [0.0, 0.0, 1.0],
+        | LightParams::Disk {
+            center: position, ..
+        }
+        | LightParams::Quad {
+            center: position, ..
+        } => [0, 1, 2].map(|i| position[i] as f64 - x[i] as f64),
     };
     let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt().max(1e-30);
     v.map(|c| c / l)
 }
 
 /// A whole shading case from everything the constructors accept: 1 to `max_lights`
-/// punctual lights, any material, ambient light, point, normal and view.
+/// punctual lights, any material, ambient light, point, normal and view: the domain of the
+/// asserted contract.
 pub fn shade_case(max_lights: usize) -> BoxedStrategy<ShadeCase> {
+    case_of(max_lights, punctual_light_for)
+}
+
+/// As [`shade_case`], with area lights among the lights one in five: measured against the
+/// same contract, not asserted (docs/RELIABILITY.md).
+pub fn shade_case_with_area_lights(max_lights: usize) -> BoxedStrategy<ShadeCase> {
+    case_of(max_lights, light_for)
+}
+
+fn case_of(
+    max_lights: usize,
+    light: fn([f32; 3]) -> BoxedStrategy<LightParams>,
+) -> BoxedStrategy<ShadeCase> {
     (
         point(),
         1..=max_lights,
         material(),
         prop_oneof![2 => Just([0.0f32; 3]), 1 => color()],
     )
-        .prop_flat_map(|(x, count, material, la)| {
+        .prop_flat_map(move |(x, count, material, la)| {
             (
-                proptest::collection::vec(punctual_light_for(x), count),
+                proptest::collection::vec(light(x), count),
                 Just((x, material, la)),
             )
         })

@@ -479,8 +479,14 @@ pub fn quantisation(lights: &[LightParams], m: &MaterialParams, x: [f32; 3]) -> 
                 LightParams::Directional { color, .. }
                 | LightParams::DirectionalSpot { color, .. }
                 | LightParams::Cosine { color, .. } => (color, 1.0),
-                #[allow(unreachable_patterns)]
-                _ => ([0.0; 3], 1.0),
+                // An area light's strength: what a point light of its power gives, `(g/d)²`
+                // for a sphere.
+                LightParams::Sphere { color, .. }
+                | LightParams::Disk { color, .. }
+                | LightParams::Quad { color, .. } => (
+                    color,
+                    crate::area::equivalent(l, wide(x)).map_or(0.0, |(_, k)| k),
+                ),
             };
             let p = (0..3)
                 .map(|i| color[i] as f64 * (md[i] as f64).max(ms[i] as f64))

@@ -287,3 +287,57 @@ fn a_near_sphere_light_is_not_clipped_before_the_last_product() {
         "saturated at the top, not clipped below it"
     );
 }
+
+/// The disk: radius 2.82, g = 21.2, its centre 4.94 away, whose highlight (14.128 in
+/// f64 and f32) was 0 in fixed point. Not reproduced since the one-kernel rewrite; kept over a
+/// sweep of tilts of the disk, the normal and the view around the mirror direction, both
+/// specular BRDFs and exponents 1 to 1024, within the asserted fixed-point bound.
+#[test]
+fn the_disk_highlight_is_there_in_fixed_point() {
+    use lightcore_host_tests::reference::{amplification, Amplified};
+    let mut worst = 0.0f64;
+    for tilt in [0.0f32, 0.3, 0.7, 1.2] {
+        for lean in [0.0f32, 0.4, 0.9] {
+            for gamma in [1u16, 8, 32, 256, 1024] {
+                for blinn in [false, true] {
+                    let light = LightParams::Disk {
+                        center: [0.0, 4.94, 0.0],
+                        facing: [tilt.sin(), -tilt.cos(), 0.0],
+                        radius: 2.82,
+                        color: [1.0; 3],
+                        g: 21.2,
+                    };
+                    let ms = [1.0; 3];
+                    let m = MaterialParams {
+                        diffuse: None,
+                        specular: if blinn {
+                            SpecularParams::Blinn { ms, gamma }
+                        } else {
+                            SpecularParams::Phong { ms, gamma }
+                        },
+                        emission: [0.0; 3],
+                        ambient: [0.0; 3],
+                    };
+                    let n = [lean.sin(), lean.cos(), 0.0];
+                    // The view: the mirror of the direction to the centre, so the highlight is seen.
+                    let c = n[1];
+                    let wr = [2.0 * c * n[0], 2.0 * c * n[1] - 1.0, 0.0];
+                    let (fixed, want) = shade::<Fx>(&light, &m, [0.0; 3], n, wr);
+                    let a = amplification(Amplified::Shade(&[light], &m, [0.0; 3]));
+                    let allowed = FX_PLAIN.base * want.abs().max(1.0) + 4.0 / 1_048_576.0 * a;
+                    let used = (fixed - want).abs() / allowed;
+                    assert!(
+                        used <= 1.0,
+                        "tilt {tilt}, lean {lean}, gamma {gamma}, blinn {blinn}: fixed {fixed}, f64 {want}"
+                    );
+                    assert!(
+                        want <= 0.0 || fixed > 0.0,
+                        "a highlight of {want} is 0 in fixed point"
+                    );
+                    worst = worst.max(used);
+                }
+            }
+        }
+    }
+    println!("largest share of the bound: {worst:.3}");
+}

@@ -1,10 +1,12 @@
 //! The differential run over everything the constructors accept, long: `cargo run -p
-//! lightcore-host-tests --release --bin differential-report [CASES] [MAX_LIGHTS]`. Prints per
-//! light model and BRDF how many cases, the largest share of the contract used, and the worst
-//! case; exits 1 if any case is outside the contract.
+//! lightcore-host-tests --release --bin differential-report [CASES] [MAX_LIGHTS] [--area]`.
+//! Prints per light model and BRDF how many cases, how many outside the contract, the largest
+//! share of the contract used, and the worst case; exits 1 if any case of punctual lights is
+//! outside. With `--area`, area lights are among the lights one in five: their rows are
+//! measured, not a failure (docs/RELIABILITY.md).
 
 use lightcore::Fx;
-use lightcore_host_tests::accepted::shade_case;
+use lightcore_host_tests::accepted::{shade_case, shade_case_with_area_lights};
 use lightcore_host_tests::domain::ShadeCase;
 use lightcore_host_tests::measure::contract_share;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
@@ -21,8 +23,9 @@ fn model(l: &LightParams) -> &'static str {
         LightParams::Spot { .. } => "spot+range",
         LightParams::DirectionalSpot { .. } => "directional spot",
         LightParams::Cosine { .. } => "cosine",
-        #[allow(unreachable_patterns)]
-        _ => "area",
+        LightParams::Sphere { .. } => "sphere",
+        LightParams::Disk { .. } => "disk",
+        LightParams::Quad { .. } => "quad",
     }
 }
 
@@ -30,7 +33,12 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let cases: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(100_000);
     let max_lights: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
-    let strategy = shade_case(max_lights);
+    let area = args.next().as_deref() == Some("--area");
+    let strategy = if area {
+        shade_case_with_area_lights(max_lights)
+    } else {
+        shade_case(max_lights)
+    };
     let mut runner = TestRunner::deterministic();
     type Row = (usize, usize, f64, Option<(ShadeCase, [f64; 3], [f64; 3])>);
     let mut rows: BTreeMap<(String, &str), Row> = BTreeMap::new();
@@ -57,7 +65,17 @@ fn main() {
             row.0 += 1;
             if u > 1.0 {
                 row.1 += 1;
-                outside += 1;
+                let punctual = case.lights.iter().all(|l| {
+                    !matches!(
+                        l,
+                        LightParams::Sphere { .. }
+                            | LightParams::Disk { .. }
+                            | LightParams::Quad { .. }
+                    )
+                });
+                if punctual {
+                    outside += 1;
+                }
             }
             if u > row.2 {
                 row.2 = u;
@@ -65,10 +83,11 @@ fn main() {
             }
         }
     }
-    println!("| backend, lights | BRDF | cases | outside | largest share of the bound |");
-    println!("| --- | --- | --- | --- | --- |");
+    println!("| backend, lights | BRDF | cases | outside | within | largest share of the bound |");
+    println!("| --- | --- | --- | --- | --- | --- |");
     for ((k, brdf), (n, bad, worst, _)) in &rows {
-        println!("| {k} | {brdf} | {n} | {bad} | {worst:.3} |");
+        let within = 100.0 * (n - bad) as f64 / *n as f64;
+        println!("| {k} | {brdf} | {n} | {bad} | {within:.3}% | {worst:.3} |");
     }
     for ((k, brdf), (_, bad, worst, case)) in &rows {
         if *bad > 0 {
@@ -77,7 +96,7 @@ fn main() {
         }
     }
     if outside > 0 {
-        println!("\n{outside} cases outside the contract");
+        println!("\n{outside} cases of punctual lights outside the contract");
         std::process::exit(1);
     }
 }
