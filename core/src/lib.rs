@@ -87,7 +87,7 @@
 //! - encoded to 8 bits, `Fx` equals the f64 result in at least 99% of cases and is never more
 //!   than one code away.
 //!
-//! The backends' pages ([`float`], [`fixed_point`]) give the domains and the details; README
+//! The backends' pages ([`float`], [`fixed_point`]) give the domains and the details; docs/ACCURACY.md
 //! gives the measured figures.
 //!
 //! ## Errors and edges
@@ -97,7 +97,7 @@
 //!
 //! ## Features
 //! - `area-lights` (default): [`SphereLight`], [`DiskLight`] and [`QuadLight`]. Every light set
-//!   then links their code, used or not (README gives the flash it takes); firmware without
+//!   then links their code, used or not (BENCHMARKS.md gives the flash it takes); firmware without
 //!   area lights leaves it out with `default-features = false`.
 //! - `defmt`: `defmt::Format` on every public type.
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.

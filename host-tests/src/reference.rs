@@ -310,7 +310,14 @@ pub fn encode(encoding: lightcore::Encoding, v: f64) -> u8 {
 
 /// The unclamped light reaching `x` before any cone, `l · (g/|p − x|)^beta`, largest channel.
 fn unconed(light: &LightParams, x: V3) -> f64 {
-    let (color, decay_factor) = match *light {
+    let (color, decay_factor) = color_and_decay(light, x);
+    wide(color).iter().fold(0.0, |a: f64, &b| a.max(b)) * decay_factor
+}
+
+/// A light's colour `l` and its decay at `x`: `(g/|p − x|)^beta`, 1 for lights without one,
+/// and for an area light what a point light of its power gives.
+fn color_and_decay(light: &LightParams, x: V3) -> ([f32; 3], f64) {
+    match *light {
         LightParams::Directional { color, .. }
         | LightParams::DirectionalSpot { color, .. }
         | LightParams::Cosine { color, .. } => (color, 1.0),
@@ -334,8 +341,7 @@ fn unconed(light: &LightParams, x: V3) -> f64 {
             color,
             crate::area::equivalent(light, x).map_or(0.0, |(_, k)| k),
         ),
-    };
-    wide(color).iter().fold(0.0, |a: f64, &b| a.max(b)) * decay_factor
+    }
 }
 
 /// How steeply a light's intensity depends on a cosine: `1/(c_in − c_out)` for the spots,
@@ -458,36 +464,7 @@ pub fn quantisation(lights: &[LightParams], m: &MaterialParams, x: [f32; 3]) -> 
     lights
         .iter()
         .map(|l| {
-            let (color, d) = match *l {
-                LightParams::Point {
-                    position,
-                    color,
-                    beta,
-                    g,
-                    ..
-                }
-                | LightParams::Spot {
-                    position,
-                    color,
-                    beta,
-                    g,
-                    ..
-                } => (
-                    color,
-                    decay(beta, g as f64, length(sub(wide(position), wide(x)))),
-                ),
-                LightParams::Directional { color, .. }
-                | LightParams::DirectionalSpot { color, .. }
-                | LightParams::Cosine { color, .. } => (color, 1.0),
-                // An area light's strength: what a point light of its power gives, `(g/d)²`
-                // for a sphere.
-                LightParams::Sphere { color, .. }
-                | LightParams::Disk { color, .. }
-                | LightParams::Quad { color, .. } => (
-                    color,
-                    crate::area::equivalent(l, wide(x)).map_or(0.0, |(_, k)| k),
-                ),
-            };
+            let (color, d) = color_and_decay(l, wide(x));
             let p = (0..3)
                 .map(|i| color[i] as f64 * (md[i] as f64).max(ms[i] as f64))
                 .fold(0.0, f64::max);

@@ -816,13 +816,13 @@ fn the_scene_is_never_written_over_and_a_missing_directory_is_found_first() {
     only_files(dir.path(), &["scene.json"]);
 }
 
-/// The files left in `dir` besides `keep`.
-fn others(dir: &Path, keep: &[&str]) -> Vec<String> {
-    std::fs::read_dir(dir)
+/// Asserts that `dir` holds no file at all (no output, no temporary file).
+fn assert_nothing_left(dir: &Path, what: &str) {
+    let left: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| !keep.contains(&n.as_str()))
-        .collect()
+        .collect();
+    assert!(left.is_empty(), "{what}: left {left:?}");
 }
 
 /// A write limit (`ulimit -f`, SIGXFSZ) during the PNG's write: the run fails, and neither the
@@ -844,12 +844,7 @@ fn a_write_limit_leaves_no_temporary_file() {
         !status.success(),
         "a 1-block write limit must stop the write"
     );
-    assert!(!out.exists());
-    assert!(
-        others(dir.path(), &[]).is_empty(),
-        "{:?}",
-        others(dir.path(), &[])
-    );
+    assert_nothing_left(dir.path(), "a write limit");
 }
 
 /// SIGTERM and SIGINT during a render: exit status 128 + the signal, and no file left.
@@ -875,11 +870,7 @@ fn a_signal_during_a_render_leaves_no_file_and_exits_with_its_status() {
         assert!(killed.success());
         let status = child.wait().unwrap();
         assert_eq!(status.code(), Some(128 + number), "SIG{name}: {status:?}");
-        assert!(
-            others(dir.path(), &[]).is_empty(),
-            "SIG{name}: {:?}",
-            others(dir.path(), &[])
-        );
+        assert_nothing_left(dir.path(), &format!("SIG{name}"));
     }
 }
 
