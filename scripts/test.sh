@@ -2,10 +2,32 @@
 # The test command (README): everything lightcore promises, checked from a clean clone.
 # Installs what it needs itself: the toolchain's targets and components come from
 # rust-toolchain.toml through rustup.
+#
+#   scripts/test.sh           everything (CI runs this)
+#   scripts/test.sh --quick   the edit loop: format, clippy and the workspace's tests (minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+quick=false
+[ "${1:-}" = --quick ] && quick=true
+
 step() { printf '\n== %s\n' "$*"; }
+
+# Everything the run (and each tool it starts) writes to the temporary directory goes into one
+# folder, removed when it ends, passed or not.
+scratch="$(mktemp -d)"
+export TMPDIR="$scratch"
+trap 'rm -rf "$scratch"' EXIT
+
+if $quick; then
+    step "quick: format, clippy, the workspace's tests (the full run adds targets, firmware, web, fuzzing, benchmarks)"
+    cargo fmt --all --check
+    cargo clippy --workspace --all-targets -- -D warnings
+    cargo test --workspace --all-features
+    echo
+    echo "Quick checks passed (scripts/test.sh without --quick runs everything)."
+    exit 0
+fi
 
 step "toolchain, targets and components from rust-toolchain.toml"
 rustup toolchain install

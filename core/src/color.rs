@@ -50,6 +50,7 @@ impl<S: Scalar> Rgb<S> {
     /// let c: Rgb<Fx> = Rgb::from_f32([1.0, 0.5, 0.25]);
     /// assert_eq!(c.to_f32(), [1.0, 0.5, 0.25]);
     /// ```
+    #[must_use]
     pub fn from_f32(c: [f32; 3]) -> Self {
         Rgb::new(S::from_f32(c[0]), S::from_f32(c[1]), S::from_f32(c[2]))
     }
@@ -69,6 +70,7 @@ impl<S: Scalar> Rgb<S> {
     /// use lightcore::Rgb;
     /// assert_eq!(Rgb::new(1.0f32, 2.0, 3.0).scale(0.5), Rgb::new(0.5, 1.0, 1.5));
     /// ```
+    #[must_use]
     pub fn scale(self, k: S) -> Self {
         Rgb::new(self.r * k, self.g * k, self.b * k)
     }
@@ -80,6 +82,7 @@ impl<S: Scalar> Rgb<S> {
     /// let c = Rgb::new(f32::NAN, f32::INFINITY, -1.0).sanitize();
     /// assert_eq!(c, Rgb::new(0.0, f32::MAX, 0.0));
     /// ```
+    #[must_use]
     pub fn sanitize(self) -> Self {
         Rgb::new(self.r.sanitize(), self.g.sanitize(), self.b.sanitize())
     }

@@ -119,6 +119,7 @@ impl Parameter {
     /// ```
     /// assert_eq!(lightcore::Parameter::Beta.name(), "beta (decay exponent)");
     /// ```
+    #[must_use]
     pub const fn name(self) -> &'static str {
         match self {
             Parameter::Direction => "d (direction toward the light)",
@@ -155,6 +156,7 @@ impl Reason {
     /// ```
     /// assert_eq!(lightcore::Reason::Negative.describe(), "must not be negative");
     /// ```
+    #[must_use]
     pub const fn describe(self) -> &'static str {
         match self {
             Reason::NotFinite => "must be finite (got NaN or infinity)",

@@ -84,6 +84,7 @@ impl Fx {
     /// # use lightcore::Scalar;
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_bits(bits: i32) -> Fx {
         Fx(I12F20::from_bits(bits))
     }
@@ -95,6 +96,7 @@ impl Fx {
     /// assert_eq!(Fx::from_f32(0.5).to_bits(), 1 << 19);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_bits(self) -> i32 {
         self.0.to_bits()
     }
@@ -197,6 +199,7 @@ impl InvLength {
     /// assert_eq!(inv.to_fx(), Fx::from_f32(0.2));
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_fx(self) -> Fx {
         Fx::ONE.mul_inv_length(self)
     }

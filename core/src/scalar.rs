@@ -155,9 +155,11 @@ pub trait Scalar:
     fn to_f64(self) -> f64;
 
     /// `clamp(y)` of CONVENTIONS.md: 0 below 0, y on [0, 1], 1 above 1. NaN gives 0.
+    #[must_use]
     fn clamp01(self) -> Self;
 
     /// `max(y, 0)`, with NaN giving 0.
+    #[must_use]
     fn max0(self) -> Self;
 
     /// An inverse length `1/|v|`, held at the backend's full precision: `f32` itself, or
@@ -200,6 +202,7 @@ pub trait Scalar:
 
     /// `self · inv`: a value scaled by an inverse length, rounded once (to nearest for `Fx`,
     /// saturated).
+    #[must_use]
     fn mul_inv_length(self, inv: Self::InvLength) -> Self;
 
     /// `1 / sqrt(self)` for a positive `self`, as an inverse length; `None` for `self` not
@@ -220,6 +223,7 @@ pub trait Scalar:
 
     /// Makes a shaded colour component finite and non-negative: NaN gives 0, values above
     /// the type's largest finite value give that value. The identity on `Fx`.
+    #[must_use]
     fn sanitize(self) -> Self;
 }
 

@@ -46,6 +46,7 @@ impl<S: Scalar> SurfacePoint<S> {
     /// let p = SurfacePoint::<Fx>::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
     /// assert_eq!(p.normal.to_f32(), [0.0, 1.0, 0.0]);
     /// ```
+    #[must_use]
     pub fn from_f32(position: [f32; 3], normal: [f32; 3], view: [f32; 3]) -> Self {
         SurfacePoint::new(
             Vec3::from_f32(position),

@@ -114,6 +114,7 @@ impl<S> SurfacePoints<'_, S> {
     /// let pts = lightcore::SurfacePoints { positions: [&z, &z, &z], normals: [&z, &z, &z], views: [&z, &z, &z[..2]] };
     /// assert_eq!(pts.len(), 2);
     /// ```
+    #[must_use]
     pub fn len(&self) -> usize {
         self.positions
             .iter()
@@ -130,6 +131,7 @@ impl<S> SurfacePoints<'_, S> {
     /// let e: [f32; 0] = [];
     /// assert!(lightcore::SurfacePoints { positions: [&e, &e, &e], normals: [&e, &e, &e], views: [&e, &e, &e] }.is_empty());
     /// ```
+    #[must_use]
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

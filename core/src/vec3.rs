@@ -46,6 +46,7 @@ impl<S: Scalar> Vec3<S> {
     /// let v: Vec3<Fx> = Vec3::from_f32([0.5, -1.0, 2.0]);
     /// assert_eq!(v.to_f32(), [0.5, -1.0, 2.0]);
     /// ```
+    #[must_use]
     pub fn from_f32(v: [f32; 3]) -> Self {
         Vec3::new(S::from_f32(v[0]), S::from_f32(v[1]), S::from_f32(v[2]))
     }
@@ -76,6 +77,7 @@ impl<S: Scalar> Vec3<S> {
     /// let z = Vec3::new(1.0f32, 0.0, 0.0).cross(Vec3::new(0.0, 1.0, 0.0));
     /// assert_eq!(z, Vec3::new(0.0, 0.0, 1.0));
     /// ```
+    #[must_use]
     pub fn cross(self, other: Self) -> Self {
         Vec3::new(
             self.y * other.z - self.z * other.y,
@@ -90,6 +92,7 @@ impl<S: Scalar> Vec3<S> {
     /// use lightcore::Vec3;
     /// assert_eq!(Vec3::new(1.0f32, 2.0, 3.0).scale(2.0), Vec3::new(2.0, 4.0, 6.0));
     /// ```
+    #[must_use]
     pub fn scale(self, k: S) -> Self {
         Vec3::new(self.x * k, self.y * k, self.z * k)
     }
@@ -121,6 +124,7 @@ impl<S: Scalar> Vec3<S> {
     /// assert_eq!(Vec3::new(0.0f32, 0.0, 2.0).normalize_or_zero(), Vec3::new(0.0, 0.0, 1.0));
     /// assert_eq!(Vec3::<f32>::ZERO.normalize_or_zero(), Vec3::ZERO);
     /// ```
+    #[must_use]
     pub fn normalize_or_zero(self) -> Self {
         self.normalize_or_zero_with_inv_length().0
     }
