@@ -208,6 +208,9 @@ impl<S: Scalar> SpotLight<S> {
     pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
         match &self.window {
             None => self.toward_within(x, &Everywhere),
+            // Beyond the range's box there is nothing to compute: no inverse square root on
+            // this path (the batch's loops compute it anyway, to stay branch-free).
+            Some(w) if !w.reaches(self.position - x) => Toward::new(Vec3::ZERO, S::ZERO, false),
             Some(w) => self.toward_within(x, w),
         }
     }
