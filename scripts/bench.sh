@@ -91,6 +91,8 @@ profile thumbv7em-none-eabihf mps2-an386 --lines > "$work/profile_m4f"
 # BENCHMARKS.md from its template: figures by name, and what describes this machine and run.
 {
     echo "date $(date -u +%F)"
+    # The commit measured, and whether the tree had changes beside it.
+    echo "commit $(git -C "$here/.." rev-parse --short HEAD)$(git -C "$here/.." diff --quiet HEAD -- core examples host-tests scripts || echo ' with uncommitted changes')"
     echo "machine $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
     echo "qemu $(qemu-system-arm --version | head -1)"
     echo "node $(node --version)"
