@@ -28,8 +28,25 @@ fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
     writeln!(out, "];").unwrap();
 }
 
+/// For each sRGB code k, its linear value: as f32 (rounded to nearest) and as Q12.20 bits
+/// (rounded to nearest), for `Rgb::from_srgb8`.
+fn decoded(out: &mut String) {
+    writeln!(out, "pub(crate) static SRGB_DECODED_F32: [f32; 256] = [").unwrap();
+    for k in 0..=255u32 {
+        writeln!(out, "    {:e},", srgb_to_linear(k as f64 / 255.0) as f32).unwrap();
+    }
+    writeln!(out, "];").unwrap();
+    writeln!(out, "pub(crate) static SRGB_DECODED_Q20: [i32; 256] = [").unwrap();
+    for k in 0..=255u32 {
+        let bits = (srgb_to_linear(k as f64 / 255.0) * 1_048_576.0).round() as i32;
+        writeln!(out, "    {bits},").unwrap();
+    }
+    writeln!(out, "];").unwrap();
+}
+
 fn main() {
     let mut out = String::new();
+    decoded(&mut out);
     thresholds("SRGB_THRESHOLDS", srgb_to_linear, &mut out);
     thresholds("GAMMA22_THRESHOLDS", gamma22_to_linear, &mut out);
     let path = PathBuf::from(env::var_os("OUT_DIR").unwrap()).join("encode_tables.rs");

@@ -14,11 +14,14 @@ include!(concat!(env!("OUT_DIR"), "/encode_tables.rs"));
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Encoding {
-    /// `round(255 · clamp(v))`: for LED drivers that apply their own curve.
+    /// `round(255 · clamp(v))`: for LEDs. A PWM LED's light (a WS2812's) is linear in its duty
+    /// cycle, and shading gives linear light, so this is the right code for a strip; dim light
+    /// bands in 8 bits, which [`LedOutput`](crate::LedOutput)'s dithering across frames mends.
     Linear,
     /// The sRGB transfer curve (IEC 61966-2-1): for displays and PNG files.
     Srgb,
-    /// `round(255 · clamp(v)^(1/2.2))`: the usual gamma correction for LED strips.
+    /// `round(255 · clamp(v)^(1/2.2))`: an encoding curve, for a display that expects gamma 2.2
+    /// input; not for LED PWM, which is linear (0.5 would light it at 73%).
     Gamma22,
 }
 
@@ -55,6 +58,23 @@ fn reduce(c: u8, bits: u32) -> u16 {
 }
 
 impl<S: Scalar> Rgb<S> {
+    /// A colour given as sRGB codes (a designer's `#FF8000` is `[255, 128, 0]`), decoded to
+    /// the linear light lightcore works in, from a table written at build time (IEC 61966-2-1;
+    /// no float at run time in fixed point): 0 is 0, 255 is 1, 128 is 0.2158.
+    ///
+    /// ```
+    /// use lightcore::{Encoding, Fx, Rgb, Scalar};
+    /// let orange = Rgb::<Fx>::from_srgb8([255, 128, 0]);
+    /// assert_eq!(orange.r, Fx::ONE);
+    /// assert!((orange.g.to_f32() - 0.2158605).abs() < 1e-6);
+    /// assert_eq!(orange.to_rgb8(Encoding::Srgb), [255, 128, 0]); // and back
+    /// ```
+    #[must_use]
+    pub fn from_srgb8(codes: [u8; 3]) -> Self {
+        let [r, g, b] = codes.map(S::srgb_decoded);
+        Rgb::new(r, g, b)
+    }
+
     /// The colour as three 8-bit codes `[r, g, b]`.
     ///
     /// ```

@@ -41,6 +41,9 @@ pub(crate) mod sealed {
 
         /// `self · 2^s`, saturated; `self` for `s = 0`.
         fn times_pow2(self, s: Self::Pow2) -> Self;
+
+        /// The linear value of the sRGB code `code`, from a table written at build time.
+        fn srgb_decoded(code: u8) -> Self;
     }
     impl Sealed for f32 {
         type Pow2 = ();
@@ -57,6 +60,12 @@ pub(crate) mod sealed {
         #[inline(always)]
         fn times_pow2(self, _: ()) -> f32 {
             self
+        }
+        fn srgb_decoded(code: u8) -> f32 {
+            crate::encode::SRGB_DECODED_F32
+                .get(code as usize)
+                .copied()
+                .unwrap_or(0.0)
         }
 
         #[cfg(feature = "area-lights")]
@@ -88,6 +97,10 @@ pub(crate) mod sealed {
         #[inline]
         fn times_pow2(self, s: u32) -> crate::Fx {
             crate::fixed_point::times_pow2(self, s)
+        }
+        fn srgb_decoded(code: u8) -> crate::Fx {
+            let bits = crate::encode::SRGB_DECODED_Q20.get(code as usize);
+            crate::Fx::from_bits(bits.copied().unwrap_or(0))
         }
         #[cfg(feature = "area-lights")]
         const THETA_OVER_SINE: [crate::Fx; 9] = {

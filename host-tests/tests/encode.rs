@@ -90,3 +90,32 @@ fn rgb_crate_pixel_for_smart_leds() {
     let px = Rgb::<Fx>::from_f32([1.0, 0.5, 0.0]).to_rgb8_pixel(Encoding::Gamma22);
     assert_eq!(px, rgb::RGB8::new(255, 186, 0));
 }
+
+/// `Rgb::from_srgb8` decodes every code as IEC 61966-2-1 does (f64 here), to the nearest
+/// value of each backend, and encoding it to sRGB gives the code back, in both backends.
+#[test]
+fn every_srgb_code_decodes_and_encodes_back() {
+    fn check<S: lightcore::Scalar>(unit: f64) {
+        for k in 0..=255u8 {
+            let e = k as f64 / 255.0;
+            let want = if e <= 0.04045 {
+                e / 12.92
+            } else {
+                ((e + 0.055) / 1.055).powf(2.4)
+            };
+            let c = lightcore::Rgb::<S>::from_srgb8([k, k, k]);
+            assert!(
+                (c.g.to_f64() - want).abs() <= unit * want.max(1e-30) + unit,
+                "code {k}: {:?}",
+                c.g
+            );
+            assert_eq!(
+                c.to_rgb8(lightcore::Encoding::Srgb),
+                [k; 3],
+                "code {k} back"
+            );
+        }
+    }
+    check::<f32>(1.0 / 16_777_216.0);
+    check::<lightcore::Fx>(1.0 / 2_097_152.0);
+}

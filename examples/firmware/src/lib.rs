@@ -10,8 +10,8 @@ pub use lightcore_params::{HemisphereParams, LightParams, MaterialParams, Specul
 
 use lightcore::{
     Blinn, Brdf, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
-    Fx, Lambert, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader, SpotLight,
-    SurfacePoint, SurfacePoints, Vec3,
+    Fx, Lambert, LedOutput, LightModel, LightSet, Material, Phong, PointLight, Rgb, Scalar, Shader,
+    SpotLight, SurfacePoint, SurfacePoints, Vec3,
 };
 
 /// One golden case: a scene, a point, and what the host computed for it.
@@ -120,6 +120,21 @@ pub fn exercise<S: Scalar>(case: &Case) -> u32 {
         }
     }
     let _ = Vec3::<S>::from_f32(case.x);
+    // The LED output stage over two frames (dithering, brightness, correction, power budget),
+    // and a designer's sRGB colour: under the link proof too.
+    let mut strip = LedOutput::<2>::new()
+        .with_brightness(200)
+        .with_correction([255, 176, 240])
+        .with_power_budget([20; 3], 30);
+    let shaded = set.shade(&m, &p);
+    let frame = [shaded, Rgb::<S>::from_srgb8([255, 128, (acc & 0xFF) as u8])];
+    let mut codes = [[0u8; 3]; 2];
+    for _ in 0..2 {
+        strip.write(&frame, &mut codes);
+        for [r, g, b] in codes {
+            acc = acc.rotate_left(3) ^ (r as u32) ^ ((g as u32) << 8) ^ ((b as u32) << 16);
+        }
+    }
     acc
 }
 

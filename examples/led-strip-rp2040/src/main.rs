@@ -62,10 +62,11 @@ fn main() -> ! {
     );
     let mut frame_timer = timer.count_down();
     let mut t = 0u32;
+    let mut output = lightcore_led_strip::output();
     loop {
         // 50 frames per second.
         frame_timer.start(20.millis());
-        let _ = lightcore_led_strip::show(&mut strip, t);
+        let _ = lightcore_led_strip::show(&mut strip, &mut output, t);
         t = t.wrapping_add(1);
         let _ = nb::block!(frame_timer.wait());
     }

@@ -1,7 +1,11 @@
 //! Renders the sweep as a PNG on the host: one row of 60 LEDs per frame, each LED 6x2 pixels.
 //! `cargo run -p lightcore-led-strip --example strip-png -- docs/led-strip.png`
+//!
+//! The strip's codes are linear PWM (its light is linear in them); a screen expects sRGB, so
+//! each code is shown as the sRGB pixel of the light it gives.
 
-use lightcore_led_strip::{frame, FRAMES, LEDS};
+use lightcore::{Encoding, Rgb};
+use lightcore_led_strip::{frame, output, FRAMES, LEDS};
 
 fn main() {
     let path = std::env::args()
@@ -10,12 +14,15 @@ fn main() {
     let (sx, sy) = (6usize, 2usize);
     let (w, h) = (LEDS * sx, FRAMES as usize * sy);
     let mut rgb = vec![0u8; w * h * 3];
+    let mut strip = output();
+    let shown = |code: u8| code as f32 / 255.0;
     for t in 0..FRAMES {
-        for (i, c) in frame(t).iter().enumerate() {
+        for (i, code) in frame(&mut strip, t).iter().enumerate() {
+            let c = Rgb::new(shown(code.r), shown(code.g), shown(code.b)).to_rgb8(Encoding::Srgb);
             for y in 0..sy {
                 for x in 0..sx - 1 {
                     let at = ((t as usize * sy + y) * w + i * sx + x) * 3;
-                    rgb[at..at + 3].copy_from_slice(&[c.r, c.g, c.b]);
+                    rgb[at..at + 3].copy_from_slice(&c);
                 }
             }
         }

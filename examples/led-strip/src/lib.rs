@@ -1,11 +1,13 @@
 //! A spot light sweeping along a 60-LED strip: the frames, shaded with lightcore's fixed-point
-//! backend (no FPU needed), gamma-corrected, written through `smart_leds_trait::SmartLedsWrite`.
+//! backend (no FPU needed), to linear PWM codes through [`LedOutput`] (dithered over frames,
+//! within a 1 A power budget), written through `smart_leds_trait::SmartLedsWrite`.
 //!
 //! The strip lies along x, one LED every 1/60 of a unit, facing up (+y). A spot 0.25 above it
 //! swings back and forth; a dim cosine light fills from one end.
 //!
 //! ```
-//! let frame = lightcore_led_strip::frame(0);
+//! let mut output = lightcore_led_strip::output();
+//! let frame = lightcore_led_strip::frame(&mut output, 0);
 //! assert_eq!(frame.len(), lightcore_led_strip::LEDS);
 //! ```
 #![no_std]
@@ -13,7 +15,8 @@
 
 use lightcore::rgb::RGB8;
 use lightcore::{
-    Cone, CosineLight, Decay, Encoding, Fx, LightSet, Material, SpotLight, SurfacePoint,
+    Cone, CosineLight, Decay, Fx, LedOutput, LightSet, Material, Rgb, Scalar, SpotLight,
+    SurfacePoint,
 };
 use smart_leds_trait::SmartLedsWrite;
 
@@ -50,24 +53,33 @@ fn lights(t: u32) -> Option<LightSet<Fx, 2>> {
     Some(set)
 }
 
-/// The 60 colours of frame `t`, gamma-corrected for WS2812 LEDs.
-pub fn frame(t: u32) -> [RGB8; LEDS] {
-    let mut out = [RGB8::default(); LEDS];
-    let (Some(set), Ok(matte)) = (lights(t), Material::<Fx>::lambert([1.0, 1.0, 1.0])) else {
-        return out;
-    };
-    for (i, led) in out.iter_mut().enumerate() {
-        let x = (i as f32 + 0.5) / LEDS as f32;
-        let p = SurfacePoint::from_f32([x, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
-        *led = set.shade(&matte, &p).to_rgb8_pixel(Encoding::Gamma22);
+/// The output stage of this strip: WS2812s draw about 20 mA per channel at full, and the
+/// strip is on a 1 A supply (white at full would draw 3.6 A).
+#[must_use]
+pub const fn output() -> LedOutput<LEDS> {
+    LedOutput::new().with_power_budget([20; 3], 1000)
+}
+
+/// The 60 PWM codes of frame `t`: linear light to linear codes (a WS2812's light is linear in
+/// its duty cycle), dithered across frames by `output`, which carries each LED's remainder.
+pub fn frame(output: &mut LedOutput<LEDS>, t: u32) -> [RGB8; LEDS] {
+    let mut light = [Rgb::new(Fx::ZERO, Fx::ZERO, Fx::ZERO); LEDS];
+    if let (Some(set), Ok(matte)) = (lights(t), Material::<Fx>::lambert([1.0, 1.0, 1.0])) {
+        for (i, led) in light.iter_mut().enumerate() {
+            let x = (i as f32 + 0.5) / LEDS as f32;
+            let p = SurfacePoint::from_f32([x, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+            *led = set.shade(&matte, &p);
+        }
     }
-    out
+    let mut codes = [[0u8; 3]; LEDS];
+    output.write(&light, &mut codes);
+    codes.map(|[r, g, b]| RGB8::new(r, g, b))
 }
 
 /// Shows frame `t` on a strip through any `smart-leds` driver (ws2812-pio, ws2812-spi, ...).
-pub fn show<W>(strip: &mut W, t: u32) -> Result<(), W::Error>
+pub fn show<W>(strip: &mut W, output: &mut LedOutput<LEDS>, t: u32) -> Result<(), W::Error>
 where
     W: SmartLedsWrite<Color = RGB8>,
 {
-    strip.write(frame(t))
+    strip.write(frame(output, t))
 }
