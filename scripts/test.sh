@@ -57,6 +57,19 @@ step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
 cargo test --workspace --all-features
 cargo test -p lightcore --no-default-features
 
+step "the published crate: cargo package, the packaged crate's doc tests outside the workspace, the MSRV"
+cargo package -p lightcore
+root="$(pwd)"
+pkg="$(mktemp -d)"
+crate=$(ls -t target/package/lightcore-*.crate | head -n 1)
+tar -xzf "$crate" -C "$pkg"
+(cd "$pkg/$(basename "$crate" .crate)" && CARGO_TARGET_DIR="$root/target/packaged" cargo test -q --doc --all-features)
+msrv=$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)
+echo "-- installing Rust $msrv (minimal profile) for the MSRV check, if missing"
+rustup toolchain install "$msrv" --profile minimal
+cargo "+$msrv" check -p lightcore --all-features
+cargo "+$msrv" check -p lightcore --no-default-features
+
 step "README's main command: the gallery, which must match the image README shows"
 gallery="$(mktemp -d)/gallery.png"
 cargo run --release -p lightcore-preview -- render -o "$gallery"

@@ -112,10 +112,28 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-/// README's example, compiled and run as a doc test.
+/// The crate README's example (crates.io shows it), compiled and run as a doc test. (The
+/// repository's README is tested by `lightcore-host-tests`: the package holds only this one.)
 #[cfg(doctest)]
-#[doc = include_str!("../../README.md")]
+#[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+
+/// The names most programs use, to import at once: `use lightcore::prelude::*;`.
+///
+/// ```
+/// use lightcore::prelude::*;
+/// let set = LightSet::<f32, 1>::new();
+/// assert!(set.is_empty());
+/// ```
+pub mod prelude {
+    pub use crate::{
+        Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error, Fx,
+        LedOutput, Light, LightModel, LightSet, Material, PointLight, RangeWindow, Rgb, Scalar,
+        Shader, SpotLight, SurfacePoint, SurfacePoints, Vec3,
+    };
+    #[cfg(feature = "area-lights")]
+    pub use crate::{DiskLight, QuadLight, SphereLight};
+}
 
 mod ambient;
 #[cfg(feature = "area-lights")]

@@ -9,6 +9,12 @@
 //! The bounds asserted by the tests in `tests/` are the constants below; `cargo run -p
 //! lightcore-host-tests --release --bin error-report` prints the measured figures README quotes.
 
+/// The repository README's example, compiled and run as a doc test (lightcore's own doc
+/// tests hold the crate README's: the published package has only that one).
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeDoctests;
+
 pub mod accepted;
 pub mod area;
 pub mod domain;
