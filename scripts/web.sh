@@ -43,4 +43,7 @@ cargo run -q --release -p lightcore-host-tests --bin wasm-fixture -- "$web/pkg/f
 need chromium chromium
 cd "$web"
 npm ci --no-audit --no-fund --loglevel=error
+# The wrapper's types (lightcore.d.ts) against a consumer, as `tsc --strict` checks a page.
+npx tsc -p tsconfig.json
+echo "-- lightcore.d.ts: tsc --strict accepts types/consumer.ts"
 node --test test/
