@@ -83,6 +83,32 @@ impl<S: Scalar> Toward<S> {
 /// assert_eq!(lit.direction, Vec3::new(0.0, 1.0, 0.0));
 /// assert_eq!(lit.intensity.g, 0.9);
 /// ```
+///
+/// A light of your own: a sky that is brighter toward the zenith, lighting every point from
+/// straight above with `l · (1 + y/100)` at height `y`, generic over the number type like the
+/// crate's own (so it shades in fixed point too):
+///
+/// ```
+/// use lightcore::{shade_with, Fx, Illumination, LightModel, Material, Rgb, Scalar, SurfacePoint, Vec3};
+///
+/// struct ZenithSky<S: Scalar> {
+///     color: Rgb<S>,
+///     per_unit: S, // 1/100, computed once
+/// }
+///
+/// impl<S: Scalar> LightModel<S> for ZenithSky<S> {
+///     fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+///         let k = (S::ONE + x.y * self.per_unit).max0(); // never negative
+///         Illumination { direction: Vec3::new(S::ZERO, S::ONE, S::ZERO), intensity: self.color.scale(k) }
+///     }
+/// }
+///
+/// let sky = [ZenithSky::<Fx> { color: Rgb::from_f32([0.5; 3]), per_unit: Fx::from_f32(0.01) }];
+/// let m = Material::lambert([1.0; 3]).unwrap();
+/// let up = SurfacePoint::from_f32([0.0, 50.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+/// let c = shade_with(&sky, Rgb::BLACK, &m, &up);
+/// assert!((c.r.to_f32() - 0.75).abs() < 1e-5); // 0.5 · (1 + 50/100)
+/// ```
 pub trait LightModel<S: Scalar> {
     /// The light's direction `lx` and intensity `L(l, lx)` at the point `x`.
     ///
