@@ -592,14 +592,7 @@ fn bad_points_files_are_refused() {
     ] {
         let points = dir.path().join("points.json");
         std::fs::write(&points, text).unwrap();
-        let assert = lightcore()
-            .arg("shade")
-            .arg(&scene)
-            .arg("--points")
-            .arg(&points)
-            .args(["--backend", "f32"])
-            .assert()
-            .code(2);
+        let assert = shade_command(&scene, &points, "f32").assert().code(2);
         let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
         assert!(
             stderr.contains("points.json") && stderr.contains(expected),
@@ -816,6 +809,22 @@ fn the_scene_is_never_written_over_and_a_missing_directory_is_found_first() {
     only_files(dir.path(), &["scene.json"]);
 }
 
+/// `lightcore shade SCENE --points POINTS --backend BACKEND`.
+fn shade_command(scene: &Path, points: &Path, backend: &str) -> Command {
+    let mut c = lightcore();
+    c.arg("shade")
+        .arg(scene)
+        .arg("--points")
+        .arg(points)
+        .args(["--backend", backend]);
+    c
+}
+
+/// The non-empty lines of an output.
+fn lines(out: &[u8]) -> usize {
+    out.split(|&b| b == b'\n').filter(|l| !l.is_empty()).count()
+}
+
 /// Asserts that `dir` holds no file at all (no output, no temporary file).
 fn assert_nothing_left(dir: &Path, what: &str) {
     let left: Vec<String> = std::fs::read_dir(dir)
@@ -885,43 +894,13 @@ fn shade_streams_its_points() {
     let points = dir.path().join("points.json");
     let many = vec![point; 20_000].join(",\n");
     std::fs::write(&points, format!("[{many}]")).unwrap();
-    let assert = lightcore()
-        .arg("shade")
-        .arg(&scene)
-        .arg("--points")
-        .arg(&points)
-        .args(["--backend", "fixed"])
-        .assert()
-        .success();
-    assert_eq!(
-        assert
-            .get_output()
-            .stdout
-            .split(|&b| b == b'\n')
-            .filter(|l| !l.is_empty())
-            .count(),
-        20_000
-    );
+    let assert = shade_command(&scene, &points, "fixed").assert().success();
+    assert_eq!(lines(&assert.get_output().stdout), 20_000);
     std::fs::write(&points, format!("[{point}, {point}, {{\"x\": [0, 0, 0]}}]")).unwrap();
-    let assert = lightcore()
-        .arg("shade")
-        .arg(&scene)
-        .arg("--points")
-        .arg(&points)
-        .args(["--backend", "fixed"])
-        .assert()
-        .code(2);
+    let assert = shade_command(&scene, &points, "fixed").assert().code(2);
     let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
     assert!(stderr.contains("[2]: missing field `n`"), "{stderr}");
-    assert_eq!(
-        assert
-            .get_output()
-            .stdout
-            .split(|&b| b == b'\n')
-            .filter(|l| !l.is_empty())
-            .count(),
-        2
-    );
+    assert_eq!(lines(&assert.get_output().stdout), 2);
 }
 
 /// The documented input limits: a scene file over 16 MiB and more than 1024 surfaces are
