@@ -910,17 +910,23 @@ fn inputs_beyond_the_limits_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let scene = dir.path().join("scene.json");
     let out = dir.path().join("out.png");
-    let padded = format!("{GOOD}{}", " ".repeat(17 << 20));
-    std::fs::write(&scene, padded).unwrap();
-    let assert = lightcore()
-        .arg("render")
-        .arg(&scene)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .code(2);
-    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
-    assert!(stderr.contains("at most 16777216 bytes"), "{stderr}");
+    // Renders `text` as a scene: refused with exit code 2 and a message containing `expected`.
+    let refused = |text: String, expected: &str| {
+        std::fs::write(&scene, text).unwrap();
+        let assert = lightcore()
+            .arg("render")
+            .arg(&scene)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(stderr.contains(expected), "{stderr}");
+    };
+    refused(
+        format!("{GOOD}{}", " ".repeat(17 << 20)),
+        "at most 16777216 bytes",
+    );
     let plane = r#"{ "type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0] }"#;
     let surfaces = vec![plane; 1025].join(", ");
     let many = GOOD.replace(
@@ -928,18 +934,6 @@ fn inputs_beyond_the_limits_are_refused() {
         &format!("\"surfaces\": [{surfaces}]"),
     );
     assert_ne!(many, GOOD);
-    std::fs::write(&scene, many).unwrap();
-    let assert = lightcore()
-        .arg("render")
-        .arg(&scene)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .code(2);
-    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
-    assert!(
-        stderr.contains("surfaces: at most 1024 surfaces, got 1025"),
-        "{stderr}"
-    );
+    refused(many, "surfaces: at most 1024 surfaces, got 1025");
     assert!(!out.exists());
 }
