@@ -42,7 +42,7 @@
 //! inputs give the same bits on every target.
 
 use crate::scalar::Scalar;
-use core::ops::{Add, Mul, Neg, Sub};
+use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 use fixed::types::I12F20;
 
 mod wide;
@@ -126,6 +126,62 @@ impl Mul for Fx {
         // `fixed`'s `saturating_mul` gives the same bits (tested), but through a plain 64-bit
         // product, which is a call to `__aeabi_lmul` on a Cortex-M0 ([`wide`]).
         Fx::from_bits(wide::mul_q20(self.to_bits(), rhs.to_bits()))
+    }
+}
+
+impl AddAssign for Fx {
+    /// `self = self + rhs`, saturating.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// let mut a = Fx::ONE;
+    /// a += Fx::HALF;
+    /// a -= Fx::ONE;
+    /// a *= Fx::ONE + Fx::ONE;
+    /// assert_eq!(a, Fx::ONE);
+    /// ```
+    #[inline]
+    fn add_assign(&mut self, rhs: Fx) {
+        *self = *self + rhs;
+    }
+}
+
+impl SubAssign for Fx {
+    /// `self = self − rhs`, saturating.
+    #[inline]
+    fn sub_assign(&mut self, rhs: Fx) {
+        *self = *self - rhs;
+    }
+}
+
+impl MulAssign for Fx {
+    /// `self = self · rhs`, rounded down to the 2^-20 grid, saturating.
+    #[inline]
+    fn mul_assign(&mut self, rhs: Fx) {
+        *self = *self * rhs;
+    }
+}
+
+impl From<I12F20> for Fx {
+    /// `fixed`'s Q12.20 type as lightcore's: the same bits.
+    ///
+    /// ```
+    /// use fixed::types::I12F20;
+    /// use lightcore::Fx;
+    /// let x = Fx::from(I12F20::from_num(3) / 4);
+    /// assert_eq!(I12F20::from(x), I12F20::from_num(0.75));
+    /// ```
+    #[inline]
+    fn from(v: I12F20) -> Fx {
+        Fx(v)
+    }
+}
+
+impl From<Fx> for I12F20 {
+    /// lightcore's Q12.20 as `fixed`'s type: the same bits.
+    #[inline]
+    fn from(v: Fx) -> I12F20 {
+        v.0
     }
 }
 

@@ -305,12 +305,16 @@ pub struct LightSet<S: Scalar, const N: usize> {
 }
 
 impl<S: Scalar, const N: usize> LightSet<S, N> {
-    /// An empty light set with black ambient light.
+    /// An empty light set with black ambient light. A `const fn`, so an empty set can be a
+    /// `static` (filled at start-up with `push`).
     ///
     /// ```
     /// assert!(lightcore::LightSet::<f32, 8>::new().is_empty());
+    /// static EMPTY: lightcore::LightSet<lightcore::Fx, 4> = lightcore::LightSet::new();
+    /// assert_eq!(EMPTY.len(), 0);
     /// ```
-    pub fn new() -> Self {
+    #[must_use]
+    pub const fn new() -> Self {
         LightSet {
             lights: heapless::Vec::new(),
             ambient: Ambient::Constant(Rgb::BLACK),
