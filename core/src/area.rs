@@ -33,12 +33,7 @@ pub(crate) fn reflected<S: Scalar>(
         f = f + material.specular().color().scale(ks);
     }
     // Finite and non-negative whatever the point (a huge normal or view in f32 can overflow).
-    times_pow2(color * f, pow2).sanitize()
-}
-
-/// `c · 2^s` per component, saturated.
-pub(crate) fn times_pow2<S: Scalar>(c: Rgb<S>, s: S::Pow2) -> Rgb<S> {
-    Rgb::new(c.r.times_pow2(s), c.g.times_pow2(s), c.b.times_pow2(s))
+    (color * f).times_pow2(pow2).sanitize()
 }
 
 /// `θ / sin θ ≈ Σ c_k y^k` for `y = cos θ` in [0, 1], degree 8, fitted by Lawson's iteration
@@ -120,6 +115,8 @@ pub(crate) struct Seen<S: Scalar> {
     pub pow2: S::Pow2,
     pub sine: S,
     pub inverse_sine: S,
+    /// Whether `x` is inside the light or on it (a sphere's; never for a disk).
+    pub inside: bool,
 }
 
 /// `v > 0`, false for NaN.

@@ -86,6 +86,17 @@ impl<S: Scalar> Rgb<S> {
     pub fn sanitize(self) -> Self {
         Rgb::new(self.r.sanitize(), self.g.sanitize(), self.b.sanitize())
     }
+
+    /// `self · 2^s` per component, saturated once: a light's colour times a factor whose
+    /// power of two lies beyond fixed point's range ([`ColorProduct`] has one per component).
+    #[inline(always)]
+    pub(crate) fn times_pow2(self, s: S::Pow2) -> Self {
+        Rgb::new(
+            self.r.times_pow2(s),
+            self.g.times_pow2(s),
+            self.b.times_pow2(s),
+        )
+    }
 }
 
 impl<S: Scalar> Add for Rgb<S> {

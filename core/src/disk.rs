@@ -2,8 +2,7 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance,
-    times_pow2, Seen,
+    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance, Seen,
 };
 use crate::error::{color, direction, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
@@ -190,6 +189,7 @@ impl<S: Scalar> DiskLight<S> {
             pow2: S::pow2_product(t, t),
             sine: r * root,
             inverse_sine: inv_s,
+            inside: false,
         })
     }
 
@@ -210,6 +210,7 @@ impl<S: Scalar> DiskLight<S> {
             pow2,
             sine: s,
             inverse_sine: inv_s,
+            ..
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(direction.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
@@ -255,7 +256,7 @@ impl<S: Scalar> LightModel<S> for DiskLight<S> {
         match self.seen_from(x) {
             Some(seen) => Illumination {
                 direction: seen.direction,
-                intensity: times_pow2(self.color.scale(seen.strength), seen.pow2),
+                intensity: self.color.scale(seen.strength).times_pow2(seen.pow2),
             },
             None => Illumination::NONE,
         }

@@ -3,6 +3,7 @@
 use crate::color::ColorProduct;
 use crate::error::{color, err, Error, Parameter, Reason};
 use crate::light_model::Toward;
+use crate::point::Positional;
 use crate::range_window::Reach;
 use crate::{
     Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, HemisphereAmbient, Illumination,
@@ -74,8 +75,8 @@ impl<S: Scalar> Light<S> {
         let toward = match self {
             // k = 1: no product by it (in fixed point a product is a routine on some cores).
             Light::Directional(l) => return unit_punctual(l.direction(), point, specular),
-            Light::Point(l) => l.toward(point.position),
-            Light::Spot(l) => l.toward(point.position),
+            Light::Point(l) => Positional::toward(l, point.position),
+            Light::Spot(l) => Positional::toward(l, point.position),
             Light::DirectionalSpot(l) => l.toward(point.position),
             Light::Cosine(l) => l.toward(point.position),
             #[cfg(feature = "area-lights")]
@@ -114,7 +115,21 @@ macro_rules! punctual_forwards {
         }
     )*};
 }
-punctual_forwards!(PointLight, SpotLight, DirectionalSpotLight, CosineLight);
+punctual_forwards!(DirectionalSpotLight, CosineLight);
+
+impl<S: Scalar> Punctual<S> for PointLight<S> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        Positional::toward(self, x)
+    }
+}
+
+impl<S: Scalar> Punctual<S> for SpotLight<S> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        Positional::toward(self, x)
+    }
+}
 
 /// A point or spot light with its reach as a type (`R`: [`Everywhere`] or a [`RangeWindow`]),
 /// for the batch loops: [`Punctual::toward`] then has no run-time test of the window.
@@ -124,14 +139,14 @@ pub(crate) struct Within<L, R>(pub(crate) L, pub(crate) R);
 impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<PointLight<S>, R> {
     #[inline(always)]
     fn toward(&self, x: Vec3<S>) -> Toward<S> {
-        self.0.toward_within(x, &self.1)
+        Positional::toward_within(&self.0, x, &self.1)
     }
 }
 
 impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<SpotLight<S>, R> {
     #[inline(always)]
     fn toward(&self, x: Vec3<S>) -> Toward<S> {
-        self.0.toward_within(x, &self.1)
+        Positional::toward_within(&self.0, x, &self.1)
     }
 }
 

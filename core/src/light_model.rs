@@ -27,11 +27,9 @@ impl<S: Scalar> Illumination<S> {
     /// ([`Illumination::NONE`] where the point is not lit).
     pub(crate) fn from_factor(color: Rgb<S>, toward: Toward<S>) -> Self {
         if toward.lit {
-            let c = color.scale(toward.factor);
-            let s = toward.pow2;
             Illumination {
                 direction: toward.direction,
-                intensity: Rgb::new(c.r.times_pow2(s), c.g.times_pow2(s), c.b.times_pow2(s)),
+                intensity: color.scale(toward.factor).times_pow2(toward.pow2),
             }
         } else {
             Illumination::NONE

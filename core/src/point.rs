@@ -114,34 +114,65 @@ impl<S: Scalar> PointLight<S> {
     }
 }
 
-impl<S: Scalar> PointLight<S> {
-    /// `lx`, the factor `(g/|p − x|)^beta` (times the range window) that scales `l`, and
-    /// whether `x` is lit (the factor is zero where not). Selects, not branches, so that a
-    /// loop over points vectorises.
+/// A light at a position that dims with distance and may have a range: the point light, and
+/// the spot light built on it. Its `toward` is written once, here; each model gives only its
+/// shape (a spot's cone).
+pub(crate) trait Positional<S: Scalar> {
+    /// `p`.
+    fn position(&self) -> Vec3<S>;
+    /// `(g/|p − x|)^beta`.
+    fn decay(&self) -> Decay<S>;
+    /// The range window, if any.
+    fn window(&self) -> Option<&RangeWindow<S>>;
+    /// The decay `k` times the model's shape for the direction `lx` (a point light: `k`).
+    fn shaped(&self, k: S, direction: Vec3<S>) -> S;
+
+    /// `lx`, the factor `(g/|p − x|)^beta · shape` (times the range window) that scales `l`,
+    /// and whether `x` is lit (the factor is zero where not).
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
-        match &self.window {
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        match self.window() {
             None => self.toward_within(x, &Everywhere),
             // Beyond the range's box there is nothing to compute: no inverse square root on
             // this path (the batch's loops compute it anyway, to stay branch-free).
-            Some(w) if !w.reaches(self.position - x) => Toward::new(Vec3::ZERO, S::ZERO, false),
+            Some(w) if !w.reaches(self.position() - x) => Toward::new(Vec3::ZERO, S::ZERO, false),
             Some(w) => self.toward_within(x, w),
         }
     }
 
-    /// [`toward`](Self::toward) with the light's reach given as a type.
+    /// [`toward`](Self::toward) with the light's reach given as a type. Selects, not
+    /// branches, so that a loop over points vectorises.
     #[inline(always)]
-    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> Toward<S> {
-        let offset = self.position - x;
+    fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> Toward<S> {
+        let offset = self.position() - x;
         let (direction, inv_distance, lit) = cull(reach, offset);
-        let (decay, pow2) = self.decay.factor_split(inv_distance);
-        let factor = reach.apply(decay, offset, direction);
+        let (decay, pow2) = self.decay().factor_split(inv_distance);
+        let factor = reach.apply(self.shaped(decay, direction), offset, direction);
         Toward {
             direction,
             factor: if lit { factor } else { S::ZERO },
             pow2,
             lit,
         }
+    }
+}
+
+impl<S: Scalar> Positional<S> for PointLight<S> {
+    #[inline(always)]
+    fn position(&self) -> Vec3<S> {
+        self.position
+    }
+    #[inline(always)]
+    fn decay(&self) -> Decay<S> {
+        self.decay
+    }
+    #[inline(always)]
+    fn window(&self) -> Option<&RangeWindow<S>> {
+        self.window.as_ref()
+    }
+    #[inline(always)]
+    fn shaped(&self, k: S, _direction: Vec3<S>) -> S {
+        k
     }
 }
 

@@ -1,8 +1,6 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{
-    highlight, horizon_cosine, radius, reflected, target_distance, times_pow2, Seen,
-};
+use crate::area::{highlight, horizon_cosine, radius, reflected, target_distance, Seen};
 use crate::error::{color, point, Error, Parameter};
 use crate::{Illumination, LightModel, Material, Phong, Rgb, Scalar, Specular, SurfacePoint, Vec3};
 
@@ -128,7 +126,8 @@ impl<S: Scalar> SphereLight<S> {
         let offset = self.center - x;
         let (lx, inv_d) = offset.normalize_with_inv_length()?;
         let d = offset.dot(lx);
-        let ((a, t), s, inv_s) = if d > self.radius {
+        let outside = d > self.radius;
+        let ((a, t), s, inv_s) = if outside {
             (
                 self.target_distance.mul_inv_length_split(inv_d),
                 self.radius.mul_inv_length(inv_d),
@@ -145,6 +144,7 @@ impl<S: Scalar> SphereLight<S> {
             pow2: S::pow2_product(t, t),
             sine: s,
             inverse_sine: inv_s,
+            inside: !outside,
         })
     }
 
@@ -165,14 +165,15 @@ impl<S: Scalar> SphereLight<S> {
             pow2,
             sine: s,
             inverse_sine: inv_s,
+            inside,
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
         let ks = (!matches!(specular, Specular::None)).then(|| {
             let r = Phong::reflect(wr, n); // the view's mirror direction
             let omega = S::PI * s * s;
             // Inside the sphere (or on it) the mirror ray meets the light whatever its
-            // direction: the representative point is along it. (As `seen_from` decides.)
-            let toward = if offset.dot(lx) > self.radius {
+            // direction: the representative point is along it.
+            let toward = if !inside {
                 // The point of the ray nearest the centre, then the sphere's point nearest it.
                 let on_ray = r.scale(offset.dot(r).max0());
                 let to_ray = on_ray - offset;
@@ -204,7 +205,7 @@ impl<S: Scalar> LightModel<S> for SphereLight<S> {
         match self.seen_from(x) {
             Some(seen) => Illumination {
                 direction: seen.direction,
-                intensity: times_pow2(self.color.scale(seen.strength), seen.pow2),
+                intensity: self.color.scale(seen.strength).times_pow2(seen.pow2),
             },
             None => Illumination::NONE,
         }

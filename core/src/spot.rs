@@ -1,8 +1,7 @@
 //! The spot light model built on the point light: a projector at `p` lighting a cone.
 
 use crate::error::{color, direction, err, point, Error, Parameter, Reason};
-use crate::light_model::Toward;
-use crate::range_window::{cull, Everywhere, Reach};
+use crate::point::Positional;
 use crate::{Cone, Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A spot's position and its axis `d`, which points from the lit area back toward the spot
@@ -202,33 +201,23 @@ impl<S: Scalar> SpotLight<S> {
     }
 }
 
-impl<S: Scalar> SpotLight<S> {
-    /// `lx` and the factor `(g/|p − x|)^beta · cone` that scales `l`.
+impl<S: Scalar> Positional<S> for SpotLight<S> {
     #[inline(always)]
-    pub(crate) fn toward(&self, x: Vec3<S>) -> Toward<S> {
-        match &self.window {
-            None => self.toward_within(x, &Everywhere),
-            // Beyond the range's box there is nothing to compute: no inverse square root on
-            // this path (the batch's loops compute it anyway, to stay branch-free).
-            Some(w) if !w.reaches(self.position - x) => Toward::new(Vec3::ZERO, S::ZERO, false),
-            Some(w) => self.toward_within(x, w),
-        }
+    fn position(&self) -> Vec3<S> {
+        self.position
     }
-
-    /// [`toward`](Self::toward) with the light's reach given as a type.
     #[inline(always)]
-    pub(crate) fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> Toward<S> {
-        let offset = self.position - x;
-        let (direction, inv_distance, lit) = cull(reach, offset);
-        let (decay, pow2) = self.decay.factor_split(inv_distance);
-        let factor = decay * self.cone.factor(direction.dot(self.axis));
-        let factor = reach.apply(factor, offset, direction);
-        Toward {
-            direction,
-            factor: if lit { factor } else { S::ZERO },
-            pow2,
-            lit,
-        }
+    fn decay(&self) -> Decay<S> {
+        self.decay
+    }
+    #[inline(always)]
+    fn window(&self) -> Option<&RangeWindow<S>> {
+        self.window.as_ref()
+    }
+    /// `k · clamp((lx . d − c_out)/(c_in − c_out))`.
+    #[inline(always)]
+    fn shaped(&self, k: S, direction: Vec3<S>) -> S {
+        k * self.cone.factor(direction.dot(self.axis))
     }
 }
 

@@ -80,9 +80,15 @@ pub struct Bound {
 impl Bound {
     /// How much of the bound the worst component uses: at most 1 passes.
     pub fn ratio(&self, got: V3, want: V3, amplification: f64) -> f64 {
+        self.ratio_with(got, want, amplification, 0.0)
+    }
+
+    /// As [`ratio`](Self::ratio), with `absolute` more allowed in every component.
+    pub fn ratio_with(&self, got: V3, want: V3, amplification: f64, absolute: f64) -> f64 {
         (0..3)
             .map(|i| {
-                let allowed = self.base * want[i].abs().max(1.0) + self.per_unit * amplification;
+                let allowed =
+                    self.base * want[i].abs().max(1.0) + self.per_unit * amplification + absolute;
                 (got[i] - want[i]).abs() / allowed
             })
             .fold(0.0, f64::max)
@@ -241,12 +247,5 @@ pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
     } else {
         (crate::F32_BOUND, want, 0.0)
     };
-    let used = (0..3)
-        .map(|i| {
-            let allowed =
-                bound.base * want[i].abs().max(1.0) + bound.per_unit * (a + q + h) + undefined;
-            (got[i] - want[i]).abs() / allowed
-        })
-        .fold(0.0, f64::max);
-    (used, got, want)
+    (bound.ratio_with(got, want, a + q + h, undefined), got, want)
 }

@@ -275,7 +275,7 @@ pub struct SceneError {
 
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() || self.path == "." {
+        if self.path.is_empty() {
             write!(f, "{}", self.message)
         } else {
             write!(f, "{}: {}", self.path, self.message)
@@ -335,19 +335,8 @@ pub fn parse_scene(text: &str) -> Result<SceneFile, SceneError> {
         }
     }
     serde_path_to_error::deserialize(value).map_err(|e| {
-        use serde_path_to_error::Segment;
         let message = e.inner().to_string();
-        let mut path = String::new();
-        for segment in e.path().iter() {
-            match segment {
-                Segment::Seq { index } => path.push_str(&format!("[{index}]")),
-                Segment::Map { key } if path.is_empty() => path.push_str(key),
-                Segment::Map { key } => path.push_str(&format!(".{key}")),
-                // The model's name is the tag: not a level of the file.
-                Segment::Enum { .. } => {}
-                Segment::Unknown => path.push_str(".?"),
-            }
-        }
+        let mut path = json_path(e.path());
         if message.starts_with("unknown variant") {
             path.push_str(".type");
         }
@@ -355,11 +344,28 @@ pub fn parse_scene(text: &str) -> Result<SceneFile, SceneError> {
     })
 }
 
+/// A JSON path as the file has it: `lights[0].p`. An enum's variant is left out: it is the
+/// model's name, the `type` tag, not a level of the file.
+fn json_path(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut out = String::new();
+    for segment in path.iter() {
+        match segment {
+            Segment::Seq { index } => out.push_str(&format!("[{index}]")),
+            Segment::Map { key } if out.is_empty() => out.push_str(key),
+            Segment::Map { key } => out.push_str(&format!(".{key}")),
+            Segment::Enum { .. } => {}
+            Segment::Unknown => out.push_str(".?"),
+        }
+    }
+    out
+}
+
 /// Parses JSON text into `T`, with the JSON path in the error.
 pub fn parse<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T, SceneError> {
     let mut de = serde_json::Deserializer::from_str(text);
     let value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
+        let path = json_path(e.path());
         let inner = e.into_inner();
         // serde_json's message ends with "at line L column C": keep it, it helps.
         refused(path, inner.to_string())
@@ -702,7 +708,7 @@ pub fn for_each_point(
     let tracked = serde_path_to_error::Deserializer::new(&mut de, &mut track);
     tracked
         .deserialize_seq(Points(f))
-        .map_err(|e| refused(track.path().to_string(), e.to_string()))?;
+        .map_err(|e| refused(json_path(&track.path()), e.to_string()))?;
     de.end().map_err(|e| refused("", e.to_string()))
 }
 
