@@ -2,6 +2,7 @@
 
 use crate::brdf::exponent;
 use crate::error::{color, Error, Parameter};
+use crate::input::ColorInput;
 use crate::{powi, Brdf, Rgb, Scalar, Vec3};
 
 /// Blinn specular reflection: `fr = ms · clamp(n . h)^gamma` with
@@ -41,7 +42,7 @@ impl<S: Scalar> Blinn<S> {
     /// use lightcore::{Blinn, Reason};
     /// assert_eq!(Blinn::<f32>::new([1.0; 3], 2000).unwrap_err().reason, Reason::ExponentOutOfRange);
     /// ```
-    pub fn new(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+    pub fn new(ms: impl ColorInput<S>, gamma: u16) -> Result<Self, Error> {
         let gamma = exponent(gamma)?;
         Ok(Blinn {
             color: color(ms, Parameter::SpecularColor)?,

@@ -125,7 +125,7 @@ impl<S: Scalar> From<[f32; 3]> for Rgb<S> {
 /// 2047², so it keeps its value until the last product of the shading, which alone saturates.
 /// In f32 it is the product itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct ColorProduct<S: Scalar> {
+pub struct ColorProduct<S: Scalar> {
     value: Rgb<S>,
     pow2: [S::Pow2; 3],
 }

@@ -1,6 +1,7 @@
 //! [`Cone`]: the dimming of spot lights between their inner and outer cones.
 
 use crate::error::{err, Error, Parameter, Reason};
+use crate::input::NumberInput;
 use crate::Scalar;
 
 /// The cone dimming of a spot light: `clamp((cos a − c_out) / (c_in − c_out))`.
@@ -38,19 +39,10 @@ impl<S: Scalar> Cone<S> {
     /// let e = Cone::<f32>::new(0.8, 0.8).unwrap_err();
     /// assert_eq!((e.parameter, e.reason), (Parameter::InnerCosine, Reason::NotAboveOuterCosine));
     /// ```
-    pub fn new(inner_cosine: f32, outer_cosine: f32) -> Result<Self, Error> {
-        let check = |c: f32, p: Parameter| -> Result<S, Error> {
-            if !c.is_finite() {
-                return Err(err(p, Reason::NotFinite));
-            }
-            if !(-1.0..=1.0).contains(&c) {
-                return Err(err(p, Reason::NotACosine));
-            }
-            Ok(S::from_f32(c))
-        };
-        let c_in = check(inner_cosine, Parameter::InnerCosine)?;
-        let c_out = check(outer_cosine, Parameter::OuterCosine)?;
-        if inner_cosine <= outer_cosine {
+    pub fn new<N: NumberInput<S>>(inner_cosine: N, outer_cosine: N) -> Result<Self, Error> {
+        let c_in = inner_cosine.cosine(Parameter::InnerCosine)?;
+        let c_out = outer_cosine.cosine(Parameter::OuterCosine)?;
+        if inner_cosine.not_above(outer_cosine) {
             return Err(err(Parameter::InnerCosine, Reason::NotAboveOuterCosine));
         }
         // Distinct in f32 but equal in the backend: too narrow for it.
@@ -59,7 +51,7 @@ impl<S: Scalar> Cone<S> {
         }
         let scale = (c_in - c_out)
             .recip()
-            .filter(|k| k.to_f32() <= S::MAX_VALUE)
+            .filter(|k| *k <= S::LIMIT)
             .ok_or(err(Parameter::InnerCosine, Reason::ConeTooNarrow))?;
         Ok(Cone {
             inner_cosine: c_in,

@@ -1,8 +1,9 @@
 //! The cosine light model: a spot whose inner cone is zero and outer cone a hemisphere.
 
 use crate::error::{color, Error, Parameter};
+use crate::input::{ColorInput, VectorInput};
 use crate::light_model::Toward;
-use crate::spot::{aim_at, position_and_axis};
+use crate::spot::position_and_axis;
 use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
 
 /// The "cosine" light: the spot light with `c_in = 1`, `c_out = 0` and `beta = 0`.
@@ -38,7 +39,11 @@ impl<S: Scalar> CosineLight<S> {
     /// let c = CosineLight::<f32>::new([0.0; 3], [0.0, 0.0, 1.0], [1.0; 3]).unwrap();
     /// assert_eq!(c.axis(), Vec3::new(0.0, 0.0, -1.0));
     /// ```
-    pub fn new(position: [f32; 3], aim: [f32; 3], color_l: [f32; 3]) -> Result<Self, Error> {
+    pub fn new(
+        position: impl VectorInput<S>,
+        aim: impl VectorInput<S>,
+        color_l: impl ColorInput<S>,
+    ) -> Result<Self, Error> {
         let (position, axis) = position_and_axis(position, aim)?;
         Ok(CosineLight {
             position,
@@ -54,12 +59,12 @@ impl<S: Scalar> CosineLight<S> {
     /// let c = CosineLight::<f32>::aimed_at([0.0, 2.0, 0.0], [0.0; 3], [1.0; 3]).unwrap();
     /// assert_eq!(c.axis(), Vec3::new(0.0, 1.0, 0.0));
     /// ```
-    pub fn aimed_at(
-        position: [f32; 3],
-        target: [f32; 3],
-        color_l: [f32; 3],
+    pub fn aimed_at<V: VectorInput<S>>(
+        position: V,
+        target: V,
+        color_l: impl ColorInput<S>,
     ) -> Result<Self, Error> {
-        Self::new(position, aim_at(position, target)?, color_l)
+        Self::new(position, position.aim_at(target)?, color_l)
     }
 
     /// `p`.

@@ -1,6 +1,7 @@
 //! [`Decay`]: how a positional light dims with distance, `(g / |p - x|)^beta`.
 
-use crate::error::{err, number, Error, Parameter, Reason};
+use crate::error::{err, Error, Parameter, Reason};
+use crate::input::NumberInput;
 use crate::Scalar;
 
 /// The decay factor of point and spot lights: `(g / |p − x|)^beta`.
@@ -43,12 +44,12 @@ impl<S: Scalar> Decay<S> {
     /// let e = Decay::<f32>::new(1, 0.0).unwrap_err();
     /// assert_eq!((e.parameter, e.reason), (Parameter::TargetDistance, Reason::NotPositive));
     /// ```
-    pub fn new(beta: u8, target_distance: f32) -> Result<Self, Error> {
+    pub fn new(beta: u8, target_distance: impl NumberInput<S>) -> Result<Self, Error> {
         if beta > 2 {
             return Err(err(Parameter::Beta, Reason::NotADecayExponent));
         }
-        let g: S = number(target_distance, Parameter::TargetDistance)?;
-        if target_distance <= 0.0 || g <= S::ZERO {
+        let g: S = target_distance.positive(Parameter::TargetDistance)?;
+        if g <= S::ZERO {
             return Err(err(Parameter::TargetDistance, Reason::NotPositive));
         }
         Ok(Decay {
@@ -62,7 +63,7 @@ impl<S: Scalar> Decay<S> {
     /// ```
     /// assert_eq!(lightcore::Decay::<f32>::inverse_squared(1.0).unwrap().beta(), 2);
     /// ```
-    pub fn inverse_squared(target_distance: f32) -> Result<Self, Error> {
+    pub fn inverse_squared(target_distance: impl NumberInput<S>) -> Result<Self, Error> {
         Self::new(2, target_distance)
     }
 
@@ -71,7 +72,7 @@ impl<S: Scalar> Decay<S> {
     /// ```
     /// assert_eq!(lightcore::Decay::<f32>::inverse_linear(1.0).unwrap().beta(), 1);
     /// ```
-    pub fn inverse_linear(target_distance: f32) -> Result<Self, Error> {
+    pub fn inverse_linear(target_distance: impl NumberInput<S>) -> Result<Self, Error> {
         Self::new(1, target_distance)
     }
 

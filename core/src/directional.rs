@@ -1,6 +1,7 @@
 //! The directional light model: a distant source such as the sun.
 
 use crate::error::{color, direction, Error, Parameter};
+use crate::input::{ColorInput, VectorInput};
 use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
 
 /// A directional light: parallel rays of constant colour, everywhere in the scene.
@@ -35,7 +36,10 @@ impl<S: Scalar> DirectionalLight<S> {
     /// let e = DirectionalLight::<f32>::new([0.0; 3], [1.0; 3]).unwrap_err();
     /// assert_eq!((e.parameter, e.reason), (Parameter::Direction, Reason::ZeroLength));
     /// ```
-    pub fn new(toward_light: [f32; 3], color_l: [f32; 3]) -> Result<Self, Error> {
+    pub fn new(
+        toward_light: impl VectorInput<S>,
+        color_l: impl ColorInput<S>,
+    ) -> Result<Self, Error> {
         Ok(DirectionalLight {
             direction: direction(toward_light, Parameter::Direction)?,
             color: color(color_l, Parameter::LightColor)?,

@@ -1,8 +1,9 @@
 //! The spot light model built on the directional light: a cone of parallel rays.
 
 use crate::error::{color, Error, Parameter};
+use crate::input::{ColorInput, VectorInput};
 use crate::light_model::Toward;
-use crate::spot::{aim_at, position_and_axis};
+use crate::spot::position_and_axis;
 use crate::{Cone, Illumination, LightModel, Rgb, Scalar, Vec3};
 
 /// A spot light on a directional light: rays parallel to its axis, confined to a cone
@@ -43,9 +44,9 @@ impl<S: Scalar> DirectionalSpotLight<S> {
     /// assert_eq!(s.axis(), Vec3::new(-1.0, 0.0, 0.0));
     /// ```
     pub fn new(
-        position: [f32; 3],
-        aim: [f32; 3],
-        color_l: [f32; 3],
+        position: impl VectorInput<S>,
+        aim: impl VectorInput<S>,
+        color_l: impl ColorInput<S>,
         cone: Cone<S>,
     ) -> Result<Self, Error> {
         let (position, axis) = position_and_axis(position, aim)?;
@@ -64,13 +65,13 @@ impl<S: Scalar> DirectionalSpotLight<S> {
     /// let s = DirectionalSpotLight::<f32>::aimed_at([0.0, 0.0, 5.0], [0.0; 3], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
     /// assert_eq!(s.axis(), Vec3::new(0.0, 0.0, 1.0));
     /// ```
-    pub fn aimed_at(
-        position: [f32; 3],
-        target: [f32; 3],
-        color_l: [f32; 3],
+    pub fn aimed_at<V: VectorInput<S>>(
+        position: V,
+        target: V,
+        color_l: impl ColorInput<S>,
         cone: Cone<S>,
     ) -> Result<Self, Error> {
-        Self::new(position, aim_at(position, target)?, color_l, cone)
+        Self::new(position, position.aim_at(target)?, color_l, cone)
     }
 
     /// `p`.

@@ -1,5 +1,6 @@
 //! [`Error`]: why a light, material or light set was refused.
 
+use crate::input::{ColorInput, NumberInput, VectorInput};
 use crate::scalar::Scalar;
 use core::fmt;
 
@@ -188,75 +189,40 @@ pub(crate) const fn err(parameter: Parameter, reason: Reason) -> Error {
     Error { parameter, reason }
 }
 
-/// A finite number within ±`S::MAX_VALUE`, converted.
-pub(crate) fn number<S: Scalar>(v: f32, parameter: Parameter) -> Result<S, Error> {
-    if !v.is_finite() {
-        return Err(err(parameter, Reason::NotFinite));
-    }
-    if v.abs() > S::MAX_VALUE {
-        return Err(err(parameter, Reason::OutOfRange));
-    }
-    Ok(S::from_f32(v))
-}
-
-/// A finite point within ±`S::MAX_VALUE` per component.
 /// A length that must be positive: the value and `1/value` as an inverse length (full
 /// precision in fixed point at any length). Refused: not finite, `NotFinite`; `<= 0`,
 /// `NotPositive`; above [`Scalar::MAX_VALUE`] or below [`Scalar::MIN_DISTANCE`], `OutOfRange`.
 pub(crate) fn positive_length<S: Scalar>(
-    v: f32,
+    v: impl NumberInput<S>,
     parameter: Parameter,
 ) -> Result<(S, S::InvLength), Error> {
-    let length: S = number(v, parameter)?;
-    if v <= 0.0 {
-        return Err(err(parameter, Reason::NotPositive));
-    }
+    let length: S = v.positive(parameter)?;
     let inv = S::inv_length(length, S::ZERO, S::ZERO).ok_or(err(parameter, Reason::OutOfRange))?;
     Ok((length, inv))
 }
 
-pub(crate) fn point<S: Scalar>(v: [f32; 3], parameter: Parameter) -> Result<crate::Vec3<S>, Error> {
-    Ok(crate::Vec3::new(
-        number(v[0], parameter)?,
-        number(v[1], parameter)?,
-        number(v[2], parameter)?,
-    ))
-}
-
-/// A finite direction of non-zero length, normalised in the backend's arithmetic.
-///
-/// It is scaled to a largest component of 1 first (in f32, exact for the comparison), so
-/// that a direction given in any units normalises without overflow or loss in fixed point.
-pub(crate) fn direction<S: Scalar>(
-    v: [f32; 3],
+/// A finite point within ±`S::MAX_VALUE` per component ([`VectorInput::point`]).
+pub(crate) fn point<S: Scalar>(
+    v: impl VectorInput<S>,
     parameter: Parameter,
 ) -> Result<crate::Vec3<S>, Error> {
-    if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
-        return Err(err(parameter, Reason::NotFinite));
-    }
-    let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
-    if largest == 0.0 {
-        return Err(err(parameter, Reason::ZeroLength));
-    }
-    let scaled = [v[0] / largest, v[1] / largest, v[2] / largest];
-    crate::Vec3::<S>::from_f32(scaled)
-        .normalize_with_inv_length()
-        .map(|(d, _)| d)
-        .ok_or(err(parameter, Reason::ZeroLength))
+    v.point(parameter)
 }
 
-/// A colour: finite, non-negative, at most `S::MAX_VALUE` per component.
-pub(crate) fn color<S: Scalar>(c: [f32; 3], parameter: Parameter) -> Result<crate::Rgb<S>, Error> {
-    for v in c {
-        if !v.is_finite() {
-            return Err(err(parameter, Reason::NotFinite));
-        }
-        if v < 0.0 {
-            return Err(err(parameter, Reason::Negative));
-        }
-        if v > S::MAX_VALUE {
-            return Err(err(parameter, Reason::OutOfRange));
-        }
-    }
-    Ok(crate::Rgb::from_f32(c))
+/// A finite direction of non-zero length, normalised in the backend's arithmetic
+/// ([`VectorInput::direction`]).
+pub(crate) fn direction<S: Scalar>(
+    v: impl VectorInput<S>,
+    parameter: Parameter,
+) -> Result<crate::Vec3<S>, Error> {
+    v.direction(parameter)
+}
+
+/// A colour: finite, non-negative, at most `S::MAX_VALUE` per component
+/// ([`ColorInput::color`]).
+pub(crate) fn color<S: Scalar>(
+    c: impl ColorInput<S>,
+    parameter: Parameter,
+) -> Result<crate::Rgb<S>, Error> {
+    c.color(parameter)
 }

@@ -1,6 +1,7 @@
 //! [`HemisphereAmbient`]: an ambient light with a sky colour above and a ground colour below.
 
 use crate::error::{color, direction, Error, Parameter};
+use crate::input::{ColorInput, VectorInput};
 use crate::{Rgb, Scalar, Vec3};
 
 /// Sky and ground colours blended by the normal's elevation:
@@ -41,7 +42,11 @@ impl<S: Scalar> HemisphereAmbient<S> {
     /// let e = HemisphereAmbient::<f32>::new([1.0; 3], [0.5; 3], [0.0; 3]).unwrap_err();
     /// assert_eq!((e.parameter, e.reason), (Parameter::Up, Reason::ZeroLength));
     /// ```
-    pub fn new(sky: [f32; 3], ground: [f32; 3], up: [f32; 3]) -> Result<Self, Error> {
+    pub fn new(
+        sky: impl ColorInput<S>,
+        ground: impl ColorInput<S>,
+        up: impl VectorInput<S>,
+    ) -> Result<Self, Error> {
         Ok(HemisphereAmbient {
             sky: color(sky, Parameter::SkyColor)?,
             ground: color(ground, Parameter::GroundColor)?,

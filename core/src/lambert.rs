@@ -1,6 +1,7 @@
 //! The Lambert diffuse BRDF.
 
 use crate::error::{color, Error, Parameter};
+use crate::input::ColorInput;
 use crate::{Brdf, Rgb, Scalar, Vec3};
 
 /// Lambert diffuse reflection: `fr = md · clamp(lx . n)`.
@@ -30,7 +31,7 @@ impl<S: Scalar> Lambert<S> {
     /// ```
     /// assert!(lightcore::Lambert::<f32>::new([f32::NAN, 0.0, 0.0]).is_err());
     /// ```
-    pub fn new(md: [f32; 3]) -> Result<Self, Error> {
+    pub fn new(md: impl ColorInput<S>) -> Result<Self, Error> {
         Ok(Lambert {
             color: color(md, Parameter::DiffuseColor)?,
         })

@@ -1,94 +1,353 @@
-//! [`Light`], any of the eight light models, and [`LightSet`], the scene's lights.
+//! The kinds of light a [`LightSet`](crate::LightSet) holds: [`Light`], any of the eight
+//! models, [`PunctualLight`], any of the five punctual ones, or one model alone; and the
+//! per-point factors every shading path computes from them.
 
 use crate::color::ColorProduct;
-use crate::error::{color, err, Error, Parameter, Reason};
 use crate::light_model::Toward;
 use crate::point::Positional;
 use crate::range_window::Reach;
+use crate::shader::{accumulate_punctual, accumulate_reaching, SurfacePoints};
 use crate::{
-    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, HemisphereAmbient, Illumination,
-    Lambert, LightModel, Material, PointLight, Rgb, Scalar, Specular, SpotLight, SurfacePoint,
-    Vec3,
+    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, Illumination, Lambert,
+    LightModel, Material, PointLight, Rgb, Scalar, Specular, SpotLight, SurfacePoint, Vec3,
 };
 #[cfg(feature = "area-lights")]
 use crate::{DiskLight, QuadLight, SphereLight};
 
-/// One light of any of the eight models: five punctual, three area lights (those with the
-/// default feature `area-lights`). Non-exhaustive, so that the feature stays additive.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[non_exhaustive]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum Light<S: Scalar> {
-    /// [`DirectionalLight`].
-    Directional(DirectionalLight<S>),
-    /// [`PointLight`].
-    Point(PointLight<S>),
-    /// [`SpotLight`], on a point light.
-    Spot(SpotLight<S>),
-    /// [`DirectionalSpotLight`], on a directional light.
-    DirectionalSpot(DirectionalSpotLight<S>),
-    /// [`CosineLight`].
-    Cosine(CosineLight<S>),
-    /// [`SphereLight`], an area light (feature `area-lights`).
-    #[cfg(feature = "area-lights")]
-    Sphere(SphereLight<S>),
-    /// [`DiskLight`], an area light (feature `area-lights`).
-    #[cfg(feature = "area-lights")]
-    Disk(DiskLight<S>),
-    /// [`QuadLight`], an area light (feature `area-lights`).
-    #[cfg(feature = "area-lights")]
-    Quad(QuadLight<S>),
+/// What the shading paths ask of a light, sealed: only this crate's kinds implement it, so
+/// that the per-point factors stay an internal of the one kernel.
+pub(crate) mod dispatch {
+    use super::Factors;
+    use crate::color::ColorProduct;
+    use crate::shader::SurfacePoints;
+    use crate::{Rgb, Scalar, Specular, SurfacePoint};
+
+    /// One implementation per light model; the enums forward by `match`.
+    pub trait Dispatch<S: Scalar>: Copy {
+        /// `l`, the light's colour.
+        fn light_color(&self) -> Rgb<S>;
+        /// The light's `(diffuse, specular)` factors at `point` ([`Factors`]).
+        fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S>;
+        /// Adds the light's `l*md · diffuse + l*ms · specular` to the first `n` outputs, in
+        /// the order of `shade_point`, with the batch loop of its model.
+        #[allow(clippy::too_many_arguments)]
+        fn accumulate(
+            &self,
+            points: &SurfacePoints<'_, S>,
+            n: usize,
+            out: [&mut [S]; 3],
+            lmd: ColorProduct<S>,
+            lms: ColorProduct<S>,
+            specular: &Specular<S>,
+        );
+    }
+}
+use dispatch::Dispatch;
+
+/// A kind of light that a [`LightSet`](crate::LightSet) holds: [`Light`] (any of the eight
+/// models, the default), [`PunctualLight`] (any of the five punctual models) or one model
+/// alone, such as [`PointLight`].
+///
+/// A set links the code of the models its kind can hold and no other: a
+/// `LightSet<Fx, 4, PunctualLight<Fx>>` has no area-light code in the firmware, whatever
+/// features are on, and a `LightSet<Fx, 4, PointLight<Fx>>` only the point light's. Sealed:
+/// lights of your own implement [`LightModel`] and shade with [`shade_with`](crate::shade_with).
+///
+/// ```
+/// use lightcore::{Decay, LightSet, Material, PointLight, PunctualLight, SurfacePoint, Vec3};
+/// let bulb = PointLight::<f32>::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
+/// let mut any = LightSet::<f32, 2>::new(); // LightSet<f32, 2, Light<f32>>
+/// let mut punctual = LightSet::<f32, 2, PunctualLight<f32>>::new();
+/// let mut points_only = LightSet::<f32, 2, PointLight<f32>>::new();
+/// any.push(bulb).unwrap();
+/// punctual.push(bulb).unwrap();
+/// points_only.push(bulb).unwrap();
+/// let m = Material::lambert([0.5; 3]).unwrap();
+/// let up = Vec3::new(0.0, 1.0, 0.0);
+/// let x = SurfacePoint::new(Vec3::ZERO, up, up);
+/// assert_eq!(any.shade(&m, &x), punctual.shade(&m, &x)); // one kernel: the same bits
+/// assert_eq!(any.shade(&m, &x), points_only.shade(&m, &x));
+/// ```
+pub trait SceneLight<S: Scalar>: LightModel<S> + Dispatch<S> + core::fmt::Debug {}
+
+impl<S: Scalar, T: LightModel<S> + Dispatch<S> + core::fmt::Debug> SceneLight<S> for T {}
+
+/// Declares an enum of light models from one list: the type, its `color`, its dispatch to
+/// the models' own code, [`LightModel`] and a `From` per model.
+macro_rules! light_kind {
+    (
+        $(#[$meta:meta])*
+        $name:ident {
+            $($variant:ident($model:ident) $(if $feature:literal)?, $doc:literal;)*
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[non_exhaustive]
+        #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+        pub enum $name<S: Scalar> {
+            $(
+                #[doc = $doc]
+                $(#[cfg(feature = $feature)])?
+                $variant($model<S>),
+            )*
+        }
+
+        impl<S: Scalar> $name<S> {
+            /// `l`, the light's colour.
+            ///
+            /// ```
+            #[doc = concat!("use lightcore::{DirectionalLight, ", stringify!($name), "};")]
+            #[doc = concat!("let l: ", stringify!($name), "<f32> = DirectionalLight::new([0.0, 1.0, 0.0], [0.5; 3]).unwrap().into();")]
+            /// assert_eq!(l.color().r, 0.5);
+            /// ```
+            #[must_use]
+            pub fn color(&self) -> Rgb<S> {
+                match self {
+                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.color(),)*
+                }
+            }
+        }
+
+        impl<S: Scalar> Dispatch<S> for $name<S> {
+            #[inline(always)]
+            fn light_color(&self) -> Rgb<S> {
+                self.color()
+            }
+
+            #[inline(always)]
+            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+                match self {
+                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.factors_at(point, specular),)*
+                }
+            }
+
+            // One loop per light model, chosen once per light: each loop is then the model's
+            // own code, which the compiler keeps tight (a match per pixel would not be).
+            fn accumulate(
+                &self,
+                points: &SurfacePoints<'_, S>,
+                n: usize,
+                out: [&mut [S]; 3],
+                lmd: ColorProduct<S>,
+                lms: ColorProduct<S>,
+                specular: &Specular<S>,
+            ) {
+                match self {
+                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => {
+                        l.accumulate(points, n, out, lmd, lms, specular)
+                    })*
+                }
+            }
+        }
+
+        impl<S: Scalar> LightModel<S> for $name<S> {
+            fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+                match self {
+                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.illuminate(x),)*
+                }
+            }
+
+            /// `(l * md) · diffuse + (l * ms) · specular` from the light's factors: the order
+            /// of [`LightSet::shade`](crate::LightSet::shade) and [`Shader`](crate::Shader),
+            /// so the same bits.
+            fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+                reflected(self, material, point)
+            }
+        }
+
+        $(
+            $(#[cfg(feature = $feature)])?
+            impl<S: Scalar> From<$model<S>> for $name<S> {
+                fn from(l: $model<S>) -> Self {
+                    $name::$variant(l)
+                }
+            }
+        )*
+    };
 }
 
-impl<S: Scalar> Light<S> {
-    /// `l`, the light's colour.
-    ///
-    /// ```
-    /// use lightcore::{DirectionalLight, Light};
-    /// let l: Light<f32> = DirectionalLight::new([0.0, 1.0, 0.0], [0.5; 3]).unwrap().into();
-    /// assert_eq!(l.color().r, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        match self {
-            Light::Directional(l) => l.color(),
-            Light::Point(l) => l.color(),
-            Light::Spot(l) => l.color(),
-            Light::DirectionalSpot(l) => l.color(),
-            Light::Cosine(l) => l.color(),
-            #[cfg(feature = "area-lights")]
-            Light::Sphere(l) => l.color(),
-            #[cfg(feature = "area-lights")]
-            Light::Disk(l) => l.color(),
-            #[cfg(feature = "area-lights")]
-            Light::Quad(l) => l.color(),
+light_kind! {
+    /// One light of any of the eight models: five punctual, three area lights (those with the
+    /// default feature `area-lights`). Non-exhaustive, so that the feature stays additive.
+    Light {
+        Directional(DirectionalLight), "[`DirectionalLight`].";
+        Point(PointLight), "[`PointLight`].";
+        Spot(SpotLight), "[`SpotLight`], on a point light.";
+        DirectionalSpot(DirectionalSpotLight), "[`DirectionalSpotLight`], on a directional light.";
+        Cosine(CosineLight), "[`CosineLight`].";
+        Sphere(SphereLight) if "area-lights", "[`SphereLight`], an area light (feature `area-lights`).";
+        Disk(DiskLight) if "area-lights", "[`DiskLight`], an area light (feature `area-lights`).";
+        Quad(QuadLight) if "area-lights", "[`QuadLight`], an area light (feature `area-lights`).";
+    }
+}
+
+light_kind! {
+    /// One light of any of the five punctual models, for a [`LightSet`](crate::LightSet)
+    /// that links no area-light code ([`SceneLight`]). Non-exhaustive, as [`Light`].
+    PunctualLight {
+        Directional(DirectionalLight), "[`DirectionalLight`].";
+        Point(PointLight), "[`PointLight`].";
+        Spot(SpotLight), "[`SpotLight`], on a point light.";
+        DirectionalSpot(DirectionalSpotLight), "[`DirectionalSpotLight`], on a directional light.";
+        Cosine(CosineLight), "[`CosineLight`].";
+    }
+}
+
+impl<S: Scalar> From<PunctualLight<S>> for Light<S> {
+    /// The same light, as any light.
+    fn from(l: PunctualLight<S>) -> Self {
+        match l {
+            PunctualLight::Directional(l) => l.into(),
+            PunctualLight::Point(l) => l.into(),
+            PunctualLight::Spot(l) => l.into(),
+            PunctualLight::DirectionalSpot(l) => l.into(),
+            PunctualLight::Cosine(l) => l.into(),
         }
     }
+}
 
-    /// What the light gives at `point` as two numbers, `L(l, lx) * fr = l * md · diffuse +
-    /// l * ms · specular`: every model here gives its colour times one number for the
-    /// diffuse and one for the specular part, which lets [`Shader`](crate::Shader) use colour
-    /// products computed in advance. A punctual light gives `diffuse = k · clamp(lx . n)`,
-    /// `specular = k · specular factor` from its `(lx, k)`; an area light its own. Both are 0
-    /// where the light gives nothing, `specular` also without a specular BRDF.
-    #[inline(always)]
-    pub(crate) fn factors(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
-        let toward = match self {
-            // k = 1: no product by it (in fixed point a product is a routine on some cores).
-            Light::Directional(l) => return unit_punctual(l.direction(), point, specular),
-            Light::Point(l) => Positional::toward(l, point.position),
-            Light::Spot(l) => Positional::toward(l, point.position),
-            Light::DirectionalSpot(l) => l.toward(point.position),
-            Light::Cosine(l) => l.toward(point.position),
+impl<S: Scalar> TryFrom<Light<S>> for PunctualLight<S> {
+    /// An area light, given back.
+    type Error = Light<S>;
+
+    /// The same light if it is punctual.
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Light, PunctualLight};
+    /// let sun: Light<f32> = DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap().into();
+    /// assert!(PunctualLight::try_from(sun).is_ok());
+    /// ```
+    fn try_from(l: Light<S>) -> Result<Self, Light<S>> {
+        match l {
+            Light::Directional(l) => Ok(l.into()),
+            Light::Point(l) => Ok(l.into()),
+            Light::Spot(l) => Ok(l.into()),
+            Light::DirectionalSpot(l) => Ok(l.into()),
+            Light::Cosine(l) => Ok(l.into()),
             #[cfg(feature = "area-lights")]
-            Light::Sphere(l) => return Factors::from_area(l.factors(point, specular)),
-            #[cfg(feature = "area-lights")]
-            Light::Disk(l) => return Factors::from_area(l.factors(point, specular)),
-            #[cfg(feature = "area-lights")]
-            Light::Quad(l) => return Factors::from_area(l.factors(point, specular)),
-        };
-        punctual(toward, point, specular)
+            other => Err(other),
+        }
     }
 }
+
+/// `(l * md) · diffuse + (l * ms) · specular` from a light's factors, as every shading path
+/// adds them.
+fn reflected<S: Scalar>(
+    light: &impl Dispatch<S>,
+    material: &Material<S>,
+    point: &SurfacePoint<S>,
+) -> Rgb<S> {
+    let (md, ms) = material_colors(material);
+    let specular = material.specular();
+    let f = light.factors_at(point, &specular);
+    let l = light.light_color();
+    let diffuse = ColorProduct::new(l, md).times(f.diffuse, f.pow2);
+    match specular {
+        Specular::None => diffuse,
+        _ => diffuse + ColorProduct::new(l, ms).times(f.specular, f.pow2),
+    }
+}
+
+/// The punctual models without a reach: the batch runs [`accumulate_punctual`] on them.
+macro_rules! dispatch_punctual {
+    ($($model:ident => $factors:expr),*) => {$(
+        impl<S: Scalar> Dispatch<S> for $model<S> {
+            #[inline(always)]
+            fn light_color(&self) -> Rgb<S> {
+                self.color()
+            }
+
+            #[inline(always)]
+            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+                #[allow(clippy::redundant_closure_call)]
+                ($factors)(self, point, specular)
+            }
+
+            fn accumulate(
+                &self,
+                points: &SurfacePoints<'_, S>,
+                n: usize,
+                out: [&mut [S]; 3],
+                lmd: ColorProduct<S>,
+                lms: ColorProduct<S>,
+                specular: &Specular<S>,
+            ) {
+                accumulate_punctual(points, n, out, lmd, lms, specular, self)
+            }
+        }
+    )*};
+}
+dispatch_punctual!(
+    // k = 1: no product by it (in fixed point a product is a routine on some cores).
+    DirectionalLight => |l: &DirectionalLight<S>, p: &SurfacePoint<S>, s| unit_punctual(l.direction(), p, s),
+    DirectionalSpotLight => |l: &DirectionalSpotLight<S>, p: &SurfacePoint<S>, s| punctual(l.toward(p.position), p, s),
+    CosineLight => |l: &CosineLight<S>, p: &SurfacePoint<S>, s| punctual(l.toward(p.position), p, s)
+);
+
+/// Point and spot lights: the batch chooses the loop by the light's reach.
+macro_rules! dispatch_positional {
+    ($($model:ident),*) => {$(
+        impl<S: Scalar> Dispatch<S> for $model<S> {
+            #[inline(always)]
+            fn light_color(&self) -> Rgb<S> {
+                self.color()
+            }
+
+            #[inline(always)]
+            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+                punctual(Positional::toward(self, point.position), point, specular)
+            }
+
+            fn accumulate(
+                &self,
+                points: &SurfacePoints<'_, S>,
+                n: usize,
+                out: [&mut [S]; 3],
+                lmd: ColorProduct<S>,
+                lms: ColorProduct<S>,
+                specular: &Specular<S>,
+            ) {
+                accumulate_reaching(points, n, out, lmd, lms, specular, *self, self.range_window())
+            }
+        }
+    )*};
+}
+dispatch_positional!(PointLight, SpotLight);
+
+/// The area lights: their own factors, point by point in the batch.
+#[cfg(feature = "area-lights")]
+macro_rules! dispatch_area {
+    ($($model:ident),*) => {$(
+        impl<S: Scalar> Dispatch<S> for $model<S> {
+            #[inline(always)]
+            fn light_color(&self) -> Rgb<S> {
+                self.color()
+            }
+
+            #[inline(always)]
+            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+                Factors::from_area(self.factors(point, specular))
+            }
+
+            fn accumulate(
+                &self,
+                points: &SurfacePoints<'_, S>,
+                n: usize,
+                out: [&mut [S]; 3],
+                lmd: ColorProduct<S>,
+                lms: ColorProduct<S>,
+                specular: &Specular<S>,
+            ) {
+                crate::shader::accumulate(points, n, out, lmd, lms, specular, |p| {
+                    self.factors_at(p, specular)
+                })
+            }
+        }
+    )*};
+}
+#[cfg(feature = "area-lights")]
+dispatch_area!(SphereLight, DiskLight, QuadLight);
 
 /// A punctual light model: at `x`, the direction `lx`, the factor `k` of `L(l, lx) = l · k`,
 /// and whether `x` is lit at all (`k` is 0 where not). Written with selects rather than
@@ -153,7 +412,7 @@ impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<SpotLight<S>, R> {
 /// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = (l * md · diffuse + l * ms ·
 /// specular) · 2^pow2`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Factors<S: Scalar> {
+pub struct Factors<S: Scalar> {
     /// `k · clamp(lx . n)` for a punctual light.
     pub(crate) diffuse: S,
     /// `k · specular factor` for a punctual light; 0 without a specular BRDF.
@@ -224,15 +483,15 @@ fn unit_punctual<S: Scalar>(
 /// `Le + La(n) * ma` ([`Ambient::times_plus`]); `products` gives each light with
 /// `(l * md, l * ms)`. Each light's term saturates once, at its last product.
 #[inline(always)]
-pub(crate) fn shade_point<'a, S: Scalar + 'a>(
-    products: impl IntoIterator<Item = (&'a Light<S>, (ColorProduct<S>, ColorProduct<S>))>,
+pub(crate) fn shade_point<'a, S: Scalar + 'a, L: Dispatch<S> + 'a>(
+    products: impl IntoIterator<Item = (&'a L, (ColorProduct<S>, ColorProduct<S>))>,
     constant: &Ambient<S>,
     specular: &Specular<S>,
     point: &SurfacePoint<S>,
 ) -> Rgb<S> {
     let mut sum = constant.at(point.normal);
     for (light, (lmd, lms)) in products {
-        let f = light.factors(point, specular);
+        let f = light.factors_at(point, specular);
         sum = sum + lmd.times(f.diffuse, f.pow2);
         if !matches!(specular, Specular::None) {
             sum = sum + lms.times(f.specular, f.pow2);
@@ -245,242 +504,4 @@ pub(crate) fn shade_point<'a, S: Scalar + 'a>(
 pub(crate) fn material_colors<S: Scalar>(material: &Material<S>) -> (Rgb<S>, Rgb<S>) {
     let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
     (md, material.specular().color())
-}
-
-impl<S: Scalar> LightModel<S> for Light<S> {
-    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match self {
-            Light::Directional(l) => l.illuminate(x),
-            Light::Point(l) => l.illuminate(x),
-            Light::Spot(l) => l.illuminate(x),
-            Light::DirectionalSpot(l) => l.illuminate(x),
-            Light::Cosine(l) => l.illuminate(x),
-            #[cfg(feature = "area-lights")]
-            Light::Sphere(l) => l.illuminate(x),
-            #[cfg(feature = "area-lights")]
-            Light::Disk(l) => l.illuminate(x),
-            #[cfg(feature = "area-lights")]
-            Light::Quad(l) => l.illuminate(x),
-        }
-    }
-
-    /// `(l * md) · diffuse + (l * ms) · specular` from the light's factors: the order of
-    /// [`LightSet::shade`] and [`Shader`](crate::Shader), so the same bits.
-    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        let (md, ms) = material_colors(material);
-        let specular = material.specular();
-        let f = self.factors(point, &specular);
-        let l = self.color();
-        let diffuse = ColorProduct::new(l, md).times(f.diffuse, f.pow2);
-        match specular {
-            Specular::None => diffuse,
-            _ => diffuse + ColorProduct::new(l, ms).times(f.specular, f.pow2),
-        }
-    }
-}
-
-macro_rules! light_from {
-    ($($variant:ident($model:ident)),*) => {$(
-        impl<S: Scalar> From<$model<S>> for Light<S> {
-            fn from(l: $model<S>) -> Self {
-                Light::$variant(l)
-            }
-        }
-    )*};
-}
-light_from!(
-    Directional(DirectionalLight),
-    Point(PointLight),
-    Spot(SpotLight),
-    DirectionalSpot(DirectionalSpotLight),
-    Cosine(CosineLight)
-);
-#[cfg(feature = "area-lights")]
-light_from!(Sphere(SphereLight), Disk(DiskLight), Quad(QuadLight));
-
-/// The lights of a scene, at most `N` of them, and the ambient light colour `La`.
-///
-/// Fixed capacity on [`heapless::Vec`]: no allocation. Shading sums over the lights in the
-/// order they were pushed.
-///
-/// ```
-/// use lightcore::{DirectionalLight, LightSet, Material, SurfacePoint, Vec3};
-/// let mut lights = LightSet::<f32, 4>::new();
-/// lights.push(DirectionalLight::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()).unwrap();
-/// let chalk = Material::lambert([0.5; 3]).unwrap();
-/// let up = Vec3::new(0.0, 1.0, 0.0);
-/// let c = lights.shade(&chalk, &SurfacePoint::new(Vec3::ZERO, up, up));
-/// assert_eq!(c.r, 0.5);
-/// ```
-#[derive(Clone, Debug, Default)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct LightSet<S: Scalar, const N: usize> {
-    lights: heapless::Vec<Light<S>, N>,
-    ambient: Ambient<S>,
-}
-
-impl<S: Scalar, const N: usize> LightSet<S, N> {
-    /// An empty light set with black ambient light. A `const fn`, so an empty set can be a
-    /// `static` (filled at start-up with `push`).
-    ///
-    /// ```
-    /// assert!(lightcore::LightSet::<f32, 8>::new().is_empty());
-    /// static EMPTY: lightcore::LightSet<lightcore::Fx, 4> = lightcore::LightSet::new();
-    /// assert_eq!(EMPTY.len(), 0);
-    /// ```
-    #[must_use]
-    pub const fn new() -> Self {
-        LightSet {
-            lights: heapless::Vec::new(),
-            ambient: Ambient::Constant(Rgb::BLACK),
-        }
-    }
-
-    /// Sets the ambient light colour `La` (multiplied by each material's `ma`).
-    ///
-    /// Refused: a component not finite, negative or above [`Scalar::MAX_VALUE`].
-    ///
-    /// ```
-    /// use lightcore::{Ambient, LightSet, Rgb};
-    /// let mut set = LightSet::<f32, 1>::new();
-    /// set.set_ambient([0.1; 3]).unwrap();
-    /// assert_eq!(set.ambient(), Ambient::Constant(Rgb::new(0.1, 0.1, 0.1)));
-    /// ```
-    pub fn set_ambient(&mut self, la: [f32; 3]) -> Result<(), Error> {
-        self.ambient = Ambient::Constant(color(la, Parameter::AmbientLight)?);
-        Ok(())
-    }
-
-    /// Sets a [`HemisphereAmbient`] light instead of the constant `La`: `sky` above, `ground`
-    /// below, blended by `0.5 · (n . up) + 0.5` (and multiplied by each material's `ma`).
-    ///
-    /// Refused as [`HemisphereAmbient::new`]; the previous ambient light is then kept.
-    ///
-    /// ```
-    /// use lightcore::{LightSet, Material, Rgb, SurfacePoint};
-    /// let mut set = LightSet::<f32, 1>::new();
-    /// set.set_hemisphere_ambient([0.5, 0.7, 1.0], [0.1, 0.1, 0.0], [0.0, 1.0, 0.0]).unwrap();
-    /// let m = Material::lambert([0.0; 3]).unwrap().with_ambient([1.0; 3]).unwrap();
-    /// let up = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
-    /// assert_eq!(set.shade(&m, &up), Rgb::new(0.5, 0.7, 1.0));
-    /// ```
-    pub fn set_hemisphere_ambient(
-        &mut self,
-        sky: [f32; 3],
-        ground: [f32; 3],
-        up: [f32; 3],
-    ) -> Result<(), Error> {
-        self.ambient = Ambient::Hemisphere(HemisphereAmbient::new(sky, ground, up)?);
-        Ok(())
-    }
-
-    /// The ambient light: `Ambient::Constant(La)` (black unless set) or a hemisphere.
-    ///
-    /// ```
-    /// use lightcore::{Ambient, LightSet, Rgb};
-    /// assert_eq!(LightSet::<f32, 1>::new().ambient(), Ambient::Constant(Rgb::BLACK));
-    /// ```
-    pub fn ambient(&self) -> Ambient<S> {
-        self.ambient
-    }
-
-    /// Adds a light. Refused with [`Reason::Full`] when the set holds `N` lights already;
-    /// the set is then unchanged.
-    ///
-    /// ```
-    /// use lightcore::{DirectionalLight, LightSet, Reason};
-    /// let sun = DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap();
-    /// let mut set = LightSet::<f32, 1>::new();
-    /// set.push(sun).unwrap();
-    /// assert_eq!(set.push(sun).unwrap_err().reason, Reason::Full);
-    /// assert_eq!(set.len(), 1);
-    /// ```
-    pub fn push(&mut self, light: impl Into<Light<S>>) -> Result<(), Error> {
-        self.lights
-            .push(light.into())
-            .map_err(|_| err(Parameter::LightSet, Reason::Full))
-    }
-
-    /// Removes every light; the ambient colour stays.
-    ///
-    /// ```
-    /// let mut set = lightcore::LightSet::<f32, 2>::new();
-    /// set.clear();
-    /// assert!(set.is_empty());
-    /// ```
-    pub fn clear(&mut self) {
-        self.lights.clear();
-    }
-
-    /// The lights, in the order pushed.
-    ///
-    /// ```
-    /// assert!(lightcore::LightSet::<f32, 2>::new().lights().is_empty());
-    /// ```
-    pub fn lights(&self) -> &[Light<S>] {
-        &self.lights
-    }
-
-    /// Mutable access to the lights, to move or recolour them between frames.
-    ///
-    /// ```
-    /// let mut set = lightcore::LightSet::<f32, 2>::new();
-    /// assert!(set.lights_mut().is_empty());
-    /// ```
-    pub fn lights_mut(&mut self) -> &mut [Light<S>] {
-        &mut self.lights
-    }
-
-    /// How many lights the set holds.
-    ///
-    /// ```
-    /// assert_eq!(lightcore::LightSet::<f32, 2>::new().len(), 0);
-    /// ```
-    pub fn len(&self) -> usize {
-        self.lights.len()
-    }
-
-    /// Whether the set holds no light.
-    ///
-    /// ```
-    /// assert!(lightcore::LightSet::<f32, 2>::new().is_empty());
-    /// ```
-    pub fn is_empty(&self) -> bool {
-        self.lights.is_empty()
-    }
-
-    /// The rendering equation at one point:
-    /// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
-    ///
-    /// Accepts any input and returns a finite, non-negative colour; see
-    /// [`shade_with`](crate::shade_with).
-    ///
-    /// ```
-    /// use lightcore::{Decay, LightSet, Material, PointLight, SurfacePoint, Vec3};
-    /// let mut lights = LightSet::<f32, 2>::new();
-    /// lights.set_ambient([0.1; 3]).unwrap();
-    /// lights.push(PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap()).unwrap();
-    /// let m = Material::lambert([0.5; 3]).unwrap().with_ambient([1.0; 3]).unwrap();
-    /// let up = Vec3::new(0.0, 1.0, 0.0);
-    /// let c = lights.shade(&m, &SurfacePoint::new(Vec3::ZERO, up, up));
-    /// assert!((c.r - 0.6).abs() < 1e-6); // 0.1 · 1 + 4 · (1/2)^2 · 0.5
-    /// ```
-    pub fn shade(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        let (md, ms) = material_colors(material);
-        let constant = self
-            .ambient
-            .times_plus(material.ambient(), material.emission());
-        let specular = material.specular();
-        let with_specular = !matches!(specular, Specular::None);
-        let products = self.lights.iter().map(|l| {
-            // Without a specular BRDF, `l * ms` is never used.
-            let lms = if with_specular {
-                ColorProduct::new(l.color(), ms)
-            } else {
-                ColorProduct::black()
-            };
-            (l, (ColorProduct::new(l.color(), md), lms))
-        });
-        shade_point(products, &constant, &specular, point)
-    }
 }

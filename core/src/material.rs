@@ -1,6 +1,7 @@
 //! [`Material`]: a diffuse and a specular BRDF, emission and an ambient colour.
 
 use crate::error::{color, Error, Parameter};
+use crate::input::ColorInput;
 use crate::{Blinn, Brdf, Lambert, Phong, Rgb, Scalar, Vec3};
 
 /// The specular part of a [`Material`].
@@ -104,7 +105,7 @@ impl<S: Scalar> Material<S> {
     /// ```
     /// assert!(lightcore::Material::<f32>::lambert([2.0, 0.0, 0.0]).is_ok());
     /// ```
-    pub fn lambert(md: [f32; 3]) -> Result<Self, Error> {
+    pub fn lambert(md: impl ColorInput<S>) -> Result<Self, Error> {
         Ok(Self::new(Some(Lambert::new(md)?), Specular::None))
     }
 
@@ -114,7 +115,7 @@ impl<S: Scalar> Material<S> {
     /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().with_phong([1.0; 3], 8).unwrap();
     /// assert!(matches!(m.specular(), lightcore::Specular::Phong(_)));
     /// ```
-    pub fn with_phong(self, ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+    pub fn with_phong(self, ms: impl ColorInput<S>, gamma: u16) -> Result<Self, Error> {
         Ok(Material {
             specular: Specular::Phong(Phong::new(ms, gamma)?),
             ..self
@@ -127,7 +128,7 @@ impl<S: Scalar> Material<S> {
     /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().with_blinn([1.0; 3], 8).unwrap();
     /// assert!(matches!(m.specular(), lightcore::Specular::Blinn(_)));
     /// ```
-    pub fn with_blinn(self, ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+    pub fn with_blinn(self, ms: impl ColorInput<S>, gamma: u16) -> Result<Self, Error> {
         Ok(Material {
             specular: Specular::Blinn(Blinn::new(ms, gamma)?),
             ..self
@@ -140,7 +141,7 @@ impl<S: Scalar> Material<S> {
     /// let m = lightcore::Material::<f32>::lambert([0.0; 3]).unwrap().with_emission([0.0, 1.0, 0.0]).unwrap();
     /// assert_eq!(m.emission().g, 1.0);
     /// ```
-    pub fn with_emission(self, le: [f32; 3]) -> Result<Self, Error> {
+    pub fn with_emission(self, le: impl ColorInput<S>) -> Result<Self, Error> {
         Ok(Material {
             emission: color(le, Parameter::Emission)?,
             ..self
@@ -153,7 +154,7 @@ impl<S: Scalar> Material<S> {
     /// let m = lightcore::Material::<f32>::lambert([0.5; 3]).unwrap().with_ambient([0.5; 3]).unwrap();
     /// assert_eq!(m.ambient().r, 0.5);
     /// ```
-    pub fn with_ambient(self, ma: [f32; 3]) -> Result<Self, Error> {
+    pub fn with_ambient(self, ma: impl ColorInput<S>) -> Result<Self, Error> {
         Ok(Material {
             ambient: color(ma, Parameter::AmbientColor)?,
             ..self

@@ -2,6 +2,7 @@
 
 use crate::brdf::exponent;
 use crate::error::{color, Error, Parameter};
+use crate::input::ColorInput;
 use crate::{powi, Brdf, Rgb, Scalar, Vec3};
 
 /// Phong specular reflection: `fr = ms · clamp(wr . r)^gamma` with `r = 2 (lx . n) n − lx`.
@@ -41,7 +42,7 @@ impl<S: Scalar> Phong<S> {
     /// use lightcore::{Parameter, Phong};
     /// assert_eq!(Phong::<f32>::new([1.0; 3], 0).unwrap_err().parameter, Parameter::Exponent);
     /// ```
-    pub fn new(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+    pub fn new(ms: impl ColorInput<S>, gamma: u16) -> Result<Self, Error> {
         let gamma = exponent(gamma)?;
         Ok(Phong {
             color: color(ms, Parameter::SpecularColor)?,

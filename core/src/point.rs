@@ -1,6 +1,7 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
 use crate::error::{color, point, Error, Parameter};
+use crate::input::{ColorInput, NumberInput, VectorInput};
 use crate::light_model::Toward;
 use crate::range_window::{cull, Everywhere, Reach};
 use crate::{Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
@@ -40,7 +41,11 @@ impl<S: Scalar> PointLight<S> {
     /// let e = PointLight::<f32>::new([0.0; 3], [-1.0, 0.0, 0.0], Decay::CONSTANT).unwrap_err();
     /// assert_eq!((e.parameter, e.reason), (Parameter::LightColor, Reason::Negative));
     /// ```
-    pub fn new(position: [f32; 3], color_l: [f32; 3], decay: Decay<S>) -> Result<Self, Error> {
+    pub fn new(
+        position: impl VectorInput<S>,
+        color_l: impl ColorInput<S>,
+        decay: Decay<S>,
+    ) -> Result<Self, Error> {
         Ok(PointLight {
             position: point(position, Parameter::Position)?,
             color: color(color_l, Parameter::LightColor)?,
@@ -61,7 +66,7 @@ impl<S: Scalar> PointLight<S> {
     /// assert_eq!(ranged.illuminate(Vec3::new(0.0, -1.0, 0.0)).intensity.r, 0.0); // 2 away
     /// assert_eq!(ranged.illuminate(Vec3::new(0.0, 1.0, 1.0)).intensity.r, (15.0f32 / 16.0).powi(2));
     /// ```
-    pub fn with_range(self, r: f32) -> Result<Self, Error> {
+    pub fn with_range(self, r: impl NumberInput<S>) -> Result<Self, Error> {
         Ok(PointLight {
             window: Some(RangeWindow::new(r)?),
             ..self

@@ -1,6 +1,7 @@
 //! [`RangeWindow`]: a point or spot light's optional range `r`, beyond which it gives nothing.
 
 use crate::error::{positive_length, Error, Parameter};
+use crate::input::NumberInput;
 use crate::{Scalar, Vec3};
 
 /// The smooth range window of glTF's `KHR_lights_punctual` and Filament:
@@ -47,7 +48,7 @@ impl<S: Scalar> RangeWindow<S> {
     /// let e = RangeWindow::<f32>::new(0.0).unwrap_err();
     /// assert_eq!((e.parameter, e.reason), (Parameter::Range, Reason::NotPositive));
     /// ```
-    pub fn new(r: f32) -> Result<Self, Error> {
+    pub fn new(r: impl NumberInput<S>) -> Result<Self, Error> {
         // 1/r as an inverse length: full precision in fixed point at any range.
         let (range, inv_range) = positive_length(r, Parameter::Range)?;
         Ok(RangeWindow { range, inv_range })

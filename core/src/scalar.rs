@@ -44,8 +44,28 @@ pub(crate) mod sealed {
 
         /// The linear value of the sRGB code `code`, from a table written at build time.
         fn srgb_decoded(code: u8) -> Self;
+
+        /// [`Scalar::MAX_VALUE`](super::Scalar::MAX_VALUE) in the backend, so that a
+        /// constructor given the backend's own numbers checks them without float.
+        const LIMIT: Self;
+
+        /// Whether the value is finite (always in fixed point).
+        fn finite(self) -> bool;
+
+        /// Whether a sum or difference may have saturated: at an end of the range (never in
+        /// f32, whose inputs are limited far below its range).
+        fn at_an_end(self) -> bool;
     }
     impl Sealed for f32 {
+        const LIMIT: f32 = 1_048_576.0;
+        #[inline]
+        fn finite(self) -> bool {
+            self.is_finite()
+        }
+        #[inline]
+        fn at_an_end(self) -> bool {
+            false
+        }
         type Pow2 = ();
         #[inline(always)]
         fn mul_split(self, rhs: f32) -> (f32, ()) {
@@ -83,6 +103,15 @@ pub(crate) mod sealed {
         const PI: f32 = core::f32::consts::PI;
     }
     impl Sealed for crate::Fx {
+        const LIMIT: crate::Fx = crate::Fx::from_bits(2047 << 20);
+        #[inline]
+        fn finite(self) -> bool {
+            true
+        }
+        #[inline]
+        fn at_an_end(self) -> bool {
+            self == crate::Fx::MAX || self == crate::Fx::MIN
+        }
         type Pow2 = u32;
         fn mul_split(self, rhs: crate::Fx) -> (crate::Fx, u32) {
             crate::fixed_point::mul_split(self, rhs)

@@ -3,7 +3,7 @@
 use crate::color::ColorProduct;
 #[cfg(feature = "area-lights")]
 use crate::light::Factors;
-use crate::light::{material_colors, shade_point, Punctual, Within};
+use crate::light::{material_colors, shade_point, Punctual, SceneLight, Within};
 use crate::range_window::Everywhere;
 use crate::{
     Ambient, Blinn, Lambert, Light, LightSet, Material, Phong, RangeWindow, Rgb, Scalar, Specular,
@@ -35,8 +35,8 @@ use crate::{
 /// ```
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Shader<'a, S: Scalar, const N: usize> {
-    lights: &'a [Light<S>],
+pub struct Shader<'a, S: Scalar, const N: usize, L = Light<S>> {
+    lights: &'a [L],
     /// `(l * md, l * ms)` for each light.
     products: heapless::Vec<(ColorProduct<S>, ColorProduct<S>), N>,
     /// `Le + La(n) * ma`: a colour, or for a hemisphere ambient light a blend per point.
@@ -44,7 +44,7 @@ pub struct Shader<'a, S: Scalar, const N: usize> {
     material: Material<S>,
 }
 
-impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
+impl<'a, S: Scalar, const N: usize, L: SceneLight<S>> Shader<'a, S, N, L> {
     /// Prepares `material` under `lights`: the colour products `l * md`, `l * ms` and the
     /// constant `Le + La * ma`, computed as [`LightSet::shade`] computes them (so in fixed
     /// point a product beyond [`Fx::MAX`](crate::Fx::MAX) saturates in both alike), with
@@ -58,11 +58,11 @@ impl<'a, S: Scalar, const N: usize> Shader<'a, S, N> {
     /// let up = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
     /// assert_eq!(Shader::new(&lights, &m).shade(&up), lights.shade(&m, &up));
     /// ```
-    pub fn new(lights: &'a LightSet<S, N>, material: &Material<S>) -> Self {
+    pub fn new(lights: &'a LightSet<S, N, L>, material: &Material<S>) -> Self {
         let (md, ms) = material_colors(material);
         let mut products = heapless::Vec::new();
         for light in lights.lights() {
-            let l = light.color();
+            let l = light.light_color();
             // Cannot fail: the light set holds at most N lights.
             let _ = products.push((ColorProduct::new(l, md), ColorProduct::new(l, ms)));
         }
@@ -137,7 +137,7 @@ impl<S> SurfacePoints<'_, S> {
     }
 }
 
-impl<S: Scalar, const N: usize> Shader<'_, S, N> {
+impl<S: Scalar, const N: usize, L: SceneLight<S>> Shader<'_, S, N, L> {
     /// The rendering equation at many points at once, into `out` (red, green and blue slices):
     /// the same result as [`Shader::shade`] point by point, bit for bit, in both backends.
     ///
@@ -185,23 +185,7 @@ impl<S: Scalar, const N: usize> Shader<'_, S, N> {
         let spec = &specular;
         for (light, &(lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
             let outs = [&mut *out_r, &mut *out_g, &mut *out_b];
-            // One loop per light model, chosen once per light: each loop is then the model's
-            // own code, which the compiler keeps tight (a match per pixel would not be).
-            match light {
-                Light::Directional(l) => accumulate_punctual(points, n, outs, lmd, lms, spec, l),
-                Light::Point(l) => {
-                    accumulate_reaching(points, n, outs, lmd, lms, spec, *l, l.range_window())
-                }
-                Light::Spot(l) => {
-                    accumulate_reaching(points, n, outs, lmd, lms, spec, *l, l.range_window())
-                }
-                Light::DirectionalSpot(l) => {
-                    accumulate_punctual(points, n, outs, lmd, lms, spec, l)
-                }
-                Light::Cosine(l) => accumulate_punctual(points, n, outs, lmd, lms, spec, l),
-                #[cfg(feature = "area-lights")]
-                _ => accumulate(points, n, outs, lmd, lms, spec, |p| light.factors(p, spec)),
-            }
+            light.accumulate(points, n, outs, lmd, lms, spec);
         }
         for o in [out_r, out_g, out_b] {
             o.iter_mut().take(n).for_each(|v| *v = v.sanitize());
@@ -234,7 +218,7 @@ struct Stage<S: Scalar> {
 /// depends on the model, so the only code there is once per model); the specular cosine; its
 /// power, bit by bit of the exponent over the whole chunk (a loop over the exponent inside the
 /// loop over points would keep that loop from vectorising); the sums.
-fn accumulate_punctual<S: Scalar>(
+pub(crate) fn accumulate_punctual<S: Scalar>(
     points: &SurfacePoints<'_, S>,
     n: usize,
     out: [&mut [S]; 3],
@@ -288,7 +272,7 @@ fn accumulate_punctual<S: Scalar>(
 /// light without a range has no window code in its loop.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn accumulate_reaching<S: Scalar, L: Copy>(
+pub(crate) fn accumulate_reaching<S: Scalar, L: Copy>(
     points: &SurfacePoints<'_, S>,
     n: usize,
     out: [&mut [S]; 3],
@@ -435,7 +419,7 @@ type Columns<'a, S> = (
 /// For the area lights, point by point.
 #[cfg(feature = "area-lights")]
 #[inline(always)]
-fn accumulate<S: Scalar>(
+pub(crate) fn accumulate<S: Scalar>(
     points: &SurfacePoints<'_, S>,
     n: usize,
     out: [&mut [S]; 3],

@@ -1,36 +1,19 @@
 //! The spot light model built on the point light: a projector at `p` lighting a cone.
 
-use crate::error::{color, direction, err, point, Error, Parameter, Reason};
+use crate::error::{color, direction, point, Error, Parameter};
+use crate::input::{ColorInput, NumberInput, VectorInput};
 use crate::point::Positional;
 use crate::{Cone, Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A spot's position and its axis `d`, which points from the lit area back toward the spot
 /// (minus the aim), as the lecture's `cos a = lx . d` needs.
 pub(crate) fn position_and_axis<S: Scalar>(
-    position: [f32; 3],
-    aim: [f32; 3],
+    position: impl VectorInput<S>,
+    aim: impl VectorInput<S>,
 ) -> Result<(Vec3<S>, Vec3<S>), Error> {
     let p = point(position, Parameter::Position)?;
     let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
     Ok((p, -aim))
-}
-
-/// The aim from `position` to `target`, refused if they coincide.
-pub(crate) fn aim_at(position: [f32; 3], target: [f32; 3]) -> Result<[f32; 3], Error> {
-    for v in target {
-        if !v.is_finite() {
-            return Err(err(Parameter::Target, Reason::NotFinite));
-        }
-    }
-    let aim = [
-        target[0] - position[0],
-        target[1] - position[1],
-        target[2] - position[2],
-    ];
-    if aim == [0.0; 3] {
-        return Err(err(Parameter::Target, Reason::TargetAtPosition));
-    }
-    Ok(aim)
 }
 
 /// A spot light on a point light: position `p`, colour `l`, [`Decay`] and [`Cone`].
@@ -77,9 +60,9 @@ impl<S: Scalar> SpotLight<S> {
     /// assert_eq!(s.axis(), Vec3::new(0.0, 0.0, 1.0)); // back toward the spot
     /// ```
     pub fn new(
-        position: [f32; 3],
-        aim: [f32; 3],
-        color_l: [f32; 3],
+        position: impl VectorInput<S>,
+        aim: impl VectorInput<S>,
+        color_l: impl ColorInput<S>,
         cone: Cone<S>,
         decay: Decay<S>,
     ) -> Result<Self, Error> {
@@ -106,7 +89,7 @@ impl<S: Scalar> SpotLight<S> {
     /// assert_eq!(spot.with_range(3.0).unwrap().illuminate(Vec3::ZERO).intensity.r, 0.0);
     /// assert_eq!(spot.with_range(8.0).unwrap().illuminate(Vec3::ZERO).intensity.r, (15.0f32 / 16.0).powi(2));
     /// ```
-    pub fn with_range(self, r: f32) -> Result<Self, Error> {
+    pub fn with_range(self, r: impl NumberInput<S>) -> Result<Self, Error> {
         Ok(SpotLight {
             window: Some(RangeWindow::new(r)?),
             ..self
@@ -135,14 +118,14 @@ impl<S: Scalar> SpotLight<S> {
     /// let s = SpotLight::<f32>::aimed_at([0.0, 3.0, 0.0], [0.0; 3], [1.0; 3], cone, Decay::CONSTANT).unwrap();
     /// assert_eq!(s.illuminate(Vec3::ZERO).intensity.g, 1.0);
     /// ```
-    pub fn aimed_at(
-        position: [f32; 3],
-        target: [f32; 3],
-        color_l: [f32; 3],
+    pub fn aimed_at<V: VectorInput<S>>(
+        position: V,
+        target: V,
+        color_l: impl ColorInput<S>,
         cone: Cone<S>,
         decay: Decay<S>,
     ) -> Result<Self, Error> {
-        Self::new(position, aim_at(position, target)?, color_l, cone, decay)
+        Self::new(position, position.aim_at(target)?, color_l, cone, decay)
     }
 
     /// `p`.

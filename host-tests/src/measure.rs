@@ -186,8 +186,8 @@ impl Stats {
 
 /// `Shader::shade_batch` over `points`, laid out as the structure of arrays it takes: the
 /// colour of each point.
-pub fn shade_batch_of<S: Scalar, const N: usize>(
-    shader: &lightcore::Shader<'_, S, N>,
+pub fn shade_batch_of<S: Scalar, const N: usize, L: lightcore::SceneLight<S>>(
+    shader: &lightcore::Shader<'_, S, N, L>,
     points: &[SurfacePoint<S>],
 ) -> Vec<Rgb<S>> {
     let col = |f: fn(&SurfacePoint<S>) -> S| points.iter().map(f).collect::<Vec<S>>();

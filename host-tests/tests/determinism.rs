@@ -5,7 +5,9 @@
 //! The same fixture is checked under QEMU by scripts/firmware.sh (thumbv6m, thumbv7em,
 //! riscv32) and in Node by examples/web/test/determinism.test.mjs (wasm32).
 
-use lightcore::{Fx, LightSet, Rgb, Shader, SurfacePoint};
+use lightcore::{
+    Fx, Light, LightSet, Material, PunctualLight, Rgb, Scalar, SceneLight, Shader, SurfacePoint,
+};
 use lightcore_host_tests::golden::{fixture_path, from_json, generate, to_json};
 use lightcore_host_tests::measure::{shade_batch_of, shade_both};
 
@@ -83,4 +85,72 @@ fn golden_cases_in_the_domain_are_within_the_f32_bound_of_f64() {
             }
         }
     }
+}
+
+/// `LightSet::shade`, `Shader::shade` and the batch of a set of `L`.
+fn three_paths<S: Scalar, L: SceneLight<S>>(
+    lights: &[L],
+    m: &Material<S>,
+    p: &SurfacePoint<S>,
+) -> [Rgb<S>; 3] {
+    let mut set = LightSet::<S, 8, L>::new();
+    for l in lights {
+        set.push(*l).unwrap();
+    }
+    let shader = Shader::new(&set, m);
+    [
+        set.shade(m, p),
+        shader.shade(p),
+        shade_batch_of(&shader, &[*p])[0],
+    ]
+}
+
+/// A set of punctual lights only, or of one model only, links less code but is the same
+/// kernel: every golden case, light by light and all its lights together, gives the same bits
+/// through a set of `Light`, of `PunctualLight` and of the light's own model, along all three
+/// paths, in both backends.
+fn kinds_of_light_set_give_the_same_bits<S: Scalar>() {
+    for (k, g) in from_json(&fixture()).unwrap().iter().enumerate() {
+        let c = &g.case;
+        let m = c.material.build::<S>().unwrap();
+        let p = SurfacePoint::<S>::from_f32(c.position, c.normal, c.view);
+        let lights: Vec<Light<S>> = c.lights.iter().map(|l| l.build().unwrap()).collect();
+        let any = three_paths(&lights, &m, &p);
+        assert!(any.iter().all(|c| *c == any[0]), "case {k}: {any:?}");
+        let punctual: Vec<PunctualLight<S>> = lights
+            .iter()
+            .filter_map(|l| PunctualLight::try_from(*l).ok())
+            .collect();
+        if punctual.len() == lights.len() {
+            assert_eq!(three_paths(&punctual, &m, &p), any, "case {k}");
+        }
+        for (i, l) in lights.iter().enumerate() {
+            let one = three_paths(core::slice::from_ref(l), &m, &p);
+            let own = match *l {
+                Light::Directional(l) => three_paths(&[l], &m, &p),
+                Light::Point(l) => three_paths(&[l], &m, &p),
+                Light::Spot(l) => three_paths(&[l], &m, &p),
+                Light::DirectionalSpot(l) => three_paths(&[l], &m, &p),
+                Light::Cosine(l) => three_paths(&[l], &m, &p),
+                Light::Sphere(l) => three_paths(&[l], &m, &p),
+                Light::Disk(l) => three_paths(&[l], &m, &p),
+                Light::Quad(l) => three_paths(&[l], &m, &p),
+                _ => unreachable!("every model is listed"),
+            };
+            assert_eq!(own, one, "case {k}, light {i}");
+            if let Ok(pl) = PunctualLight::try_from(*l) {
+                assert_eq!(three_paths(&[pl], &m, &p), one, "case {k}, light {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn kinds_of_light_set_give_the_same_bits_in_fixed_point() {
+    kinds_of_light_set_give_the_same_bits::<Fx>();
+}
+
+#[test]
+fn kinds_of_light_set_give_the_same_bits_in_f32() {
+    kinds_of_light_set_give_the_same_bits::<f32>();
 }

@@ -253,14 +253,24 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
     unsafe { lightcore_firmware_has_a_reachable_panic() }
 }
 
-/// What a typical firmware links of lightcore, for the size figures: one light of each model
-/// built at run time, a Lambert + Blinn material, one shaded point, gamma-corrected to 8 bits.
-/// `inputs` are read at run time so that nothing is computed at compile time.
-pub fn size_probe<S: Scalar>(inputs: &[f32; 16]) -> u32 {
+/// What a typical firmware links of lightcore, for the size figures: one light of each
+/// punctual model built at run time in a light set of `L` (`PunctualLight`, which links no
+/// area-light code, or `Light`, which links every model), a Lambert + Blinn material, one
+/// shaded point, gamma-corrected to 8 bits. `inputs` are read at run time so that nothing is
+/// computed at compile time.
+pub fn size_probe<S: Scalar, L>(inputs: &[f32; 16]) -> u32
+where
+    L: lightcore::SceneLight<S>
+        + From<DirectionalLight<S>>
+        + From<PointLight<S>>
+        + From<SpotLight<S>>
+        + From<DirectionalSpotLight<S>>
+        + From<CosineLight<S>>,
+{
     let v = |i: usize| inputs.get(i).copied().unwrap_or(0.0);
     let p = [v(0), v(1), v(2)];
     let l = [v(3), v(4), v(5)];
-    let build = || -> Result<(LightSet<S, 5>, Material<S>), Error> {
+    let build = || -> Result<(LightSet<S, 5, L>, Material<S>), Error> {
         let mut set = LightSet::new();
         let cone = Cone::new(v(6), v(7))?;
         set.push(DirectionalLight::new(p, l)?)?;

@@ -6,6 +6,15 @@
 
 use lightcore_firmware::print_u32;
 
+/// The kind of light the probe's set holds: punctual lights only, or (`probe-light-enum`) any
+/// light, which links every light model.
+#[cfg(not(feature = "probe-light-enum"))]
+#[allow(dead_code)]
+type Kind<S> = lightcore::PunctualLight<S>;
+#[cfg(feature = "probe-light-enum")]
+#[allow(dead_code)]
+type Kind<S> = lightcore::Light<S>;
+
 /// Inputs read with volatile loads, so the compiler cannot fold the shading away.
 static INPUTS: [f32; 16] = [
     0.0, 3.0, 0.0, 1.0, 0.9, 0.8, 0.95, 0.85, 2.0, 0.1, 0.0, 0.2, 0.0, 1.0, 0.0, 0.6,
@@ -19,9 +28,9 @@ fn run() -> u32 {
     }
     let acc = inputs[0].to_bits();
     #[cfg(feature = "probe-fixed")]
-    let acc = acc ^ lightcore_firmware::size_probe::<lightcore::Fx>(&inputs);
+    let acc = acc ^ lightcore_firmware::size_probe::<lightcore::Fx, Kind<lightcore::Fx>>(&inputs);
     #[cfg(feature = "probe-float")]
-    let acc = acc ^ lightcore_firmware::size_probe::<f32>(&inputs);
+    let acc = acc ^ lightcore_firmware::size_probe::<f32, Kind<f32>>(&inputs);
     acc
 }
 
