@@ -51,7 +51,9 @@ awk -v f="$(value instructions_cortex-m0_point+lambert+blinn_f32)" -v x="$(value
 # Flash: the size probe with lightcore minus without (firmware.sh prints the figures and a table).
 bash "$here/firmware.sh" --sizes-only > "$work/sizes"
 grep '^figure' "$work/sizes" | tee -a "$figures"
-grep -E '^\| (thumb|riscv)' "$work/sizes" > "$work/sizes.table"
+# The two tables: five columns (the run-time probe), two (the scene made at compile time).
+grep -E '^\| (thumb|riscv)' "$work/sizes" | awk -F'|' 'NF == 8' > "$work/sizes.table"
+grep -E '^\| (thumb|riscv)' "$work/sizes" | awk -F'|' 'NF == 4' > "$work/sizes_const.table"
 
 # Host throughput, one core (criterion), and the ratios to the glam loop (alternating runs).
 cd "$here/.."
@@ -108,7 +110,7 @@ for line in open(figures):
 for line in open(f"{work}/about"):
     key, _, rest = line.rstrip("\n").partition(" ")
     values[key] = rest
-for name in ["profile_m0", "profile_m4f", "sizes.table"]:
+for name in ["profile_m0", "profile_m4f", "sizes.table", "sizes_const.table"]:
     values[name] = open(f"{work}/{name}").read().rstrip("\n")
 
 def met(m):

@@ -14,6 +14,19 @@ sizes_only=false
 release=target
 elf() { echo "$release/$1/release/$2"; }
 
+llvm_bin="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin"
+[ -x "$llvm_bin/llvm-nm" ] || { echo "error: llvm-nm is missing: rustup component add llvm-tools"; exit 1; }
+soft_float() { # the soft-float routines an ELF links (compiler-builtins' and libm's), one a line
+    "$llvm_bin/llvm-nm" -j -C "$1" | grep -E '^(__aeabi_[fd]|__aeabi_[iul]+2[fd]|__(add|sub|mul|div|neg|eq|ne|lt|le|gt|ge|unord|cmp|extend|trunc|float|fix)[a-z]*[sd]f[0-9]?|fmaxf?$|fminf?$|sqrtf?$)|compiler_builtins::float' || true
+}
+no_soft_float() { # fails if the ELF links any soft-float routine
+    local found; found=$(soft_float "$1")
+    if [ -n "$found" ]; then
+        echo "error: $1 links soft float:"; echo "$found" | sed 's/^/  /'; exit 1
+    fi
+    echo "  $(basename "$1"): no soft-float routine linked"
+}
+
 if ! $sizes_only; then
     need qemu-system-arm qemu-system-arm
     need qemu-system-riscv32 qemu-system-misc
@@ -66,8 +79,26 @@ if ! $sizes_only; then
         || { echo "error: the defmt firmware failed"; exit 1; }
     echo "  ran; $(wc -c < "$log") bytes of defmt frames (decode with defmt-print)"
 
-    echo "-- the LED strip firmware for an RP2040 board"
+    echo "-- the LED strip on Cortex-M0 (microbit): a scene made at compile time, shaded in integers,"
+    echo "   no soft float linked, the same frames as on the host"
+    cargo build --release --target thumbv6m-none-eabi --bin led-strip
+    no_soft_float "$(elf thumbv6m-none-eabi led-strip)"
+    timeout 120 qemu-system-arm -machine microbit "${semihosting[@]}" -kernel "$(elf thumbv6m-none-eabi led-strip)" > "$log" 2>&1 \
+        || { cat "$log"; echo "error: the LED strip firmware failed"; exit 1; }
+    sed 's/^/  [Cortex-M0, LED strip] /' "$log"
+    host=$(cd ../.. && cargo run -q --release -p lightcore-led-strip --example checksum)
+    echo "  [host] $host"
+    grep -qF "$host" "$log" || { echo "error: the LED strip firmware's frames differ from the host's"; exit 1; }
+    # The check itself sees soft float where there is some: the size probe builds its lights
+    # from run-time f32 values.
+    cargo build -q --release --target thumbv6m-none-eabi --bin size --features probe-fixed
+    if [ -z "$(soft_float "$(elf thumbv6m-none-eabi size)")" ]; then
+        echo "error: the soft-float check found nothing in the f32-built size probe: it checks nothing"; exit 1
+    fi
+
+    echo "-- the LED strip firmware for an RP2040 board (no soft float linked either)"
     (cd ../led-strip-rp2040 && cargo build --release)
+    no_soft_float ../led-strip-rp2040/target/thumbv6m-none-eabi/release/lightcore-led-strip-rp2040
 
     echo "-- a build with a deliberately reachable panic must fail to link"
     log=$(mktemp)
@@ -80,40 +111,58 @@ if ! $sizes_only; then
 fi
 
 echo "-- lightcore's share of flash and RAM (size probe with lightcore minus without)"
-llvm_size="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin/llvm-size"
+llvm_size="$llvm_bin/llvm-size"
 [ -x "$llvm_size" ] || { echo "error: llvm-size is missing: rustup component add llvm-tools"; exit 1; }
 flash_ram() { # prints "FLASH RAM" of an ELF: flash = text (with rodata) + data, RAM = data + bss
     "$llvm_size" "$1" | awk 'NR == 2 { print $1 + $2, $2 + $3 }'
 }
 sizes=$(mktemp -d)
+flash_of() { # flash_of TARGET NAME FEATURES...: builds the size probe, copies it to $sizes/NAME
+    local target=$1 name=$2; shift 2
+    cargo build -q --release --target "$target" --bin size "$@"
+    cp "target/$target/release/size" "$sizes/$name"
+    flash_ram "$sizes/$name"
+}
 measure() { # measure TARGET FEATURE LABEL
-    # One target directory: only this crate is rebuilt between the feature sets. Twice: with
-    # lightcore's default features (area lights) and without them (`default-features = false`).
-    local f1 r1 f0 r0 n1 m1 n0 m0
-    cargo build -q --release --target "$1" --bin size --features "$2"
-    cp "target/$1/release/size" "$sizes/with"
-    cargo build -q --release --target "$1" --bin size
-    cp "target/$1/release/size" "$sizes/without"
-    cargo build -q --release --target "$1" --bin size --no-default-features --features "$2"
-    cp "target/$1/release/size" "$sizes/with-punctual"
-    cargo build -q --release --target "$1" --bin size --no-default-features
-    cp "target/$1/release/size" "$sizes/without-punctual"
-    read -r f1 r1 < <(flash_ram "$sizes/with")
-    read -r f0 r0 < <(flash_ram "$sizes/without")
-    read -r n1 m1 < <(flash_ram "$sizes/with-punctual")
-    read -r n0 m0 < <(flash_ram "$sizes/without-punctual")
+    # One target directory: only this crate is rebuilt between the feature sets. The probe's
+    # set holds `PunctualLight`s: with lightcore's default features (area lights) and without
+    # them (`default-features = false`) it links the same code. A set of `Light`s links every
+    # model (`probe-light-enum`).
+    local f1 r1 f0 r0 n1 n0 e1
+    read -r f1 r1 < <(flash_of "$1" with --features "$2")
+    read -r f0 r0 < <(flash_of "$1" without)
+    read -r n1 _ < <(flash_of "$1" with-punctual --no-default-features --features "$2")
+    read -r n0 _ < <(flash_of "$1" without-punctual --no-default-features)
+    read -r e1 _ < <(flash_of "$1" light-enum --features "$2,probe-light-enum")
     echo "figure flash_${1}_${2} $((f1 - f0)) bytes"
     echo "figure ram_${1}_${2} $((r1 - r0)) bytes"
     echo "figure flash_${1}_${2}_without_area_lights $((n1 - n0)) bytes"
-    printf '| %s | %s | %d | %d | %d |\n' "$1" "$3" $((f1 - f0)) $((n1 - n0)) $((r1 - r0)) >> "$table"
+    echo "figure flash_${1}_${2}_light_enum $((e1 - f0)) bytes"
+    printf '| %s | %s | %d | %d | %d | %d |\n' "$1" "$3" $((f1 - f0)) $((n1 - n0)) $((e1 - f0)) $((r1 - r0)) >> "$table"
+}
+measure_const() { # measure_const TARGET: the probe with its scene made at compile time
+    local c1 c0
+    read -r c1 _ < <(flash_of "$1" const --features probe-const)
+    read -r c0 _ < <(flash_of "$1" without)
+    echo "figure flash_${1}_probe-const $((c1 - c0)) bytes"
+    no_soft_float "$sizes/const" >&2
+    printf '| %s | %d |\n' "$1" $((c1 - c0)) >> "$const_table"
 }
 table=$(mktemp)
+const_table=$(mktemp)
 measure thumbv6m-none-eabi probe-fixed "fixed point"
 measure thumbv6m-none-eabi probe-float "f32 (soft float)"
 measure thumbv7em-none-eabihf probe-fixed "fixed point"
 measure thumbv7em-none-eabihf probe-float "f32"
 measure riscv32imc-unknown-none-elf probe-fixed "fixed point"
+for target in thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-elf; do
+    measure_const "$target"
+done
 echo
-echo "| target | backend | flash (bytes) | flash without area lights (bytes) | RAM (bytes) |"
-echo "| --- | --- | --- | --- | --- |"
+echo "| target | backend | flash (bytes) | without area lights (bytes) | a set of \`Light\`s (bytes) | RAM (bytes) |"
+echo "| --- | --- | --- | --- | --- | --- |"
 cat "$table"
+echo
+echo "| target | flash, scene made at compile time (bytes) |"
+echo "| --- | --- |"
+cat "$const_table"

@@ -61,3 +61,15 @@ impl<S> From<Rgb<S>> for Ambient<S> {
         Ambient::Constant(la)
     }
 }
+
+impl Ambient<crate::Fx> {
+    /// The constant ambient light `La` ([`LightSet::set_ambient`](crate::LightSet::set_ambient))
+    /// as a `const fn`, in fixed point, from `f32` values (compile time in a `const` or
+    /// `static`; the same checks and bits).
+    pub const fn constant_const(la: [f32; 3]) -> Result<Self, crate::Error> {
+        match crate::input::fx_color(la, crate::Parameter::AmbientLight) {
+            Ok(c) => Ok(Ambient::Constant(c)),
+            Err(e) => Err(e),
+        }
+    }
+}

@@ -3,6 +3,8 @@
 use crate::brdf::exponent;
 use crate::error::{color, Error, Parameter};
 use crate::input::ColorInput;
+use crate::input::{attempt, fx_color};
+use crate::Fx;
 use crate::{powi, Brdf, Rgb, Scalar, Vec3};
 
 /// Blinn specular reflection: `fr = ms · clamp(n . h)^gamma` with
@@ -47,7 +49,7 @@ impl<S: Scalar> Blinn<S> {
         Ok(Blinn {
             color: color(ms, Parameter::SpecularColor)?,
             exponent: gamma,
-            inverse_lobe: S::from_f32((gamma as f32 + 2.0) / (8.0 * core::f32::consts::PI)),
+            inverse_lobe: S::ratio_over_pi(gamma as u32 + 2, 3),
         })
     }
 
@@ -114,6 +116,21 @@ impl<S: Scalar> Blinn<S> {
     #[inline(always)]
     pub fn cosine(lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
         n.dot(Self::half_vector(lx, wr)).clamp01()
+    }
+}
+
+impl Blinn<Fx> {
+    /// [`Blinn::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Blinn::new`].
+    pub const fn new_const(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        let gamma = attempt!(exponent(gamma));
+        Ok(Blinn {
+            color: attempt!(fx_color(ms, Parameter::SpecularColor)),
+            exponent: gamma,
+            inverse_lobe: Fx::ratio_over_pi(gamma as u32 + 2, 3),
+        })
     }
 }
 

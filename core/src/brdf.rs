@@ -58,7 +58,7 @@ pub trait Brdf<S: Scalar> {
 }
 
 /// Checks a specular exponent.
-pub(crate) fn exponent(gamma: u16) -> Result<u16, crate::Error> {
+pub(crate) const fn exponent(gamma: u16) -> Result<u16, crate::Error> {
     if gamma == 0 || gamma > MAX_EXPONENT {
         return Err(crate::error::err(
             crate::Parameter::Exponent,

@@ -1,7 +1,8 @@
 //! [`Cone`]: the dimming of spot lights between their inner and outer cones.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::input::NumberInput;
+use crate::input::{attempt, fx_cosine, NumberInput};
+use crate::Fx;
 use crate::Scalar;
 
 /// The cone dimming of a spot light: `clamp((cos a − c_out) / (c_in − c_out))`.
@@ -85,5 +86,39 @@ impl<S: Scalar> Cone<S> {
     /// ```
     pub fn factor(&self, cos_a: S) -> S {
         ((cos_a - self.outer_cosine) * self.scale).clamp01()
+    }
+}
+
+impl Cone<Fx> {
+    /// [`Cone::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Cone::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Cone, Fx};
+    /// const NARROW: Cone<Fx> = unwrap_const!(Cone::new_const(0.95, 0.9));
+    /// assert_eq!(NARROW, Cone::new(0.95, 0.9).unwrap());
+    /// ```
+    pub const fn new_const(inner_cosine: f32, outer_cosine: f32) -> Result<Self, Error> {
+        let c_in = attempt!(fx_cosine(inner_cosine, Parameter::InnerCosine));
+        let c_out = attempt!(fx_cosine(outer_cosine, Parameter::OuterCosine));
+        if inner_cosine <= outer_cosine {
+            return Err(err(Parameter::InnerCosine, Reason::NotAboveOuterCosine));
+        }
+        // Both within [-1, 1]: the difference of the bits is exact.
+        let width = c_in.to_bits() - c_out.to_bits();
+        if width <= 0 {
+            return Err(err(Parameter::InnerCosine, Reason::ConeTooNarrow));
+        }
+        let scale = match Fx::from_bits(width).reciprocal() {
+            Some(k) if k.to_bits() <= <Fx as crate::scalar::sealed::Sealed>::LIMIT.to_bits() => k,
+            _ => return Err(err(Parameter::InnerCosine, Reason::ConeTooNarrow)),
+        };
+        Ok(Cone {
+            inner_cosine: c_in,
+            outer_cosine: c_out,
+            scale,
+        })
     }
 }

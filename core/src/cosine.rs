@@ -1,9 +1,12 @@
 //! The cosine light model: a spot whose inner cone is zero and outer cone a hemisphere.
 
 use crate::error::{color, Error, Parameter};
+use crate::error::{direction, point};
+use crate::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::input::{ColorInput, VectorInput};
 use crate::light_model::Toward;
 use crate::spot::position_and_axis;
+use crate::Fx;
 use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
 
 /// The "cosine" light: the spot light with `c_in = 1`, `c_out = 0` and `beta = 0`.
@@ -108,6 +111,65 @@ impl<S: Scalar> CosineLight<S> {
         // A point at the light gets a zero direction, so a zero factor.
         let (direction, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
         Toward::new(direction, direction.dot(self.axis).clamp01(), lit)
+    }
+}
+
+impl<S: Scalar> CosineLight<S> {
+    /// Moves the light to `position`, keeping its axis (refused as in [`CosineLight::new`]; the
+    /// light is then unchanged).
+    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
+        self.position = point(position, Parameter::Position)?;
+        Ok(())
+    }
+
+    /// Aims the light in the direction `aim` (any length; refused as in [`CosineLight::new`]).
+    pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
+        let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
+        self.axis = -aim;
+        Ok(())
+    }
+
+    /// Recolours the light (refused as in [`CosineLight::new`]).
+    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
+        self.color = color(color_l, Parameter::LightColor)?;
+        Ok(())
+    }
+}
+
+impl CosineLight<Fx> {
+    /// [`CosineLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`CosineLight::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, CosineLight, Fx};
+    /// const L: CosineLight<Fx> = unwrap_const!(CosineLight::new_const([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [2.0; 3]));
+    /// assert_eq!(L, CosineLight::new([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [2.0; 3]).unwrap());
+    /// ```
+    pub const fn new_const(
+        position: [f32; 3],
+        aim: [f32; 3],
+        color_l: [f32; 3],
+    ) -> Result<Self, Error> {
+        let position = attempt!(fx_point(position, Parameter::Position));
+        let aim = attempt!(fx_direction(aim, Parameter::Aim));
+        Ok(CosineLight {
+            position,
+            axis: aim.negated(),
+            color: attempt!(fx_color(color_l, Parameter::LightColor)),
+        })
+    }
+
+    /// [`CosineLight::aimed_at`] as a `const fn`, in fixed point, from `f32` values (compile time
+    /// in a `const` or `static`; the same checks and bits).
+    pub const fn aimed_at_const(
+        position: [f32; 3],
+        target: [f32; 3],
+        color_l: [f32; 3],
+    ) -> Result<Self, Error> {
+        let aim = attempt!(aim_between(position, target));
+        Self::new_const(position, aim, color_l)
     }
 }
 

@@ -1,7 +1,8 @@
 //! [`Decay`]: how a positional light dims with distance, `(g / |p - x|)^beta`.
 
 use crate::error::{err, Error, Parameter, Reason};
-use crate::input::NumberInput;
+use crate::input::{attempt, fx_positive, NumberInput};
+use crate::Fx;
 use crate::Scalar;
 
 /// The decay factor of point and spot lights: `(g / |p − x|)^beta`.
@@ -121,5 +122,31 @@ impl<S: Scalar> Decay<S> {
             1 => (ratio, s),
             _ => (ratio * ratio, S::pow2_product(s, s)),
         }
+    }
+}
+
+impl Decay<Fx> {
+    /// [`Decay::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Decay::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Decay, Fx};
+    /// const INVERSE_SQUARED: Decay<Fx> = unwrap_const!(Decay::new_const(2, 1.5));
+    /// assert_eq!(INVERSE_SQUARED, Decay::new(2, 1.5).unwrap());
+    /// ```
+    pub const fn new_const(beta: u8, target_distance: f32) -> Result<Self, Error> {
+        if beta > 2 {
+            return Err(err(Parameter::Beta, Reason::NotADecayExponent));
+        }
+        let g = attempt!(fx_positive(target_distance, Parameter::TargetDistance));
+        if g.to_bits() <= 0 {
+            return Err(err(Parameter::TargetDistance, Reason::NotPositive));
+        }
+        Ok(Decay {
+            beta,
+            target_distance: g,
+        })
     }
 }

@@ -1,7 +1,9 @@
 //! The directional light model: a distant source such as the sun.
 
 use crate::error::{color, direction, Error, Parameter};
+use crate::input::{attempt, fx_color, fx_direction};
 use crate::input::{ColorInput, VectorInput};
+use crate::Fx;
 use crate::{Illumination, LightModel, Rgb, Scalar, Vec3};
 
 /// A directional light: parallel rays of constant colour, everywhere in the scene.
@@ -65,6 +67,47 @@ impl<S: Scalar> DirectionalLight<S> {
     /// ```
     pub fn color(&self) -> Rgb<S> {
         self.color
+    }
+}
+
+impl<S: Scalar> DirectionalLight<S> {
+    /// Turns the light to come from `toward_light` (any length; refused as in
+    /// [`DirectionalLight::new`]; the light is then unchanged).
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Vec3};
+    /// let mut sun = DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap();
+    /// sun.set_direction([3.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(sun.direction(), Vec3::new(1.0, 0.0, 0.0));
+    /// ```
+    pub fn set_direction(&mut self, toward_light: impl VectorInput<S>) -> Result<(), Error> {
+        self.direction = direction(toward_light, Parameter::Direction)?;
+        Ok(())
+    }
+
+    /// Recolours the light (refused as in [`DirectionalLight::new`]).
+    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
+        self.color = color(color_l, Parameter::LightColor)?;
+        Ok(())
+    }
+}
+
+impl DirectionalLight<Fx> {
+    /// [`DirectionalLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so the firmware links no float for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`DirectionalLight::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, DirectionalLight, Fx};
+    /// const SUN: DirectionalLight<Fx> = unwrap_const!(DirectionalLight::new_const([0.0, 2.0, 0.0], [1.0; 3]));
+    /// assert_eq!(SUN, DirectionalLight::new([0.0, 2.0, 0.0], [1.0; 3]).unwrap());
+    /// ```
+    pub const fn new_const(toward_light: [f32; 3], color_l: [f32; 3]) -> Result<Self, Error> {
+        Ok(DirectionalLight {
+            direction: attempt!(fx_direction(toward_light, Parameter::Direction)),
+            color: attempt!(fx_color(color_l, Parameter::LightColor)),
+        })
     }
 }
 

@@ -1,9 +1,12 @@
 //! The spot light model built on the directional light: a cone of parallel rays.
 
 use crate::error::{color, Error, Parameter};
+use crate::error::{direction, point};
+use crate::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::input::{ColorInput, VectorInput};
 use crate::light_model::Toward;
 use crate::spot::position_and_axis;
+use crate::Fx;
 use crate::{Cone, Illumination, LightModel, Rgb, Scalar, Vec3};
 
 /// A spot light on a directional light: rays parallel to its axis, confined to a cone
@@ -126,6 +129,69 @@ impl<S: Scalar> DirectionalSpotLight<S> {
         let (toward_spot, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
         let factor = self.cone.factor(toward_spot.dot(self.axis));
         Toward::new(self.axis, if lit { factor } else { S::ZERO }, lit)
+    }
+}
+
+impl<S: Scalar> DirectionalSpotLight<S> {
+    /// Moves the light to `position`, keeping its axis (refused as in [`DirectionalSpotLight::new`]; the
+    /// light is then unchanged).
+    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
+        self.position = point(position, Parameter::Position)?;
+        Ok(())
+    }
+
+    /// Aims the light in the direction `aim` (any length; refused as in [`DirectionalSpotLight::new`]).
+    pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
+        let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
+        self.axis = -aim;
+        Ok(())
+    }
+
+    /// Recolours the light (refused as in [`DirectionalSpotLight::new`]).
+    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
+        self.color = color(color_l, Parameter::LightColor)?;
+        Ok(())
+    }
+}
+
+impl DirectionalSpotLight<Fx> {
+    /// [`DirectionalSpotLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`DirectionalSpotLight::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Cone, DirectionalSpotLight, Fx};
+    /// const CONE: Cone<Fx> = unwrap_const!(Cone::new_const(0.9, 0.8));
+    /// const L: DirectionalSpotLight<Fx> = unwrap_const!(DirectionalSpotLight::new_const([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [2.0; 3], CONE));
+    /// assert_eq!(L, DirectionalSpotLight::new([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [2.0; 3], CONE).unwrap());
+    /// ```
+    pub const fn new_const(
+        position: [f32; 3],
+        aim: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<Fx>,
+    ) -> Result<Self, Error> {
+        let position = attempt!(fx_point(position, Parameter::Position));
+        let aim = attempt!(fx_direction(aim, Parameter::Aim));
+        Ok(DirectionalSpotLight {
+            position,
+            axis: aim.negated(),
+            color: attempt!(fx_color(color_l, Parameter::LightColor)),
+            cone,
+        })
+    }
+
+    /// [`DirectionalSpotLight::aimed_at`] as a `const fn`, in fixed point, from `f32` values (compile time
+    /// in a `const` or `static`; the same checks and bits).
+    pub const fn aimed_at_const(
+        position: [f32; 3],
+        target: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<Fx>,
+    ) -> Result<Self, Error> {
+        let aim = attempt!(aim_between(position, target));
+        Self::new_const(position, aim, color_l, cone)
     }
 }
 

@@ -104,6 +104,35 @@ impl<S: Scalar> Rgb<S> {
         (reduce(r, 5) << 11) | (reduce(g, 6) << 5) | reduce(b, 5)
     }
 
+    /// [`to_rgb565`](Self::to_rgb565) with an ordered (Bayer 4 × 4) dither for the pixel at
+    /// `(x, y)`: each 8-bit code `c` becomes `floor((c · (2^bits − 1) + (2t + 1) · 255/32) / 255)`
+    /// with `t` the pixel's threshold (0 to 15), so that over each 4 × 4 tile the codes average
+    /// `c · (2^bits − 1)/255` within 1/16 of a step: a smooth gradient instead of RGB565's
+    /// bands. Integers only.
+    ///
+    /// ```
+    /// use lightcore::{Encoding, Rgb};
+    /// let grey = Rgb::new(0.2f32, 0.2, 0.2);
+    /// let tile: Vec<u16> = (0..16).map(|i| grey.to_rgb565_dithered(Encoding::Srgb, i % 4, i / 4)).collect();
+    /// let red = |p: &u16| (p >> 11) as f32;
+    /// let mean = tile.iter().map(red).sum::<f32>() / 16.0;
+    /// let exact = grey.to_rgb8(Encoding::Srgb)[0] as f32 * 31.0 / 255.0;
+    /// assert!((mean - exact).abs() <= 1.0 / 16.0 + 1e-6); // undithered: off by up to 1/2
+    /// assert_eq!(Rgb::new(1.0f32, 1.0, 1.0).to_rgb565_dithered(Encoding::Srgb, 3, 3), 0xFFFF);
+    /// ```
+    pub fn to_rgb565_dithered(self, encoding: Encoding, x: u32, y: u32) -> u16 {
+        const BAYER: [[u8; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15, 7, 13, 5]];
+        let t = BAYER[(y & 3) as usize][(x & 3) as usize] as u32;
+        let offset = (2 * t + 1) * 255; // (2t + 1) · 255/32, in units of 1/32
+        let dither = |c: u8, bits: u32| {
+            let max = (1u32 << bits) - 1;
+            // At c = 255 this is max + (2t + 1)/32 < max + 1: never beyond the top code.
+            ((c as u32 * max * 32 + offset) / (255 * 32)) as u16
+        };
+        let [r, g, b] = self.to_rgb8(encoding);
+        (dither(r, 5) << 11) | (dither(g, 6) << 5) | dither(b, 5)
+    }
+
     /// The colour as the `rgb` crate's `RGB8`, which `smart-leds` drivers take.
     ///
     /// ```

@@ -89,6 +89,112 @@ impl Fx {
         Fx(I12F20::from_bits(bits))
     }
 
+    /// `value` rounded to the nearest Q12.20 number (ties away from zero), saturated at the
+    /// ends of the range; NaN gives 0. A `const fn`: in a constant or a `static` it is
+    /// evaluated at compile time, so no float is linked
+    /// ([`Scalar::from_f32`] is the same function).
+    ///
+    /// ```
+    /// use lightcore::Fx;
+    /// const HALF: Fx = Fx::from_f32(0.5);
+    /// assert_eq!(HALF.to_bits(), 1 << 19);
+    /// assert_eq!(Fx::from_f32(f32::NAN), Fx::from_bits(0));
+    /// ```
+    #[must_use]
+    pub const fn from_f32(value: f32) -> Fx {
+        // `as` casts saturate and map NaN to 0, so this cannot panic (unlike
+        // `fixed`'s `saturating_from_num(f32)`, which keeps a NaN panic path).
+        let scaled = value * 1_048_576.0; // exact: a power of two
+        let whole = scaled as i64; // truncated toward zero
+        let rest = scaled - whole as f32;
+        let rounded = if rest >= 0.5 {
+            whole.saturating_add(1)
+        } else if rest <= -0.5 {
+            whole.saturating_sub(1)
+        } else {
+            whole
+        };
+        // Not `clamp`: `Ord::clamp` is not a `const fn`.
+        let bits = if rounded > i32::MAX as i64 {
+            i32::MAX
+        } else if rounded < i32::MIN as i64 {
+            i32::MIN
+        } else {
+            rounded as i32
+        };
+        Fx::from_bits(bits)
+    }
+
+    /// [`Scalar::inv_length`], as a `const fn` (the same function).
+    pub(crate) const fn inverse_length(x: Fx, y: Fx, z: Fx) -> Option<InvLength> {
+        // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
+        // add without overflow, whatever the inputs.
+        const fn sq(v: Fx) -> u64 {
+            (wide::mul_i32(v.to_bits(), v.to_bits()) as u64) >> 2
+        }
+        let a = sq(x) + sq(y) + sq(z);
+        // |v| > 2^-11  ⟺  a > 2^-22 · 2^38 = 2^16.
+        if a <= 1 << 16 {
+            return None;
+        }
+        Some(inverse_root(a))
+    }
+
+    /// [`Scalar::mul_inv_length`], as a `const fn` (the same function).
+    pub(crate) const fn times_inv_length(self, inv: InvLength) -> Fx {
+        // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
+        let product = wide::mul_i32(self.to_bits(), inv.mantissa as i32);
+        Fx::from_bits(wide::round_shift(product, inv.shift))
+    }
+
+    /// `v / |v|` for `v = (x, y, z)`, or `None` below the smallest distance:
+    /// [`Vec3::normalize_with_inv_length`](crate::Vec3::normalize_with_inv_length) as a
+    /// `const fn` (the same bits).
+    pub(crate) const fn normalized(x: Fx, y: Fx, z: Fx) -> Option<[Fx; 3]> {
+        match Fx::inverse_length(x, y, z) {
+            Some(inv) => Some([
+                x.times_inv_length(inv),
+                y.times_inv_length(inv),
+                z.times_inv_length(inv),
+            ]),
+            None => None,
+        }
+    }
+
+    /// [`Scalar::recip`], as a `const fn` (the same function): `1/x` truncated toward zero
+    /// as `fixed`'s `checked_div` gives it (tested), `None` for 0 or beyond the range.
+    pub(crate) const fn reciprocal(self) -> Option<Fx> {
+        let bits = self.to_bits() as i64;
+        if bits == 0 {
+            return None;
+        }
+        let q = (1i64 << 40) / bits;
+        if q > i32::MAX as i64 || q < i32::MIN as i64 {
+            None
+        } else {
+            Some(Fx::from_bits(q as i32))
+        }
+    }
+
+    /// `n / (2^k · π)` rounded to nearest, in integers (no float, no division), for `n` up
+    /// to 8192 (larger `n` count as 8192) and `k` up to 20: the BRDFs' inverse lobe solid
+    /// angles.
+    pub(crate) const fn ratio_over_pi(n: u32, k: u32) -> Fx {
+        // 2^52/π, rounded: 1/π with 52 bits, so that n/(2^k π) keeps every bit of Q12.20.
+        const INV_PI_Q52: u64 = (4_503_599_627_370_496.0 / core::f64::consts::PI + 0.5) as u64;
+        // 8192 · 2^52/π < 2^64: the product cannot overflow.
+        let n = if n > 8192 { 8192 } else { n };
+        let k = if k > 20 { 20 } else { k };
+        let q52 = (n as u64) * INV_PI_Q52;
+        let shift = 32 + k;
+        let bits = (q52 + (1 << (shift - 1))) >> shift;
+        if bits > i32::MAX as u64 {
+            Fx::MAX
+        } else {
+            Fx::from_bits(bits as i32)
+        }
+    }
+
     /// The raw bits: `value · 2^20`.
     ///
     /// ```
@@ -263,14 +369,17 @@ impl InvLength {
 
 /// `1 / sqrt(a)` for `a` a squared length in Q26.38, as a mantissa y in Q2.30 of `1/sqrt(m)`
 /// and the even normalising shift k: the inverse length in Q12.20 is `y · 2^(k − 22)`.
-fn inv_sqrt_q38(a: u64) -> (u64, u32) {
+const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
     let k = wide::leading_zeros(a) / 2;
     let m = wide::upper_after_shift(a, 2 * k); // Q2.30
     let index = ((m >> 26) as usize).saturating_sub(16);
-    let seed = match INV_SQRT_SEED.get(index) {
-        Some(&s) => s as u64,
-        None => 1 << 14, // unreachable for a > 0: the top bits of a' are 16..=63
+    // The guard is never false for a > 0 (the top bits of a' are 16..=63); it also proves the
+    // index in range, so that no bounds check (and no panic) is compiled.
+    let seed = if index < INV_SQRT_SEED.len() {
+        INV_SQRT_SEED[index] as u64
+    } else {
+        1 << 14
     };
     let mut y = (seed as u32) << 15; // Q2.30, below 2^31 (1/sqrt(m) ≤ 1 and Newton stays below 2)
                                      // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
@@ -288,7 +397,7 @@ fn inv_sqrt_q38(a: u64) -> (u64, u32) {
 
 /// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
 /// `x · (1/sqrt a)` has bits `x_bits · y · 2^(k − 22) / 2^20 = (x_bits · y) >> (42 − k)`.
-fn inverse_root(a: u64) -> InvLength {
+const fn inverse_root(a: u64) -> InvLength {
     let (y, k) = inv_sqrt_q38(a);
     InvLength {
         mantissa: y as u32,
@@ -358,20 +467,7 @@ impl Scalar for Fx {
     const MIN_DISTANCE: f32 = 1.0 / 2048.0;
 
     fn from_f32(value: f32) -> Self {
-        // `as` casts saturate and map NaN to 0, so this cannot panic (unlike
-        // `fixed`'s `saturating_from_num(f32)`, which keeps a NaN panic path).
-        let scaled = value * 1_048_576.0; // exact: a power of two
-        let whole = scaled as i64; // truncated toward zero
-        let rest = scaled - whole as f32;
-        let rounded = if rest >= 0.5 {
-            whole.saturating_add(1)
-        } else if rest <= -0.5 {
-            whole.saturating_sub(1)
-        } else {
-            whole
-        };
-        let bits = rounded.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
-        Fx::from_bits(bits)
+        Fx::from_f32(value)
     }
 
     #[inline]
@@ -398,15 +494,7 @@ impl Scalar for Fx {
     type InvLength = InvLength;
 
     fn inv_length(x: Self, y: Self, z: Self) -> Option<InvLength> {
-        // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
-        // add without overflow, whatever the inputs.
-        let sq = |v: Fx| (wide::mul_i32(v.to_bits(), v.to_bits()) as u64) >> 2;
-        let a = sq(x) + sq(y) + sq(z);
-        // |v| > 2^-11  ⟺  a > 2^-22 · 2^38 = 2^16.
-        if a <= 1 << 16 {
-            return None;
-        }
-        Some(inverse_root(a))
+        Fx::inverse_length(x, y, z)
     }
 
     fn length(x: Self, y: Self, z: Self) -> Self {
@@ -438,9 +526,7 @@ impl Scalar for Fx {
     }
 
     fn mul_inv_length(self, inv: InvLength) -> Self {
-        // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
-        let product = wide::mul_i32(self.to_bits(), inv.mantissa as i32);
-        Fx::from_bits(wide::round_shift(product, inv.shift))
+        self.times_inv_length(inv)
     }
 
     fn inv_sqrt(self) -> Option<InvLength> {
@@ -453,7 +539,7 @@ impl Scalar for Fx {
     }
 
     fn recip(self) -> Option<Self> {
-        I12F20::ONE.checked_div(self.0).map(Fx)
+        self.reciprocal()
     }
 
     #[inline]
@@ -495,6 +581,36 @@ mod tests {
             Fx::length(Fx::from_bits(1), Fx::ZERO, Fx::ZERO),
             Fx::from_bits(1)
         );
+    }
+
+    #[test]
+    fn reciprocals_are_fixed_s_quotients() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        for i in 0..20000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let bits = ((state as i32) >> (state >> 59)).wrapping_add(i % 3 - 1);
+            let ours = Fx::from_bits(bits).reciprocal().map(|v| v.0);
+            let theirs = I12F20::ONE.checked_div(I12F20::from_bits(bits));
+            assert_eq!(ours, theirs, "1/{bits}");
+        }
+    }
+
+    #[test]
+    fn ratios_over_pi_are_within_half_a_step() {
+        for n in [1u32, 2, 3, 31, 257, 1025, 1026, 8192] {
+            for k in [0u32, 1, 3] {
+                let d = (1u32 << k) as f64;
+                let exact = n as f64 / (d * core::f64::consts::PI);
+                let exact = exact.min(Fx::MAX.to_f64());
+                let got = Fx::ratio_over_pi(n, k).to_f64();
+                assert!(
+                    (got - exact).abs() <= 0.5 / 1_048_576.0 + 1e-12,
+                    "{n}/({d}π)"
+                );
+            }
+        }
     }
 
     #[test]

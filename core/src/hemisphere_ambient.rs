@@ -1,7 +1,9 @@
 //! [`HemisphereAmbient`]: an ambient light with a sky colour above and a ground colour below.
 
 use crate::error::{color, direction, Error, Parameter};
+use crate::input::{attempt, fx_color, fx_direction};
 use crate::input::{ColorInput, VectorInput};
+use crate::Fx;
 use crate::{Rgb, Scalar, Vec3};
 
 /// Sky and ground colours blended by the normal's elevation:
@@ -109,5 +111,19 @@ impl<S: Scalar> HemisphereAmbient<S> {
     pub fn at(&self, n: Vec3<S>) -> Rgb<S> {
         let k = (S::HALF * n.dot(self.up) + S::HALF).clamp01();
         self.ground.scale(S::ONE - k) + self.sky.scale(k)
+    }
+}
+
+impl HemisphereAmbient<Fx> {
+    /// [`HemisphereAmbient::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`HemisphereAmbient::new`].
+    pub const fn new_const(sky: [f32; 3], ground: [f32; 3], up: [f32; 3]) -> Result<Self, Error> {
+        Ok(HemisphereAmbient {
+            sky: attempt!(fx_color(sky, Parameter::SkyColor)),
+            ground: attempt!(fx_color(ground, Parameter::GroundColor)),
+            up: attempt!(fx_direction(up, Parameter::Up)),
+        })
     }
 }

@@ -77,15 +77,176 @@ fn backend_number<S: Scalar>(v: S, parameter: Parameter) -> Result<S, Error> {
     Ok(v)
 }
 
-/// An `f32` checked to be finite and within ±`MAX_VALUE`, converted.
-fn f32_number<S: Scalar>(v: f32, parameter: Parameter) -> Result<S, Error> {
+// The checks of `f32` inputs, as `const fn`s over the backend's `MAX_VALUE` (`max`), so that
+// the constructors that run at compile time (`new_const`, fixed point) check exactly as the
+// others do.
+
+/// `v` if finite and within ±`max`.
+pub(crate) const fn checked_number(v: f32, max: f32, parameter: Parameter) -> Result<f32, Error> {
     if !v.is_finite() {
         return Err(err(parameter, Reason::NotFinite));
     }
-    if v.abs() > S::MAX_VALUE {
+    if v.abs() > max {
         return Err(err(parameter, Reason::OutOfRange));
     }
-    Ok(S::from_f32(v))
+    Ok(v)
+}
+
+/// `v` if finite, within `max` and positive.
+pub(crate) const fn checked_positive(v: f32, max: f32, parameter: Parameter) -> Result<f32, Error> {
+    match checked_number(v, max, parameter) {
+        Ok(v) if v <= 0.0 => Err(err(parameter, Reason::NotPositive)),
+        other => other,
+    }
+}
+
+/// `v` if finite and within [-1, 1].
+pub(crate) const fn checked_cosine(v: f32, parameter: Parameter) -> Result<f32, Error> {
+    if !v.is_finite() {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    if v < -1.0 || v > 1.0 {
+        return Err(err(parameter, Reason::NotACosine));
+    }
+    Ok(v)
+}
+
+/// `p` if each component is finite and within ±`max`.
+pub(crate) const fn checked_point(
+    p: [f32; 3],
+    max: f32,
+    parameter: Parameter,
+) -> Result<[f32; 3], Error> {
+    let mut i = 0;
+    while i < 3 {
+        if let Err(e) = checked_number(p[i], max, parameter) {
+            return Err(e);
+        }
+        i += 1;
+    }
+    Ok(p)
+}
+
+/// `c` if each component is finite, non-negative and at most `max`.
+pub(crate) const fn checked_color(
+    c: [f32; 3],
+    max: f32,
+    parameter: Parameter,
+) -> Result<[f32; 3], Error> {
+    let mut i = 0;
+    while i < 3 {
+        let v = c[i];
+        if !v.is_finite() {
+            return Err(err(parameter, Reason::NotFinite));
+        }
+        if v < 0.0 {
+            return Err(err(parameter, Reason::Negative));
+        }
+        if v > max {
+            return Err(err(parameter, Reason::OutOfRange));
+        }
+        i += 1;
+    }
+    Ok(c)
+}
+
+/// `v` scaled to a largest component of 1 (in f32, exact for the comparison), so that a
+/// direction given in any units normalises without overflow or loss in fixed point; refused
+/// if not finite or zero.
+pub(crate) const fn scaled_direction(v: [f32; 3], parameter: Parameter) -> Result<[f32; 3], Error> {
+    if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    // Comparisons rather than `f32::max`, a call to `fmaxf` on some targets.
+    let (a, b, c) = (v[0].abs(), v[1].abs(), v[2].abs());
+    let largest = if a > b { a } else { b };
+    let largest = if c > largest { c } else { largest };
+    if largest == 0.0 {
+        return Err(err(parameter, Reason::ZeroLength));
+    }
+    Ok([v[0] / largest, v[1] / largest, v[2] / largest])
+}
+
+/// `target − position`, refused if `target` is not finite or equals `position`.
+pub(crate) const fn aim_between(position: [f32; 3], target: [f32; 3]) -> Result<[f32; 3], Error> {
+    if !(target[0].is_finite() && target[1].is_finite() && target[2].is_finite()) {
+        return Err(err(Parameter::Target, Reason::NotFinite));
+    }
+    let aim = [
+        target[0] - position[0],
+        target[1] - position[1],
+        target[2] - position[2],
+    ];
+    if aim[0] == 0.0 && aim[1] == 0.0 && aim[2] == 0.0 {
+        return Err(err(Parameter::Target, Reason::TargetAtPosition));
+    }
+    Ok(aim)
+}
+
+/// `?` for the `const fn`s, where the `Try` trait cannot be used.
+macro_rules! attempt {
+    ($e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(e) => return Err(e),
+        }
+    };
+}
+pub(crate) use attempt;
+
+// The same checks and conversions into fixed point as `const fn`s: the `new_const`
+// constructors, which a `const` or `static` evaluates at compile time.
+
+const FX_MAX: f32 = <Fx as Scalar>::MAX_VALUE;
+
+/// [`VectorInput::point`] of `[f32; 3]` into fixed point.
+pub(crate) const fn fx_point(p: [f32; 3], parameter: Parameter) -> Result<Vec3<Fx>, Error> {
+    let p = attempt!(checked_point(p, FX_MAX, parameter));
+    Ok(Vec3::new(
+        Fx::from_f32(p[0]),
+        Fx::from_f32(p[1]),
+        Fx::from_f32(p[2]),
+    ))
+}
+
+/// [`VectorInput::direction`] of `[f32; 3]` into fixed point: the same bits.
+pub(crate) const fn fx_direction(v: [f32; 3], parameter: Parameter) -> Result<Vec3<Fx>, Error> {
+    let v = attempt!(scaled_direction(v, parameter));
+    match Fx::normalized(Fx::from_f32(v[0]), Fx::from_f32(v[1]), Fx::from_f32(v[2])) {
+        Some([x, y, z]) => Ok(Vec3::new(x, y, z)),
+        None => Err(err(parameter, Reason::ZeroLength)),
+    }
+}
+
+/// [`ColorInput::color`] of `[f32; 3]` into fixed point.
+pub(crate) const fn fx_color(c: [f32; 3], parameter: Parameter) -> Result<Rgb<Fx>, Error> {
+    let c = attempt!(checked_color(c, FX_MAX, parameter));
+    Ok(Rgb::new(
+        Fx::from_f32(c[0]),
+        Fx::from_f32(c[1]),
+        Fx::from_f32(c[2]),
+    ))
+}
+
+/// [`NumberInput::positive`] of `f32` into fixed point.
+pub(crate) const fn fx_positive(v: f32, parameter: Parameter) -> Result<Fx, Error> {
+    match checked_positive(v, FX_MAX, parameter) {
+        Ok(v) => Ok(Fx::from_f32(v)),
+        Err(e) => Err(e),
+    }
+}
+
+/// [`NumberInput::cosine`] of `f32` into fixed point.
+pub(crate) const fn fx_cosine(v: f32, parameter: Parameter) -> Result<Fx, Error> {
+    match checked_cosine(v, parameter) {
+        Ok(v) => Ok(Fx::from_f32(v)),
+        Err(e) => Err(e),
+    }
+}
+
+/// An `f32` checked to be finite and within ±`MAX_VALUE`, converted.
+fn f32_number<S: Scalar>(v: f32, parameter: Parameter) -> Result<S, Error> {
+    checked_number(v, S::MAX_VALUE, parameter).map(S::from_f32)
 }
 
 impl<S: Scalar> NumberInput<S> for f32 {
@@ -94,21 +255,11 @@ impl<S: Scalar> NumberInput<S> for f32 {
     }
 
     fn positive(self, parameter: Parameter) -> Result<S, Error> {
-        let v = f32_number(self, parameter)?;
-        if self <= 0.0 {
-            return Err(err(parameter, Reason::NotPositive));
-        }
-        Ok(v)
+        checked_positive(self, S::MAX_VALUE, parameter).map(S::from_f32)
     }
 
     fn cosine(self, parameter: Parameter) -> Result<S, Error> {
-        if !self.is_finite() {
-            return Err(err(parameter, Reason::NotFinite));
-        }
-        if !(-1.0..=1.0).contains(&self) {
-            return Err(err(parameter, Reason::NotACosine));
-        }
-        Ok(S::from_f32(self))
+        checked_cosine(self, parameter).map(S::from_f32)
     }
 
     fn not_above(self, other: f32) -> bool {
@@ -143,44 +294,19 @@ impl NumberInput<Fx> for Fx {
 
 impl<S: Scalar> VectorInput<S> for [f32; 3] {
     fn point(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
-        Ok(Vec3::new(
-            f32_number(self[0], parameter)?,
-            f32_number(self[1], parameter)?,
-            f32_number(self[2], parameter)?,
-        ))
+        checked_point(self, S::MAX_VALUE, parameter).map(Vec3::from_f32)
     }
 
-    /// Scaled to a largest component of 1 first (in f32, exact for the comparison), so that
-    /// a direction given in any units normalises without overflow or loss in fixed point.
+    /// Scaled to a largest component of 1 first ([`scaled_direction`]), then normalised.
     fn direction(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
-        let v = self;
-        if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
-            return Err(err(parameter, Reason::NotFinite));
-        }
-        let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
-        if largest == 0.0 {
-            return Err(err(parameter, Reason::ZeroLength));
-        }
-        let scaled = [v[0] / largest, v[1] / largest, v[2] / largest];
-        Vec3::<S>::from_f32(scaled)
+        Vec3::<S>::from_f32(scaled_direction(self, parameter)?)
             .normalize_with_inv_length()
             .map(|(d, _)| d)
             .ok_or(err(parameter, Reason::ZeroLength))
     }
 
     fn aim_at(self, target: [f32; 3]) -> Result<[f32; 3], Error> {
-        if target.iter().any(|v| !v.is_finite()) {
-            return Err(err(Parameter::Target, Reason::NotFinite));
-        }
-        let aim = [
-            target[0] - self[0],
-            target[1] - self[1],
-            target[2] - self[2],
-        ];
-        if aim == [0.0; 3] {
-            return Err(err(Parameter::Target, Reason::TargetAtPosition));
-        }
-        Ok(aim)
+        aim_between(self, target)
     }
 }
 
@@ -224,18 +350,7 @@ impl<S: Scalar> VectorInput<S> for Vec3<S> {
 
 impl<S: Scalar> ColorInput<S> for [f32; 3] {
     fn color(self, parameter: Parameter) -> Result<Rgb<S>, Error> {
-        for v in self {
-            if !v.is_finite() {
-                return Err(err(parameter, Reason::NotFinite));
-            }
-            if v < 0.0 {
-                return Err(err(parameter, Reason::Negative));
-            }
-            if v > S::MAX_VALUE {
-                return Err(err(parameter, Reason::OutOfRange));
-            }
-        }
-        Ok(Rgb::from_f32(self))
+        checked_color(self, S::MAX_VALUE, parameter).map(Rgb::from_f32)
     }
 }
 

@@ -2,6 +2,8 @@
 
 use crate::error::{color, Error, Parameter};
 use crate::input::ColorInput;
+use crate::input::{attempt, fx_color};
+use crate::Fx;
 use crate::{Brdf, Rgb, Scalar, Vec3};
 
 /// Lambert diffuse reflection: `fr = md · clamp(lx . n)`.
@@ -62,5 +64,17 @@ impl<S: Scalar> Brdf<S> for Lambert<S> {
     /// `md · clamp(lx . n)`.
     fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, _wr: Vec3<S>) -> Rgb<S> {
         self.color.scale(Self::cosine(lx, n))
+    }
+}
+
+impl Lambert<Fx> {
+    /// [`Lambert::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Lambert::new`].
+    pub const fn new_const(md: [f32; 3]) -> Result<Self, Error> {
+        Ok(Lambert {
+            color: attempt!(fx_color(md, Parameter::DiffuseColor)),
+        })
     }
 }

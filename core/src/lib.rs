@@ -96,12 +96,14 @@
 //! ([`shade_with`] lists the edge cases).
 //!
 //! ## Features
-//! - `area-lights` (default): [`SphereLight`], [`DiskLight`] and [`QuadLight`]. Every light set
-//!   then links their code, used or not (BENCHMARKS.md gives the flash it takes); firmware without
-//!   area lights leaves it out with `default-features = false`.
+//! - `area-lights` (default): [`SphereLight`], [`DiskLight`] and [`QuadLight`]. A light set of
+//!   [`Light`]s then links their code, used or not (BENCHMARKS.md gives the flash it takes); a
+//!   set of [`PunctualLight`]s, or of one model ([`SceneLight`]), links none of it.
 //! - `defmt`: `defmt::Format` on every public type.
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
 //! - `rgb`: [`Rgb::to_rgb8_pixel`], giving the `rgb` crate's `RGB8` that `smart-leds` takes.
+//! - `embedded-graphics`: `From` conversions to embedded-graphics' `Rgb565`, `Bgr565` and
+//!   `Rgb888` (sRGB-encoded).
 #![cfg_attr(not(test), no_std)]
 // docs.rs (nightly) marks what each feature adds.
 #![cfg_attr(docsrs, feature(doc_cfg))]
@@ -148,6 +150,8 @@ mod directional;
 mod directional_spot;
 #[cfg(feature = "area-lights")]
 mod disk;
+#[cfg(feature = "embedded-graphics")]
+mod display;
 mod encode;
 mod error;
 pub mod fixed_point;
@@ -212,3 +216,27 @@ pub use vec3::Vec3;
 /// that a firmware names the same version lightcore uses.
 #[cfg(feature = "rgb")]
 pub use rgb;
+
+/// The value of a `Result` from a `new_const` constructor, in a `const` or `static`: a
+/// refused parameter stops the build with the parameter's name (at run time it would panic,
+/// so use it in constants only).
+///
+/// ```
+/// use lightcore::{unwrap_const, DirectionalLight, Fx};
+/// const SUN: DirectionalLight<Fx> = unwrap_const!(DirectionalLight::new_const([0.0, 1.0, 0.0], [1.0; 3]));
+/// ```
+///
+/// ```compile_fail
+/// use lightcore::{unwrap_const, DirectionalLight, Fx};
+/// // error: evaluation of constant value failed: "l (light colour)"
+/// const DARK: DirectionalLight<Fx> = unwrap_const!(DirectionalLight::new_const([0.0, 1.0, 0.0], [-1.0; 3]));
+/// ```
+#[macro_export]
+macro_rules! unwrap_const {
+    ($result:expr) => {
+        match $result {
+            Ok(value) => value,
+            Err(error) => panic!("{}", error.parameter.name()),
+        }
+    };
+}

@@ -54,6 +54,31 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> LightSet<S, N, L> {
         }
     }
 
+    /// A light set holding `lights` (at most `N`: more is a compile error) under the ambient
+    /// light `ambient`. A `const fn`: with lights made by the `new_const` constructors the
+    /// whole scene is a `const` or `static`, built at compile time.
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Ambient, Decay, DirectionalLight, Fx, LightSet, PointLight, PunctualLight};
+    /// const SCENE: LightSet<Fx, 4, PunctualLight<Fx>> = LightSet::from_lights(
+    ///     [
+    ///         PunctualLight::Directional(unwrap_const!(DirectionalLight::new_const([0.0, 1.0, 0.0], [0.5; 3]))),
+    ///         PunctualLight::Point(unwrap_const!(PointLight::new_const([0.0, 2.0, 0.0], [4.0; 3], Decay::CONSTANT))),
+    ///     ],
+    ///     unwrap_const!(Ambient::constant_const([0.05; 3])),
+    /// );
+    /// assert_eq!(SCENE.len(), 2);
+    /// let mut frame = SCENE; // a copy to animate
+    /// frame.lights_mut()[0] = PunctualLight::Directional(DirectionalLight::new([1.0, 1.0, 0.0], [0.5; 3]).unwrap());
+    /// ```
+    #[must_use]
+    pub const fn from_lights<const M: usize>(lights: [L; M], ambient: Ambient<S>) -> Self {
+        LightSet {
+            lights: heapless::Vec::from_array(lights),
+            ambient,
+        }
+    }
+
     /// Sets the ambient light colour `La` (multiplied by each material's `ma`).
     ///
     /// Refused: a component not finite, negative or above [`Scalar::MAX_VALUE`].

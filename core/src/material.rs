@@ -2,6 +2,8 @@
 
 use crate::error::{color, Error, Parameter};
 use crate::input::ColorInput;
+use crate::input::{attempt, fx_color};
+use crate::Fx;
 use crate::{Blinn, Brdf, Lambert, Phong, Rgb, Scalar, Vec3};
 
 /// The specular part of a [`Material`].
@@ -196,6 +198,71 @@ impl<S: Scalar> Material<S> {
     /// ```
     pub fn ambient(&self) -> Rgb<S> {
         self.ambient
+    }
+}
+
+impl Material<Fx> {
+    /// [`Material::lambert`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Material::lambert`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Fx, Material};
+    /// const PAINT: Material<Fx> = unwrap_const!(unwrap_const!(Material::lambert_const([0.5; 3])).with_blinn_const([0.3; 3], 32));
+    /// assert_eq!(PAINT, Material::lambert([0.5; 3]).unwrap().with_blinn([0.3; 3], 32).unwrap());
+    /// ```
+    pub const fn lambert_const(md: [f32; 3]) -> Result<Self, Error> {
+        Ok(Material {
+            diffuse: Some(attempt!(Lambert::new_const(md))),
+            specular: Specular::None,
+            emission: Rgb::BLACK,
+            ambient: Rgb::BLACK,
+        })
+    }
+
+    /// [`Material::with_phong`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Material::with_phong`].
+    pub const fn with_phong_const(self, ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        Ok(Material {
+            specular: Specular::Phong(attempt!(Phong::new_const(ms, gamma))),
+            ..self
+        })
+    }
+
+    /// [`Material::with_blinn`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Material::with_blinn`].
+    pub const fn with_blinn_const(self, ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        Ok(Material {
+            specular: Specular::Blinn(attempt!(Blinn::new_const(ms, gamma))),
+            ..self
+        })
+    }
+
+    /// [`Material::with_emission`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Material::with_emission`].
+    pub const fn with_emission_const(self, le: [f32; 3]) -> Result<Self, Error> {
+        Ok(Material {
+            emission: attempt!(fx_color(le, Parameter::Emission)),
+            ..self
+        })
+    }
+
+    /// [`Material::with_ambient`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Material::with_ambient`].
+    pub const fn with_ambient_const(self, ma: [f32; 3]) -> Result<Self, Error> {
+        Ok(Material {
+            ambient: attempt!(fx_color(ma, Parameter::AmbientColor)),
+            ..self
+        })
     }
 }
 

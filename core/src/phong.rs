@@ -3,6 +3,8 @@
 use crate::brdf::exponent;
 use crate::error::{color, Error, Parameter};
 use crate::input::ColorInput;
+use crate::input::{attempt, fx_color};
+use crate::Fx;
 use crate::{powi, Brdf, Rgb, Scalar, Vec3};
 
 /// Phong specular reflection: `fr = ms · clamp(wr . r)^gamma` with `r = 2 (lx . n) n − lx`.
@@ -47,7 +49,7 @@ impl<S: Scalar> Phong<S> {
         Ok(Phong {
             color: color(ms, Parameter::SpecularColor)?,
             exponent: gamma,
-            inverse_lobe: S::from_f32((gamma as f32 + 1.0) / (2.0 * core::f32::consts::PI)),
+            inverse_lobe: S::ratio_over_pi(gamma as u32 + 1, 1),
         })
     }
 
@@ -115,6 +117,21 @@ impl<S: Scalar> Phong<S> {
     #[inline(always)]
     pub fn cosine(lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
         wr.dot(Self::reflect(lx, n)).clamp01()
+    }
+}
+
+impl Phong<Fx> {
+    /// [`Phong::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`Phong::new`].
+    pub const fn new_const(ms: [f32; 3], gamma: u16) -> Result<Self, Error> {
+        let gamma = attempt!(exponent(gamma));
+        Ok(Phong {
+            color: attempt!(fx_color(ms, Parameter::SpecularColor)),
+            exponent: gamma,
+            inverse_lobe: Fx::ratio_over_pi(gamma as u32 + 1, 1),
+        })
     }
 }
 

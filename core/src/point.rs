@@ -1,9 +1,11 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
 use crate::error::{color, point, Error, Parameter};
+use crate::input::{attempt, fx_color, fx_point};
 use crate::input::{ColorInput, NumberInput, VectorInput};
 use crate::light_model::Toward;
 use crate::range_window::{cull, Everywhere, Reach};
+use crate::Fx;
 use crate::{Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A point light at `p` with colour `l` and a [`Decay`].
@@ -159,6 +161,75 @@ pub(crate) trait Positional<S: Scalar> {
             pow2,
             lit,
         }
+    }
+}
+
+impl<S: Scalar> PointLight<S> {
+    /// Moves the light to `position` (refused as in [`PointLight::new`]; the light is then
+    /// unchanged). With a [`Vec3<Fx>`](crate::Fx) no float runs.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, Vec3};
+    /// let mut bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// bulb.set_position(Vec3::new(1.0, 2.0, 3.0)).unwrap();
+    /// assert_eq!(bulb.position(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
+        self.position = point(position, Parameter::Position)?;
+        Ok(())
+    }
+
+    /// Recolours the light (refused as in [`PointLight::new`]; the light is then unchanged).
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, Rgb};
+    /// let mut bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// bulb.set_color(Rgb::new(0.5, 0.25, 0.0)).unwrap();
+    /// assert_eq!(bulb.color(), Rgb::new(0.5, 0.25, 0.0));
+    /// ```
+    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
+        self.color = color(color_l, Parameter::LightColor)?;
+        Ok(())
+    }
+}
+
+impl PointLight<Fx> {
+    /// [`PointLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`PointLight::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Decay, Fx, PointLight};
+    /// const BULB: PointLight<Fx> = unwrap_const!(PointLight::new_const(
+    ///     [0.0, 2.0, 0.0],
+    ///     [4.0; 3],
+    ///     unwrap_const!(Decay::new_const(2, 1.0)),
+    /// ));
+    /// assert_eq!(BULB, PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap());
+    /// ```
+    pub const fn new_const(
+        position: [f32; 3],
+        color_l: [f32; 3],
+        decay: Decay<Fx>,
+    ) -> Result<Self, Error> {
+        Ok(PointLight {
+            position: attempt!(fx_point(position, Parameter::Position)),
+            color: attempt!(fx_color(color_l, Parameter::LightColor)),
+            decay,
+            window: None,
+        })
+    }
+
+    /// [`PointLight::with_range`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`PointLight::with_range`].
+    pub const fn with_range_const(self, r: f32) -> Result<Self, Error> {
+        Ok(PointLight {
+            window: Some(attempt!(RangeWindow::new_const(r))),
+            ..self
+        })
     }
 }
 

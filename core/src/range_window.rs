@@ -1,7 +1,10 @@
 //! [`RangeWindow`]: a point or spot light's optional range `r`, beyond which it gives nothing.
 
+use crate::error::{err, Reason};
 use crate::error::{positive_length, Error, Parameter};
 use crate::input::NumberInput;
+use crate::input::{attempt, fx_positive};
+use crate::Fx;
 use crate::{Scalar, Vec3};
 
 /// The smooth range window of glTF's `KHR_lights_punctual` and Filament:
@@ -91,6 +94,20 @@ impl<S: Scalar> RangeWindow<S> {
     pub fn reaches(&self, offset: Vec3<S>) -> bool {
         let within = |v: S| v < self.range && v > -self.range;
         within(offset.x) && within(offset.y) && within(offset.z)
+    }
+}
+
+impl RangeWindow<Fx> {
+    /// [`RangeWindow::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`RangeWindow::new`].
+    pub const fn new_const(r: f32) -> Result<Self, Error> {
+        let range = attempt!(fx_positive(r, Parameter::Range));
+        match Fx::inverse_length(range, Fx::from_bits(0), Fx::from_bits(0)) {
+            Some(inv_range) => Ok(RangeWindow { range, inv_range }),
+            None => Err(err(Parameter::Range, Reason::OutOfRange)),
+        }
     }
 }
 

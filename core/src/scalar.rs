@@ -49,6 +49,10 @@ pub(crate) mod sealed {
         /// constructor given the backend's own numbers checks them without float.
         const LIMIT: Self;
 
+        /// `n / (2^k · π)` (the BRDFs' inverse lobe solid angles), in fixed point with
+        /// integers only.
+        fn ratio_over_pi(n: u32, k: u32) -> Self;
+
         /// Whether the value is finite (always in fixed point).
         fn finite(self) -> bool;
 
@@ -58,6 +62,10 @@ pub(crate) mod sealed {
     }
     impl Sealed for f32 {
         const LIMIT: f32 = 1_048_576.0;
+        #[inline]
+        fn ratio_over_pi(n: u32, k: u32) -> f32 {
+            n as f32 / ((1u32 << k) as f32 * core::f32::consts::PI)
+        }
         #[inline]
         fn finite(self) -> bool {
             self.is_finite()
@@ -104,6 +112,10 @@ pub(crate) mod sealed {
     }
     impl Sealed for crate::Fx {
         const LIMIT: crate::Fx = crate::Fx::from_bits(2047 << 20);
+        #[inline]
+        fn ratio_over_pi(n: u32, k: u32) -> crate::Fx {
+            crate::Fx::ratio_over_pi(n, k)
+        }
         #[inline]
         fn finite(self) -> bool {
             true

@@ -1,8 +1,10 @@
 //! The spot light model built on the point light: a projector at `p` lighting a cone.
 
 use crate::error::{color, direction, point, Error, Parameter};
+use crate::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::input::{ColorInput, NumberInput, VectorInput};
 use crate::point::Positional;
+use crate::Fx;
 use crate::{Cone, Decay, Illumination, LightModel, RangeWindow, Rgb, Scalar, Vec3};
 
 /// A spot's position and its axis `d`, which points from the lit area back toward the spot
@@ -181,6 +183,105 @@ impl<S: Scalar> SpotLight<S> {
     /// ```
     pub fn decay(&self) -> Decay<S> {
         self.decay
+    }
+}
+
+impl<S: Scalar> SpotLight<S> {
+    /// Moves the spot to `position`, keeping its axis (refused as in [`SpotLight::new`]; the
+    /// light is then unchanged).
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
+    /// let mut s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// s.set_position([1.0, 4.0, 0.0]).unwrap();
+    /// assert_eq!(s.position(), Vec3::new(1.0, 4.0, 0.0));
+    /// ```
+    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
+        self.position = point(position, Parameter::Position)?;
+        Ok(())
+    }
+
+    /// Aims the spot in the direction `aim` (any length; refused as in [`SpotLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
+    /// let mut s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// s.set_aim([2.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(-1.0, 0.0, 0.0));
+    /// ```
+    pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
+        let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
+        self.axis = -aim;
+        Ok(())
+    }
+
+    /// Recolours the spot (refused as in [`SpotLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{Cone, Decay, Rgb, SpotLight};
+    /// let mut s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
+    /// s.set_color([0.0, 1.0, 0.0]).unwrap();
+    /// assert_eq!(s.color(), Rgb::new(0.0, 1.0, 0.0));
+    /// ```
+    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
+        self.color = color(color_l, Parameter::LightColor)?;
+        Ok(())
+    }
+}
+
+impl SpotLight<Fx> {
+    /// [`SpotLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`SpotLight::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Cone, Decay, Fx, SpotLight};
+    /// const CONE: Cone<Fx> = unwrap_const!(Cone::new_const(0.9, 0.8));
+    /// const SPOT: SpotLight<Fx> = unwrap_const!(SpotLight::new_const([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [2.0; 3], CONE, Decay::CONSTANT));
+    /// assert_eq!(SPOT, SpotLight::new([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [2.0; 3], CONE, Decay::CONSTANT).unwrap());
+    /// ```
+    pub const fn new_const(
+        position: [f32; 3],
+        aim: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<Fx>,
+        decay: Decay<Fx>,
+    ) -> Result<Self, Error> {
+        let position = attempt!(fx_point(position, Parameter::Position));
+        let aim = attempt!(fx_direction(aim, Parameter::Aim));
+        Ok(SpotLight {
+            position,
+            axis: aim.negated(),
+            color: attempt!(fx_color(color_l, Parameter::LightColor)),
+            cone,
+            decay,
+            window: None,
+        })
+    }
+
+    /// [`SpotLight::aimed_at`] as a `const fn`, in fixed point, from `f32` values (compile time
+    /// in a `const` or `static`; the same checks and bits).
+    pub const fn aimed_at_const(
+        position: [f32; 3],
+        target: [f32; 3],
+        color_l: [f32; 3],
+        cone: Cone<Fx>,
+        decay: Decay<Fx>,
+    ) -> Result<Self, Error> {
+        let aim = attempt!(aim_between(position, target));
+        Self::new_const(position, aim, color_l, cone, decay)
+    }
+
+    /// [`SpotLight::with_range`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`SpotLight::with_range`].
+    pub const fn with_range_const(self, r: f32) -> Result<Self, Error> {
+        Ok(SpotLight {
+            window: Some(attempt!(RangeWindow::new_const(r))),
+            ..self
+        })
     }
 }
 

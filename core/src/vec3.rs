@@ -194,3 +194,13 @@ impl<S: Scalar> From<Vec3<S>> for glam::Vec3 {
         glam::Vec3::from_array(v.to_f32())
     }
 }
+
+impl Vec3<crate::Fx> {
+    /// `−v` as a `const fn` (the same saturating bits as `-v`).
+    pub(crate) const fn negated(self) -> Self {
+        const fn neg(v: crate::Fx) -> crate::Fx {
+            crate::Fx::from_bits(v.to_bits().saturating_neg())
+        }
+        Vec3::new(neg(self.x), neg(self.y), neg(self.z))
+    }
+}

@@ -15,7 +15,7 @@
 
 /// `a · b`, exactly.
 #[inline(always)]
-pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+pub(crate) const fn mul_i32(a: i32, b: i32) -> i64 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::mul_i32(a, b)
@@ -28,7 +28,7 @@ pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
 
 /// `a · b`, exactly.
 #[inline(always)]
-pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::mul_u32(a, b)
@@ -41,7 +41,7 @@ pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
 
 /// `floor(a · b / 2^20)` saturated to `i32`: the Q12.20 product.
 #[inline(always)]
-pub(crate) fn mul_q20(a: i32, b: i32) -> i32 {
+pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::mul_q20(a, b)
@@ -54,7 +54,7 @@ pub(crate) fn mul_q20(a: i32, b: i32) -> i32 {
 
 /// The number of leading zeros of `a`.
 #[inline(always)]
-pub(crate) fn leading_zeros(a: u64) -> u32 {
+pub(crate) const fn leading_zeros(a: u64) -> u32 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::leading_zeros(a)
@@ -67,7 +67,7 @@ pub(crate) fn leading_zeros(a: u64) -> u32 {
 
 /// The upper 32 bits of `a << s`, for `s` in 0..=63.
 #[inline(always)]
-pub(crate) fn upper_after_shift(a: u64, s: u32) -> u32 {
+pub(crate) const fn upper_after_shift(a: u64, s: u32) -> u32 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::upper_after_shift(a, s)
@@ -81,7 +81,7 @@ pub(crate) fn upper_after_shift(a: u64, s: u32) -> u32 {
 /// `(p + 2^(s−1)) >> s` (`p / 2^s` rounded to nearest, ties up), saturated to `i32`, for `s`
 /// in 1..=63.
 #[inline(always)]
-pub(crate) fn round_shift(p: i64, s: u32) -> i32 {
+pub(crate) const fn round_shift(p: i64, s: u32) -> i32 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::round_shift(p, s)
@@ -97,8 +97,15 @@ pub(crate) fn round_shift(p: i64, s: u32) -> i32 {
 /// `v` saturated to the `i32` range.
 #[cfg(not(lightcore_short_multiplier))]
 #[inline(always)]
-fn saturate(v: i64) -> i32 {
-    v.clamp(i32::MIN as i64, i32::MAX as i64) as i32
+const fn saturate(v: i64) -> i32 {
+    // Not `clamp`: `Ord::clamp` is not a `const fn`.
+    if v > i32::MAX as i64 {
+        i32::MAX
+    } else if v < i32::MIN as i64 {
+        i32::MIN
+    } else {
+        v as i32
+    }
 }
 
 /// The products from 16-bit halves: `a = ah · 2^16 + al` with `al` in [0, 2^16), so
@@ -107,7 +114,7 @@ fn saturate(v: i64) -> i32 {
 #[cfg(any(lightcore_short_multiplier, test))]
 mod halves {
     #[inline(always)]
-    pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+    pub(crate) const fn mul_i32(a: i32, b: i32) -> i64 {
         let (ah, al) = (a >> 16, a & 0xFFFF);
         let (bh, bl) = (b >> 16, b & 0xFFFF);
         let low = (al as u32 * bl as u32) as i64;
@@ -116,7 +123,7 @@ mod halves {
     }
 
     #[inline(always)]
-    pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+    pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
         let (ah, al) = (a >> 16, a & 0xFFFF);
         let (bh, bl) = (b >> 16, b & 0xFFFF);
         let cross = (ah * bl) as u64 + (al * bh) as u64;
@@ -128,7 +135,7 @@ mod halves {
     // Not inlined: this routine at every product costs the Cortex-M0 much flash for a few
     // percent of speed (docs/ARCHITECTURE.md).
     #[inline(never)]
-    pub(crate) fn mul_q20(a: i32, b: i32) -> i32 {
+    pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
         let (ah, al) = (a >> 16, a & 0xFFFF);
         let (bh, bl) = (b >> 16, b & 0xFFFF);
         let (c1, c2) = (ah * bl, al * bh);
@@ -151,7 +158,7 @@ mod halves {
 
     /// Of the high word, or 32 plus that of the low word.
     #[inline(always)]
-    pub(crate) fn leading_zeros(a: u64) -> u32 {
+    pub(crate) const fn leading_zeros(a: u64) -> u32 {
         let (high, low) = ((a >> 32) as u32, a as u32);
         if high != 0 {
             leading_zeros_u32(high)
@@ -163,7 +170,7 @@ mod halves {
     /// By halving the search five times (written out: `opt-level = "s"` keeps a loop over the
     /// widths as a loop): a few instructions where `__clzsi2` is a call.
     #[inline(always)]
-    fn leading_zeros_u32(mut x: u32) -> u32 {
+    const fn leading_zeros_u32(mut x: u32) -> u32 {
         if x == 0 {
             return 32;
         }
@@ -191,7 +198,7 @@ mod halves {
     }
 
     #[inline(always)]
-    pub(crate) fn upper_after_shift(a: u64, s: u32) -> u32 {
+    pub(crate) const fn upper_after_shift(a: u64, s: u32) -> u32 {
         let (high, low) = ((a >> 32) as u32, a as u32);
         match s {
             0 => high,
@@ -203,7 +210,7 @@ mod halves {
     /// `floor((p + 2^(s−1)) / 2^s) = floor((floor(p / 2^(s−1)) + 1) / 2)`: one arithmetic shift
     /// by `t = s − 1` of the two words, then a halving that rounds.
     #[inline(always)]
-    pub(crate) fn round_shift(p: i64, s: u32) -> i32 {
+    pub(crate) const fn round_shift(p: i64, s: u32) -> i32 {
         let t = s.wrapping_sub(1) & 63;
         let (high, low) = ((p >> 32) as i32, p as u32);
         // v = floor(p / 2^t), as its upper part (v >> 32) and its low word.
@@ -214,7 +221,14 @@ mod halves {
         };
         // r = floor((v + 1) / 2) fits i32 exactly when v >> 32 is 0 or −1.
         match upper {
-            0 => ((word >> 1) + (word & 1)).min(i32::MAX as u32) as i32,
+            0 => {
+                let r = (word >> 1) + (word & 1);
+                if r > i32::MAX as u32 {
+                    i32::MAX
+                } else {
+                    r as i32
+                }
+            }
             -1 => (((word >> 1) | 0x8000_0000) as i32).saturating_add((word & 1) as i32),
             u if u > 0 => i32::MAX,
             _ => i32::MIN,

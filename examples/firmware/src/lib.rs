@@ -291,6 +291,48 @@ where
     r as u32 | (g as u32) << 8 | (b as u32) << 16
 }
 
+/// The size probe with the scene made at compile time (`new_const`): the same five punctual
+/// lights and material as [`size_probe`], in a `const`, so no float is linked; the shaded
+/// point is read at run time as fixed-point bits, and the result encoded to 8 bits.
+pub fn size_probe_const(bits: &[i32; 9]) -> u32 {
+    use lightcore::{unwrap_const, Ambient, PunctualLight};
+    const CONE: Cone<Fx> = unwrap_const!(Cone::new_const(0.95, 0.85));
+    const P: [f32; 3] = [0.0, 3.0, 0.0];
+    const L: [f32; 3] = [1.0, 0.9, 0.8];
+    const SCENE: LightSet<Fx, 5, PunctualLight<Fx>> = LightSet::from_lights(
+        [
+            PunctualLight::Directional(unwrap_const!(DirectionalLight::new_const(P, L))),
+            PunctualLight::Point(unwrap_const!(PointLight::new_const(
+                P,
+                L,
+                unwrap_const!(Decay::new_const(2, 2.0))
+            ))),
+            PunctualLight::Spot(unwrap_const!(SpotLight::new_const(
+                P,
+                L,
+                L,
+                CONE,
+                unwrap_const!(Decay::new_const(1, 2.0))
+            ))),
+            PunctualLight::DirectionalSpot(unwrap_const!(DirectionalSpotLight::new_const(
+                P, L, L, CONE
+            ))),
+            PunctualLight::Cosine(unwrap_const!(CosineLight::new_const(P, L, L))),
+        ],
+        Ambient::Constant(Rgb::BLACK),
+    );
+    const PAINT: Material<Fx> =
+        unwrap_const!(unwrap_const!(Material::lambert_const(L)).with_blinn_const(L, 32));
+    let v = |i: usize| Fx::from_bits(bits.get(i).copied().unwrap_or(0));
+    let point = SurfacePoint::new(
+        Vec3::new(v(0), v(1), v(2)),
+        Vec3::new(v(3), v(4), v(5)),
+        Vec3::new(v(6), v(7), v(8)),
+    );
+    let [r, g, b] = SCENE.shade(&PAINT, &point).to_rgb8(Encoding::Gamma22);
+    r as u32 | (g as u32) << 8 | (b as u32) << 16
+}
+
 /// With defmt, the logging stack itself (defmt 1 over defmt-semihosting) keeps a reachable
 /// panic, so the defmt build cannot carry the link-time proof: it exits with status 101. So
 /// does `exit-on-panic`, for builds without LTO (the benchmark with the compiler's default

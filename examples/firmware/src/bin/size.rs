@@ -31,6 +31,17 @@ fn run() -> u32 {
     let acc = acc ^ lightcore_firmware::size_probe::<lightcore::Fx, Kind<lightcore::Fx>>(&inputs);
     #[cfg(feature = "probe-float")]
     let acc = acc ^ lightcore_firmware::size_probe::<f32, Kind<f32>>(&inputs);
+    #[cfg(feature = "probe-const")]
+    let acc = acc ^ {
+        // The shaded point as Q12.20 bits: x = (0.1, 0, 0.2), n = (0, 1, 0), wr = (0, 0.6, 0.8).
+        static BITS: [i32; 9] = [104_858, 0, 209_715, 0, 1 << 20, 0, 0, 629_146, 838_861];
+        let mut bits = [0i32; 9];
+        for (i, slot) in bits.iter_mut().enumerate() {
+            // SAFETY: reading an element of a static array.
+            *slot = unsafe { core::ptr::read_volatile(BITS.as_ptr().add(i)) };
+        }
+        lightcore_firmware::size_probe_const(&bits)
+    };
     acc
 }
 
