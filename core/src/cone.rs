@@ -61,6 +61,43 @@ impl<S: Scalar> Cone<S> {
         })
     }
 
+    /// The cone between the half-angles `inner` and `outer`, in radians, from the axis:
+    /// `c_in = cos inner`, `c_out = cos outer`. glTF's `innerConeAngle` and `outerConeAngle`
+    /// are these angles; three.js's `SpotLight` has `outer = angle` and
+    /// `inner = angle · (1 − penumbra)` (its falloff between them is smoothstep, not linear).
+    ///
+    /// Refused: an angle not finite or outside [0, π] ([`Reason::NotAHalfAngle`], naming
+    /// [`Parameter::InnerAngle`] or [`Parameter::OuterAngle`]); then as [`Cone::new`] on the
+    /// cosines (`inner` must be the smaller angle). The cosine is a polynomial in `f32`
+    /// within 2e-7 of the true one (degrees are reduced exactly, so 90 gives 0); for a
+    /// constant cone in fixed point,
+    /// [`Cone::from_half_angles_const`] computes it at compile time.
+    ///
+    /// ```
+    /// use lightcore::Cone;
+    /// let cone = Cone::<f32>::from_half_angles(0.25, 0.5).unwrap();
+    /// assert!((cone.inner_cosine() - 0.25f32.cos()).abs() < 3e-7);
+    /// assert_eq!(Cone::<f32>::from_half_angles_degrees(0.0, 90.0).unwrap(), Cone::new(1.0, 0.0).unwrap());
+    /// ```
+    pub fn from_half_angles(inner: f32, outer: f32) -> Result<Self, Error> {
+        let c_in = cosine_of_half_angle(inner, Parameter::InnerAngle)?;
+        let c_out = cosine_of_half_angle(outer, Parameter::OuterAngle)?;
+        Cone::new(c_in, c_out)
+    }
+
+    /// [`Cone::from_half_angles`] with the angles in degrees.
+    ///
+    /// ```
+    /// use lightcore::{Cone, Parameter, Reason};
+    /// let e = Cone::<f32>::from_half_angles_degrees(10.0, 200.0).unwrap_err();
+    /// assert_eq!((e.parameter, e.reason), (Parameter::OuterAngle, Reason::NotAHalfAngle));
+    /// ```
+    pub fn from_half_angles_degrees(inner: f32, outer: f32) -> Result<Self, Error> {
+        let c_in = cosine_of_half_angle_degrees(inner, Parameter::InnerAngle)?;
+        let c_out = cosine_of_half_angle_degrees(outer, Parameter::OuterAngle)?;
+        Cone::new(c_in, c_out)
+    }
+
     /// `c_in`.
     ///
     /// ```
@@ -120,5 +157,136 @@ impl Cone<Fx> {
             outer_cosine: c_out,
             scale,
         })
+    }
+
+    /// [`Cone::from_half_angles`] as a `const fn`, in fixed point: in a `const` or `static`
+    /// the cosines are computed at compile time, so no float is linked for them. The same
+    /// checks and bits.
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Cone, Fx};
+    /// const SPOT_CONE: Cone<Fx> = unwrap_const!(Cone::from_half_angles_degrees_const(20.0, 30.0));
+    /// assert_eq!(SPOT_CONE, Cone::from_half_angles_degrees(20.0, 30.0).unwrap());
+    /// ```
+    pub const fn from_half_angles_const(inner: f32, outer: f32) -> Result<Self, Error> {
+        let c_in = attempt!(cosine_of_half_angle(inner, Parameter::InnerAngle));
+        let c_out = attempt!(cosine_of_half_angle(outer, Parameter::OuterAngle));
+        Cone::new_const(c_in, c_out)
+    }
+
+    /// [`Cone::from_half_angles_degrees`] as a `const fn`, in fixed point.
+    pub const fn from_half_angles_degrees_const(inner: f32, outer: f32) -> Result<Self, Error> {
+        let c_in = attempt!(cosine_of_half_angle_degrees(inner, Parameter::InnerAngle));
+        let c_out = attempt!(cosine_of_half_angle_degrees(outer, Parameter::OuterAngle));
+        Cone::new_const(c_in, c_out)
+    }
+}
+
+/// `cos θ` for a half-angle `θ` in radians, in [0, π]; refused outside or not finite.
+const fn cosine_of_half_angle(theta: f32, parameter: Parameter) -> Result<f32, Error> {
+    use core::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    if !theta.is_finite() || theta < 0.0 || theta > PI {
+        return Err(err(parameter, Reason::NotAHalfAngle));
+    }
+    let (x, sign) = if theta > FRAC_PI_2 {
+        (PI - theta, -1.0)
+    } else {
+        (theta, 1.0)
+    };
+    Ok(sign
+        * if x > FRAC_PI_4 {
+            sin_series(FRAC_PI_2 - x)
+        } else {
+            cos_series(x)
+        })
+}
+
+/// `cos θ` for a half-angle `θ` in degrees, in [0, 180]; refused outside or not finite. The
+/// angle is reduced in degrees (exactly), so that 90 gives 0 and 60 gives 0.5 within an ulp.
+const fn cosine_of_half_angle_degrees(theta: f32, parameter: Parameter) -> Result<f32, Error> {
+    const RADIANS: f32 = core::f32::consts::PI / 180.0;
+    if !theta.is_finite() || theta < 0.0 || theta > 180.0 {
+        return Err(err(parameter, Reason::NotAHalfAngle));
+    }
+    let (d, sign) = if theta > 90.0 {
+        (180.0 - theta, -1.0)
+    } else {
+        (theta, 1.0)
+    };
+    Ok(sign
+        * if d > 45.0 {
+            sin_series((90.0 - d) * RADIANS)
+        } else {
+            cos_series(d * RADIANS)
+        })
+}
+
+/// `cos x` for `x` in [0, π/4]: the Taylor series to `x^16` (its remainder there is below
+/// 1e-17), by Horner. A `const fn`, so that a constant cone costs nothing at run time.
+const fn cos_series(x: f32) -> f32 {
+    let x2 = x * x;
+    // 1 − x²/2! + x⁴/4! − ...: sum ← 1 − x² · sum / ((2k − 1) · 2k), from k = 8 down.
+    let mut sum = 0.0f32;
+    let mut k = 8;
+    while k > 0 {
+        sum = 1.0 - x2 * sum / ((2 * k - 1) * (2 * k)) as f32;
+        k -= 1;
+    }
+    sum
+}
+
+/// `sin x` for `x` in [0, π/4]: the Taylor series to `x^17`, by Horner.
+const fn sin_series(x: f32) -> f32 {
+    let x2 = x * x;
+    // x (1 − x²/3! + x⁴/5! − ...): sum ← 1 − x² · sum / (2k · (2k + 1)), from k = 8 down.
+    let mut sum = 0.0f32;
+    let mut k = 8;
+    while k > 0 {
+        sum = 1.0 - x2 * sum / ((2 * k) * (2 * k + 1)) as f32;
+        k -= 1;
+    }
+    x * sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cosine_is_within_2e_7_over_every_half_angle() {
+        let p = Parameter::InnerAngle;
+        let (mut worst, mut worst_degrees) = (0f64, 0f64);
+        for i in 0..=100_000 {
+            let x = core::f32::consts::PI * i as f32 / 100_000.0;
+            let c = cosine_of_half_angle(x, p).unwrap();
+            worst = worst.max((c as f64 - (x as f64).cos()).abs());
+            let d = 180.0 * i as f32 / 100_000.0;
+            let c = cosine_of_half_angle_degrees(d, p).unwrap();
+            worst_degrees = worst_degrees.max((c as f64 - (d as f64).to_radians().cos()).abs());
+        }
+        assert!(
+            worst <= 2e-7 && worst_degrees <= 2e-7,
+            "{worst:e} {worst_degrees:e}"
+        );
+        assert_eq!(cosine_of_half_angle(0.0, p), Ok(1.0));
+        assert_eq!(cosine_of_half_angle(core::f32::consts::PI, p), Ok(-1.0));
+        assert_eq!(cosine_of_half_angle_degrees(90.0, p), Ok(0.0));
+        assert_eq!(cosine_of_half_angle_degrees(180.0, p), Ok(-1.0));
+        assert!((cosine_of_half_angle_degrees(60.0, p).unwrap() - 0.5).abs() <= 6e-8);
+    }
+
+    #[test]
+    fn angles_outside_a_half_turn_are_refused() {
+        for (a, b, p) in [
+            (-0.1, 0.5, Parameter::InnerAngle),
+            (0.1, 3.2, Parameter::OuterAngle),
+            (f32::NAN, 0.5, Parameter::InnerAngle),
+        ] {
+            let e = Cone::<f32>::from_half_angles(a, b).unwrap_err();
+            assert_eq!((e.parameter, e.reason), (p, Reason::NotAHalfAngle));
+            assert_eq!(Cone::<Fx>::from_half_angles_const(a, b).unwrap_err(), e);
+        }
+        let e = Cone::<f32>::from_half_angles(0.5, 0.2).unwrap_err();
+        assert_eq!(e.reason, Reason::NotAboveOuterCosine);
     }
 }

@@ -117,12 +117,26 @@ impl<S: Scalar> CosineLight<S> {
 impl<S: Scalar> CosineLight<S> {
     /// Moves the light to `position`, keeping its axis (refused as in [`CosineLight::new`]; the
     /// light is then unchanged).
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Vec3};
+    /// let mut c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
+    /// c.set_position([0.0, 2.0, 0.0]).unwrap();
+    /// assert_eq!(c.position(), Vec3::new(0.0, 2.0, 0.0));
+    /// ```
     pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
         self.position = point(position, Parameter::Position)?;
         Ok(())
     }
 
     /// Aims the light in the direction `aim` (any length; refused as in [`CosineLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Vec3};
+    /// let mut c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
+    /// c.set_aim([0.0, 0.0, -2.0]).unwrap();
+    /// assert_eq!(c.axis(), Vec3::new(0.0, 0.0, 1.0));
+    /// ```
     pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
         let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
         self.axis = -aim;
@@ -130,6 +144,13 @@ impl<S: Scalar> CosineLight<S> {
     }
 
     /// Recolours the light (refused as in [`CosineLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{CosineLight, Rgb};
+    /// let mut c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
+    /// c.set_color([0.5; 3]).unwrap();
+    /// assert_eq!(c.color(), Rgb::new(0.5, 0.5, 0.5));
+    /// ```
     pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
         self.color = color(color_l, Parameter::LightColor)?;
         Ok(())

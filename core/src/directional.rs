@@ -86,6 +86,13 @@ impl<S: Scalar> DirectionalLight<S> {
     }
 
     /// Recolours the light (refused as in [`DirectionalLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{DirectionalLight, Rgb};
+    /// let mut sun = DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap();
+    /// sun.set_color([1.0, 0.5, 0.2]).unwrap();
+    /// assert_eq!(sun.color(), Rgb::new(1.0, 0.5, 0.2));
+    /// ```
     pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
         self.color = color(color_l, Parameter::LightColor)?;
         Ok(())

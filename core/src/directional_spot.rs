@@ -135,12 +135,26 @@ impl<S: Scalar> DirectionalSpotLight<S> {
 impl<S: Scalar> DirectionalSpotLight<S> {
     /// Moves the light to `position`, keeping its axis (refused as in [`DirectionalSpotLight::new`]; the
     /// light is then unchanged).
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
+    /// let mut s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// s.set_position([1.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(s.position(), Vec3::new(1.0, 0.0, 0.0));
+    /// ```
     pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
         self.position = point(position, Parameter::Position)?;
         Ok(())
     }
 
     /// Aims the light in the direction `aim` (any length; refused as in [`DirectionalSpotLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
+    /// let mut s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// s.set_aim([1.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(s.axis(), Vec3::new(-1.0, 0.0, 0.0));
+    /// ```
     pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
         let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
         self.axis = -aim;
@@ -148,6 +162,13 @@ impl<S: Scalar> DirectionalSpotLight<S> {
     }
 
     /// Recolours the light (refused as in [`DirectionalSpotLight::new`]).
+    ///
+    /// ```
+    /// use lightcore::{Cone, DirectionalSpotLight, Rgb};
+    /// let mut s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
+    /// s.set_color([0.0, 0.0, 1.0]).unwrap();
+    /// assert_eq!(s.color(), Rgb::new(0.0, 0.0, 1.0));
+    /// ```
     pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
         self.color = color(color_l, Parameter::LightColor)?;
         Ok(())

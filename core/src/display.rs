@@ -11,6 +11,7 @@
 //! ```
 
 use crate::{Encoding, Rgb, Scalar};
+use embedded_graphics_core::geometry::Point;
 use embedded_graphics_core::pixelcolor::raw::RawU16;
 use embedded_graphics_core::pixelcolor::{Bgr565, Rgb565, Rgb888};
 
@@ -33,6 +34,23 @@ impl<S: Scalar> From<Rgb<S>> for Rgb888 {
     fn from(c: Rgb<S>) -> Rgb888 {
         let [r, g, b] = c.to_rgb8(Encoding::Srgb);
         Rgb888::new(r, g, b)
+    }
+}
+
+impl<S: Scalar> Rgb<S> {
+    /// The colour of the pixel at `at` as an sRGB [`Rgb565`], ordered-dithered
+    /// ([`Rgb::to_rgb565_dithered`]): gradients without RGB565's bands.
+    ///
+    /// ```
+    /// use embedded_graphics_core::{geometry::Point, pixelcolor::{Rgb565, RgbColor}};
+    /// use lightcore::Rgb;
+    /// assert_eq!(Rgb::new(1.0f32, 1.0, 1.0).dithered_rgb565(Point::new(5, -3)), Rgb565::WHITE);
+    /// ```
+    #[must_use]
+    pub fn dithered_rgb565(self, at: Point) -> Rgb565 {
+        // Two's complement: negative coordinates continue the 4 × 4 pattern.
+        let (x, y) = (at.x as u32, at.y as u32);
+        Rgb565::from(RawU16::new(self.to_rgb565_dithered(Encoding::Srgb, x, y)))
     }
 }
 

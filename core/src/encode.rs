@@ -146,3 +146,38 @@ impl<S: Scalar> Rgb<S> {
         rgb::RGB8::new(r, g, b)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{Encoding, Fx, Rgb, Scalar};
+
+    /// Over every 4 × 4 tile the dithered codes average the exact fraction `c · max / 255` of
+    /// the 8-bit code within 1/16 of a step, for every code, and never pass the top code.
+    #[test]
+    fn the_dither_averages_to_the_code_over_each_tile() {
+        for c in 0..=255u8 {
+            let v = Rgb::<Fx>::from_srgb8([c, c, c]);
+            assert_eq!(v.to_rgb8(Encoding::Srgb), [c, c, c]);
+            let (mut r, mut g) = (0u32, 0u32);
+            for i in 0..16 {
+                let p = v.to_rgb565_dithered(Encoding::Srgb, i % 4 + 8, i / 4 + 4);
+                r += (p >> 11) as u32;
+                g += ((p >> 5) & 63) as u32;
+                assert_eq!(p >> 11, (p & 31), "red and blue alike");
+            }
+            let exact = |max: f64| c as f64 * max / 255.0;
+            assert!(
+                (r as f64 / 16.0 - exact(31.0)).abs() <= 1.0 / 16.0 + 1e-9,
+                "code {c}"
+            );
+            assert!(
+                (g as f64 / 16.0 - exact(63.0)).abs() <= 1.0 / 16.0 + 1e-9,
+                "code {c}"
+            );
+        }
+        assert_eq!(
+            Rgb::new(Fx::ONE, Fx::ONE, Fx::ONE).to_rgb565_dithered(Encoding::Srgb, 3, 1),
+            0xFFFF
+        );
+    }
+}

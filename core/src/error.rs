@@ -49,6 +49,10 @@ pub enum Parameter {
     InnerCosine,
     /// `c_out`, the cosine of the outer half-angle.
     OuterCosine,
+    /// The inner half-angle of a cone given as an angle.
+    InnerAngle,
+    /// The outer half-angle of a cone given as an angle.
+    OuterAngle,
     /// `md`, the diffuse colour.
     DiffuseColor,
     /// `ms`, the specular colour.
@@ -102,6 +106,8 @@ pub enum Reason {
     NotAboveOuterCosine,
     /// A cosine must lie in [-1, 1].
     NotACosine,
+    /// A cone's half-angle must lie between 0 and half a turn (π radians, 180 degrees).
+    NotAHalfAngle,
     /// `c_in - c_out` is too small for the backend: `1 / (c_in - c_out)` does not fit.
     ConeTooNarrow,
     /// The exponent must lie in 1..=[`crate::MAX_EXPONENT`].
@@ -132,6 +138,8 @@ impl Parameter {
             Parameter::Beta => "beta (decay exponent)",
             Parameter::InnerCosine => "c_in (cosine of the inner half-angle)",
             Parameter::OuterCosine => "c_out (cosine of the outer half-angle)",
+            Parameter::InnerAngle => "inner half-angle of the cone",
+            Parameter::OuterAngle => "outer half-angle of the cone",
             Parameter::DiffuseColor => "md (diffuse colour)",
             Parameter::SpecularColor => "ms (specular colour)",
             Parameter::Exponent => "gamma (specular exponent)",
@@ -168,6 +176,7 @@ impl Reason {
             Reason::NotADecayExponent => "must be 0, 1 or 2",
             Reason::NotAboveOuterCosine => "must be greater than c_out",
             Reason::NotACosine => "must lie in [-1, 1]",
+            Reason::NotAHalfAngle => "must lie between 0 and half a turn (pi radians, 180 degrees)",
             Reason::ConeTooNarrow => "c_in - c_out is too small for this backend",
             Reason::ExponentOutOfRange => "must lie in 1..=1024",
             Reason::TargetAtPosition => "must differ from the light's position",

@@ -75,6 +75,22 @@ impl<S: Scalar> PointLight<S> {
         })
     }
 
+    /// The same light with the window `window` (for glTF's, [`RangeWindow::gltf`]).
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, RangeWindow};
+    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
+    /// let gltf = bulb.with_window(RangeWindow::gltf(10.0).unwrap());
+    /// assert!(!gltf.range_window().unwrap().is_squared());
+    /// ```
+    #[must_use]
+    pub fn with_window(self, window: RangeWindow<S>) -> Self {
+        PointLight {
+            window: Some(window),
+            ..self
+        }
+    }
+
     /// The range window, if the light has one.
     ///
     /// ```

@@ -7,8 +7,10 @@ use crate::input::{attempt, fx_positive};
 use crate::Fx;
 use crate::{Scalar, Vec3};
 
-/// The smooth range window of glTF's `KHR_lights_punctual` and Filament:
-/// `w = (clamp(1 − (|p − x| / r)^4))^2`.
+/// A smooth range window: `w = (clamp(1 − (|p − x| / r)^4))^2` ([`RangeWindow::new`], the
+/// window of Filament, three.js and Unreal), or glTF's `w = clamp(1 − (|p − x| / r)^4)`
+/// ([`RangeWindow::gltf`], the one `KHR_lights_punctual` recommends beside its inverse-square
+/// decay: not squared, so it falls later and ends with a steeper slope).
 ///
 /// `w` is 1 at the light, falls smoothly, and is exactly 0 from `|p − x| = r` on, with a
 /// zero slope there, so a light with a range ends without a visible edge and a light set can
@@ -37,6 +39,8 @@ use crate::{Scalar, Vec3};
 pub struct RangeWindow<S: Scalar> {
     range: S,
     inv_range: S::InvLength,
+    /// Whether the window is squared (Filament's) or not (glTF's).
+    squared: bool,
 }
 
 impl<S: Scalar> RangeWindow<S> {
@@ -54,7 +58,34 @@ impl<S: Scalar> RangeWindow<S> {
     pub fn new(r: impl NumberInput<S>) -> Result<Self, Error> {
         // 1/r as an inverse length: full precision in fixed point at any range.
         let (range, inv_range) = positive_length(r, Parameter::Range)?;
-        Ok(RangeWindow { range, inv_range })
+        Ok(RangeWindow {
+            range,
+            inv_range,
+            squared: true,
+        })
+    }
+
+    /// glTF's window of range `r`, `w = clamp(1 − (|p − x| / r)^4)` (not squared). Refused as
+    /// [`RangeWindow::new`].
+    ///
+    /// ```
+    /// use lightcore::RangeWindow;
+    /// let w = RangeWindow::<f32>::gltf(2.0).unwrap();
+    /// assert_eq!(w.factor(1.0), 1.0 - 1.0 / 16.0);
+    /// assert!(!w.is_squared() && RangeWindow::<f32>::new(2.0).unwrap().is_squared());
+    /// ```
+    pub fn gltf(r: impl NumberInput<S>) -> Result<Self, Error> {
+        Ok(RangeWindow {
+            squared: false,
+            ..Self::new(r)?
+        })
+    }
+
+    /// Whether the window is squared ([`RangeWindow::new`]) rather than glTF's
+    /// ([`RangeWindow::gltf`]).
+    #[must_use]
+    pub fn is_squared(&self) -> bool {
+        self.squared
     }
 
     /// `r`.
@@ -66,7 +97,8 @@ impl<S: Scalar> RangeWindow<S> {
         self.range
     }
 
-    /// `w = (clamp(1 − (distance / r)^4))^2` for `distance = |p − x|`.
+    /// `w = (clamp(1 − (distance / r)^4))^2` for `distance = |p − x|`, or for glTF's window
+    /// `clamp(1 − (distance / r)^4)`.
     ///
     /// ```
     /// use lightcore::{Fx, RangeWindow, Scalar};
@@ -78,7 +110,13 @@ impl<S: Scalar> RangeWindow<S> {
         let t = distance.mul_inv_length(self.inv_range);
         let t2 = t * t;
         let w = (S::ONE - t2 * t2).clamp01();
-        w * w
+        // A select, not a branch, so that the batch loop stays free of branches.
+        let squared = w * w;
+        if self.squared {
+            squared
+        } else {
+            w
+        }
     }
 
     /// Whether a point at `offset = p − x` from the light can be reached: false when any
@@ -98,6 +136,18 @@ impl<S: Scalar> RangeWindow<S> {
 }
 
 impl RangeWindow<Fx> {
+    /// [`RangeWindow::gltf`] as a `const fn`, in fixed point (compile time in a `const` or
+    /// `static`; the same checks and bits).
+    pub const fn gltf_const(r: f32) -> Result<Self, Error> {
+        match Self::new_const(r) {
+            Ok(w) => Ok(RangeWindow {
+                squared: false,
+                ..w
+            }),
+            Err(e) => Err(e),
+        }
+    }
+
     /// [`RangeWindow::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
     /// `static` it runs at compile time, so no float is linked for it, and
     /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
@@ -105,7 +155,11 @@ impl RangeWindow<Fx> {
     pub const fn new_const(r: f32) -> Result<Self, Error> {
         let range = attempt!(fx_positive(r, Parameter::Range));
         match Fx::inverse_length(range, Fx::from_bits(0), Fx::from_bits(0)) {
-            Some(inv_range) => Ok(RangeWindow { range, inv_range }),
+            Some(inv_range) => Ok(RangeWindow {
+                range,
+                inv_range,
+                squared: true,
+            }),
             None => Err(err(Parameter::Range, Reason::OutOfRange)),
         }
     }

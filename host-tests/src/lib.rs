@@ -15,6 +15,11 @@
 #[doc = include_str!("../../README.md")]
 pub struct ReadmeDoctests;
 
+/// docs/FIRMWARE.md's examples (the scene made at compile time), compiled and run.
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/FIRMWARE.md")]
+pub struct FirmwareDocDoctests;
+
 pub mod accepted;
 pub mod area;
 pub mod domain;

@@ -65,10 +65,20 @@ fn const_constructors_give_what_the_run_time_ones_give() {
         assert_eq!(Decay::new_const(beta, x), decay, "decay {beta} {x}");
         let cone = Cone::<Fx>::new(x, y);
         assert_eq!(Cone::new_const(x, y), cone, "cone {x} {y}");
+        assert_eq!(RangeWindow::new_const(x), RangeWindow::<Fx>::new(x), "{x}");
         assert_eq!(
-            RangeWindow::new_const(x),
-            RangeWindow::<Fx>::new(x),
-            "range {x}"
+            RangeWindow::gltf_const(x),
+            RangeWindow::<Fx>::gltf(x),
+            "{x}"
+        );
+        let (degrees, radians) = (x.abs() * 100.0, y.abs() * 3.0);
+        assert_eq!(
+            Cone::from_half_angles_degrees_const(degrees, radians * 50.0),
+            Cone::<Fx>::from_half_angles_degrees(degrees, radians * 50.0)
+        );
+        assert_eq!(
+            Cone::from_half_angles_const(radians, x),
+            Cone::<Fx>::from_half_angles(radians, x)
         );
         let decay = decay.unwrap_or(Decay::CONSTANT);
         let cone = cone.unwrap_or(Cone::new(1.0, 0.0).unwrap());

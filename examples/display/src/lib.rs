@@ -2,7 +2,9 @@
 //! small TFT displays (ST7789, ILI9341, ...), shaded by lightcore in either backend.
 //!
 //! The sphere fills the target, seen orthographically; a warm point light circles it and a
-//! cool directional light fills from the left. Lambert + Blinn.
+//! cool directional light fills from the left. Lambert + Blinn. Each pixel goes to RGB565
+//! through lightcore's `embedded-graphics` feature, sRGB-encoded and ordered-dithered
+//! ([`lightcore::Rgb::dithered_rgb565`]).
 //!
 //! ```
 //! use embedded_graphics_core::{pixelcolor::Rgb565, prelude::*};
@@ -26,9 +28,7 @@
 use embedded_graphics_core::pixelcolor::raw::RawU16;
 use embedded_graphics_core::pixelcolor::Rgb565;
 use embedded_graphics_core::prelude::*;
-use lightcore::{
-    Decay, DirectionalLight, Encoding, LightSet, Material, PointLight, Scalar, SurfacePoint,
-};
+use lightcore::{Decay, DirectionalLight, LightSet, Material, PointLight, Scalar, SurfacePoint};
 
 /// Frames in one turn of the light.
 pub const FRAMES: u32 = 64;
@@ -102,9 +102,10 @@ pub fn draw_sphere<S: Scalar, D: DrawTarget<Color = Rgb565>>(
                 z = 0.5 * (z + a / z);
                 let n = [u, v, z];
                 let p = SurfacePoint::<S>::from_f32(n, n, [0.0, 0.0, 1.0]);
-                Rgb565::from(RawU16::new(
-                    lights.shade(&material, &p).to_rgb565(Encoding::Srgb),
-                ))
+                // sRGB, ordered-dithered: no bands in the falloff.
+                lights
+                    .shade(&material, &p)
+                    .dithered_rgb565(Point::new(i as i32, j as i32))
             } else {
                 Rgb565::BLACK
             };

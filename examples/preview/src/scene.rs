@@ -387,6 +387,8 @@ fn field(p: Parameter) -> &'static str {
         Parameter::Beta => "beta",
         Parameter::InnerCosine => "c_in",
         Parameter::OuterCosine => "c_out",
+        Parameter::InnerAngle => "inner_angle",
+        Parameter::OuterAngle => "outer_angle",
         Parameter::DiffuseColor => "md",
         Parameter::SpecularColor => "ms",
         Parameter::Exponent => "gamma",
