@@ -42,7 +42,7 @@
 //! inputs give the same bits on every target.
 
 use crate::scalar::Scalar;
-use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 use fixed::types::I12F20;
 
 mod wide;
@@ -232,6 +232,56 @@ impl Mul for Fx {
         // `fixed`'s `saturating_mul` gives the same bits (tested), but through a plain 64-bit
         // product, which is a call to `__aeabi_lmul` on a Cortex-M0 ([`wide`]).
         Fx::from_bits(wide::mul_q20(self.to_bits(), rhs.to_bits()))
+    }
+}
+
+impl Div for Fx {
+    type Output = Fx;
+    /// `self / rhs`, truncated toward zero (as `fixed`'s division), saturated at the ends of
+    /// the range; never panics: `x / 0` is [`Fx::MAX`] for `x > 0`, [`Fx::MIN`] for `x < 0`
+    /// and 0 for `x = 0`. A 64-bit division (a routine on cores without a divider); the
+    /// shading never divides.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// let three = Fx::from_f32(3.0);
+    /// assert_eq!(three / Fx::from_f32(2.0), Fx::from_f32(1.5));
+    /// assert_eq!(three / Fx::ZERO, Fx::MAX);
+    /// let mut x = Fx::ONE;
+    /// x /= Fx::from_f32(4.0);
+    /// assert_eq!(x, Fx::from_f32(0.25));
+    /// ```
+    fn div(self, rhs: Fx) -> Fx {
+        let (a, b) = (self.to_bits() as i64, rhs.to_bits() as i64);
+        if b == 0 {
+            return match a {
+                0 => Fx::ZERO,
+                a if a > 0 => Fx::MAX,
+                _ => Fx::MIN,
+            };
+        }
+        let q = (a << 20) / b;
+        Fx::from_bits(q.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+    }
+}
+
+impl DivAssign for Fx {
+    /// `self = self / rhs` (see [`Div`](#impl-Div-for-Fx)).
+    #[inline]
+    fn div_assign(&mut self, rhs: Fx) {
+        *self = *self / rhs;
+    }
+}
+
+impl core::fmt::Display for Fx {
+    /// The exact decimal value, as `fixed` prints it (`1.5`, `-0.25`).
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(format!("{}", Fx::from_f32(-2.5)), "-2.5");
+    /// ```
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        core::fmt::Display::fmt(&self.0, f)
     }
 }
 
@@ -581,6 +631,27 @@ mod tests {
             Fx::length(Fx::from_bits(1), Fx::ZERO, Fx::ZERO),
             Fx::from_bits(1)
         );
+    }
+
+    #[test]
+    fn quotients_are_fixed_s() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        for _ in 0..20000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let a = (state as i32) >> (state >> 59);
+            let b = ((state >> 32) as i32) >> ((state >> 27) & 31);
+            if b == 0 {
+                continue;
+            }
+            let ours = (Fx::from_bits(a) / Fx::from_bits(b)).0;
+            let theirs = I12F20::from_bits(a).saturating_div(I12F20::from_bits(b));
+            assert_eq!(ours, theirs, "{a} / {b}");
+        }
+        assert_eq!(Fx::MIN / -Fx::ONE, Fx::MAX);
+        assert_eq!(-Fx::ONE / Fx::ZERO, Fx::MIN);
+        assert_eq!(Fx::ZERO / Fx::ZERO, Fx::ZERO);
     }
 
     #[test]

@@ -129,9 +129,10 @@ pub struct ReadmeDoctests;
 /// ```
 pub mod prelude {
     pub use crate::{
-        Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error, Fx,
-        LedOutput, Light, LightModel, LightSet, Material, PointLight, RangeWindow, Rgb, Scalar,
-        Shader, SpotLight, SurfacePoint, SurfacePoints, Vec3,
+        unwrap_const, Ambient, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight,
+        Encoding, Error, Fx, LedOutput, Light, LightModel, LightSet, Material, PointLight,
+        PunctualLight, RangeWindow, Rgb, Scalar, Shader, SpotLight, SurfacePoint, SurfacePoints,
+        Vec3,
     };
     #[cfg(feature = "area-lights")]
     pub use crate::{DiskLight, QuadLight, SphereLight};
