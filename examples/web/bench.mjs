@@ -1,12 +1,9 @@
-// wasm against JavaScript in Node on the same G-buffer: 1024 × 1024 points (the module shades
-// 65536 at a time, so 16 calls), one point light (beta 2), Lambert + Blinn (32), with and
-// without simd128. Prints `figure NAME VALUE UNIT` lines. `node bench.mjs [--smoke]`
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { instantiate, PARAMS } from './lightcore.js';
+// wasm against JavaScript in Node on the same G-buffer: 1024 × 1024 points (16 calls of 65536
+// through the package's `shadeBlock`), one point light (beta 2), Lambert + Blinn (32), in each
+// of the package's modules. Prints `figure NAME VALUE UNIT` lines. `node bench.mjs [--smoke]`
+import { load, PARAMS } from './package/index.js';
 import { scene, shade } from './reference.js';
 
-const here = (p) => fileURLToPath(new URL(p, import.meta.url));
 const smoke = process.argv.includes('--smoke');
 const CHUNK = 256 * 256, CHUNKS = smoke ? 1 : 16, RUNS = smoke ? 1 : 5;
 
@@ -14,7 +11,8 @@ const p = new Float32Array(PARAMS);
 p.set([0.7, 0.7, 0.7], 3); p[6] = 2; p.set([0.4, 0.4, 0.4], 7); p[10] = 32; p[17] = 1;
 p.set([1, 1.5, 1.0, 1.5, 0, 0, 0, 0.8, 0.7, 0.6, 0, 0, 2, 1.5], 18);
 // A curved floor seen from above, as in the host benchmark.
-const cols = Array.from({ length: 9 }, () => new Float32Array(CHUNK));
+const gbuffer = new Float32Array(9 * CHUNK);
+const cols = Array.from({ length: 9 }, (_, c) => gbuffer.subarray(c * CHUNK, (c + 1) * CHUNK));
 for (let k = 0; k < CHUNK; k++) {
   const u = (k % 256) / 64 - 2, v = Math.floor(k / 256) / 64 - 2;
   const n = [-0.1 * u, 1, -0.1 * v], nl = Math.hypot(...n);
@@ -25,13 +23,19 @@ for (let k = 0; k < CHUNK; k++) {
 
 const best = (f) => { let t = Infinity; for (let r = 0; r < RUNS; r++) { const t0 = performance.now(); f(); t = Math.min(t, performance.now() - t0); } return t; };
 const figures = {};
-for (const [file, key] of [['lightcore.wasm', 'wasm'], ['lightcore-simd.wasm', 'wasm_simd128']]) {
-  const lc = await instantiate(readFileSync(here(`pkg/${file}`)));
-  if (lc.configure(p).code !== 0) throw new Error('scene refused');
-  lc.gbuffer().forEach((c, k) => c.set(cols[k]));
-  for (const [backend, name] of [[0, 'f32'], [1, 'fixed']]) {
-    const ms = best(() => { for (let c = 0; c < CHUNKS; c++) lc.shade(CHUNK, backend); });
-    figures[`${key}_${name}`] = (CHUNK * CHUNKS) / (ms / 1000);
+const modules = [
+  [{ module: 'full', simd: false }, 'wasm', ['f32', 'fixed']],
+  [{ module: 'full', simd: true }, 'wasm_simd128', ['f32', 'fixed']],
+  [{ module: 'f32', simd: false }, 'wasm_small', ['f32']],
+  [{ module: 'f32', simd: true }, 'wasm_small_simd128', ['f32']],
+];
+for (const [options, key, backends] of modules) {
+  const lc = await load(options);
+  for (const backend of backends) {
+    // Each call builds the scene, copies the G-buffer in, shades and encodes to sRGB, and
+    // copies the results out: what a page pays.
+    const ms = best(() => { for (let c = 0; c < CHUNKS; c++) lc.shadeBlock(p, gbuffer, { backend }); });
+    figures[`${key}_${backend}`] = (CHUNK * CHUNKS) / (ms / 1000);
   }
 }
 const s = scene(p), out = new Float64Array(3 * CHUNK);

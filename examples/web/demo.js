@@ -1,6 +1,7 @@
-// The demo page: a sphere on a floor, lit by a light the user edits, shaded by the wasm
-// module (f32 or fixed point) or by the same formulas in plain JavaScript.
-import { instantiate, PARAMS } from './lightcore.js';
+// The demo page: a sphere on a floor, lit by a light the user edits, shaded through the npm
+// package (examples/web/package: its Scene builder and its wasm modules, f32 or fixed point)
+// or by the same formulas in plain JavaScript.
+import { load, LightcoreError, Scene } from './package/index.js';
 import { scene as jsScene, shade as jsShade, srgb8 } from './reference.js';
 
 const W = 256, H = 256;
@@ -8,7 +9,8 @@ const $ = (id) => document.getElementById(id);
 
 // The G-buffer: a pinhole camera looking at a unit sphere on the floor y = 0.
 function gbuffer() {
-  const cols = Array.from({ length: 9 }, () => new Float32Array(W * H));
+  const data = new Float32Array(9 * W * H);
+  const cols = Array.from({ length: 9 }, (_, c) => data.subarray(c * W * H, (c + 1) * W * H));
   const eye = [0, 2.2, 5.5], target = [0, 0.6, 0];
   const f = norm3(sub3(target, eye)), r = norm3(cross3(f, [0, 1, 0])), u = cross3(r, f);
   const half = Math.tan((38 * Math.PI) / 360);
@@ -25,7 +27,7 @@ function gbuffer() {
     const x = add3(eye, scale3(d, best));
     [x[0], x[1], x[2], n[0], n[1], n[2], -d[0], -d[1], -d[2]].forEach((v, c) => { cols[c][k] = v; });
   }
-  return cols;
+  return { data, cols };
 }
 function sub3(a, b) { return [a[0] - b[0], a[1] - b[1], a[2] - b[2]]; }
 function add3(a, b) { return [a[0] + b[0], a[1] + b[1], a[2] + b[2]]; }
@@ -33,71 +35,76 @@ function scale3(a, k) { return [a[0] * k, a[1] * k, a[2] * k]; }
 function dot3(a, b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 function cross3(a, b) { return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]; }
 function norm3(a) { const l = Math.hypot(...a); return scale3(a, 1 / l); }
-function hex(c) { return [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16) / 255); }
-
-/** The parameter block of the controls' scene. */
-function params() {
-  const p = new Float32Array(PARAMS);
-  p.set([0.03, 0.03, 0.04], 0);
-  p.set(hex($('md').value), 3);
-  p[6] = Number($('brdf').value);
-  p.set([0.6, 0.6, 0.6], 7);
-  p[10] = Number($('gamma').value);
-  p.set(hex($('md').value), 14);
-  p[17] = 2;
+/** The controls' scene, through the package's builder: colours from the pickers are sRGB. */
+function makeScene() {
+  const scene = new Scene().setAmbient([0.03, 0.03, 0.04]);
+  const md = $('md').value;
+  const brdf = Number($('brdf').value);
+  scene.setMaterial({
+    diffuse: md,
+    ambient: md,
+    specular: brdf === 0 ? undefined : { model: brdf === 1 ? 'phong' : 'blinn', color: [0.6, 0.6, 0.6], exponent: Number($('gamma').value) },
+  });
   const type = Number($('light-type').value);
-  const pos = [Number($('lx').value), Number($('ly').value), Number($('lz').value)];
-  const aim = type === 0 ? pos : sub3([0, 0.5, 0], pos); // directional: toward the light
-  const strength = Number($('strength').value);
-  const deg = (id) => Math.cos((Number($(id).value) * Math.PI) / 180);
-  const colour = hex($('colour').value).map((c) => c * strength);
-  const size = Number($('size').value);
-  if (type === 5 || type === 6) {
-    // Sphere (5) or disk (6, facing the point it is aimed at): the radius in slot 10.
-    p.set([type, ...pos, ...aim, ...colour, size, 0, 0, Number($('g').value), 0], 18);
-  } else if (type === 7) {
-    // A quad facing down (u × v = −y): u along x, v along z, in slots 4..7 and 10..13.
-    p.set([type, ...pos, 2 * size, 0, 0, ...colour, 0, 0, size, Number($('g').value), 0], 18);
-  } else {
-    p.set([type, ...pos, ...aim, ...colour, deg('inner'), deg('outer'), Number($('beta').value), Number($('g').value), Number($('range').value)], 18);
+  const position = [Number($('lx').value), Number($('ly').value), Number($('lz').value)];
+  const target = [0, 0.5, 0];
+  const light = { color: $('colour').value, intensity: Number($('strength').value) };
+  const g = Number($('g').value), size = Number($('size').value);
+  const angles = { innerAngle: (Number($('inner').value) * Math.PI) / 180, outerAngle: (Number($('outer').value) * Math.PI) / 180 };
+  const decay = { beta: Number($('beta').value), g, range: Number($('range').value) };
+  switch (type) {
+    case 0: scene.addDirectionalLight({ direction: position, ...light }); break;
+    case 1: scene.addPointLight({ position, ...light, ...decay }); break;
+    case 2: scene.addSpotLight({ position, target, ...angles, ...light, ...decay }); break;
+    case 3: scene.addDirectionalSpotLight({ position, target, ...angles, ...light }); break;
+    case 4: scene.addCosineLight({ position, target, ...light }); break;
+    case 5: scene.addSphereLight({ center: position, radius: size, g, ...light }); break;
+    // A disk facing the point it is aimed at; a quad facing down (u × v = −y).
+    case 6: scene.addDiskLight({ center: position, facing: sub3(target, position), radius: size, g, ...light }); break;
+    default: scene.addQuadLight({ center: position, u: [2 * size, 0, 0], v: [0, 0, size], g, ...light });
   }
   // A dim blue fill from the left, so that the unlit side is not black.
-  p.set([0, 0, 0, 0, -1, 0.3, 0.4, 0.05, 0.07, 0.12, 0, 0, 0, 1], 34);
+  scene.addDirectionalLight({ direction: [-1, 0.3, 0.4], color: [0.05, 0.07, 0.12] });
   // The ambient light: the constant La above, or sky and ground blended by the normal.
-  if ($('hemisphere').checked) p.set([1, ...hex($('sky').value), ...hex($('ground').value), 0, 1, 0], 18 + 16 * 8);
-  return p;
+  if ($('hemisphere').checked) scene.setHemisphere({ sky: $('sky').value, ground: $('ground').value, up: [0, 1, 0] });
+  return scene;
 }
 
 const state = { ready: false, error: '', times: {}, backend: 'fixed' };
 window.demo = state;
 
 async function main() {
-  const load = async (f) => instantiate(await (await fetch(f)).arrayBuffer());
-  const modules = { plain: await load('pkg/lightcore.wasm'), simd: await load('pkg/lightcore-simd.wasm') };
-  const cols = gbuffer();
-  for (const m of Object.values(modules)) m.gbuffer().forEach((c, k) => c.set(cols[k]));
+  const modules = { plain: await load({ simd: false }), simd: await load({ simd: true }) };
+  state.simdSupported = modules.simd.features.simd;
+  const { data, cols } = gbuffer();
   const view = $('view').getContext('2d'), diff = $('diff').getContext('2d');
   const AMPLIFY = 4096;
   $('amplify-label').textContent = `×${AMPLIFY} (white: ${(1 / AMPLIFY).toExponential(1)})`;
 
   function render() {
-    const p = params();
+    const scene = makeScene();
+    const p = scene.toBlock();
     const lc = $('simd').checked ? modules.simd : modules.plain;
-    const r = lc.configure(p);
-    state.error = r.code === 0 ? '' : r.message;
+    try {
+      lc.check(scene, 'f32');
+      lc.check(scene, 'fixed');
+      state.error = '';
+    } catch (e) {
+      if (!(e instanceof LightcoreError)) throw e;
+      state.error = e.message;
+    }
     $('error').textContent = state.error;
-    if (r.code !== 0) return;
+    if (state.error) return;
     const backend = $('backend').value;
     state.backend = backend;
     $('backend-name').textContent = $('backend').selectedOptions[0].textContent;
     const image = view.createImageData(W, H);
     // Every backend is timed on every frame, so the table compares them side by side.
     const t0 = performance.now();
-    const f32 = Float32Array.from(lc.shade(W * H, 0).linear);
-    const f32Rgba = Uint8ClampedArray.from(lc.shade(W * H, 0).rgba);
+    // The results are the caller's arrays: nothing to copy.
+    const { linear: f32, rgba: f32Rgba } = lc.shade(scene, data, { backend: 'f32' });
     const t1 = performance.now();
-    const fx = lc.shade(W * H, 1);
-    const fxLinear = Float32Array.from(fx.linear), fxRgba = Uint8ClampedArray.from(fx.rgba);
+    const { linear: fxLinear, rgba: fxRgba } = lc.shade(scene, data, { backend: 'fixed' });
     const t2 = performance.now();
     const s = jsScene(p), jsRgba = new Uint8ClampedArray(4 * W * H);
     for (let k = 0; k < W * H; k++) {
@@ -107,7 +114,7 @@ async function main() {
       jsRgba.set([srgb8(c[0]), srgb8(c[1]), srgb8(c[2]), 255], 4 * k);
     }
     const t3 = performance.now();
-    state.times = { f32: (t1 - t0) / 2, fixed: t2 - t1, js: t3 - t2 };
+    state.times = { f32: t1 - t0, fixed: t2 - t1, js: t3 - t2 };
     image.data.set(backend === 'fixed' ? fxRgba : backend === 'f32' ? f32Rgba : jsRgba);
     view.putImageData(image, 0, 0);
     const d = diff.createImageData(W, H);

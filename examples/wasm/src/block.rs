@@ -4,9 +4,26 @@
 //! (host-tests/fuzz) compiles and runs the very code the module runs.
 
 use lightcore::{
-    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, DiskLight, Error, Light,
-    LightSet, Material, PointLight, QuadLight, Scalar, SphereLight, SpotLight,
+    Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Error, LightSet, Material,
+    PointLight, Scalar, SpotLight,
 };
+#[cfg(feature = "area-lights")]
+use lightcore::{DiskLight, QuadLight, SphereLight};
+
+/// The kind of light a scene holds: any light, or (a module without area lights) the
+/// punctual ones only, so that no area-light code is in the module.
+#[cfg(feature = "area-lights")]
+pub type Light<S> = lightcore::Light<S>;
+/// The kind of light a scene holds: any light, or (a module without area lights) the
+/// punctual ones only, so that no area-light code is in the module.
+#[cfg(not(feature = "area-lights"))]
+pub type Light<S> = lightcore::PunctualLight<S>;
+
+/// The light types this module knows: 0 to 7, or 0 to 4 without area lights.
+pub const LIGHT_TYPES: u16 = if cfg!(feature = "area-lights") { 7 } else { 4 };
+
+/// A scene in backend `S`: its lights and material.
+pub type Scene<S> = (LightSet<S, MAX_LIGHTS, Light<S>>, Material<S>);
 
 /// Most lights in a scene.
 pub const MAX_LIGHTS: usize = 8;
@@ -54,7 +71,7 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
     // Not a whole number below 256: 255, which lightcore refuses naming `beta`.
     let beta = whole(c(12), 255).map_or(255, |b| b as u8);
     let e = |err| Refusal::Light(i, err);
-    let built: Result<Light<S>, Error> = match whole(kind, 7).unwrap_or(u16::MAX) {
+    let built: Result<Light<S>, Error> = match whole(kind, LIGHT_TYPES).unwrap_or(u16::MAX) {
         0 => DirectionalLight::new(dir, l).map(Light::from),
         1 => Decay::new(beta, g)
             .and_then(|d| PointLight::new(pos, l, d))
@@ -75,8 +92,11 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
             .map(Light::from),
         4 => CosineLight::new(pos, dir, l).map(Light::from),
         // Area lights: the radius in slot 10, a quad's second edge in 10..13.
+        #[cfg(feature = "area-lights")]
         5 => SphereLight::new(pos, c_in, l, g).map(Light::from),
+        #[cfg(feature = "area-lights")]
         6 => DiskLight::new(pos, dir, c_in, l, g).map(Light::from),
+        #[cfg(feature = "area-lights")]
         7 => QuadLight::new(pos, dir, v3(p, at + 10), l, g).map(Light::from),
         _ => return Err(Refusal::UnknownType(i)),
     };
@@ -84,9 +104,7 @@ fn light<S: Scalar>(p: &[f32; PARAMS], i: usize) -> Result<Light<S>, Refusal> {
 }
 
 /// The scene of parameter block `p` in backend `S`, or why it is refused.
-pub fn scene<S: Scalar>(
-    p: &[f32; PARAMS],
-) -> Result<(LightSet<S, MAX_LIGHTS>, Material<S>), Refusal> {
+pub fn scene<S: Scalar>(p: &[f32; PARAMS]) -> Result<Scene<S>, Refusal> {
     let count =
         whole(p.get(17).copied().unwrap_or(-1.0), MAX_LIGHTS as u16).ok_or(Refusal::Count)?;
     let mut set = LightSet::new();
@@ -150,10 +168,12 @@ impl Message<'_> {
     }
 }
 
-/// Writes the message for `refusal` into `buf` (cut at its end). Returns the error code
-/// `lc_configure` gives and the message's length.
-pub fn describe(refusal: &Refusal, buf: &mut [u8; 128]) -> (i32, usize) {
+/// Writes the message for `refusal` in the backend named `backend` into `buf` (cut at its
+/// end), as `backend: light i: parameter: reason`. Returns the error code `lc_shade` gives
+/// and the message's length.
+pub fn describe(refusal: &Refusal, backend: &str, buf: &mut [u8; 128]) -> (i32, usize) {
     let mut m = Message { buf, len: 0 };
+    m.put(backend).put(": ");
     let code = match *refusal {
         Refusal::Light(i, e) => {
             m.light(i).error(e);
@@ -168,7 +188,11 @@ pub fn describe(refusal: &Refusal, buf: &mut [u8; 128]) -> (i32, usize) {
             101
         }
         Refusal::UnknownType(i) => {
-            m.light(i).put("type must be 0 to 7");
+            m.light(i).put(if cfg!(feature = "area-lights") {
+                "type must be 0 to 7"
+            } else {
+                "type must be 0 to 4 (this module has no area lights)"
+            });
             1 + i as i32
         }
         Refusal::UnknownSpecular => {

@@ -1,13 +1,20 @@
-//! lightcore as a WebAssembly module: plain functions over linear memory, no bindings.
+//! lightcore as a WebAssembly module: plain functions over linear memory, no bindings, no
+//! state but the last error message.
 //!
-//! The page writes a parameter block (lights and material, as `f32`s) and a G-buffer
-//! (structure of arrays: positions, normals, view directions), calls [`lc_configure`] and
-//! [`lc_shade`], and reads RGBA8 pixels (or linear RGB) back. Parameters lightcore refuses come
-//! back as an error code with a message ([`lc_error_message`]); nothing traps. The module
-//! imports nothing: a reachable panic would appear as an import, and the tests check there is
-//! none.
+//! The caller (the package's `index.js`) lays out a parameter block (lights and material, as
+//! `f32`s), a G-buffer (structure of arrays: positions, normals, view directions) and the
+//! output arrays in the module's memory above its initial size, growing it as needed, and
+//! calls [`lc_shade`]: the scene is built from the block in the backend asked for and the
+//! points shaded through lightcore's batch path. Parameters lightcore refuses come back as an
+//! error code with a message naming the backend, the light and the parameter
+//! ([`lc_error_message`]); nothing traps. The module imports nothing: a reachable panic would
+//! appear as an import, and the tests check there is none.
 //!
-//! # Parameter block ([`lc_params`], `f32`s)
+//! Features: `fixed` (the fixed-point backend) and `area-lights`, both on by default (the
+//! small module of the package, `lightcore-f32.wasm`, has neither), and `batch`, shading
+//! through lightcore's batch path rather than point by point (the simd128 modules).
+//!
+//! # Parameter block (`f32`s)
 //! | offset | meaning |
 //! | --- | --- |
 //! | 0..3 | `La` |
@@ -29,154 +36,144 @@
 
 pub mod block;
 
-pub use block::{scene, Refusal, AMBIENT, MAX_LIGHTS, PARAMS};
+pub use block::{scene, Refusal, Scene, AMBIENT, MAX_LIGHTS, PARAMS};
 use core::cell::UnsafeCell;
-use lightcore::{Encoding, Fx, LightSet, Material, Rgb, Scalar, Shader, SurfacePoints};
+#[cfg(feature = "fixed")]
+use lightcore::Fx;
+#[cfg(not(feature = "batch"))]
+use lightcore::SurfacePoint;
+use lightcore::{Encoding, Rgb, Scalar, Shader};
 
-/// Most pixels shaded by one call (a 256 × 256 canvas).
-pub const MAX_PIXELS: usize = 256 * 256;
-
-/// The buffers: all zero at start, so they take no space in the module (kept apart from the
-/// scenes, whose `None` is not all-zero bytes).
-struct Buffers {
-    params: [f32; PARAMS],
-    /// px, py, pz, nx, ny, nz, vx, vy, vz, each MAX_PIXELS long.
-    gbuffer: [f32; 9 * MAX_PIXELS],
-    rgba: [u8; 4 * MAX_PIXELS],
-    linear: [f32; 3 * MAX_PIXELS],
-    /// Raw Q12.20 bits of the last fixed-point shade (the determinism check reads them).
-    fixed_bits: [i32; 3 * MAX_PIXELS],
-    message: [u8; 128],
+/// The message of the last refusal, and its length.
+struct Message {
+    text: [u8; 128],
+    len: usize,
 }
 
-struct State {
-    f32_scene: Option<(LightSet<f32, MAX_LIGHTS>, Material<f32>)>,
-    fx_scene: Option<(LightSet<Fx, MAX_LIGHTS>, Material<Fx>)>,
-    message_len: usize,
-}
-
-/// One instance of module state. wasm32-unknown-unknown runs one thread, and every exported
-/// function takes the state for the length of the call only.
+/// The module's one piece of state. wasm32-unknown-unknown runs one thread, and every
+/// exported function takes it for the length of the call only.
 struct Global<T>(UnsafeCell<T>);
 
 // SAFETY: the module is single-threaded (no shared memory), so no two accesses overlap.
 unsafe impl<T> Sync for Global<T> {}
 
-static BUFFERS: Global<Buffers> = Global(UnsafeCell::new(Buffers {
-    params: [0.0; PARAMS],
-    gbuffer: [0.0; 9 * MAX_PIXELS],
-    rgba: [0; 4 * MAX_PIXELS],
-    linear: [0.0; 3 * MAX_PIXELS],
-    fixed_bits: [0; 3 * MAX_PIXELS],
-    message: [0; 128],
+static MESSAGE: Global<Message> = Global(UnsafeCell::new(Message {
+    text: [0; 128],
+    len: 0,
 }));
 
-static STATE: Global<State> = Global(UnsafeCell::new(State {
-    f32_scene: None,
-    fx_scene: None,
-    message_len: 0,
-}));
-
-fn state() -> (&'static mut Buffers, &'static mut State) {
+fn message() -> &'static mut Message {
     // SAFETY: single-threaded; each exported function is the only user while it runs, and
     // none calls another.
-    unsafe { (&mut *BUFFERS.0.get(), &mut *STATE.0.get()) }
+    unsafe { &mut *MESSAGE.0.get() }
 }
 
-/// The parameter block: [`PARAMS`] `f32`s.
-#[no_mangle]
-pub extern "C" fn lc_params() -> *mut f32 {
-    state().0.params.as_mut_ptr()
-}
-
-/// The G-buffer: nine arrays of [`MAX_PIXELS`] `f32`s (px, py, pz, nx, ny, nz, vx, vy, vz).
-#[no_mangle]
-pub extern "C" fn lc_gbuffer() -> *mut f32 {
-    state().0.gbuffer.as_mut_ptr()
-}
-
-/// [`MAX_PIXELS`].
-#[no_mangle]
-pub extern "C" fn lc_max_pixels() -> u32 {
-    MAX_PIXELS as u32
-}
-
-/// The RGBA8 output: 4 bytes a pixel, sRGB; alpha 0 where the normal is zero (no surface).
-#[no_mangle]
-pub extern "C" fn lc_rgba() -> *const u8 {
-    state().0.rgba.as_ptr()
-}
-
-/// The linear RGB output of the last [`lc_shade`]: 3 `f32`s a pixel.
-#[no_mangle]
-pub extern "C" fn lc_linear() -> *const f32 {
-    state().0.linear.as_ptr()
-}
-
-/// The raw Q12.20 bits (`i32`, value × 2^20) of the linear RGB output of the last fixed-point
-/// [`lc_shade`]: 3 a pixel. These are the bits the golden fixture
-/// (host-tests/fixtures/golden.json) holds, the same on every target.
-#[no_mangle]
-pub extern "C" fn lc_fixed_bits() -> *const i32 {
-    state().0.fixed_bits.as_ptr()
-}
-
-/// The message of the last refused configuration (UTF-8, [`lc_error_message_len`] bytes).
+/// The message of the last refusal (UTF-8, [`lc_error_message_len`] bytes).
 #[no_mangle]
 pub extern "C" fn lc_error_message() -> *const u8 {
-    state().0.message.as_ptr()
+    message().text.as_ptr()
 }
 
 /// The length of [`lc_error_message`].
 #[no_mangle]
 pub extern "C" fn lc_error_message_len() -> u32 {
-    state().1.message_len as u32
+    message().len as u32
 }
 
-/// Builds the scene of the parameter block in both backends. Returns 0, or an error code:
-/// `1 + i` for a refused light `i`, 100 for the ambient light or the material, 101 for the
-/// number of lights, 102 for the specular BRDF, 103 for the ambient light's kind; the reason
-/// is in [`lc_error_message`] (for example `light 1: c_in (cosine of the inner half-angle):
-/// must be greater than c_out`). On error the previous scene is kept.
+/// What the module holds: bit 0 the fixed-point backend, bit 1 the area lights.
 #[no_mangle]
-pub extern "C" fn lc_configure() -> i32 {
-    let (buf, st) = state();
-    let result = scene::<f32>(&buf.params).and_then(|a| Ok((a, scene::<Fx>(&buf.params)?)));
-    match result {
-        Ok((a, b)) => {
-            st.f32_scene = Some(a);
-            st.fx_scene = Some(b);
-            st.message_len = 0;
-            0
-        }
-        Err(refusal) => {
-            let (code, len) = block::describe(&refusal, &mut buf.message);
-            st.message_len = len;
-            code
-        }
+pub extern "C" fn lc_features() -> u32 {
+    u32::from(cfg!(feature = "fixed")) | u32::from(cfg!(feature = "area-lights")) << 1
+}
+
+/// [`PARAMS`], the parameter block's length in `f32`s.
+#[no_mangle]
+pub extern "C" fn lc_params_len() -> u32 {
+    PARAMS as u32
+}
+
+/// Error code: the backend is not 0 (f32) or 1 (fixed point), or not in this module.
+pub const NO_SUCH_BACKEND: i32 = -1;
+
+/// Where one call reads and writes: the caller's regions of linear memory.
+struct Regions<'a> {
+    gbuffer: &'a [f32],
+    rgba: &'a mut [u8],
+    linear: &'a mut [f32],
+    bits: &'a mut [i32],
+}
+
+/// Writes point `i`'s results: sRGB with alpha (transparent black where the normal is zero,
+/// unless `every`), the linear colour, and its bits (`raw`).
+fn put<S: Scalar>(
+    r: &mut Regions<'_>,
+    i: usize,
+    normal: [f32; 3],
+    shaded: Rgb<S>,
+    every: bool,
+    raw: &impl Fn(Rgb<S>) -> [i32; 3],
+) {
+    let (colour, alpha) = if normal == [0.0; 3] && !every {
+        (Rgb::BLACK, 0)
+    } else {
+        (shaded, 255)
+    };
+    let [red, green, blue] = colour.to_rgb8(Encoding::Srgb);
+    let slot = |s: &mut [u8], k: usize| {
+        s.get_mut(k..k + 4)
+            .map(|p| p.copy_from_slice(&[red, green, blue, alpha]))
+    };
+    let _ = slot(r.rgba, 4 * i);
+    if let Some(l) = r.linear.get_mut(3 * i..3 * i + 3) {
+        l.copy_from_slice(&colour.to_f32());
+    }
+    if let Some(b) = r.bits.get_mut(3 * i..3 * i + 3) {
+        b.copy_from_slice(&raw(colour));
     }
 }
 
-/// Points shaded by one call of the batch path: its columns and results are on the stack.
-const BATCH: usize = 256;
-
+/// Shades the first `n` points of `r.gbuffer` (nine columns of `n`) under `scene`, point by
+/// point (the plain modules, built for size: at opt-level "s" rustc does not vectorise, and
+/// the batch's loops would cost a third of the module). The same bits as the batch path.
+#[cfg(not(feature = "batch"))]
 fn shade_into<S: Scalar>(
-    scene: &(LightSet<S, MAX_LIGHTS>, Material<S>),
-    g: &[f32; 9 * MAX_PIXELS],
-    rgba: &mut [u8; 4 * MAX_PIXELS],
-    linear: &mut [f32; 3 * MAX_PIXELS],
+    scene: &Scene<S>,
+    r: &mut Regions<'_>,
     n: usize,
     every: bool,
-    mut raw: impl FnMut(usize, Rgb<S>),
+    raw: impl Fn(Rgb<S>) -> [i32; 3],
 ) {
     let (lights, material) = scene;
     let shader = Shader::new(lights, material);
-    // Element k of column c, or 0: `get` keeps the loop free of bounds-check panics.
-    let at = |c: usize, i: usize| g.get(c * MAX_PIXELS + i).copied().unwrap_or(0.0);
-    let n = n.min(MAX_PIXELS);
+    for i in 0..n {
+        // Element i of column c, or 0: `get` keeps the loop free of bounds-check panics.
+        let at = |c: usize| r.gbuffer.get(c * n + i).copied().unwrap_or(0.0);
+        let v = |c: usize| [at(c), at(c + 1), at(c + 2)];
+        let normal = v(3);
+        let point = SurfacePoint::from_f32(v(0), normal, v(6));
+        put(r, i, normal, shader.shade(&point), every, &raw);
+    }
+}
+
+/// Shades the first `n` points of `r.gbuffer` (nine columns of `n`) under `scene` through
+/// lightcore's batch path, `BATCH` points at a time (the simd128 modules, built for speed).
+#[cfg(feature = "batch")]
+fn shade_into<S: Scalar>(
+    scene: &Scene<S>,
+    r: &mut Regions<'_>,
+    n: usize,
+    every: bool,
+    raw: impl Fn(Rgb<S>) -> [i32; 3],
+) {
+    use lightcore::SurfacePoints;
+    /// Points shaded by one call of the batch path: its columns and results are on the stack.
+    const BATCH: usize = 256;
+    let (lights, material) = scene;
+    let shader = Shader::new(lights, material);
     let mut start = 0;
     while start < n {
         let count = (n - start).min(BATCH);
+        let at = |c: usize, i: usize| r.gbuffer.get(c * n + i).copied().unwrap_or(0.0);
         let mut columns = [[S::ZERO; BATCH]; 9];
         for (c, column) in columns.iter_mut().enumerate() {
             for (j, v) in column.iter_mut().take(count).enumerate() {
@@ -193,80 +190,87 @@ fn shade_into<S: Scalar>(
             normals: [first(nx, count), first(ny, count), first(nz, count)],
             views: [first(vx, count), first(vy, count), first(vz, count)],
         };
-        let [r, gg, b] = &mut out;
-        shader.shade_batch(&points, [r, gg, b]);
-        let pixels = rgba
-            .chunks_exact_mut(4)
-            .zip(linear.chunks_exact_mut(3))
-            .skip(start)
-            .take(count);
-        for (j, (px, lin)) in pixels.enumerate() {
+        let [red, green, blue] = &mut out;
+        shader.shade_batch(&points, [red, green, blue]);
+        for j in 0..count {
             let i = start + j;
-            let normal = [at(3, i), at(4, i), at(5, i)];
             let get = |o: &[S; BATCH]| o.get(j).copied().unwrap_or(S::ZERO);
-            let shaded = Rgb::new(get(&out[0]), get(&out[1]), get(&out[2]));
-            let (colour, alpha) = if normal == [0.0; 3] && !every {
-                (Rgb::BLACK, 0)
-            } else {
-                (shaded, 255)
-            };
-            let [r, gg, b] = colour.to_rgb8(Encoding::Srgb);
-            for (slot, v) in px.iter_mut().zip([r, gg, b, alpha]) {
-                *slot = v;
-            }
-            for (slot, v) in lin.iter_mut().zip(colour.to_f32()) {
-                *slot = v;
-            }
-            raw(i, colour);
+            let shaded = Rgb::new(get(red), get(green), get(blue));
+            let normal = [at(3, i), at(4, i), at(5, i)];
+            put(r, i, normal, shaded, every, &raw);
         }
         start += count;
     }
 }
 
-/// Shades the first `n` pixels of the G-buffer with `backend` (0: f32, 1: fixed point) into
-/// [`lc_rgba`] and [`lc_linear`] (and, for fixed point, [`lc_fixed_bits`]); a pixel whose
-/// normal is zero has no surface and is left transparent black. Returns 0, or −1 before a
-/// successful [`lc_configure`] or for an unknown backend.
-#[no_mangle]
-pub extern "C" fn lc_shade(n: u32, backend: u32) -> i32 {
-    shade(n, backend, false)
+/// The scene of the block in backend `S`, or the refusal's code (its message set, naming
+/// `backend`).
+fn build<S: Scalar>(params: &[f32; PARAMS], backend: &str) -> Result<Scene<S>, i32> {
+    scene::<S>(params).map_err(|refusal| {
+        let m = message();
+        let (code, len) = block::describe(&refusal, backend, &mut m.text);
+        m.len = len;
+        code
+    })
 }
 
-/// As [`lc_shade`], but every pixel is a surface point, a zero normal too (lightcore shades
-/// it as it does any point): for checking lightcore's results on any input.
+/// Builds the scene of the parameter block at `params` ([`PARAMS`] `f32`s) in `backend` (0:
+/// f32, 1: fixed point) and shades `n` points: the G-buffer at `gbuffer` is nine columns of
+/// `n` `f32`s (px, py, pz, nx, ny, nz, vx, vy, vz); the results go to `rgba` (4 bytes a
+/// point, sRGB; alpha 0 and black where the normal is zero, unless `every` is 1), `linear` (3
+/// `f32`s a point) and `bits` (3 `i32`s a point: the raw Q12.20 bits in fixed point, the
+/// `f32` bits in f32). With `n` = 0 it only checks the block.
+///
+/// Returns 0, [`NO_SUCH_BACKEND`], or the refusal's code: `1 + i` for light `i`, 100 for the
+/// ambient light or the material, 101 for the number of lights, 102 for the specular BRDF,
+/// 103 for the ambient light's kind, with the reason in [`lc_error_message`] (for example
+/// `fixed point: light 1: c_in (cosine of the inner half-angle): must be greater than c_out`).
+///
+/// # Safety
+/// The regions must lie in the module's memory and not overlap: `params` [`PARAMS`] `f32`s,
+/// `gbuffer` `9 n` `f32`s, `rgba` `4 n` bytes, `linear` and `bits` `3 n` each, all aligned
+/// to 4 bytes. The package's wrapper lays them out so, above the module's initial memory,
+/// which nothing in the module uses (it has no allocator).
 #[no_mangle]
-pub extern "C" fn lc_shade_every(n: u32, backend: u32) -> i32 {
-    shade(n, backend, true)
-}
-
-fn shade(n: u32, backend: u32, every: bool) -> i32 {
-    let (buf, st) = state();
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn lc_shade(
+    params: *const f32,
+    backend: u32,
+    every: u32,
+    n: u32,
+    gbuffer: *const f32,
+    rgba: *mut u8,
+    linear: *mut f32,
+    bits: *mut i32,
+) -> i32 {
     let n = n as usize;
-    match (backend, &st.f32_scene, &st.fx_scene) {
-        (0, Some(s), _) => {
-            shade_into(
-                s,
-                &buf.gbuffer,
-                &mut buf.rgba,
-                &mut buf.linear,
-                n,
-                every,
-                |_, _| {},
-            );
-        }
-        (1, _, Some(s)) => {
-            let bits = &mut buf.fixed_bits;
-            let raw = |i: usize, c: Rgb<Fx>| {
-                for (k, v) in [c.r, c.g, c.b].into_iter().enumerate() {
-                    if let Some(slot) = bits.get_mut(3 * i + k) {
-                        *slot = v.to_bits();
-                    }
-                }
-            };
-            let (g, rgba, linear) = (&buf.gbuffer, &mut buf.rgba, &mut buf.linear);
-            shade_into(s, g, rgba, linear, n, every, raw);
-        }
-        _ => return -1,
+    // SAFETY: the caller's regions, as documented above.
+    let (params, mut r) = unsafe {
+        (
+            &*(params as *const [f32; PARAMS]),
+            Regions {
+                gbuffer: core::slice::from_raw_parts(gbuffer, 9 * n),
+                rgba: core::slice::from_raw_parts_mut(rgba, 4 * n),
+                linear: core::slice::from_raw_parts_mut(linear, 3 * n),
+                bits: core::slice::from_raw_parts_mut(bits, 3 * n),
+            },
+        )
+    };
+    let every = every != 0;
+    message().len = 0;
+    match backend {
+        0 => match build::<f32>(params, "f32") {
+            Ok(s) => shade_into(&s, &mut r, n, every, |c| {
+                c.to_f32().map(|v| v.to_bits() as i32)
+            }),
+            Err(code) => return code,
+        },
+        #[cfg(feature = "fixed")]
+        1 => match build::<Fx>(params, "fixed point") {
+            Ok(s) => shade_into(&s, &mut r, n, every, |c| [c.r, c.g, c.b].map(Fx::to_bits)),
+            Err(code) => return code,
+        },
+        _ => return NO_SUCH_BACKEND,
     }
     0
 }

@@ -1,21 +1,28 @@
-// The demo page in real Chromium (Debian's, driven by playwright-core), served from 127.0.0.1.
+// The demo page in real Chromium (Debian's, driven by playwright-core), served from 127.0.0.1,
+// shading through the package; and the package itself, packed and installed into a scratch
+// project, used by a page of that project.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile, mkdtemp } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 import { tmpdir } from 'node:os';
+import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { scratchProject } from './scratch.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.json': 'application/json' };
-let server, browser, page, base;
+let server, browser, page, base, scratch;
 
 before(async () => {
+  scratch = scratchProject();
   server = createServer(async (req, res) => {
     const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
-    const file = join(root, path.endsWith('/') ? path + 'index.html' : path);
+    // /scratch/...: the scratch project with the package installed from its tarball.
+    const [dir, rest] = path.startsWith('/scratch/') ? [scratch.project, path.slice('/scratch'.length)] : [root, path];
+    const file = join(dir, rest.endsWith('/') ? rest + 'index.html' : rest);
     try {
       const body = await readFile(file);
       res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' });
@@ -47,6 +54,33 @@ before(async () => {
 after(async () => {
   await browser?.close();
   await new Promise((ok) => server?.close(ok) ?? ok());
+  scratch?.cleanup();
+});
+
+test('the installed package in a page of the scratch project: both modules, simd detected, errors thrown', async () => {
+  writeFileSync(join(scratch.project, 'index.html'), `<!doctype html><meta charset="utf-8"><script type="module">
+    import { load, Scene, LightcoreError, simdSupported } from './node_modules/lightcore-wasm/index.js';
+    const scene = new Scene().addPointLight({ position: [0, 2, 0], color: '#ffffff', intensity: 4 }).setMaterial({ diffuse: [0.5, 0.5, 0.5] });
+    const up = new Float32Array([0, 0, 0, 0, 1, 0, 0, 1, 0]);
+    const out = { simd: simdSupported() };
+    for (const module of ['full', 'f32']) {
+      const lc = await load({ module });
+      out[module] = { file: lc.features.file, f32: Array.from(lc.shade(scene, up).linear) };
+      if (lc.features.fixed) out[module].fixed = Array.from(lc.shade(scene, up, { backend: 'fixed' }).linear);
+    }
+    try { (await load()).check(new Scene().addPointLight({ position: [0, 1, 0], color: [-1, 0, 0] }), 'f32'); }
+    catch (e) { out.error = [e instanceof LightcoreError, e.message]; }
+    window.result = out;
+  </script>`);
+  const p = await browser.newPage();
+  await p.goto(`${base}scratch/`);
+  const out = await p.waitForFunction(() => window.result, null, { timeout: 30000 }).then((h) => h.jsonValue());
+  await p.close();
+  assert.equal(out.simd, true);
+  assert.equal(out.full.file, 'lightcore-simd.wasm');
+  assert.equal(out.f32.file, 'lightcore-f32-simd.wasm');
+  for (const v of [...out.full.f32, ...out.full.fixed, ...out.f32.f32]) assert.ok(Math.abs(v - 0.5) < 1e-6, String(v));
+  assert.deepEqual(out.error, [true, 'f32: light 0: l (light colour): must not be negative']);
 });
 
 const pixel = (backend, x, y) => page.evaluate(([b, x, y]) => window.demo.pixel(b, x, y), [backend, x, y]);

@@ -13,7 +13,7 @@ use lightcore_fuzz::{check_colour, number, triple};
 #[allow(dead_code)]
 mod block;
 
-fn run<S: Scalar>(p: &[f32; block::PARAMS], u: &mut Unstructured) {
+fn run<S: Scalar>(p: &[f32; block::PARAMS], u: &mut Unstructured, backend: &str) {
     match block::scene::<S>(p) {
         Ok((set, material)) => {
             for _ in 0..4 {
@@ -28,7 +28,7 @@ fn run<S: Scalar>(p: &[f32; block::PARAMS], u: &mut Unstructured) {
         }
         Err(refusal) => {
             let mut buf = [0u8; 128];
-            let (code, len) = block::describe(&refusal, &mut buf);
+            let (code, len) = block::describe(&refusal, backend, &mut buf);
             assert!(code != 0 && len > 0 && len <= buf.len());
             assert!(std::str::from_utf8(&buf[..len]).is_ok(), "message is UTF-8");
         }
@@ -49,6 +49,6 @@ fuzz_target!(|data: &[u8]| {
             v
         };
     }
-    run::<f32>(&p, &mut u);
-    run::<Fx>(&p, &mut u);
+    run::<f32>(&p, &mut u, "f32");
+    run::<Fx>(&p, &mut u, "fixed point");
 });
