@@ -56,6 +56,29 @@ impl<S: Scalar> SurfacePoint<S> {
     }
 }
 
+impl SurfacePoint<crate::Fx> {
+    /// [`SurfacePoint::from_f32`] as a `const fn`, in fixed point: surface points in a `const`
+    /// or `static` (an LED strip's LEDs, say) made at compile time, so no float is linked for
+    /// them. The same bits.
+    ///
+    /// ```
+    /// use lightcore::{Fx, SurfacePoint};
+    /// const LEDS: [SurfacePoint<Fx>; 2] = [
+    ///     SurfacePoint::new_const([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]),
+    ///     SurfacePoint::new_const([0.1, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]),
+    /// ];
+    /// assert_eq!(LEDS[1], SurfacePoint::from_f32([0.1, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]));
+    /// ```
+    #[must_use]
+    pub const fn new_const(position: [f32; 3], normal: [f32; 3], view: [f32; 3]) -> Self {
+        const fn v(c: [f32; 3]) -> Vec3<crate::Fx> {
+            use crate::Fx;
+            Vec3::new(Fx::from_f32(c[0]), Fx::from_f32(c[1]), Fx::from_f32(c[2]))
+        }
+        SurfacePoint::new(v(position), v(normal), v(view))
+    }
+}
+
 /// The rendering equation over any lights:
 /// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
 ///

@@ -19,7 +19,7 @@
 use lightcore::rgb::RGB8;
 use lightcore::{
     unwrap_const, Ambient, Cone, CosineLight, Decay, Fx, LedOutput, LightSet, Material,
-    PunctualLight, Rgb, Scalar, Shader, SpotLight, SurfacePoint, Vec3,
+    PunctualLight, Rgb, Shader, SpotLight, SurfacePoint, Vec3,
 };
 use smart_leds_trait::SmartLedsWrite;
 
@@ -54,12 +54,12 @@ const MATTE: Material<Fx> = unwrap_const!(Material::lambert_const([1.0; 3]));
 /// The LEDs as surface points: along x, one every 1/60 of a unit, facing up and seen from
 /// above.
 const POINTS: [SurfacePoint<Fx>; LEDS] = {
-    let up = Vec3::new(Fx::ZERO, Fx::ONE, Fx::ZERO);
-    let mut points = [SurfacePoint::new(Vec3::new(Fx::ZERO, Fx::ZERO, Fx::ZERO), up, up); LEDS];
+    const UP: [f32; 3] = [0.0, 1.0, 0.0];
+    let mut points = [SurfacePoint::new_const([0.0; 3], UP, UP); LEDS];
     let mut i = 0;
     while i < LEDS {
-        let x = Fx::from_f32((i as f32 + 0.5) / LEDS as f32);
-        points[i] = SurfacePoint::new(Vec3::new(x, Fx::ZERO, Fx::ZERO), up, up);
+        let x = (i as f32 + 0.5) / LEDS as f32;
+        points[i] = SurfacePoint::new_const([x, 0.0, 0.0], UP, UP);
         i += 1;
     }
     points
