@@ -297,7 +297,8 @@ impl<S: Scalar> VectorInput<S> for [f32; 3] {
         checked_point(self, S::MAX_VALUE, parameter).map(Vec3::from_f32)
     }
 
-    /// Scaled to a largest component of 1 first ([`scaled_direction`]), then normalised.
+    /// Scaled to a largest component of 1 first (in f32, exact for the comparison), then
+    /// normalised: a direction given in any units normalises without overflow or loss.
     fn direction(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
         Vec3::<S>::from_f32(scaled_direction(self, parameter)?)
             .normalize_with_inv_length()
