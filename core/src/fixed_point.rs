@@ -361,23 +361,24 @@ pub(crate) const fn fx_const(v: f64) -> Fx {
     Fx::from_bits(rounded as i32)
 }
 
-/// Seeds for `1/sqrt(m)`, m in [1, 4), indexed by the top six bits of m in Q2.62 (16..=63),
-/// each the value at the middle of its interval in Q1.15: at most 1.6% off.
-const INV_SQRT_SEED: [u16; 48] = inv_sqrt_seeds();
+/// Seeds for `1/sqrt(m)`, m in [1, 4), indexed by the top seven bits of m in Q2.30 (32..=127),
+/// each the value at the middle of its interval in Q0.16: at most 0.8% off.
+const INV_SQRT_SEED: [u16; 96] = inv_sqrt_seeds();
 
-const fn inv_sqrt_seeds() -> [u16; 48] {
-    // 1/sqrt(m) at m = (i + 16.5) / 16, by Newton's method in f64: const fn has no sqrt.
-    let mut table = [0u16; 48];
+const fn inv_sqrt_seeds() -> [u16; 96] {
+    // 1/sqrt(m) at m = (i + 32.5) / 32, by Newton's method in f64: const fn has no sqrt.
+    let mut table = [0u16; 96];
     let mut i = 0;
-    while i < 48 {
-        let m = (i as f64 + 16.5) / 16.0;
+    while i < 96 {
+        let m = (i as f64 + 32.5) / 32.0;
         let mut y = 1.0 / m; // below 1/sqrt(m) for m > 1, so Newton converges from below
         let mut k = 0;
         while k < 40 {
             y = y * (1.5 - 0.5 * m * y * y);
             k += 1;
         }
-        table[i] = (y * 32768.0 + 0.5) as u16;
+        // Below 1 for every m > 1 here, so below 2^16.
+        table[i] = (y * 65536.0 + 0.5) as u16;
         i += 1;
     }
     table
@@ -419,30 +420,39 @@ impl InvLength {
 
 /// `1 / sqrt(a)` for `a` a squared length in Q26.38, as a mantissa y in Q2.30 of `1/sqrt(m)`
 /// and the even normalising shift k: the inverse length in Q12.20 is `y · 2^(k − 22)`.
+///
+/// Two Newton steps `y ← y (3 − m y²) / 2` from a 96-entry seed (0.8%), every product 32 × 32 →
+/// 32 bits (one `muls` on a Cortex-M0, where a 64-bit product is a routine): the first in 16
+/// bits (to about 2.5e-4), the second with `y` in 16 bits, so that `y²` is exact, and `m y²`
+/// from three 16 × 16-bit partial products. Within 2^-22 relative (tested).
 const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
     let k = wide::leading_zeros(a) / 2;
-    let m = wide::upper_after_shift(a, 2 * k); // Q2.30
-    let index = ((m >> 26) as usize).saturating_sub(16);
-    // The guard is never false for a > 0 (the top bits of a' are 16..=63); it also proves the
+    let m = wide::upper_after_shift(a, 2 * k); // Q2.30, in [2^30, 2^32)
+    let index = ((m >> 25) as usize).saturating_sub(32);
+    // The guard is never false for a > 0 (the top bits of a' are 32..=127); it also proves the
     // index in range, so that no bounds check (and no panic) is compiled.
-    let seed = if index < INV_SQRT_SEED.len() {
-        INV_SQRT_SEED[index] as u64
+    let s = if index < INV_SQRT_SEED.len() {
+        INV_SQRT_SEED[index] as u32
     } else {
-        1 << 14
-    };
-    let mut y = (seed as u32) << 15; // Q2.30, below 2^31 (1/sqrt(m) ≤ 1 and Newton stays below 2)
-                                     // Two Newton steps y ← y (3 − m y²) / 2: 1.6% → 4e-4 → 2e-7 relative (2^-22.4, tested).
-                                     // Every factor fits 32 bits, so each product is one `wide::mul_u32`.
-    let mut step = 0;
-    while step < 2 {
-        let y2 = (wide::mul_u32(y, y) >> 30) as u32;
-        let my2 = wide::mul_u32(m, y2) >> 30;
-        let factor = (3u64 << 30).saturating_sub(my2) as u32;
-        y = (wide::mul_u32(y, factor) >> 31) as u32;
-        step += 1;
-    }
-    (y as u64, k)
+        1 << 15
+    }; // Q0.16
+       // Step 1, in 16 bits: y1 = s (3 − m s²) / 2.
+    let s2 = s * s; // Q0.32, exact: s < 2^16
+    let ms2 = (m >> 16) * (s2 >> 16); // Q2.14 × Q0.16 = Q2.30, about 2^30
+    let f = (3u32 << 30).wrapping_sub(ms2); // 3 − m s², Q2.30, about 2^31
+    let y1 = (s * (f >> 16) + (1 << 14)) >> 15; // Q0.16 × Q2.14 = Q2.30, halved to Q0.16
+                                                // Newton ends below 1/sqrt(m) ≤ 1, the rounding at most a unit above: kept below 2^16, so
+                                                // that y1² fits 32 bits.
+    let y1 = if y1 > 0xFFFF { 0xFFFF } else { y1 };
+    // Step 2: y2 = y1 (3 − m y1²) / 2 = y1 + y1 r / 2, r = 1 − m y1².
+    let s = y1 * y1; // Q0.32, exact
+    let (mh, ml, sh, sl) = (m >> 16, m & 0xFFFF, s >> 16, s & 0xFFFF);
+    // (m s) >> 32 from three partial products (the dropped ml·sl is below one unit): Q2.30.
+    let p = mh * sh + ((mh * sl) >> 16) + ((ml * sh) >> 16);
+    let r = (1i32 << 30).wrapping_sub(p as i32) >> 4; // 1 − m y1², Q?.26, |r| < 2^15
+    let y2 = ((y1 << 14) as i32).wrapping_add((y1 as i32 * r) >> 13); // Q2.30
+    (y2 as u64, k)
 }
 
 /// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
