@@ -424,7 +424,7 @@ impl InvLength {
 /// Two Newton steps `y ← y (3 − m y²) / 2` from a 96-entry seed (0.8%), every product 32 × 32 →
 /// 32 bits (one `muls` on a Cortex-M0, where a 64-bit product is a routine): the first in 16
 /// bits (to about 2.5e-4), the second with `y` in 16 bits, so that `y²` is exact, and `m y²`
-/// from three 16 × 16-bit partial products. Within 2^-22 relative (tested).
+/// from three 16 × 16-bit partial products. Within 2^-23 relative (2^-23.3 measured, tested).
 const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
     let k = wide::leading_zeros(a) / 2;

@@ -229,8 +229,8 @@ pub trait Scalar:
     /// or not finite. This is the one inverse square root of the per-point path.
     ///
     /// Accuracy: `f32`, within 1.25 ulp (micromath's 3.5% seed, two Newton steps and a
-    /// residual correction); `Fx`, within 2^-22 relative (a 48-entry seed table and two
-    /// Newton steps in 32-bit integers).
+    /// residual correction); `Fx`, within 2^-23 relative (a 96-entry seed table and two
+    /// Newton steps, every product 32 × 32 → 32 bits).
     fn inv_length(x: Self, y: Self, z: Self) -> Option<Self::InvLength>;
 
     /// [`Self::inv_length`] without the `Option`: `(1/|v|, true)`, or `(0, false)` where that
