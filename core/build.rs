@@ -45,12 +45,15 @@ fn decoded(out: &mut String) {
 }
 
 fn main() {
+    let out_dir = PathBuf::from(env::var_os("OUT_DIR").unwrap());
     let mut out = String::new();
-    decoded(&mut out);
     thresholds("SRGB_THRESHOLDS", srgb_to_linear, &mut out);
     thresholds("GAMMA22_THRESHOLDS", gamma22_to_linear, &mut out);
-    let path = PathBuf::from(env::var_os("OUT_DIR").unwrap()).join("encode_tables.rs");
-    fs::write(path, out).unwrap();
+    fs::write(out_dir.join("encode_tables.rs"), out).unwrap();
+    // The decoding tables are the number layer's (`Rgb::from_srgb8`), the encoders the output's.
+    let mut out = String::new();
+    decoded(&mut out);
+    fs::write(out_dir.join("srgb_decoded.rs"), out).unwrap();
 
     // ARMv6-M (Cortex-M0, M0+, M1) and ARMv8-M Baseline (Cortex-M23) have only a 32 × 32 → 32
     // multiply: there a 64-bit product is a call to `__aeabi_lmul`, so the fixed-point backend

@@ -1,7 +1,5 @@
 //! [`Error`]: why a light, material or light set was refused.
 
-use crate::input::{ColorInput, NumberInput, VectorInput};
-use crate::scalar::Scalar;
 use core::fmt;
 
 /// A parameter of a light, material or light set that a constructor refused, and why.
@@ -96,7 +94,7 @@ pub enum Reason {
     Negative,
     /// A direction has (nearly) zero length: below the backend's smallest distance.
     ZeroLength,
-    /// The value does not fit the backend's domain (see [`Scalar::MAX_VALUE`]).
+    /// The value does not fit the backend's domain (see [`Scalar::MAX_VALUE`](crate::Scalar::MAX_VALUE)).
     OutOfRange,
     /// The value must be greater than zero.
     NotPositive,
@@ -196,42 +194,4 @@ impl core::error::Error for Error {}
 
 pub(crate) const fn err(parameter: Parameter, reason: Reason) -> Error {
     Error { parameter, reason }
-}
-
-/// A length that must be positive: the value and `1/value` as an inverse length (full
-/// precision in fixed point at any length). Refused: not finite, `NotFinite`; `<= 0`,
-/// `NotPositive`; above [`Scalar::MAX_VALUE`] or below [`Scalar::MIN_DISTANCE`], `OutOfRange`.
-pub(crate) fn positive_length<S: Scalar>(
-    v: impl NumberInput<S>,
-    parameter: Parameter,
-) -> Result<(S, S::InvLength), Error> {
-    let length: S = v.positive(parameter)?;
-    let inv = S::inv_length(length, S::ZERO, S::ZERO).ok_or(err(parameter, Reason::OutOfRange))?;
-    Ok((length, inv))
-}
-
-/// A finite point within ±`S::MAX_VALUE` per component ([`VectorInput::point`]).
-pub(crate) fn point<S: Scalar>(
-    v: impl VectorInput<S>,
-    parameter: Parameter,
-) -> Result<crate::Vec3<S>, Error> {
-    v.point(parameter)
-}
-
-/// A finite direction of non-zero length, normalised in the backend's arithmetic
-/// ([`VectorInput::direction`]).
-pub(crate) fn direction<S: Scalar>(
-    v: impl VectorInput<S>,
-    parameter: Parameter,
-) -> Result<crate::Vec3<S>, Error> {
-    v.direction(parameter)
-}
-
-/// A colour: finite, non-negative, at most `S::MAX_VALUE` per component
-/// ([`ColorInput::color`]).
-pub(crate) fn color<S: Scalar>(
-    c: impl ColorInput<S>,
-    parameter: Parameter,
-) -> Result<crate::Rgb<S>, Error> {
-    c.color(parameter)
 }

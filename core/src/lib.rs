@@ -138,80 +138,29 @@ pub mod prelude {
     pub use crate::{DiskLight, QuadLight, SphereLight};
 }
 
-mod ambient;
+// The layers, each using only those above it in this list.
 #[cfg(feature = "area-lights")]
-mod area;
-mod blinn;
-mod brdf;
-mod color;
-mod cone;
-mod cosine;
-mod decay;
-mod directional;
-mod directional_spot;
-#[cfg(feature = "area-lights")]
-mod disk;
-#[cfg(feature = "embedded-graphics")]
-mod display;
-mod encode;
-mod error;
-pub mod fixed_point;
-pub mod float;
-mod hemisphere_ambient;
-mod input;
-mod lambert;
-mod led;
-mod light;
-mod light_model;
-mod light_set;
-mod material;
-mod phong;
-mod point;
-#[cfg(feature = "area-lights")]
-mod quad;
-mod range_window;
-mod scalar;
-mod shade;
-mod shader;
-#[cfg(feature = "area-lights")]
-mod sphere;
-mod spot;
-mod vec3;
+pub(crate) mod area;
+pub(crate) mod brdf;
+pub(crate) mod error;
+pub(crate) mod light;
+pub(crate) mod number;
+pub(crate) mod output;
+pub(crate) mod shading;
 
-pub use ambient::Ambient;
-pub use blinn::Blinn;
-pub use brdf::{Brdf, MAX_EXPONENT};
-pub use color::Rgb;
-pub use cone::Cone;
-pub use cosine::CosineLight;
-pub use decay::Decay;
-pub use directional::DirectionalLight;
-pub use directional_spot::DirectionalSpotLight;
 #[cfg(feature = "area-lights")]
-pub use disk::DiskLight;
-pub use encode::Encoding;
+pub use area::{DiskLight, QuadLight, SphereLight};
+pub use brdf::{Blinn, Brdf, Lambert, Material, Phong, Specular, SurfacePoint, MAX_EXPONENT};
 pub use error::{Error, Parameter, Reason};
-pub use fixed_point::Fx;
-pub use hemisphere_ambient::HemisphereAmbient;
-pub use input::{ColorInput, NumberInput, VectorInput};
-pub use lambert::Lambert;
-pub use led::LedOutput;
-pub use light::{Light, PunctualLight, SceneLight};
-pub use light_model::{Illumination, LightModel};
-pub use light_set::LightSet;
-pub use material::{Material, Specular};
-pub use phong::Phong;
-pub use point::PointLight;
-#[cfg(feature = "area-lights")]
-pub use quad::QuadLight;
-pub use range_window::RangeWindow;
-pub use scalar::{powi, Scalar};
-pub use shade::{shade_with, SurfacePoint};
-pub use shader::{Shader, SurfacePoints};
-#[cfg(feature = "area-lights")]
-pub use sphere::SphereLight;
-pub use spot::SpotLight;
-pub use vec3::Vec3;
+pub use light::{
+    Ambient, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, HemisphereAmbient,
+    Illumination, LightModel, PointLight, RangeWindow, SpotLight,
+};
+pub use number::{
+    fixed_point, float, powi, ColorInput, Fx, NumberInput, Rgb, Scalar, Vec3, VectorInput,
+};
+pub use output::{Encoding, LedOutput};
+pub use shading::{shade_with, Light, LightSet, PunctualLight, SceneLight, Shader, SurfacePoints};
 
 /// The `rgb` crate (feature `rgb`), whose `RGB8` [`Rgb::to_rgb8_pixel`] returns: re-exported so
 /// that a firmware names the same version lightcore uses.

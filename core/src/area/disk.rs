@@ -1,0 +1,275 @@
+//! The disk light model: a round panel or a downlight's diffuser, radius `R` around `c`,
+//! facing one way; an area light.
+
+use crate::area::{
+    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance, Seen,
+};
+use crate::brdf::{Material, Phong, Specular, SurfacePoint};
+use crate::error::{Error, Parameter};
+use crate::light::{Illumination, LightModel};
+use crate::number::input::{color, direction, point};
+use crate::number::{Rgb, Scalar, Vec3};
+
+/// A disk light: a one-sided disk of radius `R` around `c`, facing `f` (it emits toward the
+/// side `f` points to), with the uniform radiance `Le = l · g² / (π R²)`, so that far along
+/// its axis it gives what a [`PointLight`](crate::PointLight) of colour `l` with
+/// [`Decay::inverse_squared(g)`](crate::Decay::inverse_squared) gives.
+///
+/// An area light (`L(x, wr) = ∫ Le · fr(x, lx, wr) dω`). With `d = |c − x|`,
+/// `h = sqrt(d² + R²)`, and nothing behind the disk:
+///
+/// - diffuse (Lambert): `md · l · (g²/(π R²)) · n . Φ`, with `Φ = ∫ lx dω` the disk's vector
+///   irradiance in closed form (from the form factors of a parallel and a perpendicular
+///   receiver, Hottel; Howell's catalogue B-12, B-13), exact while the disk is above the
+///   horizon. At the horizon, the disk is treated as the sphere with the same `Φ` (angular
+///   radius `sin² α = |Φ|/π`, centred on `Φ/|Φ|`) and `cos θ = n . Φ/|Φ|` wrapped as for the
+///   [`SphereLight`](crate::SphereLight) (Heitz et al. use this sphere for their polygon lights).
+///   On the axis, `(g/h)² · cos θ`: `R²/(d² + R²)` is the disk's form factor there.
+/// - specular (Phong, Blinn): the representative point, where the reflected ray
+///   `2 (wr . n) n − wr` meets the disk's plane, moved to the disk's rim if it falls outside
+///   (or, for a ray that does not meet the plane, the disk's point nearest where the ray is at
+///   distance `d`), lit as by a point light of the same power (`Le |Φ|`), divided by
+///   `1 + Ω/Ω_lobe` with `Ω = |Φ|`.
+///
+/// # Accuracy against the integral
+/// Measured as for the [`SphereLight`](crate::SphereLight) (fractions of `(g/h)²`, what the
+/// disk gives face on): the diffuse part is exact where the sphere of the same `Φ` is above
+/// the horizon, within 1e-3 (`R/d ≤ 0.25`) and 2.5e-3 (up to 0.9) wherever the disk itself is,
+/// and within 1% and 7% where the horizon cuts it. The highlight: within 5% (20%) in 90% of
+/// configurations, at worst 70% (80%), weakest as for the sphere.
+///
+/// ```
+/// use lightcore::{DiskLight, LightModel, Material, SurfacePoint};
+/// let panel = DiskLight::<f32>::new([0.0, 2.0, 0.0], [0.0, -1.0, 0.0], 1.0, [1.0; 3], 2.0).unwrap();
+/// let chalk = Material::lambert([1.0; 3]).unwrap();
+/// let below = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+/// let above = SurfacePoint::from_f32([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], [0.0, -1.0, 0.0]);
+/// // On the axis: l · g² / (d² + R²) = 4 / 5.
+/// assert!((panel.reflected(&chalk, &below).r - 0.8).abs() < 1e-6);
+/// assert_eq!(panel.reflected(&chalk, &above).r, 0.0); // behind the disk
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct DiskLight<S: Scalar> {
+    center: Vec3<S>,
+    facing: Vec3<S>,
+    radius: S,
+    inv_radius: S::InvLength,
+    color: Rgb<S>,
+    target_distance: S,
+}
+
+impl<S: Scalar> DiskLight<S> {
+    /// A disk light around `center` facing `facing` (any length), of radius `R`, colour `l`
+    /// and target distance `g`.
+    ///
+    /// Refused: as [`SphereLight::new`](crate::SphereLight::new), and a `facing` of zero
+    /// length or not finite.
+    ///
+    /// ```
+    /// use lightcore::{DiskLight, Parameter};
+    /// let e = DiskLight::<f32>::new([0.0; 3], [0.0; 3], 1.0, [1.0; 3], 1.0).unwrap_err();
+    /// assert_eq!(e.parameter, Parameter::Facing);
+    /// ```
+    pub fn new(
+        center: [f32; 3],
+        facing: [f32; 3],
+        radius_r: f32,
+        color_l: [f32; 3],
+        target_distance_g: f32,
+    ) -> Result<Self, Error> {
+        let center = point(center, Parameter::Position)?;
+        let facing = direction(facing, Parameter::Facing)?;
+        let (radius, inv_radius) = radius(radius_r)?;
+        Ok(DiskLight {
+            center,
+            facing,
+            radius,
+            inv_radius,
+            color: color(color_l, Parameter::LightColor)?,
+            target_distance: target_distance(target_distance_g)?,
+        })
+    }
+
+    /// `c`, the centre.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([1.0, 2.0, 3.0], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(d.center().z, 3.0);
+    /// ```
+    pub fn center(&self) -> Vec3<S> {
+        self.center
+    }
+
+    /// `f`, the unit direction the disk faces.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -3.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(d.facing().y, -1.0);
+    /// ```
+    pub fn facing(&self) -> Vec3<S> {
+        self.facing
+    }
+
+    /// `R`, the radius.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(d.radius(), 0.5);
+    /// ```
+    pub fn radius(&self) -> S {
+        self.radius
+    }
+
+    /// `l`, the colour.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [0.5; 3], 1.0).unwrap();
+    /// assert_eq!(d.color().g, 0.5);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// `g`, the target distance.
+    ///
+    /// ```
+    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 2.0).unwrap();
+    /// assert_eq!(d.target_distance(), 2.0);
+    /// ```
+    pub fn target_distance(&self) -> S {
+        self.target_distance
+    }
+
+    /// The offset `c − x`, the direction `Φ̂` of the disk's vector irradiance, `(g/h)² · |V|`
+    /// (`Le·|Φ|/l`), `sin α = r sqrt|V|` and `1/sin α` of the sphere with the same `Φ`;
+    /// `None` behind the disk.
+    ///
+    /// `Φ = ∫ lx dω = π r² V` in closed form, from the form factors of a parallel and a
+    /// perpendicular receiver (Hottel; Howell's catalogue, B-12 and B-13), written in
+    /// lengths over `h = sqrt(d² + R²)` so that no square of a distance appears
+    /// (`a = H/h`, `b = ρ/h`, `r = R/h`, `H` the height over the disk's plane, `ρ` the
+    /// distance from its axis, `q = sqrt(1 − 4 r² b²)`):
+    /// `V = −f (1 − 2b²/(1 + q))/q + (p/h) · 2a/(q (1 + q))`, `p` the offset in the plane.
+    fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
+        let f = self.facing;
+        let offset = self.center - x;
+        let height = -offset.dot(f);
+        if !positive(height) {
+            return None;
+        }
+        let in_plane = offset + f.scale(height);
+        let (toward, _) = offset.normalize_with_inv_length()?;
+        let d = offset.dot(toward);
+        // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
+        let inv_h = S::inv_length(d, self.radius, S::ZERO)?;
+        let (a, r) = (
+            height.mul_inv_length(inv_h),
+            self.radius.mul_inv_length(inv_h),
+        );
+        let pb = in_plane.scale(S::ONE.mul_inv_length(inv_h));
+        let b2 = pb.dot(pb);
+        let four_r2b2 = (r * r) * b2 * (S::ONE + S::ONE + S::ONE + S::ONE);
+        let inv_q = (S::ONE - four_r2b2).inv_sqrt()?;
+        let q = (S::ONE - four_r2b2).mul_inv_length(inv_q);
+        // Both parts divide by 1 + q: one inverse square root, squared in the applying.
+        let inv = (S::ONE + q).inv_sqrt()?;
+        let over = |x: S| x.mul_inv_length(inv).mul_inv_length(inv);
+        let parallel = (S::ONE - over(b2 + b2)).mul_inv_length(inv_q);
+        let perpendicular = over(a + a).mul_inv_length(inv_q);
+        let v = pb.scale(perpendicular) - f.scale(parallel);
+        let (direction, _) = v.normalize_with_inv_length()?;
+        let v_length = v.dot(direction);
+        let (root, inv_root) = sqrt_and_inverse(v_length)?;
+        // h = d · (d/h) + R · (R/h), again without a square.
+        let h = d * d.mul_inv_length(inv_h) + self.radius * r;
+        let inv_s = h.mul_inv_length(self.inv_radius).mul_inv_length(inv_root);
+        let (g, t) = self.target_distance.mul_inv_length_split(inv_h);
+        Some(Seen {
+            offset,
+            direction,
+            strength: g * g * v_length,
+            pow2: S::pow2_product(t, t),
+            sine: r * root,
+            inverse_sine: inv_s,
+            inside: false,
+        })
+    }
+
+    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
+    /// Not inlined: the light set, the shader and the batch all call it, and one copy of
+    /// this much code is smaller (and no slower to call) than three.
+    #[inline(never)]
+    pub(crate) fn factors(
+        &self,
+        p: &SurfacePoint<S>,
+        specular: &Specular<S>,
+    ) -> Option<(S, Option<S>, S::Pow2)> {
+        let (n, wr) = (p.normal, p.view);
+        let Seen {
+            offset,
+            direction,
+            strength,
+            pow2,
+            sine: s,
+            inverse_sine: inv_s,
+            ..
+        } = self.seen_from(p.position)?;
+        let kd = strength * horizon_cosine(direction.dot(n), s, inv_s);
+        let ks = (!matches!(specular, Specular::None)).then(|| {
+            let r = Phong::reflect(wr, n); // the view's mirror direction
+            let toward = self.representative_point(offset, r);
+            highlight(specular, strength, S::PI * s * s, toward, n, wr)
+        });
+        Some((kd, ks, pow2))
+    }
+
+    /// The unit direction toward the disk's point nearest the reflected ray `r`.
+    fn representative_point(&self, offset: Vec3<S>, r: Vec3<S>) -> Vec3<S> {
+        let f = self.facing;
+        let b = r.dot(f);
+        let depth = offset.dot(f); // < 0: x is in front
+        let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {
+            Some((u, _)) if v.dot(u) > self.radius => u.scale(self.radius),
+            _ => v,
+        };
+        if b < S::ZERO {
+            // The hit is c + (r·depth − offset·b)/b; compare without dividing by b.
+            let scaled_hit = r.scale(depth) - offset.scale(b);
+            match scaled_hit.normalize_with_inv_length() {
+                Some((u, _)) if scaled_hit.dot(u) > self.radius * (-b) => {
+                    (offset - u.scale(self.radius)).normalize_or_zero()
+                }
+                _ => r, // the ray meets the disk
+            }
+        } else {
+            let d = offset.dot(offset.normalize_or_zero());
+            let q = r.scale(d) - offset;
+            let in_plane = q - f.scale(q.dot(f));
+            (offset + rim(in_plane)).normalize_or_zero()
+        }
+    }
+}
+
+impl<S: Scalar> LightModel<S> for DiskLight<S> {
+    /// The disk seen as a point light in the direction of its vector irradiance:
+    /// `lx = Φ/|Φ|`, `L = l · (g²/(π R²)) · |Φ|`. What a BRDF of your own gets;
+    /// [`reflected`](LightModel::reflected) is the area integral.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match self.seen_from(x) {
+            Some(seen) => Illumination {
+                direction: seen.direction,
+                intensity: self.color.scale(seen.strength).times_pow2(seen.pow2),
+            },
+            None => Illumination::NONE,
+        }
+    }
+
+    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+        reflected(
+            self.color,
+            material,
+            self.factors(point, &material.specular()),
+        )
+    }
+}

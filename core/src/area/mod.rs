@@ -1,0 +1,268 @@
+//! What the area lights share: the horizon wrap of sphere and disk lights, the edge integral of
+//! the quad light, the representative-point highlight, and division-free reciprocals.
+//!
+//! Each area light reduces to two numbers per point, `kd` and `ks`, with
+//! `L(x, wr) += l * md · kd + l * ms · ks`: `kd` is `∫ (Le/l) clamp(lx . n) dω` over the light
+//! (closed form or its approximation), `ks` the highlight by the representative-point method.
+
+pub(crate) mod disk;
+pub(crate) mod quad;
+pub(crate) mod sphere;
+
+pub use disk::DiskLight;
+pub use quad::QuadLight;
+pub use sphere::SphereLight;
+
+use crate::brdf::{Material, Specular};
+use crate::error::{Error, Parameter};
+use crate::light::Decay;
+use crate::number::input::positive_length;
+use crate::number::{Rgb, Scalar, Vec3};
+
+/// `R` and `1/R` for a radius, refused as a range is ([`positive_length`]).
+pub(crate) fn radius<S: Scalar>(r: f32) -> Result<(S, S::InvLength), Error> {
+    positive_length(r, Parameter::Radius)
+}
+
+/// `g`, refused as [`Decay::new`] refuses it.
+pub(crate) fn target_distance<S: Scalar>(g: f32) -> Result<S, Error> {
+    Ok(Decay::<S>::inverse_squared(g)?.target_distance())
+}
+
+/// `l * (md · kd + ms · ks)`: what an area light's two factors give with a material.
+pub(crate) fn reflected<S: Scalar>(
+    color: Rgb<S>,
+    material: &Material<S>,
+    factors: Option<(S, Option<S>, S::Pow2)>,
+) -> Rgb<S> {
+    let Some((kd, ks, pow2)) = factors else {
+        return Rgb::BLACK;
+    };
+    let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
+    let mut f = md.scale(kd);
+    if let Some(ks) = ks {
+        f = f + material.specular().color().scale(ks);
+    }
+    // Finite and non-negative whatever the point (a huge normal or view in f32 can overflow).
+    (color * f).times_pow2(pow2).sanitize()
+}
+
+/// One edge's term in Lambert's formula as a vector, `θ ĉ`, for unit directions `a`, `b`
+/// toward two neighbouring corners (`θ` the angle between them, `ĉ = (a × b)/|a × b|`):
+/// half the sum over a polygon's edges is its vector irradiance (per unit radiance)
+/// `Φ = ∫ lx dω`, and `n . Φ` the integral of `lx . n` over it. No `acos`:
+/// `(a × b) · θ/sin θ`, with `θ/sin θ` from [`Sealed::THETA_OVER_SINE`](crate::number::scalar::sealed::Sealed::THETA_OVER_SINE) at `y = a . b` for `y ≥ 0`.
+/// For `y < 0`, with `θ = π − θ'`, it is `π ĉ − (a × b) · θ'/sin θ'`: the normalisation of
+/// `a × b` gives `ĉ` with the bits of the cross product (`1 − y²` would lose them where
+/// `sin θ` is small). An edge of zero length gives 0.
+///
+/// Accuracy (unit test below, `n . θ ĉ`): f32 within 4e-7 relative; `Fx` within 2^-17 plus
+/// `2^-18 / sin θ` for `y < 0`, where the edge nearly spans a half-turn (a point close to the
+/// light's edge line).
+pub(crate) fn edge_vector<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> Vec3<S> {
+    let cross = a.cross(b);
+    let x = a.dot(b);
+    let y = if x < S::ZERO { -x } else { x }.clamp01();
+    let p = S::THETA_OVER_SINE
+        .iter()
+        .rev()
+        .fold(S::ZERO, |p, &c| p * y + c);
+    if x >= S::ZERO {
+        return cross.scale(p);
+    }
+    match cross.normalize_with_inv_length() {
+        Some((c, _)) => c.scale(S::PI) - cross.scale(p),
+        None => Vec3::ZERO,
+    }
+}
+
+/// `sqrt(v)` for `v > 0` as `v · (1/sqrt v)`, and `1/sqrt v`; `None` where `v` is not positive.
+pub(crate) fn sqrt_and_inverse<S: Scalar>(v: S) -> Option<(S, S::InvLength)> {
+    let inv = v.inv_sqrt()?;
+    Some((v.mul_inv_length(inv), inv))
+}
+
+/// The cosine term of a sphere or disk of angular radius `α` (`s = sin α`, `inv_s = 1/s`)
+/// whose centre is at angle `θ` from the normal (`c = cos θ`): exactly `c` while the light is
+/// wholly above the horizon (`c ≥ s`); 0 once it is wholly below (`c ≤ −s`); between them the
+/// Hermite wrap `(c + s)² / (4 s)` of Unreal Engine 4 (`SphereHorizonCosWrap`, Karis 2013),
+/// which meets both with value and slope (C¹). Its error against the exact integral is in
+/// host-tests (`area_lights.rs`) and on [`SphereLight`](crate::SphereLight).
+pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
+    if c >= s {
+        // A cosine: at most 1 (a normal longer than a unit cannot brighten the light).
+        return c.clamp01();
+    }
+    // max0 also maps a NaN (from a NaN normal) to 0.
+    let t = (c + s).max0();
+    t * t * inv_s * (S::HALF * S::HALF)
+}
+
+/// What a sphere or disk light presents to a point: the offset `c − x`, the direction of its
+/// (vector) irradiance, `strength = Le·Ω/l`, and `sin α` and `1/sin α` of its angular radius
+/// (for the disk, of the sphere with the same vector irradiance).
+pub(crate) struct Seen<S: Scalar> {
+    pub offset: Vec3<S>,
+    pub direction: Vec3<S>,
+    /// At most 1024 where `pow2` is not 0: the strength is `strength · 2^pow2`.
+    pub strength: S,
+    /// The power of two of the strength beyond fixed point's range (`(g/d)²` reaches 2^44),
+    /// applied by the last product only, as a point light's decay is.
+    pub pow2: S::Pow2,
+    pub sine: S,
+    pub inverse_sine: S,
+    /// Whether `x` is inside the light or on it (a sphere's; never for a disk).
+    pub inside: bool,
+}
+
+/// `v > 0`, false for NaN.
+pub(crate) fn positive<S: Scalar>(v: S) -> bool {
+    matches!(v.partial_cmp(&S::ZERO), Some(core::cmp::Ordering::Greater))
+}
+
+/// `x / v` for `v > 0` without a division: `x · (1/sqrt v) · (1/sqrt v)`, rounded twice.
+/// `None` when `v` is not positive (or below what the backend's inverse square root takes).
+pub(crate) fn divide<S: Scalar>(x: S, v: S) -> Option<S> {
+    let inv = v.inv_sqrt()?;
+    Some(x.mul_inv_length(inv).mul_inv_length(inv))
+}
+
+/// The highlight of an area light by the representative-point method (Karis 2013): the
+/// specular BRDF evaluated toward `toward`, the point on the light closest to the reflected
+/// ray, times `strength = Le · Ω / l` (what a point light of the same power would give),
+/// divided by `1 + Ω / Ω_lobe`, with `Ω_lobe = 2π/(gamma + 1)` for Phong and
+/// `8π (n . wr)/(gamma + 2)` for Blinn (`n . wr` taken in [1/16, 1]).
+///
+/// The division is the normalisation: a lobe of solid angle `Ω_lobe` seen through a light of
+/// solid angle `Ω` is widened to about `Ω_lobe + Ω`, and keeps its energy, so its peak falls
+/// by `Ω_lobe / (Ω_lobe + Ω)`. A small light then gives the point light's highlight, a
+/// light much larger than the lobe `Le · Ω_lobe`, the integral of the lobe, and never more.
+pub(crate) fn highlight<S: Scalar>(
+    specular: &Specular<S>,
+    strength: S,
+    omega: S,
+    toward: Vec3<S>,
+    n: Vec3<S>,
+    wr: Vec3<S>,
+) -> S {
+    // Blinn's lobe, seen from wr, covers 8π (n . wr)/(gamma + 2) of the directions lx
+    // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr in [1/16, 1] (a cosine,
+    // and a long normal must not make the lobe wider than it can be). With Ω_lobe = Ω_n · f,
+    // `1 / (1 + Ω/Ω_lobe) = f / (f + Ω/Ω_n)`: one division, for Phong (f = 1) and Blinn alike.
+    let facing = match specular {
+        Specular::Blinn(_) => {
+            let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
+            let f = n.dot(wr).clamp01();
+            if f > sixteenth {
+                f
+            } else {
+                sixteenth
+            }
+        }
+        _ => S::ONE,
+    };
+    let widening = facing + omega * specular.inverse_lobe_solid_angle();
+    let lobe = specular.factor(toward, n, wr);
+    divide(strength * lobe * facing, widening).unwrap_or(S::ZERO)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::scalar::THETA_OVER_SINE;
+    use crate::number::Fx;
+
+    fn exact(x: f64) -> f64 {
+        if x >= 1.0 {
+            return 1.0;
+        }
+        x.acos() / (1.0 - x * x).sqrt()
+    }
+
+    #[test]
+    fn the_polynomial_is_within_its_stated_error() {
+        let mut worst = 0f64;
+        for i in 0..=20000 {
+            let y = i as f64 / 20000.0;
+            let p = THETA_OVER_SINE.iter().rev().fold(0.0, |p, &c| p * y + c);
+            worst = worst.max((p - exact(y)).abs());
+        }
+        assert!(worst < 9.1e-8, "{worst:e}");
+    }
+
+    #[test]
+    fn both_backends_follow_the_edge_vector() {
+        for i in 1..=2000 {
+            // a and b in the plane x-y tilted toward n, the angle between them up to ~π.
+            let theta = i as f64 / 2000.0 * (core::f64::consts::PI - 0.0016);
+            let tilt = 0.3f64;
+            let a = [tilt.cos(), 0.0, tilt.sin()];
+            let b = [
+                tilt.cos() * theta.cos(),
+                tilt.cos() * theta.sin(),
+                tilt.sin(),
+            ];
+            let run = |a: [f64; 3], b: [f64; 3]| -> (f64, f64, f64) {
+                let f = |v: [f64; 3]| Vec3::<f32>::from_f32(v.map(|c| c as f32));
+                let q = |v: [f64; 3]| Vec3::<Fx>::from_f32(v.map(|c| c as f32));
+                let nf = Vec3::new(0.0f32, 0.0, 1.0);
+                let nq = Vec3::new(Fx::ZERO, Fx::ZERO, Fx::ONE);
+                // exact, in f64, at the f32 inputs
+                let (fa, fb) = (f(a), f(b));
+                let w = |v: Vec3<f32>| [v.x as f64, v.y as f64, v.z as f64];
+                let (ea, eb) = (w(fa), w(fb));
+                let cr = [
+                    ea[1] * eb[2] - ea[2] * eb[1],
+                    ea[2] * eb[0] - ea[0] * eb[2],
+                    ea[0] * eb[1] - ea[1] * eb[0],
+                ];
+                let len = (cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]).sqrt();
+                let dot = ea[0] * eb[0] + ea[1] * eb[1] + ea[2] * eb[2];
+                let theta = len.atan2(dot);
+                let exact = theta * cr[2] / len;
+                (
+                    exact,
+                    edge_vector(fa, fb).dot(nf) as f64,
+                    edge_vector(q(a), q(b)).dot(nq).to_f64(),
+                )
+            };
+            let (exact, f, q) = run(a, b);
+            let sine = theta.sin();
+            assert!(
+                (f - exact).abs() <= 4e-7 * exact.abs().max(1.0),
+                "f32 at θ = {theta}: {f} vs {exact}"
+            );
+            let bound = 2f64.powi(-17)
+                + if theta > core::f64::consts::FRAC_PI_2 {
+                    2f64.powi(-18) / sine
+                } else {
+                    0.0
+                };
+            assert!(
+                (q - exact).abs() <= bound,
+                "Fx at θ = {theta}: {q} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_wrap_meets_the_cosine_with_value_and_slope() {
+        let s = 0.4f32;
+        let (below, above) = (
+            horizon_cosine(s - 1e-3, s, 1.0 / s),
+            horizon_cosine(s, s, 1.0 / s),
+        );
+        assert!((below - (s - 1e-3)).abs() < 1e-6 && above == s);
+        assert_eq!(horizon_cosine(-s, s, 1.0 / s), 0.0);
+        assert_eq!(horizon_cosine(f32::NAN, s, 1.0 / s), 0.0);
+    }
+
+    #[test]
+    fn divide_needs_no_division_and_is_close() {
+        assert_eq!(divide(3.0f32, 4.0), Some(0.75));
+        let q = divide(Fx::ONE, Fx::from_f32(3.0)).unwrap().to_f64();
+        assert!((q - 1.0 / 3.0).abs() < 2e-6);
+        assert_eq!(divide(Fx::ONE, Fx::ZERO), None);
+        assert_eq!(divide(1.0f32, -1.0), None);
+    }
+}

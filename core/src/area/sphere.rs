@@ -1,0 +1,224 @@
+//! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
+
+use crate::area::{highlight, horizon_cosine, radius, reflected, target_distance, Seen};
+use crate::brdf::{Material, Phong, Specular, SurfacePoint};
+use crate::error::{Error, Parameter};
+use crate::light::{Illumination, LightModel};
+use crate::number::input::{color, point};
+use crate::number::{Rgb, Scalar, Vec3};
+
+/// A sphere light: a ball of radius `R` around `c` that glows with the uniform radiance
+/// `Le = l · g² / (π R²)`, so that from afar it gives what a [`PointLight`](crate::PointLight)
+/// of colour `l` with [`Decay::inverse_squared(g)`](crate::Decay::inverse_squared) gives.
+///
+/// It is an area light: the rendering equation integrates over the light's surface,
+/// `L(x, wr) = ∫ Le · fr(x, lx, wr) dω`. With `d = |c − x|`, `lx` toward `c`, `sin α = R/d`
+/// (1 inside the sphere) and `cos θ = lx . n`:
+///
+/// - diffuse (Lambert): `md · l · (g/d)² · cos θ`, exact while the sphere is wholly above the
+///   horizon (`cos θ ≥ sin α`); where it is partly below, `cos θ` becomes the C¹ wrap
+///   `(cos θ + sin α)² / (4 sin α)` of Unreal Engine 4, and 0 once it is wholly below.
+/// - specular (Phong, Blinn): the representative point, the point of the sphere closest to the
+///   reflected ray `2 (wr . n) n − wr`, lit as by a point light of the same power, divided by
+///   `1 + Ω/Ω_lobe` with `Ω = π sin² α` (see [`Phong::inverse_lobe_solid_angle`](crate::Phong::inverse_lobe_solid_angle)).
+///
+/// Inside the sphere (and on it) `d` is taken as `R`, and the representative point is along
+/// the mirror ray, which meets the light whatever its direction; at the centre the point
+/// receives nothing.
+///
+/// # Accuracy against the integral
+/// Measured by `lightcore-host-tests` (`tests/area_lights.rs` asserts, `area-report` prints)
+/// over 2000 seeded configurations per size class, as fractions of what the sphere gives a
+/// surface facing it (`(g/d)²`): the diffuse part is exact (to 1e-12) wherever the sphere is
+/// wholly above the horizon; where the horizon cuts it, within 1% for `sin α ≤ 0.25` and 7%
+/// up to 0.9 (the wrap is weakest for large spheres at the horizon). The highlight is within
+/// 5% in 90% of configurations for `sin α ≤ 0.25` (20% up to 0.9), and at worst 70% (80%):
+/// the representative point is weakest for broad lobes (`gamma ≤ 16`, Blinn) at grazing
+/// views with the sphere near the horizon. The backends compute these formulas within the
+/// punctual lights' plain bounds (1e-5 in f32, 2^-9 in fixed point).
+///
+/// ```
+/// use lightcore::{Decay, LightModel, Material, PointLight, SphereLight, SurfacePoint};
+/// let bulb = SphereLight::<f32>::new([0.0, 4.0, 0.0], 0.5, [1.0; 3], 2.0).unwrap();
+/// let point = PointLight::<f32>::new([0.0, 4.0, 0.0], [1.0; 3], Decay::inverse_squared(2.0).unwrap()).unwrap();
+/// let chalk = Material::lambert([0.8; 3]).unwrap();
+/// let x = SurfacePoint::from_f32([0.0; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+/// // Wholly above the horizon, a Lambert surface sees the sphere as a point light.
+/// assert!((bulb.reflected(&chalk, &x).r - point.reflected(&chalk, &x).r).abs() < 1e-6);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct SphereLight<S: Scalar> {
+    center: Vec3<S>,
+    radius: S,
+    inv_radius: S::InvLength,
+    color: Rgb<S>,
+    target_distance: S,
+}
+
+impl<S: Scalar> SphereLight<S> {
+    /// A sphere light around `center` of radius `R`, colour `l` and target distance `g`.
+    ///
+    /// Refused: a coordinate or colour component not finite (or too large for the backend),
+    /// a negative colour, `R` or `g` not positive, or beyond the backend's distances.
+    ///
+    /// ```
+    /// use lightcore::{Parameter, Reason, SphereLight};
+    /// let e = SphereLight::<f32>::new([0.0; 3], 0.0, [1.0; 3], 1.0).unwrap_err();
+    /// assert_eq!((e.parameter, e.reason), (Parameter::Radius, Reason::NotPositive));
+    /// ```
+    pub fn new(
+        center: [f32; 3],
+        radius_r: f32,
+        color_l: [f32; 3],
+        target_distance_g: f32,
+    ) -> Result<Self, Error> {
+        let center = point(center, Parameter::Position)?;
+        let (radius, inv_radius) = radius(radius_r)?;
+        Ok(SphereLight {
+            center,
+            radius,
+            inv_radius,
+            color: color(color_l, Parameter::LightColor)?,
+            target_distance: target_distance(target_distance_g)?,
+        })
+    }
+
+    /// `c`, the centre.
+    ///
+    /// ```
+    /// let s = lightcore::SphereLight::<f32>::new([1.0, 2.0, 3.0], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(s.center().y, 2.0);
+    /// ```
+    pub fn center(&self) -> Vec3<S> {
+        self.center
+    }
+
+    /// `R`, the radius.
+    ///
+    /// ```
+    /// let s = lightcore::SphereLight::<f32>::new([0.0; 3], 0.5, [1.0; 3], 1.0).unwrap();
+    /// assert_eq!(s.radius(), 0.5);
+    /// ```
+    pub fn radius(&self) -> S {
+        self.radius
+    }
+
+    /// `l`, the colour.
+    ///
+    /// ```
+    /// let s = lightcore::SphereLight::<f32>::new([0.0; 3], 0.5, [0.25; 3], 1.0).unwrap();
+    /// assert_eq!(s.color().b, 0.25);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// `g`, the target distance.
+    ///
+    /// ```
+    /// let s = lightcore::SphereLight::<f32>::new([0.0; 3], 0.5, [1.0; 3], 3.0).unwrap();
+    /// assert_eq!(s.target_distance(), 3.0);
+    /// ```
+    pub fn target_distance(&self) -> S {
+        self.target_distance
+    }
+
+    /// `lx` toward the centre, `(g/d)²` (with `d ≥ R`), `sin α` and `1/sin α`.
+    fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
+        let offset = self.center - x;
+        let (lx, inv_d) = offset.normalize_with_inv_length()?;
+        let d = offset.dot(lx);
+        let outside = d > self.radius;
+        let ((a, t), s, inv_s) = if outside {
+            (
+                self.target_distance.mul_inv_length_split(inv_d),
+                self.radius.mul_inv_length(inv_d),
+                d.mul_inv_length(self.inv_radius),
+            )
+        } else {
+            let a = self.target_distance.mul_inv_length_split(self.inv_radius);
+            (a, S::ONE, S::ONE)
+        };
+        Some(Seen {
+            offset,
+            direction: lx,
+            strength: a * a,
+            pow2: S::pow2_product(t, t),
+            sine: s,
+            inverse_sine: inv_s,
+            inside: !outside,
+        })
+    }
+
+    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
+    /// Not inlined: the light set, the shader and the batch all call it, and one copy of
+    /// this much code is smaller (and no slower to call) than three.
+    #[inline(never)]
+    pub(crate) fn factors(
+        &self,
+        p: &SurfacePoint<S>,
+        specular: &Specular<S>,
+    ) -> Option<(S, Option<S>, S::Pow2)> {
+        let (n, wr) = (p.normal, p.view);
+        let Seen {
+            offset,
+            direction: lx,
+            strength,
+            pow2,
+            sine: s,
+            inverse_sine: inv_s,
+            inside,
+        } = self.seen_from(p.position)?;
+        let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
+        let ks = (!matches!(specular, Specular::None)).then(|| {
+            let r = Phong::reflect(wr, n); // the view's mirror direction
+            let omega = S::PI * s * s;
+            // Inside the sphere (or on it) the mirror ray meets the light whatever its
+            // direction: the representative point is along it.
+            let toward = if !inside {
+                // The point of the ray nearest the centre, then the sphere's point nearest it.
+                let on_ray = r.scale(offset.dot(r).max0());
+                let to_ray = on_ray - offset;
+                let closest = match to_ray.normalize_with_inv_length() {
+                    Some((u, inv)) if self.radius.mul_inv_length(inv) < S::ONE => {
+                        offset + u.scale(self.radius)
+                    }
+                    _ => on_ray, // the ray passes through the sphere
+                };
+                // Just outside the surface the nearest point is nearly x itself, too near
+                // for a direction: then the direction toward the centre, which is where it
+                // lies (a zero direction would give Blinn the full highlight `n . wr`, even
+                // facing away from the light).
+                closest.normalize_with_inv_length().map_or(lx, |(u, _)| u)
+            } else {
+                r
+            };
+            highlight(specular, strength, omega, toward, n, wr)
+        });
+        Some((kd, ks, pow2))
+    }
+}
+
+impl<S: Scalar> LightModel<S> for SphereLight<S> {
+    /// The sphere seen as a point light at its centre: `lx` toward `c`, `L = l · (g/d)²`
+    /// (with `d ≥ R`). What a BRDF of your own gets; [`reflected`](LightModel::reflected)
+    /// is the area integral.
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        match self.seen_from(x) {
+            Some(seen) => Illumination {
+                direction: seen.direction,
+                intensity: self.color.scale(seen.strength).times_pow2(seen.pow2),
+            },
+            None => Illumination::NONE,
+        }
+    }
+
+    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+        reflected(
+            self.color,
+            material,
+            self.factors(point, &material.specular()),
+        )
+    }
+}

@@ -1,0 +1,278 @@
+//! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
+
+use crate::error::{Error, Parameter};
+use crate::light::range_window::{cull, Everywhere, Reach};
+use crate::light::Toward;
+use crate::light::{Decay, Illumination, LightModel, RangeWindow};
+use crate::number::input::{attempt, fx_color, fx_point};
+use crate::number::input::{color, point};
+use crate::number::input::{ColorInput, NumberInput, VectorInput};
+use crate::number::Fx;
+use crate::number::{Rgb, Scalar, Vec3};
+
+/// A point light at `p` with colour `l` and a [`Decay`].
+///
+/// `lx = (p − x) / |p − x|`, `L(l, lx) = l · (g / |p − x|)^beta`.
+///
+/// Per point: one inverse square root (for both `lx` and the decay), no division. A point
+/// nearer to `p` than the backend's [`Scalar::MIN_DISTANCE`] receives
+/// [`Illumination::NONE`]: its direction toward the light is undefined.
+///
+/// ```
+/// use lightcore::{Decay, LightModel, PointLight, Vec3};
+/// let bulb = PointLight::<f32>::new([0.0, 2.0, 0.0], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
+/// let lit = bulb.illuminate(Vec3::new(0.0, 0.0, 0.0));
+/// assert_eq!(lit.direction, Vec3::new(0.0, 1.0, 0.0));
+/// assert!((lit.intensity.r - 0.25).abs() < 1e-6); // (1/2)^2
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct PointLight<S: Scalar> {
+    position: Vec3<S>,
+    color: Rgb<S>,
+    decay: Decay<S>,
+    window: Option<RangeWindow<S>>,
+}
+
+impl<S: Scalar> PointLight<S> {
+    /// A point light at `position` with colour `l` and the given decay.
+    ///
+    /// Refused: a position component that is not finite or above [`Scalar::MAX_VALUE`] in
+    /// magnitude; a colour that is not finite, negative or too large.
+    ///
+    /// ```
+    /// use lightcore::{Decay, Parameter, PointLight, Reason};
+    /// let e = PointLight::<f32>::new([0.0; 3], [-1.0, 0.0, 0.0], Decay::CONSTANT).unwrap_err();
+    /// assert_eq!((e.parameter, e.reason), (Parameter::LightColor, Reason::Negative));
+    /// ```
+    pub fn new(
+        position: impl VectorInput<S>,
+        color_l: impl ColorInput<S>,
+        decay: Decay<S>,
+    ) -> Result<Self, Error> {
+        Ok(PointLight {
+            position: point(position, Parameter::Position)?,
+            color: color(color_l, Parameter::LightColor)?,
+            decay,
+            window: None,
+        })
+    }
+
+    /// The same light with range `r`: its intensity is multiplied by the [`RangeWindow`]
+    /// `(clamp(1 − (|p − x|/r)^4))^2`, so it gives nothing from `|p − x| = r` on.
+    ///
+    /// Refused as [`RangeWindow::new`].
+    ///
+    /// ```
+    /// use lightcore::{Decay, LightModel, PointLight, Vec3};
+    /// let bulb = PointLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// let ranged = bulb.with_range(2.0).unwrap();
+    /// assert_eq!(ranged.illuminate(Vec3::new(0.0, -1.0, 0.0)).intensity.r, 0.0); // 2 away
+    /// assert_eq!(ranged.illuminate(Vec3::new(0.0, 1.0, 1.0)).intensity.r, (15.0f32 / 16.0).powi(2));
+    /// ```
+    pub fn with_range(self, r: impl NumberInput<S>) -> Result<Self, Error> {
+        Ok(PointLight {
+            window: Some(RangeWindow::new(r)?),
+            ..self
+        })
+    }
+
+    /// The same light with the window `window` (for glTF's, [`RangeWindow::gltf`]).
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, RangeWindow};
+    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
+    /// let gltf = bulb.with_window(RangeWindow::gltf(10.0).unwrap());
+    /// assert!(!gltf.range_window().unwrap().is_squared());
+    /// ```
+    #[must_use]
+    pub fn with_window(self, window: RangeWindow<S>) -> Self {
+        PointLight {
+            window: Some(window),
+            ..self
+        }
+    }
+
+    /// The range window, if the light has one.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight};
+    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// assert!(bulb.range_window().is_none());
+    /// assert_eq!(bulb.with_range(5.0).unwrap().range_window().unwrap().range(), 5.0);
+    /// ```
+    pub fn range_window(&self) -> Option<RangeWindow<S>> {
+        self.window
+    }
+
+    /// `p`.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, Vec3};
+    /// let l = PointLight::<f32>::new([1.0, 2.0, 3.0], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// assert_eq!(l.position(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub fn position(&self) -> Vec3<S> {
+        self.position
+    }
+
+    /// `l`.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight};
+    /// let l = PointLight::<f32>::new([0.0; 3], [0.25; 3], Decay::CONSTANT).unwrap();
+    /// assert_eq!(l.color().b, 0.25);
+    /// ```
+    pub fn color(&self) -> Rgb<S> {
+        self.color
+    }
+
+    /// The decay.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight};
+    /// let l = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_linear(2.0).unwrap()).unwrap();
+    /// assert_eq!(l.decay().beta(), 1);
+    /// ```
+    pub fn decay(&self) -> Decay<S> {
+        self.decay
+    }
+}
+
+/// A light at a position that dims with distance and may have a range: the point light, and
+/// the spot light built on it. Its `toward` is written once, here; each model gives only its
+/// shape (a spot's cone).
+pub(crate) trait Positional<S: Scalar> {
+    /// `p`.
+    fn position(&self) -> Vec3<S>;
+    /// `(g/|p − x|)^beta`.
+    fn decay(&self) -> Decay<S>;
+    /// The range window, if any.
+    fn window(&self) -> Option<&RangeWindow<S>>;
+    /// The decay `k` times the model's shape for the direction `lx` (a point light: `k`).
+    fn shaped(&self, k: S, direction: Vec3<S>) -> S;
+
+    /// `lx`, the factor `(g/|p − x|)^beta · shape` (times the range window) that scales `l`,
+    /// and whether `x` is lit (the factor is zero where not).
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        match self.window() {
+            None => self.toward_within(x, &Everywhere),
+            // Beyond the range's box there is nothing to compute: no inverse square root on
+            // this path (the batch's loops compute it anyway, to stay branch-free).
+            Some(w) if !w.reaches(self.position() - x) => Toward::new(Vec3::ZERO, S::ZERO, false),
+            Some(w) => self.toward_within(x, w),
+        }
+    }
+
+    /// [`toward`](Self::toward) with the light's reach given as a type. Selects, not
+    /// branches, so that a loop over points vectorises.
+    #[inline(always)]
+    fn toward_within(&self, x: Vec3<S>, reach: &impl Reach<S>) -> Toward<S> {
+        let offset = self.position() - x;
+        let (direction, inv_distance, lit) = cull(reach, offset);
+        let (decay, pow2) = self.decay().factor_split(inv_distance);
+        let factor = reach.apply(self.shaped(decay, direction), offset, direction);
+        Toward {
+            direction,
+            factor: if lit { factor } else { S::ZERO },
+            pow2,
+            lit,
+        }
+    }
+}
+
+impl<S: Scalar> PointLight<S> {
+    /// Moves the light to `position` (refused as in [`PointLight::new`]; the light is then
+    /// unchanged). With a [`Vec3<Fx>`](crate::Fx) no float runs.
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, Vec3};
+    /// let mut bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// bulb.set_position(Vec3::new(1.0, 2.0, 3.0)).unwrap();
+    /// assert_eq!(bulb.position(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
+        self.position = point(position, Parameter::Position)?;
+        Ok(())
+    }
+
+    /// Recolours the light (refused as in [`PointLight::new`]; the light is then unchanged).
+    ///
+    /// ```
+    /// use lightcore::{Decay, PointLight, Rgb};
+    /// let mut bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
+    /// bulb.set_color(Rgb::new(0.5, 0.25, 0.0)).unwrap();
+    /// assert_eq!(bulb.color(), Rgb::new(0.5, 0.25, 0.0));
+    /// ```
+    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
+        self.color = color(color_l, Parameter::LightColor)?;
+        Ok(())
+    }
+}
+
+impl PointLight<Fx> {
+    /// [`PointLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`PointLight::new`].
+    ///
+    /// ```
+    /// use lightcore::{unwrap_const, Decay, Fx, PointLight};
+    /// const BULB: PointLight<Fx> = unwrap_const!(PointLight::new_const(
+    ///     [0.0, 2.0, 0.0],
+    ///     [4.0; 3],
+    ///     unwrap_const!(Decay::new_const(2, 1.0)),
+    /// ));
+    /// assert_eq!(BULB, PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap());
+    /// ```
+    pub const fn new_const(
+        position: [f32; 3],
+        color_l: [f32; 3],
+        decay: Decay<Fx>,
+    ) -> Result<Self, Error> {
+        Ok(PointLight {
+            position: attempt!(fx_point(position, Parameter::Position)),
+            color: attempt!(fx_color(color_l, Parameter::LightColor)),
+            decay,
+            window: None,
+        })
+    }
+
+    /// [`PointLight::with_range`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
+    /// `static` it runs at compile time, so no float is linked for it, and
+    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
+    /// same checks and the same bits as [`PointLight::with_range`].
+    pub const fn with_range_const(self, r: f32) -> Result<Self, Error> {
+        Ok(PointLight {
+            window: Some(attempt!(RangeWindow::new_const(r))),
+            ..self
+        })
+    }
+}
+
+impl<S: Scalar> Positional<S> for PointLight<S> {
+    #[inline(always)]
+    fn position(&self) -> Vec3<S> {
+        self.position
+    }
+    #[inline(always)]
+    fn decay(&self) -> Decay<S> {
+        self.decay
+    }
+    #[inline(always)]
+    fn window(&self) -> Option<&RangeWindow<S>> {
+        self.window.as_ref()
+    }
+    #[inline(always)]
+    fn shaped(&self, k: S, _direction: Vec3<S>) -> S {
+        k
+    }
+}
+
+impl<S: Scalar> LightModel<S> for PointLight<S> {
+    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta` (times the range window, if any).
+    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+        Illumination::from_factor(self.color, self.toward(x))
+    }
+}

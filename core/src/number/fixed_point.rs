@@ -1,0 +1,852 @@
+//! The fixed-point backend: [`Fx`], a saturating Q12.20 number on [`fixed::types::I12F20`].
+//!
+//! For cores without an FPU or a divider (Cortex-M0+, RISC-V `imc`). Every operation is
+//! integer arithmetic, so the same inputs give the same bits on every target. Nothing wraps:
+//! sums and products saturate at the ends of the range.
+//!
+//! # Why Q12.20
+//! One format serves positions, colours and unit vectors alike, so each formula is written
+//! once. Twenty fractional bits keep a cosine within a few 2^-20 of the truth, which a
+//! specular exponent of 256 amplifies to about 2^-12: well inside the 2^-9 bound. Twelve
+//! integer bits leave room for HDR colours and scenes a few thousand units across.
+//!
+//! # Domain
+//! | quantity | supported range |
+//! | --- | --- |
+//! | representable values | −2048 to 2048 − 2^-20, step 2^-20 (≈ 9.5e-7) |
+//! | coordinates | \|component\| ≤ 1024, so that every difference p − x is exact |
+//! | distance \|p − x\| | 2^-11 (≈ 0.00049) to 3547; closer points receive nothing |
+//! | colours, target distance g | 0 to 2047 (constructors refuse more) |
+//! | shaded colour | 0 to 2048 − 2^-20, saturated above |
+//!
+//! The squared distance is computed in 64-bit integers (it would overflow Q12.20 beyond a
+//! distance of 45), so it never wraps, whatever the input, and the inverse length keeps a
+//! 30-bit mantissa ([`InvLength`]) so that directions far from a light keep every bit.
+//!
+//! # Accuracy against the f64 formulas
+//! Asserted by `lightcore-host-tests` over its domain (coordinates within ±100, distances
+//! 0.1 to 500, up to 100 units of light, cones with `c_in − c_out ≥ 0.01`, exponents up to
+//! 256):
+//!
+//! `|fixed − f64| ≤ 2^-9 · max(1, |f64|) + 4 · 2^-20 · A`
+//!
+//! where `A` is the amplification of a cosine's rounding (see [`crate::number::float`]). The plain
+//! 2^-9 holds for every BRDF, for the directional, point and cosine lights, and for spot
+//! lights of strength up to 1; encoded to 8 bits, results equal the f64 result in at least
+//! 99.9% of cases and are never more than one code away. Directions are within 2e-5 per
+//! component.
+//! Exponents 257 to 512 stay within 2^-8.
+//!
+//! # Determinism
+//! Everything after the `f32` conversion of the inputs is integer arithmetic: the same
+//! inputs give the same bits on every target.
+
+use crate::number::scalar::Scalar;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use fixed::types::I12F20;
+
+mod wide;
+
+// The backend's part of the sealed contract: its constants and exact helpers.
+impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
+    const LIMIT: crate::number::Fx = crate::number::Fx::from_bits(2047 << 20);
+    #[inline]
+    fn ratio_over_pi(n: u32, k: u32) -> crate::number::Fx {
+        crate::number::Fx::ratio_over_pi(n, k)
+    }
+    #[inline]
+    fn finite(self) -> bool {
+        true
+    }
+    #[inline]
+    fn at_an_end(self) -> bool {
+        self == crate::number::Fx::MAX || self == crate::number::Fx::MIN
+    }
+    type Pow2 = u32;
+    fn mul_split(self, rhs: crate::number::Fx) -> (crate::number::Fx, u32) {
+        crate::number::fixed_point::mul_split(self, rhs)
+    }
+    fn mul_inv_length_split(
+        self,
+        inv: crate::number::fixed_point::InvLength,
+    ) -> (crate::number::Fx, u32) {
+        crate::number::fixed_point::mul_inv_length_split(self, inv)
+    }
+    #[inline]
+    fn pow2_product(a: u32, b: u32) -> u32 {
+        a.saturating_add(b)
+    }
+    #[inline]
+    fn times_pow2(self, s: u32) -> crate::number::Fx {
+        crate::number::fixed_point::times_pow2(self, s)
+    }
+    fn srgb_decoded(code: u8) -> crate::number::Fx {
+        let bits = crate::number::scalar::SRGB_DECODED_Q20.get(code as usize);
+        crate::number::Fx::from_bits(bits.copied().unwrap_or(0))
+    }
+    #[cfg(feature = "area-lights")]
+    const THETA_OVER_SINE: [crate::number::Fx; 9] = {
+        let c = crate::number::scalar::THETA_OVER_SINE;
+        let mut out = [crate::number::Fx::from_bits(0); 9];
+        let mut i = 0;
+        while i < 9 {
+            out[i] = crate::number::fixed_point::fx_const(c[i]);
+            i += 1;
+        }
+        out
+    };
+    #[cfg(feature = "area-lights")]
+    const PI: crate::number::Fx = crate::number::fixed_point::fx_const(core::f64::consts::PI);
+}
+
+// `inline` hints on the small arithmetic only (+, −, ×, negation, clamps, bit conversions),
+// so that a build without LTO inlines it across crates; on ARMv6-M the product behind `×`
+// stays a call (`wide`). The routines (inverse square roots, lengths, the conversion from
+// f32) have none: hinting them cost the Cortex-M0 much flash. The policy, and what was
+// measured, is in docs/ARCHITECTURE.md.
+
+/// A saturating Q12.20 fixed-point number: 12 integer bits (with sign), 20 fractional bits.
+///
+/// `+`, `-`, `*` and unary `-` saturate at [`Fx::MIN`] and [`Fx::MAX`] instead of wrapping or
+/// panicking. The value is `bits / 2^20`.
+///
+/// ```
+/// use lightcore::{Fx, Scalar};
+/// let a = Fx::from_f32(1.5);
+/// assert_eq!((a * a).to_f32(), 2.25);
+/// assert_eq!(Fx::MAX + Fx::ONE, Fx::MAX); // saturates, never wraps
+/// assert_eq!(Fx::from_f32(f32::NAN), Fx::ZERO);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Fx(pub I12F20);
+
+impl Fx {
+    /// The largest value, 2048 − 2^-20.
+    pub const MAX: Fx = Fx(I12F20::MAX);
+    /// The smallest value, −2048.
+    pub const MIN: Fx = Fx(I12F20::MIN);
+    /// The number of fractional bits, 20.
+    pub const FRAC_BITS: u32 = 20;
+
+    /// The value with the given raw bits: `bits / 2^20`.
+    ///
+    /// ```
+    /// assert_eq!(lightcore::Fx::from_bits(1 << 20), lightcore::Fx::from_f32(1.0));
+    /// # use lightcore::Scalar;
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_bits(bits: i32) -> Fx {
+        Fx(I12F20::from_bits(bits))
+    }
+
+    /// `value` rounded to the nearest Q12.20 number (ties away from zero), saturated at the
+    /// ends of the range; NaN gives 0. A `const fn`: in a constant or a `static` it is
+    /// evaluated at compile time, so no float is linked
+    /// ([`Scalar::from_f32`] is the same function).
+    ///
+    /// ```
+    /// use lightcore::Fx;
+    /// const HALF: Fx = Fx::from_f32(0.5);
+    /// assert_eq!(HALF.to_bits(), 1 << 19);
+    /// assert_eq!(Fx::from_f32(f32::NAN), Fx::from_bits(0));
+    /// ```
+    #[must_use]
+    pub const fn from_f32(value: f32) -> Fx {
+        // `as` casts saturate and map NaN to 0, so this cannot panic (unlike
+        // `fixed`'s `saturating_from_num(f32)`, which keeps a NaN panic path).
+        let scaled = value * 1_048_576.0; // exact: a power of two
+        let whole = scaled as i64; // truncated toward zero
+        let rest = scaled - whole as f32;
+        let rounded = if rest >= 0.5 {
+            whole.saturating_add(1)
+        } else if rest <= -0.5 {
+            whole.saturating_sub(1)
+        } else {
+            whole
+        };
+        // Not `clamp`: `Ord::clamp` is not a `const fn`.
+        let bits = if rounded > i32::MAX as i64 {
+            i32::MAX
+        } else if rounded < i32::MIN as i64 {
+            i32::MIN
+        } else {
+            rounded as i32
+        };
+        Fx::from_bits(bits)
+    }
+
+    /// [`Scalar::inv_length`], as a `const fn` (the same function).
+    pub(crate) const fn inverse_length(x: Fx, y: Fx, z: Fx) -> Option<InvLength> {
+        // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
+        // add without overflow, whatever the inputs.
+        const fn sq(v: Fx) -> u64 {
+            (wide::mul_i32(v.to_bits(), v.to_bits()) as u64) >> 2
+        }
+        let a = sq(x) + sq(y) + sq(z);
+        // |v| > 2^-11  ⟺  a > 2^-22 · 2^38 = 2^16.
+        if a <= 1 << 16 {
+            return None;
+        }
+        Some(inverse_root(a))
+    }
+
+    /// [`Scalar::mul_inv_length`], as a `const fn` (the same function).
+    pub(crate) const fn times_inv_length(self, inv: InvLength) -> Fx {
+        // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
+        let product = wide::mul_i32(self.to_bits(), inv.mantissa as i32);
+        Fx::from_bits(wide::round_shift(product, inv.shift))
+    }
+
+    /// `v / |v|` for `v = (x, y, z)`, or `None` below the smallest distance:
+    /// [`Vec3::normalize_with_inv_length`](crate::Vec3::normalize_with_inv_length) as a
+    /// `const fn` (the same bits).
+    pub(crate) const fn normalized(x: Fx, y: Fx, z: Fx) -> Option<[Fx; 3]> {
+        match Fx::inverse_length(x, y, z) {
+            Some(inv) => Some([
+                x.times_inv_length(inv),
+                y.times_inv_length(inv),
+                z.times_inv_length(inv),
+            ]),
+            None => None,
+        }
+    }
+
+    /// [`Scalar::recip`], as a `const fn` (the same function): `1/x` truncated toward zero
+    /// as `fixed`'s `checked_div` gives it (tested), `None` for 0 or beyond the range.
+    pub(crate) const fn reciprocal(self) -> Option<Fx> {
+        let bits = self.to_bits() as i64;
+        if bits == 0 {
+            return None;
+        }
+        let q = (1i64 << 40) / bits;
+        if q > i32::MAX as i64 || q < i32::MIN as i64 {
+            None
+        } else {
+            Some(Fx::from_bits(q as i32))
+        }
+    }
+
+    /// `n / (2^k · π)` rounded to nearest, in integers (no float, no division), for `n` up
+    /// to 8192 (larger `n` count as 8192) and `k` up to 20: the BRDFs' inverse lobe solid
+    /// angles.
+    pub(crate) const fn ratio_over_pi(n: u32, k: u32) -> Fx {
+        // 2^52/π, rounded: 1/π with 52 bits, so that n/(2^k π) keeps every bit of Q12.20.
+        const INV_PI_Q52: u64 = (4_503_599_627_370_496.0 / core::f64::consts::PI + 0.5) as u64;
+        // 8192 · 2^52/π < 2^64: the product cannot overflow.
+        let n = if n > 8192 { 8192 } else { n };
+        let k = if k > 20 { 20 } else { k };
+        let q52 = (n as u64) * INV_PI_Q52;
+        let shift = 32 + k;
+        let bits = (q52 + (1 << (shift - 1))) >> shift;
+        if bits > i32::MAX as u64 {
+            Fx::MAX
+        } else {
+            Fx::from_bits(bits as i32)
+        }
+    }
+
+    /// The raw bits: `value · 2^20`.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(Fx::from_f32(0.5).to_bits(), 1 << 19);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn to_bits(self) -> i32 {
+        self.0.to_bits()
+    }
+}
+
+impl Add for Fx {
+    type Output = Fx;
+    #[inline]
+    fn add(self, rhs: Fx) -> Fx {
+        Fx(self.0.saturating_add(rhs.0))
+    }
+}
+
+impl Sub for Fx {
+    type Output = Fx;
+    #[inline]
+    fn sub(self, rhs: Fx) -> Fx {
+        Fx(self.0.saturating_sub(rhs.0))
+    }
+}
+
+impl Mul for Fx {
+    type Output = Fx;
+    /// Rounded down to the 2^-20 grid, saturated at the ends of the range.
+    #[inline]
+    fn mul(self, rhs: Fx) -> Fx {
+        // `fixed`'s `saturating_mul` gives the same bits (tested), but through a plain 64-bit
+        // product, which is a call to `__aeabi_lmul` on a Cortex-M0 ([`wide`]).
+        Fx::from_bits(wide::mul_q20(self.to_bits(), rhs.to_bits()))
+    }
+}
+
+impl Div for Fx {
+    type Output = Fx;
+    /// `self / rhs`, truncated toward zero (as `fixed`'s division), saturated at the ends of
+    /// the range; never panics: `x / 0` is [`Fx::MAX`] for `x > 0`, [`Fx::MIN`] for `x < 0`
+    /// and 0 for `x = 0`. A 64-bit division (a routine on cores without a divider); the
+    /// shading never divides.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// let three = Fx::from_f32(3.0);
+    /// assert_eq!(three / Fx::from_f32(2.0), Fx::from_f32(1.5));
+    /// assert_eq!(three / Fx::ZERO, Fx::MAX);
+    /// let mut x = Fx::ONE;
+    /// x /= Fx::from_f32(4.0);
+    /// assert_eq!(x, Fx::from_f32(0.25));
+    /// ```
+    fn div(self, rhs: Fx) -> Fx {
+        let (a, b) = (self.to_bits() as i64, rhs.to_bits() as i64);
+        if b == 0 {
+            return match a {
+                0 => Fx::ZERO,
+                a if a > 0 => Fx::MAX,
+                _ => Fx::MIN,
+            };
+        }
+        let q = (a << 20) / b;
+        Fx::from_bits(q.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+    }
+}
+
+impl DivAssign for Fx {
+    /// `self = self / rhs` (see [`Div`](#impl-Div-for-Fx)).
+    #[inline]
+    fn div_assign(&mut self, rhs: Fx) {
+        *self = *self / rhs;
+    }
+}
+
+impl core::fmt::Display for Fx {
+    /// The exact decimal value, as `fixed` prints it (`1.5`, `-0.25`).
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// assert_eq!(format!("{}", Fx::from_f32(-2.5)), "-2.5");
+    /// ```
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        core::fmt::Display::fmt(&self.0, f)
+    }
+}
+
+impl AddAssign for Fx {
+    /// `self = self + rhs`, saturating.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// let mut a = Fx::ONE;
+    /// a += Fx::HALF;
+    /// a -= Fx::ONE;
+    /// a *= Fx::ONE + Fx::ONE;
+    /// assert_eq!(a, Fx::ONE);
+    /// ```
+    #[inline]
+    fn add_assign(&mut self, rhs: Fx) {
+        *self = *self + rhs;
+    }
+}
+
+impl SubAssign for Fx {
+    /// `self = self − rhs`, saturating.
+    #[inline]
+    fn sub_assign(&mut self, rhs: Fx) {
+        *self = *self - rhs;
+    }
+}
+
+impl MulAssign for Fx {
+    /// `self = self · rhs`, rounded down to the 2^-20 grid, saturating.
+    #[inline]
+    fn mul_assign(&mut self, rhs: Fx) {
+        *self = *self * rhs;
+    }
+}
+
+impl From<I12F20> for Fx {
+    /// `fixed`'s Q12.20 type as lightcore's: the same bits.
+    ///
+    /// ```
+    /// use fixed::types::I12F20;
+    /// use lightcore::Fx;
+    /// let x = Fx::from(I12F20::from_num(3) / 4);
+    /// assert_eq!(I12F20::from(x), I12F20::from_num(0.75));
+    /// ```
+    #[inline]
+    fn from(v: I12F20) -> Fx {
+        Fx(v)
+    }
+}
+
+impl From<Fx> for I12F20 {
+    /// lightcore's Q12.20 as `fixed`'s type: the same bits.
+    #[inline]
+    fn from(v: Fx) -> I12F20 {
+        v.0
+    }
+}
+
+impl Neg for Fx {
+    type Output = Fx;
+    #[inline]
+    fn neg(self) -> Fx {
+        Fx(self.0.saturating_neg())
+    }
+}
+
+/// `v` rounded to the nearest Q12.20 number, at compile time (for constants within range).
+#[cfg(feature = "area-lights")]
+pub(crate) const fn fx_const(v: f64) -> Fx {
+    let scaled = v * 1_048_576.0;
+    let rounded = if scaled >= 0.0 {
+        scaled + 0.5
+    } else {
+        scaled - 0.5
+    };
+    Fx::from_bits(rounded as i32)
+}
+
+/// Seeds for `1/sqrt(m)`, m in [1, 4), indexed by the top seven bits of m in Q2.30 (32..=127),
+/// each the value at the middle of its interval in Q0.16: at most 0.8% off.
+const INV_SQRT_SEED: [u16; 96] = inv_sqrt_seeds();
+
+const fn inv_sqrt_seeds() -> [u16; 96] {
+    // 1/sqrt(m) at m = (i + 32.5) / 32, by Newton's method in f64: const fn has no sqrt.
+    let mut table = [0u16; 96];
+    let mut i = 0;
+    while i < 96 {
+        let m = (i as f64 + 32.5) / 32.0;
+        let mut y = 1.0 / m; // below 1/sqrt(m) for m > 1, so Newton converges from below
+        let mut k = 0;
+        while k < 40 {
+            y = y * (1.5 - 0.5 * m * y * y);
+            k += 1;
+        }
+        // Below 1 for every m > 1 here, so below 2^16.
+        table[i] = (y * 65536.0 + 0.5) as u16;
+        i += 1;
+    }
+    table
+}
+
+/// An inverse length `1/|v|` at full precision: `mantissa · 2^(-shift)` in Q12.20 units
+/// per unit of the scaled value, i.e. `x · (1/|v|)` has bits `(x_bits · mantissa) >> shift`.
+///
+/// A plain Q12.20 `1/|v|` would keep only 11 significant bits at a distance of 500; this
+/// keeps 30 at every distance. Made by [`Scalar::inv_length`], used by
+/// [`Scalar::mul_inv_length`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct InvLength {
+    mantissa: u32,
+    shift: u32,
+}
+
+impl InvLength {
+    /// Zero: anything scaled by it is 0.
+    const ZERO: InvLength = InvLength {
+        mantissa: 0,
+        shift: 42,
+    };
+
+    /// The value as a (rounded, saturated) Q12.20 number.
+    ///
+    /// ```
+    /// use lightcore::{Fx, Scalar};
+    /// let inv = Fx::inv_length(Fx::from_f32(3.0), Fx::from_f32(4.0), Fx::ZERO).unwrap();
+    /// assert_eq!(inv.to_fx(), Fx::from_f32(0.2));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_fx(self) -> Fx {
+        Fx::ONE.mul_inv_length(self)
+    }
+}
+
+/// `1 / sqrt(a)` for `a` a squared length in Q26.38, as a mantissa y in Q2.30 of `1/sqrt(m)`
+/// and the even normalising shift k: the inverse length in Q12.20 is `y · 2^(k − 22)`.
+///
+/// Two Newton steps `y ← y (3 − m y²) / 2` from a 96-entry seed (0.8%), every product 32 × 32 →
+/// 32 bits (one `muls` on a Cortex-M0, where a 64-bit product is a routine): the first in 16
+/// bits (to about 2.5e-4), the second with `y` in 16 bits, so that `y²` is exact, and `m y²`
+/// from three 16 × 16-bit partial products. Within 2^-23 relative (2^-23.3 measured, tested).
+const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
+    // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
+    let k = wide::leading_zeros(a) / 2;
+    let m = wide::upper_after_shift(a, 2 * k); // Q2.30, in [2^30, 2^32)
+    let index = ((m >> 25) as usize).saturating_sub(32);
+    // The guard is never false for a > 0 (the top bits of a' are 32..=127); it also proves the
+    // index in range, so that no bounds check (and no panic) is compiled.
+    let s = if index < INV_SQRT_SEED.len() {
+        INV_SQRT_SEED[index] as u32
+    } else {
+        1 << 15
+    }; // Q0.16
+       // Step 1, in 16 bits: y1 = s (3 − m s²) / 2.
+    let s2 = s * s; // Q0.32, exact: s < 2^16
+    let ms2 = (m >> 16) * (s2 >> 16); // Q2.14 × Q0.16 = Q2.30, about 2^30
+    let f = (3u32 << 30).wrapping_sub(ms2); // 3 − m s², Q2.30, about 2^31
+    let y1 = (s * (f >> 16) + (1 << 14)) >> 15; // Q0.16 × Q2.14 = Q2.30, halved to Q0.16
+                                                // Newton ends below 1/sqrt(m) ≤ 1, the rounding at most a unit above: kept below 2^16, so
+                                                // that y1² fits 32 bits.
+    let y1 = if y1 > 0xFFFF { 0xFFFF } else { y1 };
+    // Step 2: y2 = y1 (3 − m y1²) / 2 = y1 + y1 r / 2, r = 1 − m y1².
+    let s = y1 * y1; // Q0.32, exact
+    let (mh, ml, sh, sl) = (m >> 16, m & 0xFFFF, s >> 16, s & 0xFFFF);
+    // (m s) >> 32 from three partial products (the dropped ml·sl is below one unit): Q2.30.
+    let p = mh * sh + ((mh * sl) >> 16) + ((ml * sh) >> 16);
+    let r = (1i32 << 30).wrapping_sub(p as i32) >> 4; // 1 − m y1², Q?.26, |r| < 2^15
+    let y2 = ((y1 << 14) as i32).wrapping_add((y1 as i32 * r) >> 13); // Q2.30
+    (y2 as u64, k)
+}
+
+/// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
+/// `x · (1/sqrt a)` has bits `x_bits · y · 2^(k − 22) / 2^20 = (x_bits · y) >> (42 − k)`.
+const fn inverse_root(a: u64) -> InvLength {
+    let (y, k) = inv_sqrt_q38(a);
+    InvLength {
+        mantissa: y as u32,
+        shift: 42 - k,
+    }
+}
+
+/// `a · b = v · 2^s` ([`Sealed::mul_split`](crate::number::scalar::sealed::Sealed::mul_split)):
+/// the saturating product where it fits, else 31 significant bits and the shift.
+pub(crate) fn mul_split(a: Fx, b: Fx) -> (Fx, u32) {
+    let v = a * b;
+    if v != Fx::MAX && v != Fx::MIN {
+        return (v, 0);
+    }
+    let p = wide::mul_i32(a.to_bits(), b.to_bits());
+    let s = significant_bits(p).saturating_sub(51);
+    if s == 0 {
+        return (v, 0);
+    }
+    (Fx::from_bits(wide::round_shift(p, 20 + s)), s)
+}
+
+/// `x · inv = v · 2^s`: [`Scalar::mul_inv_length`] below 32, else 25 significant bits
+/// (`v` in [16, 32]), so that `v²` fits.
+pub(crate) fn mul_inv_length_split(x: Fx, inv: InvLength) -> (Fx, u32) {
+    const LIMIT: i32 = 32 << 20;
+    let v = x.mul_inv_length(inv);
+    if v.to_bits() < LIMIT && v.to_bits() > -LIMIT {
+        return (v, 0);
+    }
+    let p = wide::mul_i32(x.to_bits(), inv.mantissa as i32);
+    let total = significant_bits(p).saturating_sub(25).max(inv.shift);
+    (
+        Fx::from_bits(wide::round_shift(p, total)),
+        total - inv.shift,
+    )
+}
+
+/// `x · 2^s`, saturated.
+#[inline]
+pub(crate) fn times_pow2(x: Fx, s: u32) -> Fx {
+    if s == 0 {
+        return x;
+    }
+    let bits = x.to_bits();
+    let limit = i32::MAX.checked_shr(s).unwrap_or(0);
+    if bits > limit {
+        Fx::MAX
+    } else if bits < -limit {
+        Fx::MIN
+    } else {
+        Fx::from_bits(bits << (s & 31))
+    }
+}
+
+/// How many bits `|p|` needs (for negative `p`, those of `!p`).
+fn significant_bits(p: i64) -> u32 {
+    let magnitude = if p < 0 { !p } else { p } as u64;
+    64 - wide::leading_zeros(magnitude)
+}
+
+impl Scalar for Fx {
+    const ZERO: Self = Fx(I12F20::ZERO);
+    const ONE: Self = Fx(I12F20::ONE);
+    const HALF: Self = Fx::from_bits(1 << 19);
+    const MAX_VALUE: f32 = 2047.0;
+    const MIN_DISTANCE: f32 = 1.0 / 2048.0;
+
+    fn from_f32(value: f32) -> Self {
+        Fx::from_f32(value)
+    }
+
+    #[inline]
+    fn to_f32(self) -> f32 {
+        self.0.to_num::<f32>()
+    }
+
+    /// Exact: every Q12.20 number is an `f64`.
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self.0.to_num::<f64>()
+    }
+
+    #[inline]
+    fn clamp01(self) -> Self {
+        Fx(self.0.clamp(I12F20::ZERO, I12F20::ONE))
+    }
+
+    #[inline]
+    fn max0(self) -> Self {
+        Fx(self.0.max(I12F20::ZERO))
+    }
+
+    type InvLength = InvLength;
+
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<InvLength> {
+        Fx::inverse_length(x, y, z)
+    }
+
+    fn length(x: Self, y: Self, z: Self) -> Self {
+        // The squares in Q24.40, exact: each is below 2^62, so three add without overflow.
+        let sq = |v: Fx| wide::mul_i32(v.to_bits(), v.to_bits()) as u64;
+        let a = sq(x) + sq(y) + sq(z);
+        if a == 0 {
+            return Fx::ZERO;
+        }
+        // With m = a · 2^(2k) / 2^62 in [1, 4) (`inv_sqrt_q38` normalises any u64 alike),
+        // sqrt(a) = sqrt(m) · 2^(31 − k), and sqrt(m) = m · (1/sqrt(m)); |v| in Q12.20 is
+        // sqrt(a) for a in Q24.40.
+        let (y, k) = inv_sqrt_q38(a);
+        let m = wide::upper_after_shift(a, 2 * k); // Q2.30
+        let root = wide::mul_u32(m, y as u32) >> 30; // sqrt(m) in Q2.30, below 2^32
+                                                     // |v| bits = root · 2^(1 − k), rounded to nearest.
+        match k {
+            2.. => Fx::from_bits(wide::round_shift(root as i64, k - 1)),
+            1 => Fx::from_bits(root.min(i32::MAX as u64) as i32),
+            _ => Fx::MAX, // |v| ≥ 2^11 · sqrt(m): beyond the range
+        }
+    }
+
+    fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (InvLength, bool) {
+        match Self::inv_length(x, y, z) {
+            Some(inv) => (inv, true),
+            None => (InvLength::ZERO, false),
+        }
+    }
+
+    fn mul_inv_length(self, inv: InvLength) -> Self {
+        self.times_inv_length(inv)
+    }
+
+    fn inv_sqrt(self) -> Option<InvLength> {
+        let bits = self.to_bits();
+        if bits <= 0 {
+            return None;
+        }
+        // Q12.20 to Q26.38 is a shift by 18; a ≥ 2^18 and a < 2^49, so the shift is 20..=35.
+        Some(inverse_root((bits as u64) << 18))
+    }
+
+    fn recip(self) -> Option<Self> {
+        self.reciprocal()
+    }
+
+    #[inline]
+    fn unit_q24(self) -> u32 {
+        (self.clamp01().to_bits() as u32) << 4
+    }
+
+    #[inline]
+    fn sanitize(self) -> Self {
+        self.max0()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn length_is_within_a_step_over_the_range() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for i in 0..20000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let v = |s: u64| Fx::from_bits((s as i32) >> ((s >> 59) as u32 + i % 3).min(31));
+            let (x, y, z) = (v(state), v(state >> 21), v(state.rotate_left(17)));
+            let exact = (x.to_f64().powi(2) + y.to_f64().powi(2) + z.to_f64().powi(2)).sqrt();
+            let got = Fx::length(x, y, z).to_f64();
+            let want = exact.min(Fx::MAX.to_f64());
+            let step = 2f64.powi(-20);
+            assert!(
+                (got - want).abs() <= step + want * 2f64.powi(-21),
+                "|{x:?}, {y:?}, {z:?}| = {got}, want {want}"
+            );
+        }
+        assert_eq!(Fx::length(Fx::ZERO, Fx::ZERO, Fx::ZERO), Fx::ZERO);
+        assert_eq!(Fx::length(Fx::MIN, Fx::MIN, Fx::MIN), Fx::MAX);
+        assert_eq!(
+            Fx::length(Fx::from_bits(1), Fx::ZERO, Fx::ZERO),
+            Fx::from_bits(1)
+        );
+    }
+
+    #[test]
+    fn quotients_are_fixed_s() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        for _ in 0..20000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let a = (state as i32) >> (state >> 59);
+            let b = ((state >> 32) as i32) >> ((state >> 27) & 31);
+            if b == 0 {
+                continue;
+            }
+            let ours = (Fx::from_bits(a) / Fx::from_bits(b)).0;
+            let theirs = I12F20::from_bits(a).saturating_div(I12F20::from_bits(b));
+            assert_eq!(ours, theirs, "{a} / {b}");
+        }
+        assert_eq!(Fx::MIN / -Fx::ONE, Fx::MAX);
+        assert_eq!(-Fx::ONE / Fx::ZERO, Fx::MIN);
+        assert_eq!(Fx::ZERO / Fx::ZERO, Fx::ZERO);
+    }
+
+    #[test]
+    fn reciprocals_are_fixed_s_quotients() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        for i in 0..20000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let bits = ((state as i32) >> (state >> 59)).wrapping_add(i % 3 - 1);
+            let ours = Fx::from_bits(bits).reciprocal().map(|v| v.0);
+            let theirs = I12F20::ONE.checked_div(I12F20::from_bits(bits));
+            assert_eq!(ours, theirs, "1/{bits}");
+        }
+    }
+
+    #[test]
+    fn ratios_over_pi_are_within_half_a_step() {
+        for n in [1u32, 2, 3, 31, 257, 1025, 1026, 8192] {
+            for k in [0u32, 1, 3] {
+                let d = (1u32 << k) as f64;
+                let exact = n as f64 / (d * core::f64::consts::PI);
+                let exact = exact.min(Fx::MAX.to_f64());
+                let got = Fx::ratio_over_pi(n, k).to_f64();
+                assert!(
+                    (got - exact).abs() <= 0.5 / 1_048_576.0 + 1e-12,
+                    "{n}/({d}π)"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn products_round_as_fixed_does() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut values = std::vec![0, 1, -1, i32::MAX, i32::MIN, 1 << 20, -(1 << 20), 0xFFFFF];
+        for _ in 0..3000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            values.push((state as i32) >> (state >> 59));
+        }
+        for &a in &values {
+            for &b in values.iter().step_by(3) {
+                let ours = Fx::from_bits(a) * Fx::from_bits(b);
+                let theirs = I12F20::from_bits(a).saturating_mul(I12F20::from_bits(b));
+                assert_eq!(ours.0, theirs, "{a} * {b}");
+            }
+        }
+    }
+
+    /// `mul_split` gives the product's bits where it fits and 31 significant bits with the
+    /// shift beyond; `times_pow2` applies the shift with one saturation.
+    #[test]
+    fn split_products_keep_their_value_beyond_the_range() {
+        let values = [0.0, 1e-6, 0.3, 1.0, 45.5, 100.0, 1000.0, 2047.0];
+        for a in values {
+            for b in values {
+                let (fa, fb) = (Fx::from_f32(a), Fx::from_f32(b));
+                let (v, s) = mul_split(fa, fb);
+                let exact = fa.to_f64() * fb.to_f64();
+                if s == 0 {
+                    assert!(exact < 2048.0, "{a} · {b}");
+                    assert_eq!(v, fa * fb, "{a} · {b}");
+                } else {
+                    let got = v.to_f64() * (s as f64).exp2();
+                    assert!(
+                        (got - exact).abs() <= exact * 2f64.powi(-30),
+                        "{a} · {b}: {got}"
+                    );
+                    assert!(v.to_f64() >= 1024.0 && v.to_f64() < 2048.0);
+                    assert_eq!(times_pow2(v, s), Fx::MAX);
+                }
+            }
+        }
+        assert_eq!(times_pow2(Fx::from_f32(3.0), 2), Fx::from_f32(12.0));
+        assert_eq!(times_pow2(Fx::from_f32(3.0), 40), Fx::MAX);
+        assert_eq!(times_pow2(Fx::from_f32(-3.0), 40), Fx::MIN);
+        assert_eq!(times_pow2(Fx::ZERO, 40), Fx::ZERO);
+    }
+
+    /// `g · (1/d)` beyond 32 keeps 25 significant bits and a shift: `g = 2047` at the
+    /// smallest distance is 2^22. Within 2^-18 relative: the inverse length of a vector only
+    /// 517 units of 2^-20 long is measured to about 2^-19 here.
+    #[test]
+    fn split_ratios_keep_their_value_beyond_the_range() {
+        for (g, d) in [
+            (1.0, 1.0),
+            (10.0, 0.5),
+            (100.0, 1.0),
+            (2047.0, 1.01 / 2048.0),
+            (5.0, 0.01),
+        ] {
+            let d = Fx::from_f32(d);
+            let inv = Fx::inv_length(d, Fx::ZERO, Fx::ZERO).unwrap();
+            let g = Fx::from_f32(g);
+            let (v, s) = mul_inv_length_split(g, inv);
+            let exact = g.to_f64() / d.to_f64();
+            let got = v.to_f64() * (s as f64).exp2();
+            assert!(
+                (got - exact).abs() <= exact * 2f64.powi(-18),
+                "{g:?}/{d:?}: {got} vs {exact}"
+            );
+            if exact < 32.0 {
+                assert_eq!((v, s), (g.mul_inv_length(inv), 0));
+            } else {
+                assert!(v.to_f64() >= 16.0 && v.to_f64() <= 32.0);
+            }
+        }
+    }
+
+    #[test]
+    fn inv_sqrt_is_accurate_over_the_range() {
+        let mut a: u64 = (1 << 16) + 1;
+        let mut worst = 0f64;
+        while a < u64::MAX / 3 {
+            let exact = (2f64.powi(39) / (a as f64).sqrt()).round();
+            if exact >= 2f64.powi(31) {
+                a = a + a / 7919 + 1;
+                continue;
+            }
+            let (y, k) = inv_sqrt_q38(a);
+            let got = (y as f64 * 2f64.powi(k as i32 - 22)).round();
+            let rel = (got - exact).abs() / exact;
+            if exact > 1e7 {
+                worst = worst.max(rel);
+            }
+            assert!(
+                (got - exact).abs() <= 1.0 + exact * 2f64.powi(-21),
+                "a={a} got={got} exact={exact}"
+            );
+            a = a + a / 7919 + 1;
+        }
+        std::println!("worst relative error: {worst:e} (2^{:.1})", worst.log2());
+    }
+}

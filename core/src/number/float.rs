@@ -1,0 +1,234 @@
+//! The `f32` backend.
+//!
+//! Plain IEEE single precision, for cores with an FPU (Cortex-M4F, desktop, wasm). On a core
+//! without one (Cortex-M0+) it runs in soft float; the fixed-point backend is the one to use there.
+//!
+//! Square roots: stable `core` has no `f32::sqrt`, and libm's `sqrtf` is software even on a
+//! Cortex-M4F, so the inverse square root starts from micromath's bit-trick estimate (about
+//! 3.5% off) and refines it with two Newton steps and a residual correction. micromath is
+//! called through its `F32` wrapper, never through a `sqrt` method, so a std host runs exactly
+//! the maths the MCU runs.
+//!
+//! On a nightly compiler, `RUSTFLAGS="--cfg lightcore_float_math"` takes the inverse square
+//! root from `core::f32::math::sqrt` instead (unstable `core_float_math`; safe code), which is
+//! the hardware `vsqrt.f32` on a Cortex-M4F, and one division: within 1 ulp, and fewer
+//! instructions (BENCHMARKS.md, `_hardware_sqrt`). The f32 bits then differ from the
+//! default's by an ulp here and there, within the same bounds (the test command checks the
+//! golden cases on the Cortex-M4F that way). A cfg rather than a feature, so that
+//! `--all-features` builds on stable.
+//!
+//! # Domain
+//! Colours, target distances and material colours up to 2^20; distances from 2^-20 up to
+//! about 1.8e19 (where the squared length overflows; farther points receive nothing). Within
+//! it no intermediate overflows; sums beyond `f32::MAX` saturate ([`Scalar::sanitize`]).
+//!
+//! # Accuracy against the f64 formulas
+//! Asserted by `lightcore-host-tests` over its domain (coordinates within ±100, distances
+//! 0.1 to 500, up to 100 units of light, cones with `c_in − c_out ≥ 0.01`, exponents up to
+//! 256, and up to 1024 for the high-exponent tests):
+//!
+//! `|f32 − f64| ≤ 1e-5 · max(1, |f64|) + 4 · 2^-24 · A`
+//!
+//! where `A` measures how much the formula amplifies the rounding of a cosine: 0 for the
+//! directional and point lights and Lambert (the plain 1e-5 holds), `l · (g/d)^beta /
+//! (c_in − c_out)` for the spot lights, `gamma · ms` for Phong and Blinn. Directions are
+//! within 5e-7 per component. README quotes the measured figures.
+
+use crate::number::scalar::Scalar;
+
+// The backend's part of the sealed contract: its constants and exact helpers.
+impl crate::number::scalar::sealed::Sealed for f32 {
+    const LIMIT: f32 = 1_048_576.0;
+    #[inline]
+    fn ratio_over_pi(n: u32, k: u32) -> f32 {
+        n as f32 / ((1u32 << k) as f32 * core::f32::consts::PI)
+    }
+    #[inline]
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+    #[inline]
+    fn at_an_end(self) -> bool {
+        false
+    }
+    type Pow2 = ();
+    #[inline(always)]
+    fn mul_split(self, rhs: f32) -> (f32, ()) {
+        (self * rhs, ())
+    }
+    #[inline(always)]
+    fn mul_inv_length_split(self, inv: f32) -> (f32, ()) {
+        (Scalar::mul_inv_length(self, inv), ())
+    }
+    #[inline(always)]
+    fn pow2_product(_: (), _: ()) {}
+    #[inline(always)]
+    fn times_pow2(self, _: ()) -> f32 {
+        self
+    }
+    fn srgb_decoded(code: u8) -> f32 {
+        crate::number::scalar::SRGB_DECODED_F32
+            .get(code as usize)
+            .copied()
+            .unwrap_or(0.0)
+    }
+
+    #[cfg(feature = "area-lights")]
+    const THETA_OVER_SINE: [f32; 9] = {
+        let c = crate::number::scalar::THETA_OVER_SINE;
+        let mut out = [0.0; 9];
+        let mut i = 0;
+        while i < 9 {
+            out[i] = c[i] as f32;
+            i += 1;
+        }
+        out
+    };
+    #[cfg(feature = "area-lights")]
+    const PI: f32 = core::f32::consts::PI;
+}
+
+// No `inline` hints: these are a few instructions each, which every build inlines on its
+// own, across crates too, with LTO or without; hints only lengthened the Cortex-M4F's path.
+// The policy, and what was measured, is in docs/ARCHITECTURE.md.
+
+/// `1/sqrt(x)` for finite `x > 0`: micromath's estimate (within 3.5%), two Newton steps
+/// `y ← y (1.5 − 0.5 x y²)` (to about 5e-6), then one correction `y ← y + y (1 − x y²) / 2`
+/// computed from the small residual, which lands within 1.25 ulp of the true value and on the
+/// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
+/// 2.8e5 values from 1e-6 to 1e6.
+#[cfg(not(lightcore_float_math))]
+fn inv_sqrt(x: f32) -> f32 {
+    let mut y = micromath::F32(x).invsqrt().0;
+    let half = 0.5 * x;
+    y = y * (1.5 - half * y * y);
+    y = y * (1.5 - half * y * y);
+    let residual = 1.0 - x * y * y;
+    y + 0.5 * y * residual
+}
+
+/// `1/sqrt(x)` from `core::f32::math::sqrt` (`--cfg lightcore_float_math`): the hardware
+/// square root where the core has one (`vsqrt.f32` on a Cortex-M4F), then one division;
+/// within 1 ulp (a correctly rounded root, then a correctly rounded quotient).
+#[cfg(lightcore_float_math)]
+fn inv_sqrt(x: f32) -> f32 {
+    1.0 / core::f32::math::sqrt(x)
+}
+
+impl Scalar for f32 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    const HALF: Self = 0.5;
+    const MAX_VALUE: f32 = 1_048_576.0;
+    const MIN_DISTANCE: f32 = 1.0 / 1_048_576.0;
+
+    fn from_f32(value: f32) -> Self {
+        // As the trait promises for every backend: NaN as 0, the infinities saturated to
+        // ±f32::MAX (found by the fuzz target `constructors`: it was the value as it came).
+        if value.is_nan() {
+            0.0
+        } else {
+            value.clamp(-f32::MAX, f32::MAX)
+        }
+    }
+
+    fn to_f32(self) -> f32 {
+        self
+    }
+
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+
+    fn clamp01(self) -> Self {
+        // Written so that NaN fails both comparisons and lands on 0.
+        if self > 0.0 {
+            if self < 1.0 {
+                self
+            } else {
+                1.0
+            }
+        } else {
+            0.0
+        }
+    }
+
+    fn max0(self) -> Self {
+        if self > 0.0 {
+            self
+        } else {
+            0.0
+        }
+    }
+
+    type InvLength = f32;
+
+    fn inv_length(x: Self, y: Self, z: Self) -> Option<Self> {
+        let d2 = x * x + y * y + z * z;
+        let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
+        // `!(..)` so that NaN is refused too.
+        if !(d2 >= min && d2 <= f32::MAX) {
+            return None;
+        }
+        Some(inv_sqrt(d2))
+    }
+
+    fn length(x: Self, y: Self, z: Self) -> Self {
+        let d2 = x * x + y * y + z * z;
+        if d2.is_nan() || d2 < f32::MIN_POSITIVE {
+            return 0.0;
+        }
+        if d2 > f32::MAX {
+            return f32::MAX;
+        }
+        d2 * inv_sqrt(d2)
+    }
+
+    #[inline(always)]
+    fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (Self, bool) {
+        let d2 = x * x + y * y + z * z;
+        let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
+        let ok = d2 >= min && d2 <= f32::MAX;
+        // Selects, not branches: the root of a stand-in where the length is refused.
+        let y = inv_sqrt(if ok { d2 } else { 1.0 });
+        (if ok { y } else { 0.0 }, ok)
+    }
+
+    fn mul_inv_length(self, inv: f32) -> Self {
+        self * inv
+    }
+
+    fn inv_sqrt(self) -> Option<Self> {
+        // NaN is refused too; subnormals would lose the seed's accuracy.
+        if !(f32::MIN_POSITIVE..=f32::MAX).contains(&self) {
+            return None;
+        }
+        Some(inv_sqrt(self))
+    }
+
+    fn recip(self) -> Option<Self> {
+        let r = 1.0 / self;
+        if r.is_finite() {
+            Some(r)
+        } else {
+            None
+        }
+    }
+
+    fn unit_q24(self) -> u32 {
+        // Scaling by a power of two is exact; `as` saturates and maps NaN to 0.
+        (self.clamp01() * 16_777_216.0) as u32
+    }
+
+    fn sanitize(self) -> Self {
+        if self > 0.0 {
+            if self <= f32::MAX {
+                self
+            } else {
+                f32::MAX
+            }
+        } else {
+            0.0
+        }
+    }
+}

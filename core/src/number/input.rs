@@ -1,0 +1,458 @@
+//! What the constructors take: `f32` values, checked and converted to the backend, or the
+//! backend's own values ([`Vec3`], [`Rgb`], [`Fx`]), checked in the backend's arithmetic, so
+//! that a firmware without an FPU builds its lights with no soft float linked.
+//!
+//! The same checks, and the same [`Error`]s, whichever form is given: an `f32` input is first
+//! checked for being finite and within [`Scalar::MAX_VALUE`] (which a backend value always
+//! is, in fixed point), then converted; everything after that is the backend's arithmetic.
+//! A value given in `f32` and the same value given as `Fx` make the same light, but for
+//! directions, whose `f32` form is scaled to a largest component of 1 before it is rounded.
+
+use crate::error::{err, Error, Parameter, Reason};
+use crate::number::{Fx, Rgb, Scalar, Vec3};
+
+mod sealed {
+    /// Seals the input traits: the checks rely on what the backends are.
+    pub trait Sealed {}
+    impl Sealed for [f32; 3] {}
+    impl Sealed for f32 {}
+    impl<S: crate::number::Scalar> Sealed for crate::number::Vec3<S> {}
+    impl<S: crate::number::Scalar> Sealed for crate::number::Rgb<S> {}
+    impl Sealed for crate::number::Fx {}
+}
+
+/// A point or direction a constructor takes: `[f32; 3]` or the backend's [`Vec3<S>`].
+///
+/// ```
+/// use lightcore::{Decay, Fx, PointLight, Rgb, Vec3};
+/// let from_f32 = PointLight::<Fx>::new([0.0, 2.0, 0.0], [1.0; 3], Decay::CONSTANT).unwrap();
+/// let two = Fx::from_bits(2 << 20);
+/// let native = PointLight::new(Vec3::new(Fx::ZERO, two, Fx::ZERO), Rgb::new(Fx::ONE, Fx::ONE, Fx::ONE), Decay::CONSTANT).unwrap();
+/// assert_eq!(from_f32, native);
+/// # use lightcore::Scalar;
+/// ```
+pub trait VectorInput<S: Scalar>: sealed::Sealed + Copy {
+    /// A point: finite, each component within ±[`Scalar::MAX_VALUE`].
+    fn point(self, parameter: Parameter) -> Result<Vec3<S>, Error>;
+
+    /// A unit direction from a finite vector of non-zero length (normalised in the backend).
+    fn direction(self, parameter: Parameter) -> Result<Vec3<S>, Error>;
+
+    /// The direction from `self` toward the point `target` (for `aimed_at`): `target` finite
+    /// and not `self`.
+    fn aim_at(self, target: Self) -> Result<Self, Error>;
+}
+
+/// A colour a constructor takes: `[f32; 3]` or the backend's [`Rgb<S>`].
+pub trait ColorInput<S: Scalar>: sealed::Sealed + Copy {
+    /// A colour: finite, non-negative, each component at most [`Scalar::MAX_VALUE`].
+    fn color(self, parameter: Parameter) -> Result<Rgb<S>, Error>;
+}
+
+/// A number a constructor takes: `f32`, or in fixed point [`Fx`] too.
+pub trait NumberInput<S: Scalar>: sealed::Sealed + Copy {
+    /// A finite number within ±[`Scalar::MAX_VALUE`].
+    fn number(self, parameter: Parameter) -> Result<S, Error>;
+
+    /// A number that must be positive: as [`number`](Self::number), then `NotPositive` for
+    /// `<= 0` in the input's own type (an `f32` that rounds to 0 in fixed point is checked
+    /// by what uses it).
+    fn positive(self, parameter: Parameter) -> Result<S, Error>;
+
+    /// A cosine: finite and within [-1, 1] (`NotACosine`), in the input's own type.
+    fn cosine(self, parameter: Parameter) -> Result<S, Error>;
+
+    /// Whether `self <= other`, in the input's own type.
+    fn not_above(self, other: Self) -> bool;
+}
+
+/// Refuses a backend value beyond ±`MAX_VALUE` or not finite.
+fn backend_number<S: Scalar>(v: S, parameter: Parameter) -> Result<S, Error> {
+    if !v.finite() {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    if v > S::LIMIT || v < -S::LIMIT {
+        return Err(err(parameter, Reason::OutOfRange));
+    }
+    Ok(v)
+}
+
+// The checks of `f32` inputs, as `const fn`s over the backend's `MAX_VALUE` (`max`), so that
+// the constructors that run at compile time (`new_const`, fixed point) check exactly as the
+// others do.
+
+/// `v` if finite and within ±`max`.
+pub(crate) const fn checked_number(v: f32, max: f32, parameter: Parameter) -> Result<f32, Error> {
+    if !v.is_finite() {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    if v.abs() > max {
+        return Err(err(parameter, Reason::OutOfRange));
+    }
+    Ok(v)
+}
+
+/// `v` if finite, within `max` and positive.
+pub(crate) const fn checked_positive(v: f32, max: f32, parameter: Parameter) -> Result<f32, Error> {
+    match checked_number(v, max, parameter) {
+        Ok(v) if v <= 0.0 => Err(err(parameter, Reason::NotPositive)),
+        other => other,
+    }
+}
+
+/// `v` if finite and within [-1, 1].
+pub(crate) const fn checked_cosine(v: f32, parameter: Parameter) -> Result<f32, Error> {
+    if !v.is_finite() {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    if v < -1.0 || v > 1.0 {
+        return Err(err(parameter, Reason::NotACosine));
+    }
+    Ok(v)
+}
+
+/// `p` if each component is finite and within ±`max`.
+pub(crate) const fn checked_point(
+    p: [f32; 3],
+    max: f32,
+    parameter: Parameter,
+) -> Result<[f32; 3], Error> {
+    let mut i = 0;
+    while i < 3 {
+        if let Err(e) = checked_number(p[i], max, parameter) {
+            return Err(e);
+        }
+        i += 1;
+    }
+    Ok(p)
+}
+
+/// `c` if each component is finite, non-negative and at most `max`.
+pub(crate) const fn checked_color(
+    c: [f32; 3],
+    max: f32,
+    parameter: Parameter,
+) -> Result<[f32; 3], Error> {
+    let mut i = 0;
+    while i < 3 {
+        let v = c[i];
+        if !v.is_finite() {
+            return Err(err(parameter, Reason::NotFinite));
+        }
+        if v < 0.0 {
+            return Err(err(parameter, Reason::Negative));
+        }
+        if v > max {
+            return Err(err(parameter, Reason::OutOfRange));
+        }
+        i += 1;
+    }
+    Ok(c)
+}
+
+/// `v` scaled to a largest component of 1 (in f32, exact for the comparison), so that a
+/// direction given in any units normalises without overflow or loss in fixed point; refused
+/// if not finite or zero.
+pub(crate) const fn scaled_direction(v: [f32; 3], parameter: Parameter) -> Result<[f32; 3], Error> {
+    if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
+        return Err(err(parameter, Reason::NotFinite));
+    }
+    // Comparisons rather than `f32::max`, a call to `fmaxf` on some targets.
+    let (a, b, c) = (v[0].abs(), v[1].abs(), v[2].abs());
+    let largest = if a > b { a } else { b };
+    let largest = if c > largest { c } else { largest };
+    if largest == 0.0 {
+        return Err(err(parameter, Reason::ZeroLength));
+    }
+    Ok([v[0] / largest, v[1] / largest, v[2] / largest])
+}
+
+/// `target − position`, refused if `target` is not finite or equals `position`.
+pub(crate) const fn aim_between(position: [f32; 3], target: [f32; 3]) -> Result<[f32; 3], Error> {
+    if !(target[0].is_finite() && target[1].is_finite() && target[2].is_finite()) {
+        return Err(err(Parameter::Target, Reason::NotFinite));
+    }
+    let aim = [
+        target[0] - position[0],
+        target[1] - position[1],
+        target[2] - position[2],
+    ];
+    if aim[0] == 0.0 && aim[1] == 0.0 && aim[2] == 0.0 {
+        return Err(err(Parameter::Target, Reason::TargetAtPosition));
+    }
+    Ok(aim)
+}
+
+/// `?` for the `const fn`s, where the `Try` trait cannot be used.
+macro_rules! attempt {
+    ($e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(e) => return Err(e),
+        }
+    };
+}
+pub(crate) use attempt;
+
+// The same checks and conversions into fixed point as `const fn`s: the `new_const`
+// constructors, which a `const` or `static` evaluates at compile time.
+
+const FX_MAX: f32 = <Fx as Scalar>::MAX_VALUE;
+
+/// [`VectorInput::point`] of `[f32; 3]` into fixed point.
+pub(crate) const fn fx_point(p: [f32; 3], parameter: Parameter) -> Result<Vec3<Fx>, Error> {
+    let p = attempt!(checked_point(p, FX_MAX, parameter));
+    Ok(Vec3::new(
+        Fx::from_f32(p[0]),
+        Fx::from_f32(p[1]),
+        Fx::from_f32(p[2]),
+    ))
+}
+
+/// [`VectorInput::direction`] of `[f32; 3]` into fixed point: the same bits.
+pub(crate) const fn fx_direction(v: [f32; 3], parameter: Parameter) -> Result<Vec3<Fx>, Error> {
+    let v = attempt!(scaled_direction(v, parameter));
+    match Fx::normalized(Fx::from_f32(v[0]), Fx::from_f32(v[1]), Fx::from_f32(v[2])) {
+        Some([x, y, z]) => Ok(Vec3::new(x, y, z)),
+        None => Err(err(parameter, Reason::ZeroLength)),
+    }
+}
+
+/// [`ColorInput::color`] of `[f32; 3]` into fixed point.
+pub(crate) const fn fx_color(c: [f32; 3], parameter: Parameter) -> Result<Rgb<Fx>, Error> {
+    let c = attempt!(checked_color(c, FX_MAX, parameter));
+    Ok(Rgb::new(
+        Fx::from_f32(c[0]),
+        Fx::from_f32(c[1]),
+        Fx::from_f32(c[2]),
+    ))
+}
+
+/// [`NumberInput::positive`] of `f32` into fixed point.
+pub(crate) const fn fx_positive(v: f32, parameter: Parameter) -> Result<Fx, Error> {
+    match checked_positive(v, FX_MAX, parameter) {
+        Ok(v) => Ok(Fx::from_f32(v)),
+        Err(e) => Err(e),
+    }
+}
+
+/// [`NumberInput::cosine`] of `f32` into fixed point.
+pub(crate) const fn fx_cosine(v: f32, parameter: Parameter) -> Result<Fx, Error> {
+    match checked_cosine(v, parameter) {
+        Ok(v) => Ok(Fx::from_f32(v)),
+        Err(e) => Err(e),
+    }
+}
+
+/// An `f32` checked to be finite and within ±`MAX_VALUE`, converted.
+fn f32_number<S: Scalar>(v: f32, parameter: Parameter) -> Result<S, Error> {
+    checked_number(v, S::MAX_VALUE, parameter).map(S::from_f32)
+}
+
+impl<S: Scalar> NumberInput<S> for f32 {
+    fn number(self, parameter: Parameter) -> Result<S, Error> {
+        f32_number(self, parameter)
+    }
+
+    fn positive(self, parameter: Parameter) -> Result<S, Error> {
+        checked_positive(self, S::MAX_VALUE, parameter).map(S::from_f32)
+    }
+
+    fn cosine(self, parameter: Parameter) -> Result<S, Error> {
+        checked_cosine(self, parameter).map(S::from_f32)
+    }
+
+    fn not_above(self, other: f32) -> bool {
+        self <= other
+    }
+}
+
+impl NumberInput<Fx> for Fx {
+    fn number(self, parameter: Parameter) -> Result<Fx, Error> {
+        backend_number(self, parameter)
+    }
+
+    fn positive(self, parameter: Parameter) -> Result<Fx, Error> {
+        let v = backend_number(self, parameter)?;
+        if v <= Fx::ZERO {
+            return Err(err(parameter, Reason::NotPositive));
+        }
+        Ok(v)
+    }
+
+    fn cosine(self, parameter: Parameter) -> Result<Fx, Error> {
+        if self > Fx::ONE || self < -Fx::ONE {
+            return Err(err(parameter, Reason::NotACosine));
+        }
+        Ok(self)
+    }
+
+    fn not_above(self, other: Fx) -> bool {
+        self <= other
+    }
+}
+
+impl<S: Scalar> VectorInput<S> for [f32; 3] {
+    fn point(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
+        checked_point(self, S::MAX_VALUE, parameter).map(Vec3::from_f32)
+    }
+
+    /// Scaled to a largest component of 1 first (in f32, exact for the comparison), then
+    /// normalised: a direction given in any units normalises without overflow or loss.
+    fn direction(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
+        Vec3::<S>::from_f32(scaled_direction(self, parameter)?)
+            .normalize_with_inv_length()
+            .map(|(d, _)| d)
+            .ok_or(err(parameter, Reason::ZeroLength))
+    }
+
+    fn aim_at(self, target: [f32; 3]) -> Result<[f32; 3], Error> {
+        aim_between(self, target)
+    }
+}
+
+impl<S: Scalar> VectorInput<S> for Vec3<S> {
+    fn point(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
+        Ok(Vec3::new(
+            backend_number(self.x, parameter)?,
+            backend_number(self.y, parameter)?,
+            backend_number(self.z, parameter)?,
+        ))
+    }
+
+    /// Normalised as it is: the backend's inverse length keeps its precision at any length.
+    fn direction(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
+        if !(self.x.finite() && self.y.finite() && self.z.finite()) {
+            return Err(err(parameter, Reason::NotFinite));
+        }
+        self.normalize_with_inv_length()
+            .map(|(d, _)| d)
+            .ok_or(err(parameter, Reason::ZeroLength))
+    }
+
+    /// The difference `target − self`; where it would saturate in fixed point (points more
+    /// than 2048 apart), half of each, which has the same direction.
+    fn aim_at(self, target: Vec3<S>) -> Result<Vec3<S>, Error> {
+        if !(target.x.finite() && target.y.finite() && target.z.finite()) {
+            return Err(err(Parameter::Target, Reason::NotFinite));
+        }
+        let aim = target - self;
+        let aim = if aim.x.at_an_end() || aim.y.at_an_end() || aim.z.at_an_end() {
+            target.scale(S::HALF) - self.scale(S::HALF)
+        } else {
+            aim
+        };
+        if aim == Vec3::ZERO {
+            return Err(err(Parameter::Target, Reason::TargetAtPosition));
+        }
+        Ok(aim)
+    }
+}
+
+impl<S: Scalar> ColorInput<S> for [f32; 3] {
+    fn color(self, parameter: Parameter) -> Result<Rgb<S>, Error> {
+        checked_color(self, S::MAX_VALUE, parameter).map(Rgb::from_f32)
+    }
+}
+
+impl<S: Scalar> ColorInput<S> for Rgb<S> {
+    fn color(self, parameter: Parameter) -> Result<Rgb<S>, Error> {
+        for v in [self.r, self.g, self.b] {
+            if !v.finite() {
+                return Err(err(parameter, Reason::NotFinite));
+            }
+            if v < S::ZERO {
+                return Err(err(parameter, Reason::Negative));
+            }
+            if v > S::LIMIT {
+                return Err(err(parameter, Reason::OutOfRange));
+            }
+        }
+        Ok(self)
+    }
+}
+
+/// A length that must be positive: the value and `1/value` as an inverse length (full
+/// precision in fixed point at any length). Refused: not finite, `NotFinite`; `<= 0`,
+/// `NotPositive`; above [`Scalar::MAX_VALUE`] or below [`Scalar::MIN_DISTANCE`], `OutOfRange`.
+pub(crate) fn positive_length<S: Scalar>(
+    v: impl NumberInput<S>,
+    parameter: Parameter,
+) -> Result<(S, S::InvLength), Error> {
+    let length: S = v.positive(parameter)?;
+    let inv = S::inv_length(length, S::ZERO, S::ZERO).ok_or(err(parameter, Reason::OutOfRange))?;
+    Ok((length, inv))
+}
+
+/// A finite point within ±`S::MAX_VALUE` per component ([`VectorInput::point`]).
+pub(crate) fn point<S: Scalar>(
+    v: impl VectorInput<S>,
+    parameter: Parameter,
+) -> Result<Vec3<S>, Error> {
+    v.point(parameter)
+}
+
+/// A finite direction of non-zero length, normalised in the backend's arithmetic
+/// ([`VectorInput::direction`]).
+pub(crate) fn direction<S: Scalar>(
+    v: impl VectorInput<S>,
+    parameter: Parameter,
+) -> Result<Vec3<S>, Error> {
+    v.direction(parameter)
+}
+
+/// A colour: finite, non-negative, at most `S::MAX_VALUE` per component
+/// ([`ColorInput::color`]).
+pub(crate) fn color<S: Scalar>(
+    c: impl ColorInput<S>,
+    parameter: Parameter,
+) -> Result<Rgb<S>, Error> {
+    c.color(parameter)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::scalar::sealed::Sealed;
+
+    #[test]
+    fn the_limit_is_max_value_in_each_backend() {
+        assert_eq!(<f32 as Sealed>::LIMIT, f32::MAX_VALUE);
+        assert_eq!(<Fx as Sealed>::LIMIT, Fx::from_f32(Fx::MAX_VALUE));
+    }
+
+    #[test]
+    fn backend_values_are_checked_as_f32_values_are() {
+        let p = Parameter::LightColor;
+        let fx = |v: f32| Fx::from_f32(v);
+        for v in [0.0, 1e-6, 0.5, 1.0, 2047.0, -1.0, 2047.5, 2048.0, -2048.0] {
+            let c = [v, 0.25, 1.0];
+            let from_f32: Result<Rgb<Fx>, Error> = c.color(p);
+            let native = Rgb::new(fx(v), fx(0.25), fx(1.0)).color(p);
+            assert_eq!(from_f32, native, "{v}");
+            let from_f32: Result<Vec3<Fx>, Error> = c.point(p);
+            assert_eq!(
+                from_f32,
+                Vec3::new(fx(v), fx(0.25), fx(1.0)).point(p),
+                "{v}"
+            );
+            let from_f32: Result<Fx, Error> = v.number(p);
+            assert_eq!(from_f32, fx(v).number(p), "{v}");
+            let from_f32: Result<Fx, Error> = v.cosine(p);
+            assert_eq!(from_f32, fx(v).cosine(p), "{v}");
+        }
+        let nan: Result<Rgb<f32>, Error> = Rgb::new(f32::NAN, 0.0, 0.0).color(p);
+        assert_eq!(nan.unwrap_err().reason, Reason::NotFinite);
+    }
+
+    #[test]
+    fn aims_far_apart_keep_their_direction() {
+        let far = Fx::from_f32(2000.0);
+        let a = Vec3::new(-far, Fx::ZERO, Fx::ZERO);
+        let b = Vec3::new(far, Fx::ZERO, Fx::ZERO);
+        let aim = a.aim_at(b).unwrap();
+        let d: Vec3<Fx> = aim.direction(Parameter::Aim).unwrap();
+        assert_eq!(d, Vec3::new(Fx::ONE, Fx::ZERO, Fx::ZERO));
+        assert_eq!(a.aim_at(a).unwrap_err().reason, Reason::TargetAtPosition);
+    }
+}

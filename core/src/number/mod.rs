@@ -1,0 +1,17 @@
+//! Numbers: the [`Scalar`] contract and its two backends, `f32` ([`float`]) and fixed point
+//! ([`Fx`], [`fixed_point`]); the vectors and colours written over them; and the inputs the
+//! constructors accept. The bottom layer: it uses nothing of the crate but [`crate::error`].
+
+pub(crate) mod color;
+pub mod fixed_point;
+pub mod float;
+pub(crate) mod input;
+pub(crate) mod scalar;
+pub(crate) mod vec3;
+
+pub(crate) use color::ColorProduct;
+pub use color::Rgb;
+pub use fixed_point::Fx;
+pub use input::{ColorInput, NumberInput, VectorInput};
+pub use scalar::{powi, Scalar};
+pub use vec3::Vec3;

@@ -1,0 +1,545 @@
+//! The one kernel every shading path runs: each light's per-point factors and the batch loops
+//! over structure-of-arrays points, in one rounding order, so that [`LightSet::shade`],
+//! [`Shader::shade`] and [`Shader::shade_batch`] give the same bits.
+//!
+//! [`LightSet::shade`]: crate::LightSet::shade
+//! [`Shader::shade`]: crate::Shader::shade
+//! [`Shader::shade_batch`]: crate::Shader::shade_batch
+
+#[cfg(feature = "area-lights")]
+use crate::area::{DiskLight, QuadLight, SphereLight};
+use crate::brdf::{Blinn, Lambert, Material, Phong, Specular, SurfacePoint};
+use crate::light::point::Positional;
+use crate::light::range_window::{Everywhere, Reach};
+use crate::light::{
+    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, PointLight, RangeWindow,
+    SpotLight, Toward,
+};
+use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
+
+/// What the shading paths ask of a light, sealed: only this crate's kinds implement it, so
+/// that the per-point factors stay an internal of the one kernel.
+pub(crate) mod dispatch {
+    use super::{Batch, Factors};
+    use crate::brdf::{Specular, SurfacePoint};
+    use crate::number::{Rgb, Scalar};
+
+    /// One implementation per light model; the enums forward by `match`.
+    pub trait Dispatch<S: Scalar>: Copy {
+        /// `l`, the light's colour.
+        fn light_color(&self) -> Rgb<S>;
+        /// The light's `(diffuse, specular)` factors at `point` ([`Factors`]).
+        fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S>;
+        /// Adds the light's `l*md · diffuse + l*ms · specular` to the batch's outputs, in the
+        /// order of `shade_point`, with the batch loop of its model.
+        fn accumulate(&self, batch: Batch<'_, '_, S>);
+    }
+}
+pub(crate) use dispatch::Dispatch;
+
+/// Surface points as structure of arrays: `x`, `n` and `wr`, one slice per component, all of
+/// the same length (the shortest one counts).
+#[derive(Clone, Copy, Debug)]
+pub struct SurfacePoints<'a, S> {
+    /// `x`: the x, y and z components.
+    pub positions: [&'a [S]; 3],
+    /// `n`: the unit normals' components.
+    pub normals: [&'a [S]; 3],
+    /// `wr`: the unit view directions' components.
+    pub views: [&'a [S]; 3],
+}
+
+impl<S> SurfacePoints<'_, S> {
+    /// How many points: the length of the shortest slice.
+    ///
+    /// ```
+    /// let z = [0.0f32; 4];
+    /// let pts = lightcore::SurfacePoints { positions: [&z, &z, &z], normals: [&z, &z, &z], views: [&z, &z, &z[..2]] };
+    /// assert_eq!(pts.len(), 2);
+    /// ```
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.positions
+            .iter()
+            .chain(&self.normals)
+            .chain(&self.views)
+            .map(|s| s.len())
+            .min()
+            .unwrap_or(0)
+    }
+
+    /// Whether there are none.
+    ///
+    /// ```
+    /// let e: [f32; 0] = [];
+    /// assert!(lightcore::SurfacePoints { positions: [&e, &e, &e], normals: [&e, &e, &e], views: [&e, &e, &e] }.is_empty());
+    /// ```
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Each model's factors and batch loop, from one declaration per model: `factors` in terms
+/// of `(light, point, specular)`, `batch` of `(light, batch)`.
+macro_rules! dispatch {
+    ($(
+        $(#[$meta:meta])*
+        $model:ident: |$l:ident, $p:ident, $s:ident| $factors:expr, |$bl:ident, $b:ident| $batch:expr;
+    )*) => {$(
+        $(#[$meta])*
+        impl<S: Scalar> Dispatch<S> for $model<S> {
+            #[inline(always)]
+            fn light_color(&self) -> Rgb<S> {
+                self.color()
+            }
+
+            #[inline(always)]
+            fn factors_at(&self, $p: &SurfacePoint<S>, $s: &Specular<S>) -> Factors<S> {
+                let $l = self;
+                $factors
+            }
+
+            fn accumulate(&self, $b: Batch<'_, '_, S>) {
+                let $bl = self;
+                $batch
+            }
+        }
+    )*};
+}
+
+dispatch! {
+    // k = 1: no product by it (in fixed point a product is a routine on some cores).
+    DirectionalLight: |l, p, s| unit_punctual(l.direction(), p, s), |l, b| b.punctual(l);
+    DirectionalSpotLight: |l, p, s| punctual(l.toward(p.position), p, s), |l, b| b.punctual(l);
+    CosineLight: |l, p, s| punctual(l.toward(p.position), p, s), |l, b| b.punctual(l);
+    // The loop chosen by the light's reach.
+    PointLight: |l, p, s| punctual(Positional::toward(l, p.position), p, s),
+        |l, b| b.reaching(*l, l.range_window());
+    SpotLight: |l, p, s| punctual(Positional::toward(l, p.position), p, s),
+        |l, b| b.reaching(*l, l.range_window());
+    // Their own factors, point by point in the batch.
+    #[cfg(feature = "area-lights")]
+    SphereLight: |l, p, s| Factors::from_area(l.factors(p, s)), |l, b| b.point_by_point(l);
+    #[cfg(feature = "area-lights")]
+    DiskLight: |l, p, s| Factors::from_area(l.factors(p, s)), |l, b| b.point_by_point(l);
+    #[cfg(feature = "area-lights")]
+    QuadLight: |l, p, s| Factors::from_area(l.factors(p, s)), |l, b| b.point_by_point(l);
+}
+
+/// A punctual light model: at `x`, the direction `lx`, the factor `k` of `L(l, lx) = l · k`,
+/// and whether `x` is lit at all (`k` is 0 where not). Written with selects rather than
+/// branches, so that the batch loops over points vectorise.
+pub(crate) trait Punctual<S: Scalar>: Copy {
+    /// `lx`, `k` and whether `x` is lit.
+    fn toward(&self, x: Vec3<S>) -> Toward<S>;
+}
+
+impl<S: Scalar> Punctual<S> for DirectionalLight<S> {
+    #[inline(always)]
+    fn toward(&self, _x: Vec3<S>) -> Toward<S> {
+        Toward::new(self.direction(), S::ONE, true)
+    }
+}
+
+macro_rules! punctual_forwards {
+    ($($model:ident),*) => {$(
+        impl<S: Scalar> Punctual<S> for $model<S> {
+            #[inline(always)]
+            fn toward(&self, x: Vec3<S>) -> Toward<S> {
+                $model::toward(self, x)
+            }
+        }
+    )*};
+}
+punctual_forwards!(DirectionalSpotLight, CosineLight);
+
+impl<S: Scalar> Punctual<S> for PointLight<S> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        Positional::toward(self, x)
+    }
+}
+
+impl<S: Scalar> Punctual<S> for SpotLight<S> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        Positional::toward(self, x)
+    }
+}
+
+/// A point or spot light with its reach as a type (`R`: [`Everywhere`] or a [`RangeWindow`]),
+/// for the batch loops: [`Punctual::toward`] then has no run-time test of the window.
+#[derive(Clone, Copy)]
+pub(crate) struct Within<L, R>(pub(crate) L, pub(crate) R);
+
+impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<PointLight<S>, R> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        Positional::toward_within(&self.0, x, &self.1)
+    }
+}
+
+impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<SpotLight<S>, R> {
+    #[inline(always)]
+    fn toward(&self, x: Vec3<S>) -> Toward<S> {
+        Positional::toward_within(&self.0, x, &self.1)
+    }
+}
+
+/// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = (l * md · diffuse + l * ms ·
+/// specular) · 2^pow2`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Factors<S: Scalar> {
+    /// `k · clamp(lx . n)` for a punctual light.
+    pub(crate) diffuse: S,
+    /// `k · specular factor` for a punctual light; 0 without a specular BRDF.
+    pub(crate) specular: S,
+    /// The power of two of the light's factor ([`Toward`]), 1 but for a point or spot light
+    /// much nearer than `g` in fixed point.
+    pub(crate) pow2: S::Pow2,
+}
+
+impl<S: Scalar> Factors<S> {
+    /// An area light's `(kd, ks)`, `None` where it gives nothing.
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    fn from_area(f: Option<(S, Option<S>, S::Pow2)>) -> Self {
+        match f {
+            Some((diffuse, specular, pow2)) => Factors {
+                diffuse,
+                specular: specular.unwrap_or(S::ZERO),
+                pow2,
+            },
+            None => Factors {
+                diffuse: S::ZERO,
+                specular: S::ZERO,
+                pow2: S::Pow2::default(),
+            },
+        }
+    }
+}
+
+/// A punctual light's factors from its `(lx, k)`: `diffuse = k · clamp(lx . n)`,
+/// `specular = k · clamp(c)^gamma` with `c` the specular BRDF's cosine.
+#[inline(always)]
+pub(crate) fn punctual<S: Scalar>(
+    toward: Toward<S>,
+    point: &SurfacePoint<S>,
+    specular: &Specular<S>,
+) -> Factors<S> {
+    let (lx, k) = (toward.direction, toward.factor);
+    let (n, wr) = (point.normal, point.view);
+    Factors {
+        diffuse: k * Lambert::cosine(lx, n),
+        specular: match specular {
+            Specular::None => S::ZERO,
+            s => k * s.factor(lx, n, wr),
+        },
+        pow2: toward.pow2,
+    }
+}
+
+/// [`punctual`] for `k = 1`, with the same bits (`1 · y = y` exactly in both backends).
+#[inline(always)]
+fn unit_punctual<S: Scalar>(
+    lx: Vec3<S>,
+    point: &SurfacePoint<S>,
+    specular: &Specular<S>,
+) -> Factors<S> {
+    let (n, wr) = (point.normal, point.view);
+    Factors {
+        diffuse: Lambert::cosine(lx, n),
+        specular: specular.factor(lx, n, wr),
+        pow2: S::Pow2::default(),
+    }
+}
+
+/// The rendering equation at one point in the order every shading path adds it, so that
+/// they give the same bits: `C + Σ_l (l * md) · diffuse_l + (l * ms) · specular_l`, light by
+/// light, the specular term left out without a specular BRDF. `constant` is
+/// `Le + La(n) * ma` ([`Ambient::times_plus`]); `products` gives each light with
+/// `(l * md, l * ms)`. Each light's term saturates once, at its last product.
+#[inline(always)]
+pub(crate) fn shade_point<'a, S: Scalar + 'a, L: Dispatch<S> + 'a>(
+    products: impl IntoIterator<Item = (&'a L, (ColorProduct<S>, ColorProduct<S>))>,
+    constant: &Ambient<S>,
+    specular: &Specular<S>,
+    point: &SurfacePoint<S>,
+) -> Rgb<S> {
+    let mut sum = constant.at(point.normal);
+    for (light, (lmd, lms)) in products {
+        let f = light.factors_at(point, specular);
+        sum = sum + lmd.times(f.diffuse, f.pow2);
+        if !matches!(specular, Specular::None) {
+            sum = sum + lms.times(f.specular, f.pow2);
+        }
+    }
+    sum.sanitize()
+}
+
+/// `(md, ms)` of a material, black where it has no such part.
+pub(crate) fn material_colors<S: Scalar>(material: &Material<S>) -> (Rgb<S>, Rgb<S>) {
+    let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
+    (md, material.specular().color())
+}
+
+/// How many points a batch stage handles at a time: each stage is a loop over this many
+/// points that the compiler can vectorise, its results in arrays on the stack (seven of
+/// `32 · 4` bytes, under 1 KiB), and the checks before each vectorised loop are paid per chunk.
+const CHUNK: usize = 32;
+
+/// One chunk's intermediate results: `lx`, `k`, `kd = k · clamp(lx . n)`, the specular
+/// cosine and its power.
+struct Stage<S: Scalar> {
+    lx: [[S; CHUNK]; 3],
+    k: [S; CHUNK],
+    /// The power of two of `k` ([`Toward`]): zero-sized in f32.
+    pow2: [S::Pow2; CHUNK],
+    kd: [S; CHUNK],
+    base: [S; CHUNK],
+    power: [S; CHUNK],
+}
+
+/// One light's share of a batch: the points, how many of them, the outputs to add to, the
+/// light's colour products `(l * md, l * ms)` and the material's specular BRDF.
+pub struct Batch<'p, 'o, S: Scalar> {
+    pub(crate) points: &'p SurfacePoints<'p, S>,
+    pub(crate) n: usize,
+    pub(crate) out: [&'o mut [S]; 3],
+    pub(crate) lmd: ColorProduct<S>,
+    pub(crate) lms: ColorProduct<S>,
+    pub(crate) specular: &'p Specular<S>,
+}
+
+impl<S: Scalar> Batch<'_, '_, S> {
+    /// Adds one punctual light's `l*md · kd + l*ms · ks` to the first `n` outputs, from its
+    /// `(lx, k)` at each point ([`Punctual::toward`]), as [`punctual`] and
+    /// [`shade_point`] compute it, so that the bits are the same. In stages per chunk of points,
+    /// each a loop without branches: the light model's `(lx, k)` and `kd` (the only stage that
+    /// depends on the model, so the only code there is once per model); the specular cosine; its
+    /// power, bit by bit of the exponent over the whole chunk (a loop over the exponent inside the
+    /// loop over points would keep that loop from vectorising); the sums.
+    fn punctual(self, light: &impl Punctual<S>) {
+        let Batch {
+            points,
+            n,
+            out,
+            lmd,
+            lms,
+            specular,
+        } = self;
+        // A copy, so that its fields are values the loops keep in registers rather than memory
+        // that the stores to the stage arrays might alias.
+        let light = *light;
+        let [px, py, pz] = points.positions.map(|s| s.get(..n).unwrap_or(&[]));
+        let [nx, ny, nz] = points.normals.map(|s| s.get(..n).unwrap_or(&[]));
+        let [out_r, out_g, out_b] = out.map(|s| s.get_mut(..n).unwrap_or(&mut []));
+        let zero = [S::ZERO; CHUNK];
+        let mut stage = Stage {
+            lx: [zero; 3],
+            k: zero,
+            pow2: [S::Pow2::default(); CHUNK],
+            kd: zero,
+            base: zero,
+            power: zero,
+        };
+        let mut start = 0;
+        while start < n {
+            let end = n.min(start + CHUNK);
+            let [px, py, pz, nx, ny, nz] =
+                [px, py, pz, nx, ny, nz].map(|c| c.get(start..end).unwrap_or(&[]));
+            // Stage 1, the light model: (lx, k) and the diffuse factor.
+            let [lx_x, lx_y, lx_z] = &mut stage.lx;
+            let results = lx_x.iter_mut().zip(lx_y.iter_mut()).zip(lx_z.iter_mut());
+            let results = results.zip(stage.k.iter_mut()).zip(stage.kd.iter_mut());
+            let results = results.zip(stage.pow2.iter_mut());
+            let inputs = px.iter().zip(py).zip(pz).zip(nx).zip(ny).zip(nz);
+            for ((((((x, y), z), a), b), c), (((((lx_x, lx_y), lx_z), k), kd), pow2)) in
+                inputs.zip(results)
+            {
+                let t = light.toward(Vec3::new(*x, *y, *z));
+                let lx = t.direction;
+                *kd = t.factor * Lambert::cosine(lx, Vec3::new(*a, *b, *c));
+                (*lx_x, *lx_y, *lx_z, *k, *pow2) = (lx.x, lx.y, lx.z, t.factor, t.pow2);
+            }
+            let outs = [&mut *out_r, &mut *out_g, &mut *out_b]
+                .map(|o| o.get_mut(start..end).unwrap_or(&mut []));
+            specular_and_sums(points, start, end, &mut stage, specular, outs, lmd, lms);
+            start = end;
+        }
+    }
+
+    /// [`Batch::punctual`] for a point or spot light, with its reach as a type, so that a
+    /// light without a range has no window code in its loop.
+    #[inline(always)]
+    fn reaching<L: Copy>(self, light: L, window: Option<RangeWindow<S>>)
+    where
+        Within<L, Everywhere>: Punctual<S>,
+        Within<L, RangeWindow<S>>: Punctual<S>,
+    {
+        match window {
+            None => self.punctual(&Within(light, Everywhere)),
+            Some(w) => self.punctual(&Within(light, w)),
+        }
+    }
+
+    /// Adds one light's `l*md · kd + l*ms · ks` to the first `n` outputs, `(kd, ks)` from its
+    /// [`Dispatch::factors_at`] at each point, in the order of [`shade_point`], so that both give
+    /// the same bits. For the area lights, point by point.
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    fn point_by_point(self, light: &impl Dispatch<S>) {
+        let Batch {
+            points,
+            n,
+            out,
+            lmd,
+            lms,
+            specular,
+        } = self;
+        let factors = |p: &SurfacePoint<S>| light.factors_at(p, specular);
+        // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
+        let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
+        let [px, py, pz] = points.positions;
+        let [nx, ny, nz] = points.normals;
+        let [vx, vy, vz] = points.views;
+        let [out_r, out_g, out_b] = out;
+        let with_specular = !matches!(specular, Specular::None);
+        for i in 0..n {
+            let x = Vec3::new(at(px, i), at(py, i), at(pz, i));
+            let normal = Vec3::new(at(nx, i), at(ny, i), at(nz, i));
+            let view = Vec3::new(at(vx, i), at(vy, i), at(vz, i));
+            let f = factors(&SurfacePoint::new(x, normal, view));
+            if let (Some(r), Some(g), Some(bl)) =
+                (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
+            {
+                let a = lmd.times(f.diffuse, f.pow2);
+                *r = *r + a.r;
+                *g = *g + a.g;
+                *bl = *bl + a.b;
+                if with_specular {
+                    let b = lms.times(f.specular, f.pow2);
+                    *r = *r + b.r;
+                    *g = *g + b.g;
+                    *bl = *bl + b.b;
+                }
+            }
+        }
+    }
+}
+
+/// The stages after the light model's, for the points `start..end` (one chunk): the specular
+/// factor `k · clamp(c)^gamma` and the sums, in the order of [`shade_point`].
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn specular_and_sums<S: Scalar>(
+    points: &SurfacePoints<'_, S>,
+    start: usize,
+    end: usize,
+    stage: &mut Stage<S>,
+    specular: &Specular<S>,
+    out: [&mut [S]; 3],
+    lmd: ColorProduct<S>,
+    lms: ColorProduct<S>,
+) {
+    let [nx, ny, nz, vx, vy, vz] = [
+        points.normals[0],
+        points.normals[1],
+        points.normals[2],
+        points.views[0],
+        points.views[1],
+        points.views[2],
+    ]
+    .map(|c| c.get(start..end).unwrap_or(&[]));
+    let [lx_x, lx_y, lx_z] = &stage.lx;
+    let m = end - start;
+    let exponent = match specular {
+        Specular::None => 0,
+        Specular::Phong(p) => p.exponent(),
+        Specular::Blinn(b) => b.exponent(),
+    };
+    // The specular cosine, one loop per BRDF.
+    let inputs = lx_x
+        .iter()
+        .zip(lx_y)
+        .zip(lx_z)
+        .zip(nx)
+        .zip(ny)
+        .zip(nz)
+        .zip(vx)
+        .zip(vy)
+        .zip(vz);
+    let cosines = inputs.zip(stage.base.iter_mut());
+    let vectors = |((((((((x, y), z), a), b), c), d), e), f): Columns<'_, S>| {
+        let v = |x: &S, y: &S, z: &S| Vec3::new(*x, *y, *z);
+        (v(x, y, z), v(a, b, c), v(d, e, f))
+    };
+    match specular {
+        Specular::None => {}
+        Specular::Phong(_) => cosines.for_each(|(i, base)| {
+            let (lx, n, wr) = vectors(i);
+            *base = Phong::cosine(lx, n, wr);
+        }),
+        Specular::Blinn(_) => cosines.for_each(|(i, base)| {
+            let (lx, n, wr) = vectors(i);
+            *base = Blinn::cosine(lx, n, wr);
+        }),
+    }
+    // k · base^exponent by repeated squaring, the products of `powi` (whose first one,
+    // 1 · base^(2^i), is exact, so it is a copy here).
+    if exponent != 0 {
+        let base = stage.base.get_mut(..m).unwrap_or(&mut []);
+        let power = stage.power.get_mut(..m).unwrap_or(&mut []);
+        let mut e = exponent;
+        while e & 1 == 0 {
+            base.iter_mut().for_each(|b| *b = *b * *b);
+            e >>= 1;
+        }
+        power.iter_mut().zip(base.iter()).for_each(|(p, b)| *p = *b);
+        e >>= 1;
+        while e != 0 {
+            base.iter_mut().for_each(|b| *b = *b * *b);
+            if e & 1 == 1 {
+                power
+                    .iter_mut()
+                    .zip(base.iter())
+                    .for_each(|(p, b)| *p = *p * *b);
+            }
+            e >>= 1;
+        }
+        stage
+            .k
+            .iter_mut()
+            .zip(power.iter())
+            .for_each(|(k, p)| *k = *k * *p);
+    }
+    // The sums, in the order of `shade_point`.
+    let [out_r, out_g, out_b] = out;
+    let outs = out_r.iter_mut().zip(out_g.iter_mut()).zip(out_b.iter_mut());
+    let factors = stage.kd.iter().zip(&stage.pow2);
+    if exponent != 0 {
+        for (((r, g), b), ((kd, s), ks)) in outs.zip(factors.zip(&stage.k)) {
+            let (d, sp) = (lmd.times(*kd, *s), lms.times(*ks, *s));
+            *r = (*r + d.r) + sp.r;
+            *g = (*g + d.g) + sp.g;
+            *b = (*b + d.b) + sp.b;
+        }
+    } else {
+        for (((r, g), b), (kd, s)) in outs.zip(factors) {
+            let d = lmd.times(*kd, *s);
+            *r = *r + d.r;
+            *g = *g + d.g;
+            *b = *b + d.b;
+        }
+    }
+}
+
+/// Nine zipped columns: `lx`, `n` and `wr` of one point.
+type Columns<'a, S> = (
+    (
+        ((((((&'a S, &'a S), &'a S), &'a S), &'a S), &'a S), &'a S),
+        &'a S,
+    ),
+    &'a S,
+);

@@ -1,0 +1,74 @@
+//! The rendering equation in its scan-line form: [`shade_with`] over any lights, and the
+//! light set, the shader and their one kernel.
+
+pub(crate) mod kernel;
+pub(crate) mod light_kind;
+pub(crate) mod light_set;
+pub(crate) mod shader;
+
+pub use kernel::SurfacePoints;
+pub use light_kind::{Light, PunctualLight, SceneLight};
+pub use light_set::LightSet;
+pub use shader::Shader;
+
+use crate::brdf::{Material, SurfacePoint};
+use crate::light::{Ambient, LightModel};
+use crate::number::{Rgb, Scalar};
+
+/// The rendering equation over any lights:
+/// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
+///
+/// `La` is the ambient light colour, `Le` and `ma` come from the material. Each light gives
+/// `(lx, L(l, lx))` through [`LightModel`]; the material gives `fr` through [`Brdf`](crate::Brdf).
+///
+/// Accepts any input: a point at a light's position (that light contributes nothing), a
+/// zero or NaN normal (Lambert and Blinn give 0 for it, Phong uses `r = −lx`), NaN or
+/// infinite coordinates in `f32` (the light contributes nothing) and coordinates beyond the
+/// fixed-point range (they saturate). The result is always finite and non-negative: `f32`
+/// sums are saturated at `f32::MAX` by [`Rgb::sanitize`], fixed-point sums at
+/// [`Fx::MAX`](crate::Fx::MAX).
+///
+/// ```
+/// use lightcore::{shade_with, DirectionalLight, Material, Rgb, SurfacePoint, Vec3};
+/// let sun = [DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap()];
+/// let m = Material::lambert([0.25; 3]).unwrap();
+/// let up = Vec3::new(0.0, 1.0, 0.0);
+/// let c = shade_with(&sun, Rgb::BLACK, &m, &SurfacePoint::new(Vec3::ZERO, up, up));
+/// assert_eq!(c, Rgb::new(0.25, 0.25, 0.25));
+/// ```
+pub fn shade_with<'a, S, L>(
+    lights: impl IntoIterator<Item = &'a L>,
+    ambient_light: impl Into<Ambient<S>>,
+    material: &Material<S>,
+    point: &SurfacePoint<S>,
+) -> Rgb<S>
+where
+    S: Scalar,
+    L: LightModel<S> + 'a,
+{
+    shade_under(
+        lights,
+        ambient_light.into().at(point.normal),
+        material,
+        point,
+    )
+}
+
+/// [`shade_with`] for an ambient light `la` already taken at the point's normal.
+#[inline]
+pub(crate) fn shade_under<'a, S, L>(
+    lights: impl IntoIterator<Item = &'a L>,
+    la: Rgb<S>,
+    material: &Material<S>,
+    point: &SurfacePoint<S>,
+) -> Rgb<S>
+where
+    S: Scalar,
+    L: LightModel<S> + 'a,
+{
+    let mut sum = material.emission() + la * material.ambient();
+    for light in lights {
+        sum = sum + light.reflected(material, point);
+    }
+    sum.sanitize()
+}
