@@ -2,7 +2,7 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    highlight, horizon_cosine, positive, radius, reflected, sqrt_and_inverse, target_distance, Seen,
+    highlight, horizon_cosine, positive, radius, sqrt_and_inverse, target_distance, Seen,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -91,16 +91,6 @@ impl<S: Scalar> DiskLight<S> {
         })
     }
 
-    /// `c`, the centre.
-    ///
-    /// ```
-    /// let d = lightcore::DiskLight::<f32>::new([1.0, 2.0, 3.0], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
-    /// assert_eq!(d.center().z, 3.0);
-    /// ```
-    pub fn center(&self) -> Vec3<S> {
-        self.center
-    }
-
     /// `f`, the unit direction the disk faces.
     ///
     /// ```
@@ -109,36 +99,6 @@ impl<S: Scalar> DiskLight<S> {
     /// ```
     pub fn facing(&self) -> Vec3<S> {
         self.facing
-    }
-
-    /// `R`, the radius.
-    ///
-    /// ```
-    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 1.0).unwrap();
-    /// assert_eq!(d.radius(), 0.5);
-    /// ```
-    pub fn radius(&self) -> S {
-        self.radius
-    }
-
-    /// `l`, the colour.
-    ///
-    /// ```
-    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [0.5; 3], 1.0).unwrap();
-    /// assert_eq!(d.color().g, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
-
-    /// `g`, the target distance.
-    ///
-    /// ```
-    /// let d = lightcore::DiskLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], 0.5, [1.0; 3], 2.0).unwrap();
-    /// assert_eq!(d.target_distance(), 2.0);
-    /// ```
-    pub fn target_distance(&self) -> S {
-        self.target_distance
     }
 
     /// The offset `c − x`, the direction `Φ̂` of the disk's vector irradiance, `(g/h)² · |V|`
@@ -251,25 +211,13 @@ impl<S: Scalar> DiskLight<S> {
     }
 }
 
-impl<S: Scalar> LightModel<S> for DiskLight<S> {
-    /// The disk seen as a point light in the direction of its vector irradiance:
-    /// `lx = Φ/|Φ|`, `L = l · (g²/(π R²)) · |Φ|`. What a BRDF of your own gets;
-    /// [`reflected`](LightModel::reflected) is the area integral.
-    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match self.seen_from(x) {
-            Some(seen) => Illumination {
-                direction: seen.direction,
-                intensity: self.color.scale(seen.strength).times_pow2(seen.pow2),
-            },
-            None => Illumination::NONE,
-        }
-    }
+crate::light::light_fields!(
+    DiskLight,
+    "lightcore::DiskLight::new([0.0, 2.0, 0.0], [0.0, -1.0, 0.0], 0.5, [0.5; 3], 2.0).unwrap()",
+    center radius color target_distance
+);
 
-    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        reflected(
-            self.color,
-            material,
-            self.factors(point, &material.specular()),
-        )
-    }
-}
+crate::area::area_light_model!(
+    DiskLight from seen_from,
+    "The disk seen as a point light in the direction of its vector irradiance: `lx = Φ/|Φ|`, `L = l · (g²/(π R²)) · |Φ|`."
+);

@@ -29,6 +29,42 @@ pub(crate) fn target_distance<S: Scalar>(g: f32) -> Result<S, Error> {
     Ok(Decay::<S>::inverse_squared(g)?.target_distance())
 }
 
+/// [`LightModel`] for an area light, declared once: `illuminate` from the model's
+/// `representative(x)` (the direction `lx` it is seen in as a point light and its strength,
+/// `L = l · strength · 2^pow2`, `None` where it gives nothing), `reflected` from its factors.
+macro_rules! area_light_model {
+    // `representative` from the model's `seen_from` (sphere and disk).
+    ($model:ident from seen_from, $seen_as:literal) => {
+        impl<S: Scalar> $model<S> {
+            /// `lx` and the strength of the light seen as a point light at `x` (`illuminate`).
+            fn representative(&self, x: Vec3<S>) -> Option<(Vec3<S>, S, S::Pow2)> {
+                self.seen_from(x)
+                    .map(|seen| (seen.direction, seen.strength, seen.pow2))
+            }
+        }
+        crate::area::area_light_model!($model, $seen_as);
+    };
+    ($model:ident, $seen_as:literal) => {
+        impl<S: Scalar> LightModel<S> for $model<S> {
+            #[doc = concat!($seen_as, " What a BRDF of your own gets; [`reflected`](LightModel::reflected) is the area integral.")]
+            fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
+                match self.representative(x) {
+                    Some((direction, strength, pow2)) => Illumination {
+                        direction,
+                        intensity: self.color.scale(strength).times_pow2(pow2),
+                    },
+                    None => Illumination::NONE,
+                }
+            }
+
+            fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
+                crate::area::reflected(self.color, material, self.factors(point, &material.specular()))
+            }
+        }
+    };
+}
+pub(crate) use area_light_model;
+
 /// `l * (md · kd + ms · ks)`: what an area light's two factors give with a material.
 pub(crate) fn reflected<S: Scalar>(
     color: Rgb<S>,

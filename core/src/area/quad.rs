@@ -1,6 +1,6 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
-use crate::area::{edge_vector, highlight, reflected, target_distance};
+use crate::area::{edge_vector, highlight, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{err, Error, Parameter, Reason};
 use crate::light::{Illumination, LightModel};
@@ -129,16 +129,6 @@ impl<S: Scalar> QuadLight<S> {
 }
 
 impl<S: Scalar> QuadLight<S> {
-    /// `c`, the centre.
-    ///
-    /// ```
-    /// let q = lightcore::QuadLight::<f32>::new([0.0, 3.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0; 3], 1.0).unwrap();
-    /// assert_eq!(q.center().y, 3.0);
-    /// ```
-    pub fn center(&self) -> Vec3<S> {
-        self.center
-    }
-
     /// `u/2` and `v/2`: the corners are `c ± u/2 ± v/2`.
     ///
     /// ```
@@ -157,26 +147,6 @@ impl<S: Scalar> QuadLight<S> {
     /// ```
     pub fn facing(&self) -> Vec3<S> {
         self.facing
-    }
-
-    /// `l`, the colour.
-    ///
-    /// ```
-    /// let q = lightcore::QuadLight::<f32>::new([0.0; 3], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.5; 3], 1.0).unwrap();
-    /// assert_eq!(q.color().r, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
-
-    /// `g`, the target distance.
-    ///
-    /// ```
-    /// let q = lightcore::QuadLight::<f32>::new([0.0; 3], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0; 3], 2.0).unwrap();
-    /// assert_eq!(q.target_distance(), 2.0);
-    /// ```
-    pub fn target_distance(&self) -> S {
-        self.target_distance
     }
 
     /// `Φ = ½ Σ θ_i ĉ_i` over the whole rectangle (its vector irradiance per unit radiance,
@@ -309,30 +279,28 @@ fn min<S: Scalar>(a: S, b: S) -> S {
     }
 }
 
-impl<S: Scalar> LightModel<S> for QuadLight<S> {
-    /// The rectangle seen as a point light in the direction of its vector irradiance:
-    /// `lx = Φ/|Φ|`, `L = l · (g²/A) · |Φ|`. What a BRDF of your own gets;
-    /// [`reflected`](LightModel::reflected) is the area integral.
-    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        let Some(offset) = self.in_front(x) else {
-            return Illumination::NONE;
-        };
+crate::light::light_fields!(
+    QuadLight,
+    "lightcore::QuadLight::new([0.0, 2.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.5; 3], 2.0).unwrap()",
+    center color target_distance
+);
+
+impl<S: Scalar> QuadLight<S> {
+    /// `lx` and the strength of the light seen as a point light at `x` (`illuminate`).
+    fn representative(&self, x: Vec3<S>) -> Option<(Vec3<S>, S, S::Pow2)> {
+        let offset = self.in_front(x)?;
         // Φ does not depend on n: any normal will do.
         let (phi, _) = self.lambert(offset, Vec3::ZERO);
-        match phi.normalize_with_inv_length() {
-            Some((direction, _)) => Illumination {
-                direction,
-                intensity: self.color.scale(self.radiance * phi.dot(direction)),
-            },
-            None => Illumination::NONE,
-        }
-    }
-
-    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        reflected(
-            self.color,
-            material,
-            self.factors(point, &material.specular()),
-        )
+        let (direction, _) = phi.normalize_with_inv_length()?;
+        Some((
+            direction,
+            self.radiance * phi.dot(direction),
+            S::Pow2::default(),
+        ))
     }
 }
+
+crate::area::area_light_model!(
+    QuadLight,
+    "The rectangle seen as a point light in the direction of its vector irradiance: `lx = Φ/|Φ|`, `L = l · (g²/A) · |Φ|`."
+);

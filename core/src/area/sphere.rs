@@ -1,6 +1,6 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{highlight, horizon_cosine, radius, reflected, target_distance, Seen};
+use crate::area::{highlight, horizon_cosine, radius, target_distance, Seen};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
 use crate::light::{Illumination, LightModel};
@@ -84,46 +84,6 @@ impl<S: Scalar> SphereLight<S> {
         })
     }
 
-    /// `c`, the centre.
-    ///
-    /// ```
-    /// let s = lightcore::SphereLight::<f32>::new([1.0, 2.0, 3.0], 0.5, [1.0; 3], 1.0).unwrap();
-    /// assert_eq!(s.center().y, 2.0);
-    /// ```
-    pub fn center(&self) -> Vec3<S> {
-        self.center
-    }
-
-    /// `R`, the radius.
-    ///
-    /// ```
-    /// let s = lightcore::SphereLight::<f32>::new([0.0; 3], 0.5, [1.0; 3], 1.0).unwrap();
-    /// assert_eq!(s.radius(), 0.5);
-    /// ```
-    pub fn radius(&self) -> S {
-        self.radius
-    }
-
-    /// `l`, the colour.
-    ///
-    /// ```
-    /// let s = lightcore::SphereLight::<f32>::new([0.0; 3], 0.5, [0.25; 3], 1.0).unwrap();
-    /// assert_eq!(s.color().b, 0.25);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
-
-    /// `g`, the target distance.
-    ///
-    /// ```
-    /// let s = lightcore::SphereLight::<f32>::new([0.0; 3], 0.5, [1.0; 3], 3.0).unwrap();
-    /// assert_eq!(s.target_distance(), 3.0);
-    /// ```
-    pub fn target_distance(&self) -> S {
-        self.target_distance
-    }
-
     /// `lx` toward the centre, `(g/d)²` (with `d ≥ R`), `sin α` and `1/sin α`.
     fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let offset = self.center - x;
@@ -200,25 +160,13 @@ impl<S: Scalar> SphereLight<S> {
     }
 }
 
-impl<S: Scalar> LightModel<S> for SphereLight<S> {
-    /// The sphere seen as a point light at its centre: `lx` toward `c`, `L = l · (g/d)²`
-    /// (with `d ≥ R`). What a BRDF of your own gets; [`reflected`](LightModel::reflected)
-    /// is the area integral.
-    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        match self.seen_from(x) {
-            Some(seen) => Illumination {
-                direction: seen.direction,
-                intensity: self.color.scale(seen.strength).times_pow2(seen.pow2),
-            },
-            None => Illumination::NONE,
-        }
-    }
+crate::light::light_fields!(
+    SphereLight,
+    "lightcore::SphereLight::new([0.0, 2.0, 0.0], 0.5, [0.5; 3], 2.0).unwrap()",
+    center radius color target_distance
+);
 
-    fn reflected(&self, material: &Material<S>, point: &SurfacePoint<S>) -> Rgb<S> {
-        reflected(
-            self.color,
-            material,
-            self.factors(point, &material.specular()),
-        )
-    }
-}
+crate::area::area_light_model!(
+    SphereLight from seen_from,
+    "The sphere seen as a point light at its centre: `lx` toward `c`, `L = l · (g/d)²` (with `d ≥ R`)."
+);

@@ -6,7 +6,6 @@ use crate::light::Toward;
 use crate::light::{Illumination, LightModel};
 use crate::number::input::color;
 use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
-use crate::number::input::{direction, point};
 use crate::number::input::{ColorInput, VectorInput};
 use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
@@ -71,39 +70,6 @@ impl<S: Scalar> CosineLight<S> {
     ) -> Result<Self, Error> {
         Self::new(position, position.aim_at(target)?, color_l)
     }
-
-    /// `p`.
-    ///
-    /// ```
-    /// use lightcore::{CosineLight, Vec3};
-    /// let c = CosineLight::<f32>::new([1.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
-    /// assert_eq!(c.position(), Vec3::new(1.0, 1.0, 1.0));
-    /// ```
-    pub fn position(&self) -> Vec3<S> {
-        self.position
-    }
-
-    /// `d`, the unit axis pointing back toward the light (minus the aim).
-    ///
-    /// ```
-    /// use lightcore::{CosineLight, Vec3};
-    /// let c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
-    /// assert_eq!(c.axis(), Vec3::new(0.0, 1.0, 0.0));
-    /// ```
-    pub fn axis(&self) -> Vec3<S> {
-        self.axis
-    }
-
-    /// `l`.
-    ///
-    /// ```
-    /// use lightcore::CosineLight;
-    /// let c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [0.5; 3]).unwrap();
-    /// assert_eq!(c.color().b, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
 }
 
 impl<S: Scalar> CosineLight<S> {
@@ -113,49 +79,6 @@ impl<S: Scalar> CosineLight<S> {
         // A point at the light gets a zero direction, so a zero factor.
         let (direction, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
         Toward::new(direction, direction.dot(self.axis).clamp01(), lit)
-    }
-}
-
-impl<S: Scalar> CosineLight<S> {
-    /// Moves the light to `position`, keeping its axis (refused as in [`CosineLight::new`]; the
-    /// light is then unchanged).
-    ///
-    /// ```
-    /// use lightcore::{CosineLight, Vec3};
-    /// let mut c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
-    /// c.set_position([0.0, 2.0, 0.0]).unwrap();
-    /// assert_eq!(c.position(), Vec3::new(0.0, 2.0, 0.0));
-    /// ```
-    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
-        self.position = point(position, Parameter::Position)?;
-        Ok(())
-    }
-
-    /// Aims the light in the direction `aim` (any length; refused as in [`CosineLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{CosineLight, Vec3};
-    /// let mut c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
-    /// c.set_aim([0.0, 0.0, -2.0]).unwrap();
-    /// assert_eq!(c.axis(), Vec3::new(0.0, 0.0, 1.0));
-    /// ```
-    pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
-        let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
-        self.axis = -aim;
-        Ok(())
-    }
-
-    /// Recolours the light (refused as in [`CosineLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{CosineLight, Rgb};
-    /// let mut c = CosineLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3]).unwrap();
-    /// c.set_color([0.5; 3]).unwrap();
-    /// assert_eq!(c.color(), Rgb::new(0.5, 0.5, 0.5));
-    /// ```
-    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
-        self.color = color(color_l, Parameter::LightColor)?;
-        Ok(())
     }
 }
 
@@ -195,6 +118,12 @@ impl CosineLight<Fx> {
         Self::new_const(position, aim, color_l)
     }
 }
+
+crate::light::light_fields!(
+    CosineLight,
+    "lightcore::CosineLight::new([0.0, 2.0, 0.0], [0.0, -1.0, 0.0], [0.5; 3]).unwrap()",
+    position axis color
+);
 
 impl<S: Scalar> LightModel<S> for CosineLight<S> {
     /// `lx = (p − x)/|p − x|`, `L = l · clamp(lx . d)`.

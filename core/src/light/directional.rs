@@ -60,16 +60,6 @@ impl<S: Scalar> DirectionalLight<S> {
     pub fn direction(&self) -> Vec3<S> {
         self.direction
     }
-
-    /// `l`, the light colour.
-    ///
-    /// ```
-    /// let l = lightcore::DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [0.5; 3]).unwrap();
-    /// assert_eq!(l.color().g, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
 }
 
 impl<S: Scalar> DirectionalLight<S> {
@@ -84,19 +74,6 @@ impl<S: Scalar> DirectionalLight<S> {
     /// ```
     pub fn set_direction(&mut self, toward_light: impl VectorInput<S>) -> Result<(), Error> {
         self.direction = direction(toward_light, Parameter::Direction)?;
-        Ok(())
-    }
-
-    /// Recolours the light (refused as in [`DirectionalLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{DirectionalLight, Rgb};
-    /// let mut sun = DirectionalLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3]).unwrap();
-    /// sun.set_color([1.0, 0.5, 0.2]).unwrap();
-    /// assert_eq!(sun.color(), Rgb::new(1.0, 0.5, 0.2));
-    /// ```
-    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
-        self.color = color(color_l, Parameter::LightColor)?;
         Ok(())
     }
 }
@@ -119,6 +96,12 @@ impl DirectionalLight<Fx> {
         })
     }
 }
+
+crate::light::light_fields!(
+    DirectionalLight,
+    "lightcore::DirectionalLight::new([0.0, 1.0, 0.0], [0.5; 3]).unwrap()",
+    color
+);
 
 impl<S: Scalar> LightModel<S> for DirectionalLight<S> {
     /// `lx = d`, `L = l`, whatever `x`.

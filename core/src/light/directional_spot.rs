@@ -6,7 +6,6 @@ use crate::light::Toward;
 use crate::light::{Cone, Illumination, LightModel};
 use crate::number::input::color;
 use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
-use crate::number::input::{direction, point};
 use crate::number::input::{ColorInput, VectorInput};
 use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
@@ -78,50 +77,6 @@ impl<S: Scalar> DirectionalSpotLight<S> {
     ) -> Result<Self, Error> {
         Self::new(position, position.aim_at(target)?, color_l, cone)
     }
-
-    /// `p`.
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
-    /// let s = DirectionalSpotLight::<f32>::new([1.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// assert_eq!(s.position(), Vec3::new(1.0, 1.0, 1.0));
-    /// ```
-    pub fn position(&self) -> Vec3<S> {
-        self.position
-    }
-
-    /// `d`, the unit axis toward the spot (minus the aim); also the light direction `lx`.
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
-    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// assert_eq!(s.axis(), Vec3::new(0.0, 1.0, 0.0));
-    /// ```
-    pub fn axis(&self) -> Vec3<S> {
-        self.axis
-    }
-
-    /// `l`.
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight};
-    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [0.5; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// assert_eq!(s.color().g, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
-
-    /// The cone.
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight};
-    /// let s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// assert_eq!(s.cone().inner_cosine(), 0.9);
-    /// ```
-    pub fn cone(&self) -> Cone<S> {
-        self.cone
-    }
 }
 
 impl<S: Scalar> DirectionalSpotLight<S> {
@@ -131,49 +86,6 @@ impl<S: Scalar> DirectionalSpotLight<S> {
         let (toward_spot, _, lit) = (self.position - x).normalize_or_zero_with_inv_length();
         let factor = self.cone.factor(toward_spot.dot(self.axis));
         Toward::new(self.axis, if lit { factor } else { S::ZERO }, lit)
-    }
-}
-
-impl<S: Scalar> DirectionalSpotLight<S> {
-    /// Moves the light to `position`, keeping its axis (refused as in [`DirectionalSpotLight::new`]; the
-    /// light is then unchanged).
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
-    /// let mut s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// s.set_position([1.0, 0.0, 0.0]).unwrap();
-    /// assert_eq!(s.position(), Vec3::new(1.0, 0.0, 0.0));
-    /// ```
-    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
-        self.position = point(position, Parameter::Position)?;
-        Ok(())
-    }
-
-    /// Aims the light in the direction `aim` (any length; refused as in [`DirectionalSpotLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight, Vec3};
-    /// let mut s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// s.set_aim([1.0, 0.0, 0.0]).unwrap();
-    /// assert_eq!(s.axis(), Vec3::new(-1.0, 0.0, 0.0));
-    /// ```
-    pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
-        let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
-        self.axis = -aim;
-        Ok(())
-    }
-
-    /// Recolours the light (refused as in [`DirectionalSpotLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{Cone, DirectionalSpotLight, Rgb};
-    /// let mut s = DirectionalSpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap()).unwrap();
-    /// s.set_color([0.0, 0.0, 1.0]).unwrap();
-    /// assert_eq!(s.color(), Rgb::new(0.0, 0.0, 1.0));
-    /// ```
-    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
-        self.color = color(color_l, Parameter::LightColor)?;
-        Ok(())
     }
 }
 
@@ -217,6 +129,12 @@ impl DirectionalSpotLight<Fx> {
         Self::new_const(position, aim, color_l, cone)
     }
 }
+
+crate::light::light_fields!(
+    DirectionalSpotLight,
+    "lightcore::DirectionalSpotLight::new([0.0, 2.0, 0.0], [0.0, -1.0, 0.0], [0.5; 3], lightcore::Cone::new(0.9, 0.8).unwrap()).unwrap()",
+    position axis color cone
+);
 
 impl<S: Scalar> LightModel<S> for DirectionalSpotLight<S> {
     /// `lx = d`, `L = l · clamp(((p − x)/|p − x|) . d − c_out) / (c_in − c_out))`.

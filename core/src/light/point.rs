@@ -6,7 +6,7 @@ use crate::light::Toward;
 use crate::light::{Decay, Illumination, LightModel, RangeWindow};
 use crate::number::input::{attempt, fx_color, fx_point};
 use crate::number::input::{color, point};
-use crate::number::input::{ColorInput, NumberInput, VectorInput};
+use crate::number::input::{ColorInput, VectorInput};
 use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
 
@@ -57,86 +57,6 @@ impl<S: Scalar> PointLight<S> {
             window: None,
         })
     }
-
-    /// The same light with range `r`: its intensity is multiplied by the [`RangeWindow`]
-    /// `(clamp(1 − (|p − x|/r)^4))^2`, so it gives nothing from `|p − x| = r` on.
-    ///
-    /// Refused as [`RangeWindow::new`].
-    ///
-    /// ```
-    /// use lightcore::{Decay, LightModel, PointLight, Vec3};
-    /// let bulb = PointLight::<f32>::new([0.0, 1.0, 0.0], [1.0; 3], Decay::CONSTANT).unwrap();
-    /// let ranged = bulb.with_range(2.0).unwrap();
-    /// assert_eq!(ranged.illuminate(Vec3::new(0.0, -1.0, 0.0)).intensity.r, 0.0); // 2 away
-    /// assert_eq!(ranged.illuminate(Vec3::new(0.0, 1.0, 1.0)).intensity.r, (15.0f32 / 16.0).powi(2));
-    /// ```
-    pub fn with_range(self, r: impl NumberInput<S>) -> Result<Self, Error> {
-        Ok(PointLight {
-            window: Some(RangeWindow::new(r)?),
-            ..self
-        })
-    }
-
-    /// The same light with the window `window` (for glTF's, [`RangeWindow::gltf`]).
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight, RangeWindow};
-    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
-    /// let gltf = bulb.with_window(RangeWindow::gltf(10.0).unwrap());
-    /// assert!(!gltf.range_window().unwrap().is_squared());
-    /// ```
-    #[must_use]
-    pub fn with_window(self, window: RangeWindow<S>) -> Self {
-        PointLight {
-            window: Some(window),
-            ..self
-        }
-    }
-
-    /// The range window, if the light has one.
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight};
-    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
-    /// assert!(bulb.range_window().is_none());
-    /// assert_eq!(bulb.with_range(5.0).unwrap().range_window().unwrap().range(), 5.0);
-    /// ```
-    pub fn range_window(&self) -> Option<RangeWindow<S>> {
-        self.window
-    }
-
-    /// `p`.
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight, Vec3};
-    /// let l = PointLight::<f32>::new([1.0, 2.0, 3.0], [1.0; 3], Decay::CONSTANT).unwrap();
-    /// assert_eq!(l.position(), Vec3::new(1.0, 2.0, 3.0));
-    /// ```
-    pub fn position(&self) -> Vec3<S> {
-        self.position
-    }
-
-    /// `l`.
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight};
-    /// let l = PointLight::<f32>::new([0.0; 3], [0.25; 3], Decay::CONSTANT).unwrap();
-    /// assert_eq!(l.color().b, 0.25);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
-
-    /// The decay.
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight};
-    /// let l = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_linear(2.0).unwrap()).unwrap();
-    /// assert_eq!(l.decay().beta(), 1);
-    /// ```
-    pub fn decay(&self) -> Decay<S> {
-        self.decay
-    }
 }
 
 /// A light at a position that dims with distance and may have a range: the point light, and
@@ -182,35 +102,6 @@ pub(crate) trait Positional<S: Scalar> {
     }
 }
 
-impl<S: Scalar> PointLight<S> {
-    /// Moves the light to `position` (refused as in [`PointLight::new`]; the light is then
-    /// unchanged). With a [`Vec3<Fx>`](crate::Fx) no float runs.
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight, Vec3};
-    /// let mut bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
-    /// bulb.set_position(Vec3::new(1.0, 2.0, 3.0)).unwrap();
-    /// assert_eq!(bulb.position(), Vec3::new(1.0, 2.0, 3.0));
-    /// ```
-    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
-        self.position = point(position, Parameter::Position)?;
-        Ok(())
-    }
-
-    /// Recolours the light (refused as in [`PointLight::new`]; the light is then unchanged).
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight, Rgb};
-    /// let mut bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::CONSTANT).unwrap();
-    /// bulb.set_color(Rgb::new(0.5, 0.25, 0.0)).unwrap();
-    /// assert_eq!(bulb.color(), Rgb::new(0.5, 0.25, 0.0));
-    /// ```
-    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
-        self.color = color(color_l, Parameter::LightColor)?;
-        Ok(())
-    }
-}
-
 impl PointLight<Fx> {
     /// [`PointLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
     /// `static` it runs at compile time, so no float is linked for it, and
@@ -238,37 +129,21 @@ impl PointLight<Fx> {
             window: None,
         })
     }
-
-    /// [`PointLight::with_range`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
-    /// `static` it runs at compile time, so no float is linked for it, and
-    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
-    /// same checks and the same bits as [`PointLight::with_range`].
-    pub const fn with_range_const(self, r: f32) -> Result<Self, Error> {
-        Ok(PointLight {
-            window: Some(attempt!(RangeWindow::new_const(r))),
-            ..self
-        })
-    }
 }
 
-impl<S: Scalar> Positional<S> for PointLight<S> {
+impl<S: Scalar> PointLight<S> {
+    /// The point light does not shape its light: `k`.
     #[inline(always)]
-    fn position(&self) -> Vec3<S> {
-        self.position
-    }
-    #[inline(always)]
-    fn decay(&self) -> Decay<S> {
-        self.decay
-    }
-    #[inline(always)]
-    fn window(&self) -> Option<&RangeWindow<S>> {
-        self.window.as_ref()
-    }
-    #[inline(always)]
-    fn shaped(&self, k: S, _direction: Vec3<S>) -> S {
+    fn shaped_by(&self, k: S, _direction: Vec3<S>) -> S {
         k
     }
 }
+
+crate::light::light_fields!(
+    PointLight,
+    "lightcore::PointLight::new([0.0, 2.0, 0.0], [0.5; 3], lightcore::Decay::inverse_linear(2.0).unwrap()).unwrap()",
+    position color decay range
+);
 
 impl<S: Scalar> LightModel<S> for PointLight<S> {
     /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta` (times the range window, if any).

@@ -5,7 +5,7 @@ use crate::light::point::Positional;
 use crate::light::{Cone, Decay, Illumination, LightModel, RangeWindow};
 use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::number::input::{color, direction, point};
-use crate::number::input::{ColorInput, NumberInput, VectorInput};
+use crate::number::input::{ColorInput, VectorInput};
 use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
 
@@ -81,53 +81,6 @@ impl<S: Scalar> SpotLight<S> {
         })
     }
 
-    /// The same spot with range `r`: its intensity is multiplied by the [`RangeWindow`]
-    /// `(clamp(1 − (|p − x|/r)^4))^2`, so it gives nothing from `|p − x| = r` on.
-    ///
-    /// Refused as [`RangeWindow::new`].
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, LightModel, SpotLight, Vec3};
-    /// let cone = Cone::new(0.95, 0.85).unwrap();
-    /// let spot = SpotLight::<f32>::new([0.0, 4.0, 0.0], [0.0, -1.0, 0.0], [1.0; 3], cone, Decay::CONSTANT).unwrap();
-    /// assert_eq!(spot.with_range(3.0).unwrap().illuminate(Vec3::ZERO).intensity.r, 0.0);
-    /// assert_eq!(spot.with_range(8.0).unwrap().illuminate(Vec3::ZERO).intensity.r, (15.0f32 / 16.0).powi(2));
-    /// ```
-    pub fn with_range(self, r: impl NumberInput<S>) -> Result<Self, Error> {
-        Ok(SpotLight {
-            window: Some(RangeWindow::new(r)?),
-            ..self
-        })
-    }
-
-    /// The same light with the window `window` (for glTF's, [`RangeWindow::gltf`]).
-    ///
-    /// ```
-    /// use lightcore::{Decay, PointLight, RangeWindow};
-    /// let bulb = PointLight::<f32>::new([0.0; 3], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
-    /// let gltf = bulb.with_window(RangeWindow::gltf(10.0).unwrap());
-    /// assert!(!gltf.range_window().unwrap().is_squared());
-    /// ```
-    #[must_use]
-    pub fn with_window(self, window: RangeWindow<S>) -> Self {
-        SpotLight {
-            window: Some(window),
-            ..self
-        }
-    }
-
-    /// The range window, if the spot has one.
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight};
-    /// let cone = Cone::new(0.95, 0.85).unwrap();
-    /// let spot = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], cone, Decay::CONSTANT).unwrap();
-    /// assert!(spot.range_window().is_none());
-    /// ```
-    pub fn range_window(&self) -> Option<RangeWindow<S>> {
-        self.window
-    }
-
     /// A spot at `position` aimed at the point `target`.
     ///
     /// Refused as [`SpotLight::new`], and when `target` is not finite or equals `position`.
@@ -146,104 +99,6 @@ impl<S: Scalar> SpotLight<S> {
         decay: Decay<S>,
     ) -> Result<Self, Error> {
         Self::new(position, position.aim_at(target)?, color_l, cone, decay)
-    }
-
-    /// `p`.
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
-    /// let s = SpotLight::<f32>::new([1.0, 2.0, 3.0], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// assert_eq!(s.position(), Vec3::new(1.0, 2.0, 3.0));
-    /// ```
-    pub fn position(&self) -> Vec3<S> {
-        self.position
-    }
-
-    /// `d`, the unit axis pointing from the lit area back toward the spot (minus the aim).
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
-    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// assert_eq!(s.axis(), Vec3::new(0.0, 1.0, 0.0));
-    /// ```
-    pub fn axis(&self) -> Vec3<S> {
-        self.axis
-    }
-
-    /// `l`.
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight};
-    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [0.5; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// assert_eq!(s.color().r, 0.5);
-    /// ```
-    pub fn color(&self) -> Rgb<S> {
-        self.color
-    }
-
-    /// The cone.
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight};
-    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// assert_eq!(s.cone().outer_cosine(), 0.8);
-    /// ```
-    pub fn cone(&self) -> Cone<S> {
-        self.cone
-    }
-
-    /// The decay.
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight};
-    /// let s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// assert_eq!(s.decay().beta(), 0);
-    /// ```
-    pub fn decay(&self) -> Decay<S> {
-        self.decay
-    }
-}
-
-impl<S: Scalar> SpotLight<S> {
-    /// Moves the spot to `position`, keeping its axis (refused as in [`SpotLight::new`]; the
-    /// light is then unchanged).
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
-    /// let mut s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// s.set_position([1.0, 4.0, 0.0]).unwrap();
-    /// assert_eq!(s.position(), Vec3::new(1.0, 4.0, 0.0));
-    /// ```
-    pub fn set_position(&mut self, position: impl VectorInput<S>) -> Result<(), Error> {
-        self.position = point(position, Parameter::Position)?;
-        Ok(())
-    }
-
-    /// Aims the spot in the direction `aim` (any length; refused as in [`SpotLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, SpotLight, Vec3};
-    /// let mut s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// s.set_aim([2.0, 0.0, 0.0]).unwrap();
-    /// assert_eq!(s.axis(), Vec3::new(-1.0, 0.0, 0.0));
-    /// ```
-    pub fn set_aim(&mut self, aim: impl VectorInput<S>) -> Result<(), Error> {
-        let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
-        self.axis = -aim;
-        Ok(())
-    }
-
-    /// Recolours the spot (refused as in [`SpotLight::new`]).
-    ///
-    /// ```
-    /// use lightcore::{Cone, Decay, Rgb, SpotLight};
-    /// let mut s = SpotLight::<f32>::new([0.0; 3], [0.0, -1.0, 0.0], [1.0; 3], Cone::new(0.9, 0.8).unwrap(), Decay::CONSTANT).unwrap();
-    /// s.set_color([0.0, 1.0, 0.0]).unwrap();
-    /// assert_eq!(s.color(), Rgb::new(0.0, 1.0, 0.0));
-    /// ```
-    pub fn set_color(&mut self, color_l: impl ColorInput<S>) -> Result<(), Error> {
-        self.color = color(color_l, Parameter::LightColor)?;
-        Ok(())
     }
 }
 
@@ -290,38 +145,21 @@ impl SpotLight<Fx> {
         let aim = attempt!(aim_between(position, target));
         Self::new_const(position, aim, color_l, cone, decay)
     }
-
-    /// [`SpotLight::with_range`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
-    /// `static` it runs at compile time, so no float is linked for it, and
-    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
-    /// same checks and the same bits as [`SpotLight::with_range`].
-    pub const fn with_range_const(self, r: f32) -> Result<Self, Error> {
-        Ok(SpotLight {
-            window: Some(attempt!(RangeWindow::new_const(r))),
-            ..self
-        })
-    }
 }
 
-impl<S: Scalar> Positional<S> for SpotLight<S> {
-    #[inline(always)]
-    fn position(&self) -> Vec3<S> {
-        self.position
-    }
-    #[inline(always)]
-    fn decay(&self) -> Decay<S> {
-        self.decay
-    }
-    #[inline(always)]
-    fn window(&self) -> Option<&RangeWindow<S>> {
-        self.window.as_ref()
-    }
+impl<S: Scalar> SpotLight<S> {
     /// `k · clamp((lx . d − c_out)/(c_in − c_out))`.
     #[inline(always)]
-    fn shaped(&self, k: S, direction: Vec3<S>) -> S {
+    fn shaped_by(&self, k: S, direction: Vec3<S>) -> S {
         k * self.cone.factor(direction.dot(self.axis))
     }
 }
+
+crate::light::light_fields!(
+    SpotLight,
+    "lightcore::SpotLight::new([0.0, 2.0, 0.0], [0.0, -1.0, 0.0], [0.5; 3], lightcore::Cone::new(0.9, 0.8).unwrap(), lightcore::Decay::inverse_linear(2.0).unwrap()).unwrap()",
+    position axis color cone decay range
+);
 
 impl<S: Scalar> LightModel<S> for SpotLight<S> {
     /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta · clamp((lx . d − c_out)/(c_in − c_out))` (times the range
