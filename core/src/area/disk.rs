@@ -6,7 +6,7 @@ use crate::area::{
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
-use crate::light::{Illumination, LightModel};
+use crate::light::{Factors, Illumination, LightModel};
 use crate::number::input::{color, direction, point};
 use crate::number::{Rgb, Scalar, Vec3};
 
@@ -156,15 +156,13 @@ impl<S: Scalar> DiskLight<S> {
         })
     }
 
-    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
-    /// Not inlined: the light set, the shader and the batch all call it, and one copy of
-    /// this much code is smaller (and no slower to call) than three.
-    #[inline(never)]
+    /// `kd` and `ks` with `L = l * md · kd + l * ms · ks` (`ks` 0 without a specular BRDF).
+    #[inline(never)] // one copy for every path (`area`)
     pub(crate) fn factors(
         &self,
         p: &SurfacePoint<S>,
         specular: &Specular<S>,
-    ) -> Option<(S, Option<S>, S::Pow2)> {
+    ) -> Option<Factors<S>> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
             offset,
@@ -176,12 +174,18 @@ impl<S: Scalar> DiskLight<S> {
             ..
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(direction.dot(n), s, inv_s);
-        let ks = (!matches!(specular, Specular::None)).then(|| {
+        let ks = if matches!(specular, Specular::None) {
+            S::ZERO
+        } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
             let toward = self.representative_point(offset, r);
             highlight(specular, strength, S::PI * s * s, toward, n, wr)
-        });
-        Some((kd, ks, pow2))
+        };
+        Some(Factors {
+            diffuse: kd,
+            specular: ks,
+            pow2,
+        })
     }
 
     /// The unit direction toward the disk's point nearest the reflected ray `r`.

@@ -4,6 +4,8 @@
 //! Each area light reduces to two numbers per point, `kd` and `ks`, with
 //! `L(x, wr) += l * md · kd + l * ms · ks`: `kd` is `∫ (Le/l) clamp(lx . n) dω` over the light
 //! (closed form or its approximation), `ks` the highlight by the representative-point method.
+//! Each light's `factors` is not inlined: the light set, the shader and the batch all call it,
+//! and one copy of that much code is smaller (and no slower to call) than three.
 
 pub(crate) mod disk;
 pub(crate) mod quad;
@@ -15,7 +17,7 @@ pub use sphere::SphereLight;
 
 use crate::brdf::{Material, Specular};
 use crate::error::{Error, Parameter};
-use crate::light::Decay;
+use crate::light::{Decay, Factors};
 use crate::number::input::positive_length;
 use crate::number::{Rgb, Scalar, Vec3};
 
@@ -69,18 +71,19 @@ pub(crate) use area_light_model;
 pub(crate) fn reflected<S: Scalar>(
     color: Rgb<S>,
     material: &Material<S>,
-    factors: Option<(S, Option<S>, S::Pow2)>,
+    factors: Option<Factors<S>>,
 ) -> Rgb<S> {
-    let Some((kd, ks, pow2)) = factors else {
+    let Some(f) = factors else {
         return Rgb::BLACK;
     };
     let md = material.diffuse().map_or(Rgb::BLACK, |d| d.color());
-    let mut f = md.scale(kd);
-    if let Some(ks) = ks {
-        f = f + material.specular().color().scale(ks);
+    let mut sum = md.scale(f.diffuse);
+    let specular = material.specular();
+    if !matches!(specular, Specular::None) {
+        sum = sum + specular.color().scale(f.specular);
     }
     // Finite and non-negative whatever the point (a huge normal or view in f32 can overflow).
-    (color * f).times_pow2(pow2).sanitize()
+    (color * sum).times_pow2(f.pow2).sanitize()
 }
 
 /// One edge's term in Lambert's formula as a vector, `θ ĉ`, for unit directions `a`, `b`

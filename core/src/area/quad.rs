@@ -3,7 +3,7 @@
 use crate::area::{edge_vector, highlight, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{err, Error, Parameter, Reason};
-use crate::light::{Illumination, LightModel};
+use crate::light::{Factors, Illumination, LightModel};
 use crate::number::input::{color, point};
 use crate::number::{Rgb, Scalar, Vec3};
 
@@ -238,15 +238,13 @@ impl<S: Scalar> QuadLight<S> {
         point.normalize_or_zero()
     }
 
-    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
-    /// Not inlined: the light set, the shader and the batch all call it, and one copy of
-    /// this much code is smaller (and no slower to call) than three.
-    #[inline(never)]
+    /// `kd` and `ks` with `L = l * md · kd + l * ms · ks` (`ks` 0 without a specular BRDF).
+    #[inline(never)] // one copy for every path (`area`)
     pub(crate) fn factors(
         &self,
         p: &SurfacePoint<S>,
         specular: &Specular<S>,
-    ) -> Option<(S, Option<S>, S::Pow2)> {
+    ) -> Option<Factors<S>> {
         let (n, wr) = (p.normal, p.view);
         let offset = self.in_front(p.position)?;
         let (phi, cosine_integral) = self.lambert(offset, n);
@@ -256,12 +254,18 @@ impl<S: Scalar> QuadLight<S> {
         // MIN_DISTANCE, where a direction would be refused (it went black: issue 14).
         let omega = S::length(phi.x, phi.y, phi.z);
         let kd = self.radiance * min(cosine_integral, omega);
-        let ks = (!matches!(specular, Specular::None)).then(|| {
+        let ks = if matches!(specular, Specular::None) {
+            S::ZERO
+        } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
             let toward = self.representative_point(offset, r);
             highlight(specular, self.radiance * omega, omega, toward, n, wr)
-        });
-        Some((kd, ks, S::Pow2::default()))
+        };
+        Some(Factors {
+            diffuse: kd,
+            specular: ks,
+            pow2: S::Pow2::default(),
+        })
     }
 
     /// `c − x` for a point in front of the light.

@@ -3,7 +3,7 @@
 use crate::area::{highlight, horizon_cosine, radius, target_distance, Seen};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
-use crate::light::{Illumination, LightModel};
+use crate::light::{Factors, Illumination, LightModel};
 use crate::number::input::{color, point};
 use crate::number::{Rgb, Scalar, Vec3};
 
@@ -111,15 +111,13 @@ impl<S: Scalar> SphereLight<S> {
         })
     }
 
-    /// `(kd, ks)` with `L = l * md · kd + l * ms · ks` (`ks` only with a specular BRDF).
-    /// Not inlined: the light set, the shader and the batch all call it, and one copy of
-    /// this much code is smaller (and no slower to call) than three.
-    #[inline(never)]
+    /// `kd` and `ks` with `L = l * md · kd + l * ms · ks` (`ks` 0 without a specular BRDF).
+    #[inline(never)] // one copy for every path (`area`)
     pub(crate) fn factors(
         &self,
         p: &SurfacePoint<S>,
         specular: &Specular<S>,
-    ) -> Option<(S, Option<S>, S::Pow2)> {
+    ) -> Option<Factors<S>> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
             offset,
@@ -131,7 +129,9 @@ impl<S: Scalar> SphereLight<S> {
             inside,
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
-        let ks = (!matches!(specular, Specular::None)).then(|| {
+        let ks = if matches!(specular, Specular::None) {
+            S::ZERO
+        } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
             let omega = S::PI * s * s;
             // Inside the sphere (or on it) the mirror ray meets the light whatever its
@@ -155,8 +155,12 @@ impl<S: Scalar> SphereLight<S> {
                 r
             };
             highlight(specular, strength, omega, toward, n, wr)
-        });
-        Some((kd, ks, pow2))
+        };
+        Some(Factors {
+            diffuse: kd,
+            specular: ks,
+            pow2,
+        })
     }
 }
 

@@ -207,6 +207,33 @@ pub(crate) use light_fields;
 use crate::brdf::{Brdf, Material, SurfacePoint};
 use crate::number::{Rgb, Scalar, Vec3};
 
+/// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = (l * md · diffuse + l * ms ·
+/// specular) · 2^pow2`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Factors<S: Scalar> {
+    /// `k · clamp(lx . n)` for a punctual light, `∫ clamp(lx . n) dω` (over `l`) for an area light.
+    pub(crate) diffuse: S,
+    /// `k · specular factor` for a punctual light, the highlight for an area light; 0 without
+    /// a specular BRDF.
+    pub(crate) specular: S,
+    /// The power of two of the light's factor ([`Toward`]), 1 but for a point or spot light
+    /// much nearer than `g` in fixed point.
+    pub(crate) pow2: S::Pow2,
+}
+
+impl<S: Scalar> Factors<S> {
+    /// Nothing: where an area light does not reach.
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    pub(crate) fn none() -> Self {
+        Factors {
+            diffuse: S::ZERO,
+            specular: S::ZERO,
+            pow2: S::Pow2::default(),
+        }
+    }
+}
+
 /// A light model's output at a point `x`: the lecture's pair `(lx, L(l, lx))`.
 ///
 /// `direction` is the unit vector from `x` toward the light; `intensity` is the RGB light

@@ -12,7 +12,7 @@ use crate::brdf::{Blinn, Lambert, Material, Phong, Specular, SurfacePoint};
 use crate::light::point::Positional;
 use crate::light::range_window::{Everywhere, Reach};
 use crate::light::{
-    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, PointLight, RangeWindow,
+    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, Factors, PointLight, RangeWindow,
     SpotLight, Toward,
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
@@ -20,8 +20,9 @@ use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
 /// What the shading paths ask of a light, sealed: only this crate's kinds implement it, so
 /// that the per-point factors stay an internal of the one kernel.
 pub(crate) mod dispatch {
-    use super::{Batch, Factors};
+    use super::Batch;
     use crate::brdf::{Specular, SurfacePoint};
+    use crate::light::Factors;
     use crate::number::{Rgb, Scalar};
 
     /// One implementation per light model; the enums forward by `match`.
@@ -120,11 +121,11 @@ dispatch! {
         |l, b| b.reaching(*l, l.range_window());
     // Their own factors, point by point in the batch.
     #[cfg(feature = "area-lights")]
-    SphereLight: |l, p, s| Factors::from_area(l.factors(p, s)), |l, b| b.point_by_point(l);
+    SphereLight: |l, p, s| l.factors(p, s).unwrap_or_else(Factors::none), |l, b| b.point_by_point(l);
     #[cfg(feature = "area-lights")]
-    DiskLight: |l, p, s| Factors::from_area(l.factors(p, s)), |l, b| b.point_by_point(l);
+    DiskLight: |l, p, s| l.factors(p, s).unwrap_or_else(Factors::none), |l, b| b.point_by_point(l);
     #[cfg(feature = "area-lights")]
-    QuadLight: |l, p, s| Factors::from_area(l.factors(p, s)), |l, b| b.point_by_point(l);
+    QuadLight: |l, p, s| l.factors(p, s).unwrap_or_else(Factors::none), |l, b| b.point_by_point(l);
 }
 
 /// A punctual light model: at `x`, the direction `lx`, the factor `k` of `L(l, lx) = l · k`,
@@ -184,39 +185,6 @@ impl<S: Scalar, R: Reach<S>> Punctual<S> for Within<SpotLight<S>, R> {
     #[inline(always)]
     fn toward(&self, x: Vec3<S>) -> Toward<S> {
         Positional::toward_within(&self.0, x, &self.1)
-    }
-}
-
-/// What one light gives at one point: `L(l, lx) * fr(x, lx, wr) = (l * md · diffuse + l * ms ·
-/// specular) · 2^pow2`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Factors<S: Scalar> {
-    /// `k · clamp(lx . n)` for a punctual light.
-    pub(crate) diffuse: S,
-    /// `k · specular factor` for a punctual light; 0 without a specular BRDF.
-    pub(crate) specular: S,
-    /// The power of two of the light's factor ([`Toward`]), 1 but for a point or spot light
-    /// much nearer than `g` in fixed point.
-    pub(crate) pow2: S::Pow2,
-}
-
-impl<S: Scalar> Factors<S> {
-    /// An area light's `(kd, ks)`, `None` where it gives nothing.
-    #[cfg(feature = "area-lights")]
-    #[inline(always)]
-    fn from_area(f: Option<(S, Option<S>, S::Pow2)>) -> Self {
-        match f {
-            Some((diffuse, specular, pow2)) => Factors {
-                diffuse,
-                specular: specular.unwrap_or(S::ZERO),
-                pow2,
-            },
-            None => Factors {
-                diffuse: S::ZERO,
-                specular: S::ZERO,
-                pow2: S::Pow2::default(),
-            },
-        }
     }
 }
 
@@ -390,14 +358,8 @@ impl<S: Scalar> Batch<'_, '_, S> {
     #[cfg(feature = "area-lights")]
     #[inline(always)]
     fn point_by_point(self, light: &impl Dispatch<S>) {
-        let Batch {
-            points,
-            n,
-            out,
-            lmd,
-            lms,
-            specular,
-        } = self;
+        let (points, n, out, specular) = (self.points, self.n, self.out, self.specular);
+        let (lmd, lms) = (self.lmd, self.lms);
         let factors = |p: &SurfacePoint<S>| light.factors_at(p, specular);
         // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
         let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);

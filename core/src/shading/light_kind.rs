@@ -5,12 +5,13 @@
 #[cfg(feature = "area-lights")]
 use crate::area::{DiskLight, QuadLight, SphereLight};
 use crate::brdf::{Material, Specular, SurfacePoint};
+use crate::light::Factors;
 use crate::light::{
     CosineLight, DirectionalLight, DirectionalSpotLight, Illumination, LightModel, PointLight,
     SpotLight,
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
-use crate::shading::kernel::{material_colors, Batch, Dispatch, Factors};
+use crate::shading::kernel::{material_colors, Batch, Dispatch};
 
 /// A kind of light that a [`LightSet`](crate::LightSet) holds: [`Light`] (any of the eight
 /// models, the default), [`PunctualLight`] (any of the five punctual models) or one model

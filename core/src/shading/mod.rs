@@ -46,26 +46,7 @@ where
     S: Scalar,
     L: LightModel<S> + 'a,
 {
-    shade_under(
-        lights,
-        ambient_light.into().at(point.normal),
-        material,
-        point,
-    )
-}
-
-/// [`shade_with`] for an ambient light `la` already taken at the point's normal.
-#[inline]
-pub(crate) fn shade_under<'a, S, L>(
-    lights: impl IntoIterator<Item = &'a L>,
-    la: Rgb<S>,
-    material: &Material<S>,
-    point: &SurfacePoint<S>,
-) -> Rgb<S>
-where
-    S: Scalar,
-    L: LightModel<S> + 'a,
-{
+    let la = ambient_light.into().at(point.normal);
     let mut sum = material.emission() + la * material.ambient();
     for light in lights {
         sum = sum + light.reflected(material, point);
