@@ -129,10 +129,10 @@ pub struct ReadmeDoctests;
 /// ```
 pub mod prelude {
     pub use crate::{
-        unwrap_const, Ambient, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight,
-        Encoding, Error, Fx, LedOutput, Light, LightModel, LightSet, Material, PointLight,
-        PunctualLight, RangeWindow, Rgb, Scalar, Shader, SpotLight, SurfacePoint, SurfacePoints,
-        Vec3,
+        Ambient, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, Encoding, Error,
+        Fx, LedOutput, Light, LightModel, LightSet, Material, PointLight, PunctualLight,
+        RangeWindow, Rgb, Scalar, Shader, SpotLight, SurfacePoint, SurfacePoints, Vec3,
+        unwrap_const,
     };
     #[cfg(feature = "area-lights")]
     pub use crate::{DiskLight, QuadLight, SphereLight};
@@ -150,17 +150,17 @@ pub(crate) mod shading;
 
 #[cfg(feature = "area-lights")]
 pub use area::{DiskLight, QuadLight, SphereLight};
-pub use brdf::{Blinn, Brdf, Lambert, Material, Phong, Specular, SurfacePoint, MAX_EXPONENT};
+pub use brdf::{Blinn, Brdf, Lambert, MAX_EXPONENT, Material, Phong, Specular, SurfacePoint};
 pub use error::{Error, Parameter, Reason};
 pub use light::{
     Ambient, Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, HemisphereAmbient,
     Illumination, LightModel, PointLight, RangeWindow, SpotLight,
 };
 pub use number::{
-    fixed_point, float, powi, ColorInput, Fx, NumberInput, Rgb, Scalar, Vec3, VectorInput,
+    ColorInput, Fx, NumberInput, Rgb, Scalar, Vec3, VectorInput, fixed_point, float, powi,
 };
 pub use output::{Encoding, LedOutput};
-pub use shading::{shade_with, Light, LightSet, PunctualLight, SceneLight, Shader, SurfacePoints};
+pub use shading::{Light, LightSet, PunctualLight, SceneLight, Shader, SurfacePoints, shade_with};
 
 /// The `rgb` crate (feature `rgb`), whose `RGB8` [`Rgb::to_rgb8_pixel`] returns: re-exported so
 /// that a firmware names the same version lightcore uses.

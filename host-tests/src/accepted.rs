@@ -17,7 +17,7 @@
 //! Magnitudes are drawn log-uniformly with the edges themselves one draw in five, so each
 //! decade of every parameter is tried about as often as every other.
 
-use crate::domain::{log_uniform, unit64, ShadeCase};
+use crate::domain::{ShadeCase, log_uniform, unit64};
 use crate::params::{LightParams, MaterialParams, SpecularParams};
 use proptest::prelude::*;
 

@@ -7,7 +7,7 @@
 //! Blinn's `clamp(n . h)^gamma`, with no horizon cut, as for the punctual lights).
 
 use crate::params::{LightParams, SpecularParams};
-use crate::reference::{add, dot, length, normalize, scale, sub, wide, V3};
+use crate::reference::{V3, add, dot, length, normalize, scale, sub, wide};
 use std::f64::consts::PI;
 
 fn cross(a: V3, b: V3) -> V3 {

@@ -16,15 +16,15 @@
 //! bits (`"0x3f800000"`), every `f64` too, so NaN and infinity survive and nothing is rounded
 //! on the way.
 
-use crate::domain::{shade_case, ShadeCase};
+use crate::F32_BOUND;
+use crate::domain::{ShadeCase, shade_case};
 use crate::measure::shade_both;
 use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
-use crate::reference::{amplification, Amplified};
-use crate::F32_BOUND;
+use crate::reference::{Amplified, amplification};
 use lightcore::Fx;
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
-use serde_json::{json, Map, Value};
+use serde_json::{Map, Value, json};
 use std::path::PathBuf;
 
 /// Random scenes from the host-tests domain.

@@ -3,7 +3,7 @@
 
 use crate::domain::ShadeCase;
 use crate::params::{LightParams, MaterialParams};
-use crate::reference::{self, wide, V3};
+use crate::reference::{self, V3, wide};
 use lightcore::{Brdf, LightModel, LightSet, Rgb, Scalar, SurfacePoint, Vec3};
 
 /// The error measure of every bound: absolute for values up to 1, relative above,

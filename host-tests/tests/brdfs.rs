@@ -1,9 +1,9 @@
 //! Lambert, Phong and Blinn in both backends against the f64 reference.
 
 use lightcore::{Fx, Scalar};
-use lightcore_host_tests::domain::{brdf_case, brdf_case_with, BrdfKind};
-use lightcore_host_tests::measure::{brdf_values, Bound};
-use lightcore_host_tests::reference::{amplification, Amplified};
+use lightcore_host_tests::domain::{BrdfKind, brdf_case, brdf_case_with};
+use lightcore_host_tests::measure::{Bound, brdf_values};
+use lightcore_host_tests::reference::{Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, F32_PLAIN, FX_BOUND, FX_PLAIN};
 use proptest::prelude::*;
 use proptest::strategy::BoxedStrategy;

@@ -143,7 +143,7 @@ fn const_constructors_give_what_the_run_time_ones_give() {
 /// run time.
 #[test]
 fn a_const_scene_is_the_run_time_scene() {
-    use lightcore::{unwrap_const, PunctualLight, SurfacePoint};
+    use lightcore::{PunctualLight, SurfacePoint, unwrap_const};
     const CONE: Cone<Fx> = unwrap_const!(Cone::new_const(0.95, 0.8));
     const SCENE: LightSet<Fx, 3, PunctualLight<Fx>> = LightSet::from_lights(
         [
@@ -162,10 +162,9 @@ fn a_const_scene_is_the_run_time_scene() {
         ],
         unwrap_const!(Ambient::constant_const([0.02; 3])),
     );
-    const PAINT: Material<Fx> =
-        unwrap_const!(
-            unwrap_const!(Material::lambert_const([0.6, 0.5, 0.4])).with_blinn_const([0.3; 3], 48)
-        );
+    const PAINT: Material<Fx> = unwrap_const!(
+        unwrap_const!(Material::lambert_const([0.6, 0.5, 0.4])).with_blinn_const([0.3; 3], 48)
+    );
 
     let mut built = LightSet::<Fx, 3, PunctualLight<Fx>>::new();
     built

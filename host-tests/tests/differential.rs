@@ -6,7 +6,7 @@
 
 use lightcore::Scalar;
 use lightcore_host_tests::accepted::shade_case;
-use lightcore_host_tests::measure::{contract_share, shade_by, Path};
+use lightcore_host_tests::measure::{Path, contract_share, shade_by};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 

@@ -294,7 +294,7 @@ fn a_near_sphere_light_is_not_clipped_before_the_last_product() {
 /// specular BRDFs and exponents 1 to 1024, within the asserted fixed-point bound.
 #[test]
 fn the_disk_highlight_is_there_in_fixed_point() {
-    use lightcore_host_tests::reference::{amplification, Amplified};
+    use lightcore_host_tests::reference::{Amplified, amplification};
     let mut worst = 0.0f64;
     for tilt in [0.0f32, 0.3, 0.7, 1.2] {
         for lean in [0.0f32, 0.4, 0.9] {

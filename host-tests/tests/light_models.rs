@@ -1,9 +1,9 @@
 //! Every light model in both backends against the f64 reference, over the domain.
 
 use lightcore::{Fx, Scalar};
-use lightcore_host_tests::domain::{light_case, light_case_with, Model};
-use lightcore_host_tests::measure::{light_values, Bound};
-use lightcore_host_tests::reference::{amplification, Amplified};
+use lightcore_host_tests::domain::{Model, light_case, light_case_with};
+use lightcore_host_tests::measure::{Bound, light_values};
+use lightcore_host_tests::reference::{Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, F32_PLAIN, FX_BOUND, FX_PLAIN};
 use proptest::prelude::*;
 use proptest::test_runner::Config;

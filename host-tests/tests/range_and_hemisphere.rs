@@ -7,10 +7,10 @@
 //! reproduced exactly.
 
 use lightcore::{Fx, LightSet, Material, Rgb, Scalar, Shader, SurfacePoint, Vec3};
-use lightcore_host_tests::domain::{color, light_case, unit, Model};
-use lightcore_host_tests::measure::{light_values, rgb64, shade_batch_of, Bound};
+use lightcore_host_tests::domain::{Model, color, light_case, unit};
+use lightcore_host_tests::measure::{Bound, light_values, rgb64, shade_batch_of};
 use lightcore_host_tests::params::LightParams;
-use lightcore_host_tests::reference::{self, amplification, wide, Amplified};
+use lightcore_host_tests::reference::{self, Amplified, amplification, wide};
 use lightcore_host_tests::{F32_BOUND, F32_PLAIN, FX_BOUND, FX_PLAIN};
 use proptest::prelude::*;
 

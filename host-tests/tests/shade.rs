@@ -3,8 +3,8 @@
 
 use lightcore::{Encoding, Fx, Scalar};
 use lightcore_host_tests::domain::shade_case;
-use lightcore_host_tests::measure::{rgb64, shade_both, shade_by, Bound, Path};
-use lightcore_host_tests::reference::{amplification, encode, Amplified};
+use lightcore_host_tests::measure::{Bound, Path, rgb64, shade_both, shade_by};
+use lightcore_host_tests::reference::{Amplified, amplification, encode};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;

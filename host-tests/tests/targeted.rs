@@ -7,7 +7,7 @@ use lightcore::{
 use lightcore_host_tests::domain::{MAX_DISTANCE, MIN_DISTANCE};
 use lightcore_host_tests::measure::{brdf_values, light_values};
 use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
-use lightcore_host_tests::reference::{amplification, Amplified};
+use lightcore_host_tests::reference::{Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 
 fn both_backends_within_bounds_light(light: &LightParams, x: [f32; 3]) {

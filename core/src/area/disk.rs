@@ -2,7 +2,7 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    highlight, horizon_cosine, positive, radius, sqrt_and_inverse, target_distance, Seen,
+    Seen, highlight, horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};

@@ -192,11 +192,7 @@ pub(crate) fn highlight<S: Scalar>(
         Specular::Blinn(_) => {
             let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
             let f = n.dot(wr).clamp01();
-            if f > sixteenth {
-                f
-            } else {
-                sixteenth
-            }
+            if f > sixteenth { f } else { sixteenth }
         }
         _ => S::ONE,
     };
@@ -208,8 +204,8 @@ pub(crate) fn highlight<S: Scalar>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::number::scalar::THETA_OVER_SINE;
     use crate::number::Fx;
+    use crate::number::scalar::THETA_OVER_SINE;
 
     fn exact(x: f64) -> f64 {
         if x >= 1.0 {

@@ -2,7 +2,7 @@
 
 use crate::area::{edge_vector, highlight, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
-use crate::error::{err, Error, Parameter, Reason};
+use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Factors, Illumination, LightModel};
 use crate::number::input::{color, point};
 use crate::number::{Rgb, Scalar, Vec3};
@@ -276,11 +276,7 @@ impl<S: Scalar> QuadLight<S> {
 }
 
 fn min<S: Scalar>(a: S, b: S) -> S {
-    if a < b {
-        a
-    } else {
-        b
-    }
+    if a < b { a } else { b }
 }
 
 crate::light::light_fields!(

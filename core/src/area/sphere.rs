@@ -1,6 +1,6 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{highlight, horizon_cosine, radius, target_distance, Seen};
+use crate::area::{Seen, highlight, horizon_cosine, radius, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
 use crate::light::{Factors, Illumination, LightModel};

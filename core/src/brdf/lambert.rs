@@ -2,10 +2,10 @@
 
 use crate::brdf::Brdf;
 use crate::error::{Error, Parameter};
-use crate::number::input::color;
-use crate::number::input::ColorInput;
-use crate::number::input::{attempt, fx_color};
 use crate::number::Fx;
+use crate::number::input::ColorInput;
+use crate::number::input::color;
+use crate::number::input::{attempt, fx_color};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// Lambert diffuse reflection: `fr = md · clamp(lx . n)`.

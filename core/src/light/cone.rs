@@ -1,9 +1,9 @@
 //! [`Cone`]: the dimming of spot lights between their inner and outer cones.
 
-use crate::error::{err, Error, Parameter, Reason};
-use crate::number::input::{attempt, fx_cosine, NumberInput};
+use crate::error::{Error, Parameter, Reason, err};
 use crate::number::Fx;
 use crate::number::Scalar;
+use crate::number::input::{NumberInput, attempt, fx_cosine};
 
 /// The cone dimming of a spot light: `clamp((cos a − c_out) / (c_in − c_out))`.
 ///

@@ -1,13 +1,13 @@
 //! The cosine light model: a spot whose inner cone is zero and outer cone a hemisphere.
 
 use crate::error::{Error, Parameter};
-use crate::light::spot::position_and_axis;
 use crate::light::Toward;
+use crate::light::spot::position_and_axis;
 use crate::light::{Illumination, LightModel};
-use crate::number::input::color;
-use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
-use crate::number::input::{ColorInput, VectorInput};
 use crate::number::Fx;
+use crate::number::input::color;
+use crate::number::input::{ColorInput, VectorInput};
+use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// The "cosine" light: the spot light with `c_in = 1`, `c_out = 0` and `beta = 0`.

@@ -1,9 +1,9 @@
 //! [`Decay`]: how a positional light dims with distance, `(g / |p - x|)^beta`.
 
-use crate::error::{err, Error, Parameter, Reason};
-use crate::number::input::{attempt, fx_positive, NumberInput};
+use crate::error::{Error, Parameter, Reason, err};
 use crate::number::Fx;
 use crate::number::Scalar;
+use crate::number::input::{NumberInput, attempt, fx_positive};
 
 /// The decay factor of point and spot lights: `(g / |p − x|)^beta`.
 ///

@@ -2,10 +2,10 @@
 
 use crate::error::{Error, Parameter};
 use crate::light::{Illumination, LightModel};
+use crate::number::Fx;
+use crate::number::input::{ColorInput, VectorInput};
 use crate::number::input::{attempt, fx_color, fx_direction};
 use crate::number::input::{color, direction};
-use crate::number::input::{ColorInput, VectorInput};
-use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A directional light: parallel rays of constant colour, everywhere in the scene.

@@ -1,13 +1,13 @@
 //! The spot light model built on the directional light: a cone of parallel rays.
 
 use crate::error::{Error, Parameter};
-use crate::light::spot::position_and_axis;
 use crate::light::Toward;
+use crate::light::spot::position_and_axis;
 use crate::light::{Cone, Illumination, LightModel};
-use crate::number::input::color;
-use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
-use crate::number::input::{ColorInput, VectorInput};
 use crate::number::Fx;
+use crate::number::input::color;
+use crate::number::input::{ColorInput, VectorInput};
+use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A spot light on a directional light: rays parallel to its axis, confined to a cone

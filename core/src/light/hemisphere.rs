@@ -1,10 +1,10 @@
 //! [`HemisphereAmbient`]: an ambient light with a sky colour above and a ground colour below.
 
 use crate::error::{Error, Parameter};
+use crate::number::Fx;
+use crate::number::input::{ColorInput, VectorInput};
 use crate::number::input::{attempt, fx_color, fx_direction};
 use crate::number::input::{color, direction};
-use crate::number::input::{ColorInput, VectorInput};
-use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// Sky and ground colours blended by the normal's elevation:

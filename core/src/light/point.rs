@@ -1,13 +1,13 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
 use crate::error::{Error, Parameter};
-use crate::light::range_window::{cull, Everywhere, Reach};
 use crate::light::Toward;
+use crate::light::range_window::{Everywhere, Reach, cull};
 use crate::light::{Decay, Illumination, LightModel, RangeWindow};
+use crate::number::Fx;
+use crate::number::input::{ColorInput, VectorInput};
 use crate::number::input::{attempt, fx_color, fx_point};
 use crate::number::input::{color, point};
-use crate::number::input::{ColorInput, VectorInput};
-use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A point light at `p` with colour `l` and a [`Decay`].

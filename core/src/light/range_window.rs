@@ -1,11 +1,11 @@
 //! [`RangeWindow`]: a point or spot light's optional range `r`, beyond which it gives nothing.
 
-use crate::error::{err, Reason};
 use crate::error::{Error, Parameter};
-use crate::number::input::positive_length;
-use crate::number::input::NumberInput;
-use crate::number::input::{attempt, fx_positive};
+use crate::error::{Reason, err};
 use crate::number::Fx;
+use crate::number::input::NumberInput;
+use crate::number::input::positive_length;
+use crate::number::input::{attempt, fx_positive};
 use crate::number::{Scalar, Vec3};
 
 /// A smooth range window: `w = (clamp(1 − (|p − x| / r)^4))^2` ([`RangeWindow::new`], the
@@ -113,11 +113,7 @@ impl<S: Scalar> RangeWindow<S> {
         let w = (S::ONE - t2 * t2).clamp01();
         // A select, not a branch, so that the batch loop stays free of branches.
         let squared = w * w;
-        if self.squared {
-            squared
-        } else {
-            w
-        }
+        if self.squared { squared } else { w }
     }
 
     /// Whether a point at `offset = p − x` from the light can be reached: false when any

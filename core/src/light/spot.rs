@@ -3,10 +3,10 @@
 use crate::error::{Error, Parameter};
 use crate::light::point::Positional;
 use crate::light::{Cone, Decay, Illumination, LightModel, RangeWindow};
+use crate::number::Fx;
+use crate::number::input::{ColorInput, VectorInput};
 use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
 use crate::number::input::{color, direction, point};
-use crate::number::input::{ColorInput, VectorInput};
-use crate::number::Fx;
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A spot's position and its axis `d`, which points from the lit area back toward the spot

@@ -489,13 +489,13 @@ const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     } else {
         1 << 15
     }; // Q0.16
-       // Step 1, in 16 bits: y1 = s (3 − m s²) / 2.
+    // Step 1, in 16 bits: y1 = s (3 − m s²) / 2.
     let s2 = s * s; // Q0.32, exact: s < 2^16
     let ms2 = (m >> 16) * (s2 >> 16); // Q2.14 × Q0.16 = Q2.30, about 2^30
     let f = (3u32 << 30).wrapping_sub(ms2); // 3 − m s², Q2.30, about 2^31
     let y1 = (s * (f >> 16) + (1 << 14)) >> 15; // Q0.16 × Q2.14 = Q2.30, halved to Q0.16
-                                                // Newton ends below 1/sqrt(m) ≤ 1, the rounding at most a unit above: kept below 2^16, so
-                                                // that y1² fits 32 bits.
+    // Newton ends below 1/sqrt(m) ≤ 1, the rounding at most a unit above: kept below 2^16, so
+    // that y1² fits 32 bits.
     let y1 = if y1 > 0xFFFF { 0xFFFF } else { y1 };
     // Step 2: y2 = y1 (3 − m y1²) / 2 = y1 + y1 r / 2, r = 1 − m y1².
     let s = y1 * y1; // Q0.32, exact
@@ -622,7 +622,7 @@ impl Scalar for Fx {
         let (y, k) = inv_sqrt_q38(a);
         let m = wide::upper_after_shift(a, 2 * k); // Q2.30
         let root = wide::mul_u32(m, y as u32) >> 30; // sqrt(m) in Q2.30, below 2^32
-                                                     // |v| bits = root · 2^(1 − k), rounded to nearest.
+        // |v| bits = root · 2^(1 − k), rounded to nearest.
         match k {
             2.. => Fx::from_bits(wide::round_shift(root as i64, k - 1)),
             1 => Fx::from_bits(root.min(i32::MAX as u64) as i32),

@@ -143,22 +143,14 @@ impl Scalar for f32 {
     fn clamp01(self) -> Self {
         // Written so that NaN fails both comparisons and lands on 0.
         if self > 0.0 {
-            if self < 1.0 {
-                self
-            } else {
-                1.0
-            }
+            if self < 1.0 { self } else { 1.0 }
         } else {
             0.0
         }
     }
 
     fn max0(self) -> Self {
-        if self > 0.0 {
-            self
-        } else {
-            0.0
-        }
+        if self > 0.0 { self } else { 0.0 }
     }
 
     type InvLength = f32;
@@ -208,11 +200,7 @@ impl Scalar for f32 {
 
     fn recip(self) -> Option<Self> {
         let r = 1.0 / self;
-        if r.is_finite() {
-            Some(r)
-        } else {
-            None
-        }
+        if r.is_finite() { Some(r) } else { None }
     }
 
     fn unit_q24(self) -> u32 {
@@ -222,11 +210,7 @@ impl Scalar for f32 {
 
     fn sanitize(self) -> Self {
         if self > 0.0 {
-            if self <= f32::MAX {
-                self
-            } else {
-                f32::MAX
-            }
+            if self <= f32::MAX { self } else { f32::MAX }
         } else {
             0.0
         }

@@ -8,7 +8,7 @@
 //! A value given in `f32` and the same value given as `Fx` make the same light, but for
 //! directions, whose `f32` form is scaled to a largest component of 1 before it is rounded.
 
-use crate::error::{err, Error, Parameter, Reason};
+use crate::error::{Error, Parameter, Reason, err};
 use crate::number::{Fx, Rgb, Scalar, Vec3};
 
 mod sealed {

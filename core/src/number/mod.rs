@@ -13,5 +13,5 @@ pub(crate) use color::ColorProduct;
 pub use color::Rgb;
 pub use fixed_point::Fx;
 pub use input::{ColorInput, NumberInput, VectorInput};
-pub use scalar::{powi, Scalar};
+pub use scalar::{Scalar, powi};
 pub use vec3::Vec3;

@@ -58,8 +58,8 @@ impl<S: Scalar> Rgb<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use embedded_graphics_core::pixelcolor::raw::RawData;
     use embedded_graphics_core::pixelcolor::RgbColor;
+    use embedded_graphics_core::pixelcolor::raw::RawData;
 
     #[test]
     fn conversions_keep_each_channel_in_its_place() {

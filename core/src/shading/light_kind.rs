@@ -11,7 +11,7 @@ use crate::light::{
     SpotLight,
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
-use crate::shading::kernel::{material_colors, Batch, Dispatch};
+use crate::shading::kernel::{Batch, Dispatch, material_colors};
 
 /// A kind of light that a [`LightSet`](crate::LightSet) holds: [`Light`] (any of the eight
 /// models, the default), [`PunctualLight`] (any of the five punctual models) or one model

@@ -1,14 +1,14 @@
 //! [`LightSet`], the scene's lights.
 
 use crate::brdf::{Material, Specular, SurfacePoint};
-use crate::error::{err, Error, Parameter, Reason};
+use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Ambient, HemisphereAmbient};
 use crate::number::input::color;
 use crate::number::input::{ColorInput, VectorInput};
 use crate::number::{ColorProduct, Rgb, Scalar};
-use crate::shading::kernel::{material_colors, shade_point};
 use crate::shading::Light;
 use crate::shading::SceneLight;
+use crate::shading::kernel::{material_colors, shade_point};
 
 /// The lights of a scene, at most `N` of them of the kind `L`, and the ambient light colour
 /// `La`.

@@ -4,7 +4,7 @@ use crate::brdf::Material;
 use crate::brdf::SurfacePoint;
 use crate::light::Ambient;
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
-use crate::shading::kernel::{material_colors, shade_point, Batch, SurfacePoints};
+use crate::shading::kernel::{Batch, SurfacePoints, material_colors, shade_point};
 use crate::shading::{Light, LightSet, SceneLight};
 
 /// A material lit by a [`LightSet`], ready to shade many points: the same rendering equation

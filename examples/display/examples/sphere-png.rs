@@ -2,7 +2,7 @@
 //! the same code a display firmware runs. Prints the checksum the firmware prints.
 //! `cargo run -p lightcore-display --example sphere-png -- docs/display.png`
 
-use embedded_graphics_core::pixelcolor::{raw::RawU16, Rgb565};
+use embedded_graphics_core::pixelcolor::{Rgb565, raw::RawU16};
 use embedded_graphics_core::prelude::*;
 
 struct Framebuffer {

@@ -25,8 +25,8 @@
 #![no_std]
 #![forbid(unsafe_code)]
 
-use embedded_graphics_core::pixelcolor::raw::RawU16;
 use embedded_graphics_core::pixelcolor::Rgb565;
+use embedded_graphics_core::pixelcolor::raw::RawU16;
 use embedded_graphics_core::prelude::*;
 use lightcore::{Decay, DirectionalLight, LightSet, Material, PointLight, Scalar, SurfacePoint};
 

@@ -5,7 +5,7 @@
 //! each code is shown as the sRGB pixel of the light it gives.
 
 use lightcore::{Encoding, Rgb};
-use lightcore_led_strip::{frame, output, FRAMES, LEDS};
+use lightcore_led_strip::{FRAMES, LEDS, frame, output};
 
 fn main() {
     let path = std::env::args()

@@ -18,8 +18,8 @@
 
 use lightcore::rgb::RGB8;
 use lightcore::{
-    unwrap_const, Ambient, Cone, CosineLight, Decay, Fx, LedOutput, LightSet, Material,
-    PunctualLight, Rgb, Shader, SpotLight, SurfacePoint, Vec3,
+    Ambient, Cone, CosineLight, Decay, Fx, LedOutput, LightSet, Material, PunctualLight, Rgb,
+    Shader, SpotLight, SurfacePoint, Vec3, unwrap_const,
 };
 use smart_leds_trait::SmartLedsWrite;
 

@@ -1,8 +1,8 @@
 //! The built-in gallery: one panel per light model and one per BRDF, on a sphere over a floor,
 //! one each for a range window and a hemisphere ambient light, and one per area light.
 
-use crate::scene::{from_json, Scene};
-use serde_json::{json, Value};
+use crate::scene::{Scene, from_json};
+use serde_json::{Value, json};
 
 /// The panels of the gallery, in order: their labels and scenes.
 pub fn panels() -> Vec<(&'static str, Scene)> {

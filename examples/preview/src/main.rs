@@ -5,7 +5,7 @@ use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use lightcore_preview::gallery;
 use lightcore_preview::image::{self, Image, LABEL_HEIGHT};
-use lightcore_preview::render::{material_of, to_srgb8, trace, Backend, Hit, Shading};
+use lightcore_preview::render::{Backend, Hit, Shading, material_of, to_srgb8, trace};
 use lightcore_preview::scene::{self, Scene, SceneError};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -304,7 +304,9 @@ fn render(
             let (row, scale) = render_row(&scene, "", choice, w, h, &mut progress);
             progress.finish();
             if let Some(white) = scale {
-                println!("heat map: white = |fixed - f64| of {white:.3e} (largest error, rounded up to a power of two)");
+                println!(
+                    "heat map: white = |fixed - f64| of {white:.3e} (largest error, rounded up to a power of two)"
+                );
             }
             row
         }

@@ -1,6 +1,6 @@
 //! Rendering a scene: a pinhole camera, analytic surfaces, and each backend's shading.
 
-use crate::scene::{Scene, Surface, MAX_LIGHTS};
+use crate::scene::{MAX_LIGHTS, Scene, Surface};
 use glam::Vec3;
 use lightcore::{Encoding, Fx, LightSet, Material, Scalar, SurfacePoint};
 use lightcore_host_tests::params::MaterialParams;
@@ -70,10 +70,10 @@ fn intersect(surfaces: &[(Surface, MaterialParams)], origin: Vec3, dir: Vec3) ->
                 }
             }
         };
-        if let Some((t, n)) = hit {
-            if best.is_none_or(|(bt, _, _)| t < bt) {
-                best = Some((t, n, i));
-            }
+        if let Some((t, n)) = hit
+            && best.is_none_or(|(bt, _, _)| t < bt)
+        {
+            best = Some((t, n, i));
         }
     }
     best.map(|(t, n, surface)| Hit {

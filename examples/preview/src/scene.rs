@@ -326,7 +326,7 @@ pub fn parse_scene(text: &str) -> Result<SceneFile, SceneError> {
                     return Err(refused(
                         format!("{key}[{i}].type"),
                         format!("invalid type: {other}, expected a string"),
-                    ))
+                    ));
                 }
                 None => return Err(refused(format!("{key}[{i}]"), "missing field `type`")),
             };

@@ -2,7 +2,7 @@
 
 use assert_cmd::Command;
 use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
-use lightcore_host_tests::reference::{self, amplification, Amplified};
+use lightcore_host_tests::reference::{self, Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use std::path::{Path, PathBuf};
 
@@ -748,15 +748,19 @@ fn only_regular_files_are_written_over() {
             out.display()
         );
     }
-    assert!(std::fs::symlink_metadata(&link)
-        .unwrap()
-        .file_type()
-        .is_symlink());
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert_eq!(std::fs::read(&target).unwrap(), b"keep me");
-    assert!(std::fs::metadata("/dev/null")
-        .unwrap()
-        .file_type()
-        .is_char_device_like());
+    assert!(
+        std::fs::metadata("/dev/null")
+            .unwrap()
+            .file_type()
+            .is_char_device_like()
+    );
     only_files(
         dir.path(),
         &["scene.json", "target.txt", "link.png", "a-directory.png"],

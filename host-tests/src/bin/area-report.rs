@@ -7,7 +7,7 @@
 //!
 //! `cargo run -p lightcore-host-tests --release --bin area-report [CONFIGS]`
 
-use lightcore_host_tests::area::sample::{measure, quantile, Shape, SIZES};
+use lightcore_host_tests::area::sample::{SIZES, Shape, measure, quantile};
 
 fn main() {
     let configs: usize = std::env::args()

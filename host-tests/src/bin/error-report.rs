@@ -5,11 +5,11 @@
 //! (CASES per row, default 100000; the sampling is deterministic, so figures repeat).
 
 use lightcore::{Encoding, Fx, Scalar};
-use lightcore_host_tests::domain::{brdf_case, light_case, shade_case, BrdfKind, Model};
+use lightcore_host_tests::domain::{BrdfKind, Model, brdf_case, light_case, shade_case};
 use lightcore_host_tests::measure::{
-    brdf_values, error3, light_values, rgb64, shade_by, Bound, Path, Stats,
+    Bound, Path, Stats, brdf_values, error3, light_values, rgb64, shade_by,
 };
-use lightcore_host_tests::reference::{amplification, encode, Amplified};
+use lightcore_host_tests::reference::{Amplified, amplification, encode};
 
 const ENCODINGS: [Encoding; 3] = [Encoding::Linear, Encoding::Srgb, Encoding::Gamma22];
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
@@ -135,10 +135,16 @@ fn main() {
         "error = |lightcore - f64| / max(1, |f64|); {cases} samples per row, {} for shade.",
         cases / 4
     );
-    println!("plain bound: f32 1e-5, fixed 2^-9. asserted bound: f32 1e-5 * max(1, |f64|) + 4 * 2^-24 * A,");
-    println!("fixed 2^-9 * max(1, |f64|) + 4 * 2^-20 * A, where A is the case's amplification of a cosine's rounding.");
+    println!(
+        "plain bound: f32 1e-5, fixed 2^-9. asserted bound: f32 1e-5 * max(1, |f64|) + 4 * 2^-24 * A,"
+    );
+    println!(
+        "fixed 2^-9 * max(1, |f64|) + 4 * 2^-20 * A, where A is the case's amplification of a cosine's rounding."
+    );
     println!();
-    println!("| case | backend | samples | max error | 99.9th percentile | within plain bound | asserted bound used |");
+    println!(
+        "| case | backend | samples | max error | 99.9th percentile | within plain bound | asserted bound used |"
+    );
     println!("| --- | --- | --- | --- | --- | --- | --- |");
     light_rows::<f32>("f32", F32_BOUND, cases);
     light_rows::<Fx>("fixed", FX_BOUND, cases);

@@ -6,10 +6,10 @@
 //!
 //! `cargo run -p lightcore-host-tests --release --bin wasm-fixture -- OUT.json [CASES]`
 
-use lightcore_host_tests::domain::{shade_case, ShadeCase};
+use lightcore_host_tests::domain::{ShadeCase, shade_case};
 use lightcore_host_tests::golden;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
-use lightcore_host_tests::reference::{self, amplification, Amplified};
+use lightcore_host_tests::reference::{self, Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
@@ -146,7 +146,7 @@ fn params(case: &lightcore_host_tests::domain::ShadeCase) -> Vec<f32> {
 
 /// Seeded scenes of one area light of each kind (any size) over a point, with a dim sun.
 fn area_cases(count: usize) -> Vec<ShadeCase> {
-    use lightcore_host_tests::area::sample::{f32x3, light, Rng, Shape};
+    use lightcore_host_tests::area::sample::{Rng, Shape, f32x3, light};
     let mut rng = Rng(0xa5ea_0001);
     (0..count)
         .map(|k| {
