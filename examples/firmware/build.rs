@@ -23,120 +23,14 @@ fn hemisphere(h: Option<HemisphereParams>) -> String {
     })
 }
 
-fn opt(v: Option<f32>) -> String {
-    v.map_or("None".into(), |r| format!("Some({})", f(r)))
-}
-
 fn v3(v: [f32; 3]) -> String {
     format!("[{}, {}, {}]", f(v[0]), f(v[1]), f(v[2]))
 }
 
+/// A light as Rust source: its `Debug` form is that (a struct-like variant of `f32`s, `u8`s
+/// and `Option`s; Rust prints each `f32` as the shortest literal that reads back to its bits).
 fn light(l: &LightParams) -> String {
-    match *l {
-        LightParams::Directional { toward, color } => {
-            format!(
-                "LightParams::Directional {{ toward: {}, color: {} }}",
-                v3(toward),
-                v3(color)
-            )
-        }
-        LightParams::Point {
-            position,
-            color,
-            beta,
-            g,
-            range,
-        } => format!(
-            "LightParams::Point {{ position: {}, color: {}, beta: {beta}, g: {}, range: {} }}",
-            v3(position),
-            v3(color),
-            f(g),
-            opt(range)
-        ),
-        LightParams::Spot {
-            position,
-            aim,
-            color,
-            c_in,
-            c_out,
-            beta,
-            g,
-            range,
-        } => format!(
-            "LightParams::Spot {{ position: {}, aim: {}, color: {}, c_in: {}, c_out: {}, beta: {beta}, g: {}, range: {} }}",
-            v3(position),
-            v3(aim),
-            v3(color),
-            f(c_in),
-            f(c_out),
-            f(g),
-            opt(range)
-        ),
-        LightParams::DirectionalSpot {
-            position,
-            aim,
-            color,
-            c_in,
-            c_out,
-        } => format!(
-            "LightParams::DirectionalSpot {{ position: {}, aim: {}, color: {}, c_in: {}, c_out: {} }}",
-            v3(position),
-            v3(aim),
-            v3(color),
-            f(c_in),
-            f(c_out)
-        ),
-        LightParams::Cosine {
-            position,
-            aim,
-            color,
-        } => format!(
-            "LightParams::Cosine {{ position: {}, aim: {}, color: {} }}",
-            v3(position),
-            v3(aim),
-            v3(color)
-        ),
-        LightParams::Sphere {
-            center,
-            radius,
-            color,
-            g,
-        } => format!(
-            "LightParams::Sphere {{ center: {}, radius: {}, color: {}, g: {} }}",
-            v3(center),
-            f(radius),
-            v3(color),
-            f(g)
-        ),
-        LightParams::Disk {
-            center,
-            facing,
-            radius,
-            color,
-            g,
-        } => format!(
-            "LightParams::Disk {{ center: {}, facing: {}, radius: {}, color: {}, g: {} }}",
-            v3(center),
-            v3(facing),
-            f(radius),
-            v3(color),
-            f(g)
-        ),
-        LightParams::Quad {
-            center,
-            u,
-            v,
-            color,
-            g,
-        } => format!(
-            "LightParams::Quad {{ center: {}, u: {}, v: {}, color: {}, g: {} }}",
-            v3(center),
-            v3(u),
-            v3(v),
-            v3(color),
-            f(g)
-        ),
-    }
+    format!("LightParams::{l:?}")
 }
 
 fn material(m: &MaterialParams) -> String {

@@ -282,84 +282,18 @@ fn d3(v: [f64; 3]) -> Value {
     )
 }
 
-/// A light's JSON with its `range` when it has one (no key without one, so that the
-/// fixture's lines for lights without a range stay as they were).
-fn with_range(mut light: Value, range: Option<f32>) -> Value {
-    if let (Some(r), Some(o)) = (range, light.as_object_mut()) {
-        o.insert("range".into(), f(r));
-    }
-    light
-}
-
+/// A light as the fixture holds it: its serde form (`lightcore-params`), every `f32` as the
+/// hex string of its bits (as every other value in the fixture), so that nothing rounds.
 fn light_json(l: &LightParams) -> Value {
-    match *l {
-        LightParams::Directional { toward, color } => {
-            json!({"model": "directional", "toward": v3(toward), "color": v3(color)})
+    fn bits(v: Value) -> Value {
+        match v {
+            Value::Number(n) if n.is_f64() => f(n.as_f64().unwrap_or(0.0) as f32),
+            Value::Array(a) => Value::Array(a.into_iter().map(bits).collect()),
+            Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, bits(v))).collect()),
+            other => other,
         }
-        LightParams::Point {
-            position,
-            color,
-            beta,
-            g,
-            range,
-        } => with_range(
-            json!({"model": "point", "position": v3(position), "color": v3(color),
-                    "beta": beta, "g": f(g)}),
-            range,
-        ),
-        LightParams::Spot {
-            position,
-            aim,
-            color,
-            c_in,
-            c_out,
-            beta,
-            g,
-            range,
-        } => with_range(
-            json!({"model": "spot", "position": v3(position), "aim": v3(aim),
-                    "color": v3(color), "c_in": f(c_in), "c_out": f(c_out), "beta": beta,
-                    "g": f(g)}),
-            range,
-        ),
-        LightParams::DirectionalSpot {
-            position,
-            aim,
-            color,
-            c_in,
-            c_out,
-        } => json!({"model": "directional_spot", "position": v3(position), "aim": v3(aim),
-                    "color": v3(color), "c_in": f(c_in), "c_out": f(c_out)}),
-        LightParams::Cosine {
-            position,
-            aim,
-            color,
-        } => json!({"model": "cosine", "position": v3(position), "aim": v3(aim),
-                    "color": v3(color)}),
-        LightParams::Sphere {
-            center,
-            radius,
-            color,
-            g,
-        } => json!({"model": "sphere", "center": v3(center), "radius": f(radius),
-                    "color": v3(color), "g": f(g)}),
-        LightParams::Disk {
-            center,
-            facing,
-            radius,
-            color,
-            g,
-        } => json!({"model": "disk", "center": v3(center), "facing": v3(facing),
-                    "radius": f(radius), "color": v3(color), "g": f(g)}),
-        LightParams::Quad {
-            center,
-            u,
-            v,
-            color,
-            g,
-        } => json!({"model": "quad", "center": v3(center), "u": v3(u), "v": v3(v),
-                    "color": v3(color), "g": f(g)}),
     }
+    bits(serde_json::to_value(l).unwrap_or(Value::Null))
 }
 
 fn material_json(m: &MaterialParams) -> Value {
@@ -449,19 +383,11 @@ fn to_f32(v: &Value, name: &str) -> Result<f32, String> {
         .map_err(|_| format!("`{name}`: more than 32 bits"))
 }
 
-fn get_f(o: &Obj, name: &str) -> Result<f32, String> {
-    to_f32(field(o, name)?, name)
-}
-
 fn array3<'a>(v: &'a Value, name: &str) -> Result<[&'a Value; 3], String> {
     match v.as_array().map(Vec::as_slice) {
         Some([a, b, c]) => Ok([a, b, c]),
         _ => Err(format!("`{name}`: expected three values")),
     }
-}
-
-fn get_range(o: &Obj) -> Result<Option<f32>, String> {
-    o.get("range").map(|v| to_f32(v, "range")).transpose()
 }
 
 fn get_v3(o: &Obj, name: &str) -> Result<[f32; 3], String> {
@@ -487,65 +413,29 @@ fn object<'a>(v: &'a Value, what: &str) -> Result<&'a Obj, String> {
         .ok_or_else(|| format!("{what}: expected an object"))
 }
 
+/// [`light_json`] read back: the hex strings as the `f32`s they hold, then serde.
 fn light_from(v: &Value) -> Result<LightParams, String> {
-    let o = object(v, "light")?;
-    let model = field(o, "model")?.as_str().unwrap_or_default();
-    Ok(match model {
-        "directional" => LightParams::Directional {
-            toward: get_v3(o, "toward")?,
-            color: get_v3(o, "color")?,
-        },
-        "point" => LightParams::Point {
-            position: get_v3(o, "position")?,
-            color: get_v3(o, "color")?,
-            beta: get_int(o, "beta")?,
-            g: get_f(o, "g")?,
-            range: get_range(o)?,
-        },
-        "spot" => LightParams::Spot {
-            position: get_v3(o, "position")?,
-            aim: get_v3(o, "aim")?,
-            color: get_v3(o, "color")?,
-            c_in: get_f(o, "c_in")?,
-            c_out: get_f(o, "c_out")?,
-            beta: get_int(o, "beta")?,
-            g: get_f(o, "g")?,
-            range: get_range(o)?,
-        },
-        "directional_spot" => LightParams::DirectionalSpot {
-            position: get_v3(o, "position")?,
-            aim: get_v3(o, "aim")?,
-            color: get_v3(o, "color")?,
-            c_in: get_f(o, "c_in")?,
-            c_out: get_f(o, "c_out")?,
-        },
-        "cosine" => LightParams::Cosine {
-            position: get_v3(o, "position")?,
-            aim: get_v3(o, "aim")?,
-            color: get_v3(o, "color")?,
-        },
-        "sphere" => LightParams::Sphere {
-            center: get_v3(o, "center")?,
-            radius: get_f(o, "radius")?,
-            color: get_v3(o, "color")?,
-            g: get_f(o, "g")?,
-        },
-        "disk" => LightParams::Disk {
-            center: get_v3(o, "center")?,
-            facing: get_v3(o, "facing")?,
-            radius: get_f(o, "radius")?,
-            color: get_v3(o, "color")?,
-            g: get_f(o, "g")?,
-        },
-        "quad" => LightParams::Quad {
-            center: get_v3(o, "center")?,
-            u: get_v3(o, "u")?,
-            v: get_v3(o, "v")?,
-            color: get_v3(o, "color")?,
-            g: get_f(o, "g")?,
-        },
-        other => return Err(format!("unknown light model `{other}`")),
-    })
+    fn numbers(v: &Value, key: &str) -> Result<Value, String> {
+        Ok(match v {
+            Value::String(s) if key != "model" => {
+                let bits = u32::from_str_radix(s.trim_start_matches("0x"), 16)
+                    .map_err(|e| format!("light.{key}: `{s}` is not f32 bits: {e}"))?;
+                serde_json::json!(f32::from_bits(bits) as f64)
+            }
+            Value::Array(a) => Value::Array(
+                a.iter()
+                    .map(|x| numbers(x, key))
+                    .collect::<Result<_, _>>()?,
+            ),
+            Value::Object(o) => Value::Object(
+                o.iter()
+                    .map(|(k, x)| Ok((k.clone(), numbers(x, k)?)))
+                    .collect::<Result<_, String>>()?,
+            ),
+            other => other.clone(),
+        })
+    }
+    serde_json::from_value(numbers(v, "")?).map_err(|e| format!("light: {e}"))
 }
 
 fn material_from(v: &Value) -> Result<MaterialParams, String> {

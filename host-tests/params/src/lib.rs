@@ -11,8 +11,16 @@ use lightcore::{
 #[cfg(feature = "area-lights")]
 use lightcore::{DiskLight, QuadLight, SphereLight};
 
-/// One light's parameters, named as in CONVENTIONS.md.
+/// One light's parameters, named as in CONVENTIONS.md: the one description of each light
+/// model outside lightcore. With the feature `serde`, a light is an object with its model's
+/// name in `model` (`"directional_spot"`) and these fields; its `Debug` form is Rust source
+/// that builds it (the firmware's build script writes the golden cases with it).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(tag = "model", rename_all = "snake_case")
+)]
 pub enum LightParams {
     /// Directional light toward `toward`.
     Directional {
@@ -32,6 +40,10 @@ pub enum LightParams {
         /// `g`.
         g: f32,
         /// `r`, the range of the window `(clamp(1 − (d/r)^4))^2`, or `None` for no window.
+        #[cfg_attr(
+            feature = "serde",
+            serde(default, skip_serializing_if = "Option::is_none")
+        )]
         range: Option<f32>,
     },
     /// Spot light on a point light.
@@ -51,6 +63,10 @@ pub enum LightParams {
         /// `g`.
         g: f32,
         /// `r`, the range of the window, or `None`.
+        #[cfg_attr(
+            feature = "serde",
+            serde(default, skip_serializing_if = "Option::is_none")
+        )]
         range: Option<f32>,
     },
     /// Spot light on a directional light.
