@@ -160,7 +160,9 @@ pub use number::{
     ColorInput, Fx, NumberInput, Rgb, Scalar, Vec3, VectorInput, fixed_point, float, powi,
 };
 pub use output::{Encoding, LedOutput};
-pub use shading::{Light, LightSet, PunctualLight, SceneLight, Shader, SurfacePoints, shade_with};
+pub use shading::{
+    Light, LightSet, PunctualLight, SceneLight, Shader, SurfacePoints, shade_with, shade_with_brdf,
+};
 
 /// The `rgb` crate (feature `rgb`), whose `RGB8` [`Rgb::to_rgb8_pixel`] returns: re-exported so
 /// that a firmware names the same version lightcore uses.

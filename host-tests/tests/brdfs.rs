@@ -93,3 +93,83 @@ fn fixed_plain_bound() {
         check::<Fx>(2000, brdf_case(kind), FX_PLAIN);
     }
 }
+
+/// A BRDF of your own through `shade_with_brdf`: the material itself as the BRDF (with no
+/// emission or ambient) gives what the light set gives, within the backends' bounds, for
+/// every punctual model from many points.
+#[test]
+fn shade_with_brdf_takes_any_brdf() {
+    fn check<S: lightcore::Scalar>(tolerance: f64) {
+        use lightcore::{
+            Cone, CosineLight, Decay, DirectionalLight, DirectionalSpotLight, LightSet, Material,
+            PointLight, SpotLight, SurfacePoint, Vec3, shade_with_brdf,
+        };
+        let mut set = LightSet::<S, 5>::new();
+        let cone = Cone::new(0.9, 0.7).unwrap();
+        set.push(DirectionalLight::new([0.3, 1.0, 0.2], [0.8, 0.7, 0.6]).unwrap())
+            .unwrap();
+        set.push(
+            PointLight::new(
+                [1.0, 2.0, 0.5],
+                [2.0; 3],
+                Decay::inverse_squared(1.5).unwrap(),
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        set.push(
+            SpotLight::new(
+                [0.0, 3.0, 0.0],
+                [0.1, -1.0, 0.0],
+                [3.0; 3],
+                cone,
+                Decay::inverse_linear(2.0).unwrap(),
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        set.push(
+            DirectionalSpotLight::new([-1.0, 2.0, 0.0], [0.3, -1.0, 0.0], [1.0; 3], cone).unwrap(),
+        )
+        .unwrap();
+        set.push(CosineLight::new([0.0, 2.0, 2.0], [0.0, -1.0, -1.0], [1.5; 3]).unwrap())
+            .unwrap();
+        let m = Material::lambert([0.5, 0.4, 0.3])
+            .unwrap()
+            .with_blinn([0.3; 3], 16)
+            .unwrap();
+        let mut compared = 0;
+        for i in 0..200 {
+            let t = i as f32 / 200.0;
+            let x = [t * 2.0 - 1.0, 0.0, 1.0 - t];
+            let n = [0.2 * t, 1.0, 0.1];
+            let wr = [0.3, 1.0, t - 0.5];
+            let norm = |v: [f32; 3]| {
+                let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                [v[0] / l, v[1] / l, v[2] / l]
+            };
+            let p = SurfacePoint::new(
+                Vec3::from_f32(x),
+                Vec3::from_f32(norm(n)),
+                Vec3::from_f32(norm(wr)),
+            );
+            let ours = shade_with_brdf(set.lights(), &m, &p);
+            let set_shade = set.shade(&m, &p);
+            for (a, b) in [
+                (ours.r, set_shade.r),
+                (ours.g, set_shade.g),
+                (ours.b, set_shade.b),
+            ] {
+                let (a, b) = (a.to_f64(), b.to_f64());
+                assert!(
+                    (a - b).abs() <= tolerance * b.abs().max(1.0),
+                    "{a} vs {b} at {x:?}"
+                );
+                compared += 1;
+            }
+        }
+        assert_eq!(compared, 600);
+    }
+    check::<f32>(1e-5);
+    check::<lightcore::Fx>(2.0f64.powi(-9));
+}

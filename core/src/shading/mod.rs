@@ -11,7 +11,7 @@ pub use light_kind::{Light, PunctualLight, SceneLight};
 pub use light_set::LightSet;
 pub use shader::Shader;
 
-use crate::brdf::{Material, SurfacePoint};
+use crate::brdf::{Brdf, Material, SurfacePoint};
 use crate::light::{Ambient, LightModel};
 use crate::number::{Rgb, Scalar};
 
@@ -50,6 +50,52 @@ where
     let mut sum = material.emission() + la * material.ambient();
     for light in lights {
         sum = sum + light.reflected(material, point);
+    }
+    sum.sanitize()
+}
+
+/// The lights' part of the rendering equation with a BRDF of your own:
+/// `Σ_l L(l, lx) * fr(x, lx, wr)`, each light's `(lx, L(l, lx))` from its
+/// [`illuminate`](LightModel::illuminate) (an area light's is the light seen as a point
+/// light: its representative direction, not its integral). Emission and ambient light are
+/// the BRDF's own business, so they are left to the caller. Finite and non-negative, as
+/// [`shade_with`], if the BRDF's values are.
+///
+/// A BRDF of your own: Lambert wrapped around the terminator (`(cos + w)/(1 + w)`, a soft
+/// look for cloth):
+///
+/// ```
+/// use lightcore::{shade_with_brdf, Brdf, DirectionalLight, LightSet, Rgb, Scalar, SurfacePoint, Vec3};
+///
+/// struct Wrapped<S: Scalar> { color: Rgb<S>, wrap: S, inverse: S } // inverse = 1/(1 + w)
+///
+/// impl<S: Scalar> Brdf<S> for Wrapped<S> {
+///     fn reflectance(&self, lx: Vec3<S>, n: Vec3<S>, _wr: Vec3<S>) -> Rgb<S> {
+///         self.color.scale(((lx.dot(n) + self.wrap) * self.inverse).clamp01())
+///     }
+/// }
+///
+/// let mut lights = LightSet::<f32, 1>::new();
+/// lights.push(DirectionalLight::new([1.0, 0.0, 0.0], [1.0; 3]).unwrap()).unwrap();
+/// let cloth = Wrapped { color: Rgb::new(0.6, 0.6, 0.6), wrap: 0.5, inverse: 1.0 / 1.5 };
+/// let up = Vec3::new(0.0, 1.0, 0.0);
+/// let c = shade_with_brdf(lights.lights(), &cloth, &SurfacePoint::new(Vec3::ZERO, up, up));
+/// assert!((c.g - 0.2).abs() < 1e-6); // lit from the side: (0 + 0.5)/1.5 · 0.6
+/// ```
+#[must_use]
+pub fn shade_with_brdf<'a, S, L>(
+    lights: impl IntoIterator<Item = &'a L>,
+    brdf: &impl Brdf<S>,
+    point: &SurfacePoint<S>,
+) -> Rgb<S>
+where
+    S: Scalar,
+    L: LightModel<S> + 'a,
+{
+    let mut sum = Rgb::BLACK;
+    for light in lights {
+        let lit = light.illuminate(point.position);
+        sum = sum + lit.intensity * brdf.reflectance(lit.direction, point.normal, point.view);
     }
     sum.sanitize()
 }
