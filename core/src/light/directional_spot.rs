@@ -2,12 +2,12 @@
 
 use crate::error::{Error, Parameter};
 use crate::light::Toward;
-use crate::light::spot::position_and_axis;
+use crate::light::spot::{fx_position_and_axis, position_and_axis};
 use crate::light::{Cone, Illumination, LightModel};
 use crate::number::Fx;
 use crate::number::input::color;
 use crate::number::input::{ColorInput, VectorInput};
-use crate::number::input::{aim_between, attempt, fx_color, fx_direction, fx_point};
+use crate::number::input::{aim_between, attempt, fx_color};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A spot light on a directional light: rays parallel to its axis, confined to a cone
@@ -107,11 +107,10 @@ impl DirectionalSpotLight<Fx> {
         color_l: [f32; 3],
         cone: Cone<Fx>,
     ) -> Result<Self, Error> {
-        let position = attempt!(fx_point(position, Parameter::Position));
-        let aim = attempt!(fx_direction(aim, Parameter::Aim));
+        let (position, axis) = attempt!(fx_position_and_axis(position, aim));
         Ok(DirectionalSpotLight {
             position,
-            axis: aim.negated(),
+            axis,
             color: attempt!(fx_color(color_l, Parameter::LightColor)),
             cone,
         })

@@ -89,7 +89,7 @@ macro_rules! light_fields {
             "`d`, the unit axis pointing from the lit area back toward the light (minus the aim).",
             "l.axis(), lightcore::Vec3::new(0.0, 1.0, 0.0)");
         crate::light::light_fields!(@set $model $example set_aim(aim: VectorInput)
-            axis = -crate::number::input::direction(aim, crate::error::Parameter::Aim)?, Aim,
+            axis = crate::light::spot::axis(aim)?, Aim,
             "Aims the light in the direction `aim`, of any length", "[2.0, 0.0, 0.0]",
             "l.axis(), lightcore::Vec3::new(-1.0, 0.0, 0.0)", "[0.0; 3]");
     };

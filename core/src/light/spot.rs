@@ -15,9 +15,23 @@ pub(crate) fn position_and_axis<S: Scalar>(
     position: impl VectorInput<S>,
     aim: impl VectorInput<S>,
 ) -> Result<(Vec3<S>, Vec3<S>), Error> {
-    let p = point(position, Parameter::Position)?;
+    Ok((point(position, Parameter::Position)?, axis(aim)?))
+}
+
+/// The axis `d = −aim/|aim|` of a light shining in the direction `aim` (`set_aim`).
+pub(crate) fn axis<S: Scalar>(aim: impl VectorInput<S>) -> Result<Vec3<S>, Error> {
     let aim: Vec3<S> = direction(aim, Parameter::Aim)?;
-    Ok((p, -aim))
+    Ok(-aim)
+}
+
+/// [`position_and_axis`] at compile time, in fixed point, from `f32` values (`new_const`).
+pub(crate) const fn fx_position_and_axis(
+    position: [f32; 3],
+    aim: [f32; 3],
+) -> Result<(Vec3<Fx>, Vec3<Fx>), Error> {
+    let position = attempt!(fx_point(position, Parameter::Position));
+    let aim = attempt!(fx_direction(aim, Parameter::Aim));
+    Ok((position, aim.negated()))
 }
 
 /// A spot light on a point light: position `p`, colour `l`, [`Decay`] and [`Cone`].
@@ -121,11 +135,10 @@ impl SpotLight<Fx> {
         cone: Cone<Fx>,
         decay: Decay<Fx>,
     ) -> Result<Self, Error> {
-        let position = attempt!(fx_point(position, Parameter::Position));
-        let aim = attempt!(fx_direction(aim, Parameter::Aim));
+        let (position, axis) = attempt!(fx_position_and_axis(position, aim));
         Ok(SpotLight {
             position,
-            axis: aim.negated(),
+            axis,
             color: attempt!(fx_color(color_l, Parameter::LightColor)),
             cone,
             decay,
