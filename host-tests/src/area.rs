@@ -180,7 +180,8 @@ fn seen(light: &LightParams, x: V3) -> Option<Seen> {
 }
 
 /// Lambert's formula for a polygon given by directions from `x` (any lengths), clipped to
-/// the horizon of `n`: `½ Σ θ_i n . ĉ_i`, with `acos`.
+/// the horizon of `n`: `½ Σ θ_i n . ĉ_i`, with `θ = atan2(|a × b|, a . b)` (`acos` of the
+/// dot product loses half its bits for a small `θ`).
 pub fn polygon_cosine_integral(corners: &[V3], n: V3) -> f64 {
     let mut clipped: Vec<V3> = Vec::new();
     for i in 0..corners.len() {
@@ -202,7 +203,7 @@ pub fn polygon_cosine_integral(corners: &[V3], n: V3) -> f64 {
         let c = cross(a, b);
         let s = length(c);
         if s > 0.0 {
-            sum += dot(a, b).clamp(-1.0, 1.0).acos() * dot(n, c) / s;
+            sum += s.atan2(dot(a, b)) * dot(n, c) / s;
         }
     }
     (0.5 * sum).max(0.0)
@@ -217,7 +218,7 @@ pub fn polygon_vector(corners: &[V3]) -> V3 {
         let c = cross(a, b);
         let s = length(c);
         if s > 0.0 {
-            sum = add(sum, scale(c, dot(a, b).clamp(-1.0, 1.0).acos() / s));
+            sum = add(sum, scale(c, s.atan2(dot(a, b)) / s));
         }
     }
     scale(sum, 0.5)

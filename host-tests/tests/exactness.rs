@@ -93,6 +93,81 @@ fn a_small_or_distant_quad_light_is_not_black() {
     }
 }
 
+/// A quad light seen small (far, or small) was off by more than the plain bounds: the edges'
+/// terms `θ_i ĉ_i` are each about the angle `θ` it spans and cancel to `|Φ| ≈ θ²`, so each
+/// rounding came back magnified by `1/θ²`, and in fixed point `|Φ|` fell below the grid
+/// before it met `g²/A` (here 1000). Before: f32 3.5e-5 off for a 3.2 × 4.2 quad 1670 away
+/// at 40°, fixed point 0.57. Where every edge spans at most 14.4° the flat part of the sum
+/// is now the cross product of corner differences computed without cancellation, the rest a
+/// short series, kept times a power of four until the last product (now 1e-7 and 4e-4).
+#[test]
+fn a_quad_light_seen_small_keeps_the_f32_bound() {
+    for (edge, d) in [
+        (4.0f32, 100.0f32),
+        (4.0, 1000.0),
+        (3.2, 1670.0),
+        (0.01, 2.0),
+    ] {
+        // g² / A = 1000 (fixed point holds it), and l so that the light gives about 1.
+        let g = (1000.0 * edge * edge * 1.3).sqrt();
+        let light = LightParams::Quad {
+            center: [0.0; 3],
+            u: [edge, 0.0, 0.0],
+            v: [0.0, 0.0, edge * 1.3],
+            color: [(d * d / (g * g)).min(2047.0); 3],
+            g,
+        };
+        for tilt in [0.0f32, 40.0, 75.0] {
+            let (s, c) = tilt.to_radians().sin_cos();
+            let x = [d * s, -d * c, 0.0];
+            let n = [-s, c, 0.0];
+            let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+            within(
+                single,
+                want,
+                F32_PLAIN.base,
+                &format!("f32, {edge} at {d}, {tilt}°"),
+            );
+            let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, n);
+            within(
+                fixed,
+                want,
+                FX_PLAIN.base,
+                &format!("fixed, {edge} at {d}, {tilt}°"),
+            );
+        }
+    }
+}
+
+/// Beside a long, thin quad (2.3 mm by 129, seen from 18 mm, a case of the whole-domain
+/// run) fixed point gave nothing (f64 0.0324): its long edges span nearly a half-turn, the
+/// cross products of their nearly opposite corners were shorter than the 2^-11 below which
+/// `normalize` refuses a length, and the edges' terms and the horizon's crossings were
+/// dropped. They are now directions (`area::direction`). Q12.20 holds the corners'
+/// directions to 2^-20, which against the quad's width over its distance leaves a few parts
+/// in a hundred here (f32: 2.5e-3): beyond the contract's bounds (the area lights'
+/// whole-domain rows in docs/RELIABILITY.md), so this asserts 5% (f32: 1%).
+#[test]
+fn a_point_beside_a_long_thin_quad_is_lit_in_fixed_point() {
+    let light = LightParams::Quad {
+        center: [455.07214, -0.013813019, 304.2985],
+        u: [0.0015516281, -0.0016727448, 0.00024032593],
+        v: [-94.58075, -88.174095, -3.0153284],
+        color: [1.0; 3],
+        g: 0.7361069,
+    };
+    let x = [455.08334, 0.0, 304.2952];
+    let n = [-0.23959064, 0.96564865, -0.100590706];
+    let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, n);
+    let (single, _) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+    assert!(want > 0.03, "{want}");
+    let e = (fixed - want).abs() / want;
+    assert!(e < 0.05, "fixed point beside the quad: {fixed} vs {want}");
+    // f32 has the same cancellation at its own grid: 2.5e-3 here (8e-5 absolute).
+    let e = (single - want).abs() / want;
+    assert!(e < 0.01, "f32 beside the quad: {single} vs {want}");
+}
+
 /// `LightSet::shade` saturated `l · (g/d)^beta` at 2048 before the BRDF in fixed point: a
 /// point light `l = 50, g = 10, beta = 2` at distance 1 over `md = 0.1` gave 204.8, not 500.
 /// It now adds `(l · md) · (k · cos)`, as `Shader` does.

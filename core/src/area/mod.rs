@@ -109,9 +109,23 @@ pub(crate) fn edge_vector<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> Vec3<S> {
     if x >= S::ZERO {
         return cross.scale(p);
     }
-    match cross.normalize_with_inv_length() {
-        Some((c, _)) => c.scale(S::PI) - cross.scale(p),
+    match direction(cross) {
+        Some(c) => c.scale(S::PI) - cross.scale(p),
         None => Vec3::ZERO,
+    }
+}
+
+/// `v / |v|` where `v` only carries a direction: below the backend's smallest length
+/// (2^-11 in fixed point), which `normalize` refuses as a distance, from `1024 v`, exactly
+/// scaled (a cross product of nearly opposite corners seen from a point beside a long edge;
+/// a horizon crossing between them). `None` for the zero vector.
+pub(crate) fn direction<S: Scalar>(v: Vec3<S>) -> Option<Vec3<S>> {
+    match v.normalize_with_inv_length() {
+        Some((unit, _)) => Some(unit),
+        None => {
+            let widened = (0..10).fold(v, |w, _| w + w);
+            widened.normalize_with_inv_length().map(|(unit, _)| unit)
+        }
     }
 }
 

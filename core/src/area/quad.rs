@@ -1,6 +1,6 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
-use crate::area::{edge_vector, highlight, target_distance};
+use crate::area::{direction, edge_vector, highlight, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Factors, Illumination, LightModel};
@@ -20,7 +20,10 @@ use crate::number::{Rgb, Scalar, Vec3};
 ///   unit directions `v_i` toward its corners, with `θ_i` the angle an edge spans. The
 ///   rectangle is first clipped to the surface's horizon (`n . v ≥ 0`), which can give it a
 ///   fifth corner. Exact but for rounding: `θ / sin θ` comes from a polynomial in `cos θ`
-///   (within 9.1e-8), so there is no `acos`, and fixed point needs no float.
+///   (within 9.1e-8), so there is no `acos`, and fixed point needs no float. Where every
+///   edge spans at most 14.4° (a quad small or far from `x`) the same sum is taken as
+///   `Σ a_i × a_{i+1}` from differences of the corners plus a short series in each edge's
+///   chord, kept scaled by a power of four: the edges' terms would cancel to `|Φ| ≈ θ²`.
 /// - specular (Phong, Blinn): the representative point, where the reflected ray
 ///   `2 (wr . n) n − wr` meets the light's plane, clamped into the rectangle (or, for a ray that
 ///   does not meet the plane, the rectangle's point nearest where the ray is at distance
@@ -35,8 +38,10 @@ use crate::number::{Rgb, Scalar, Vec3};
 /// what the quad gives face on): the diffuse part is exact, horizon included (within 1e-4,
 /// which is the quadrature's own error). The highlight: within 5% (half-edges up to 0.25 of
 /// the distance) or 20% (up to 0.9) in 90% of configurations, at worst 70% (80%), weakest
-/// as for the sphere. In fixed point the diffuse part carries about `g²/A · 2^-18` of
-/// rounding (the edge terms nearly cancel for a small, far quad).
+/// as for the sphere. Against f64 (the same formulas): a quad seen small keeps the plain
+/// bounds, 1e-5 in f32 and 2^-9 in fixed point (`exactness::a_quad_light_seen_small_keeps_the_f32_bound`);
+/// a point beside a long, thin quad, whose long edges span nearly a half-turn, only a few
+/// percent in fixed point (docs/RELIABILITY.md).
 ///
 /// ```
 /// use lightcore::{LightModel, Material, QuadLight, SurfacePoint};
@@ -152,17 +157,19 @@ impl<S: Scalar> QuadLight<S> {
     /// `Φ = ½ Σ θ_i ĉ_i` over the whole rectangle (its vector irradiance per unit radiance,
     /// `∫ lx dω`) and `∫ clamp(lx . n) dω`: `n . Φ` where the rectangle is wholly above the
     /// horizon of `n`, else the same sum over the rectangle clipped to it. `offset = c − x`,
-    /// with `x` in front of the light.
-    fn lambert(&self, offset: Vec3<S>, n: Vec3<S>) -> (Vec3<S>, S) {
+    /// with `x` in front of the light. Both times `4^k`, and `k`: a rectangle seen small has
+    /// `|Φ| ≈ θ²` below fixed point's grid, so it is kept scaled until the last product.
+    fn lambert(&self, offset: Vec3<S>, n: Vec3<S>) -> (Vec3<S>, S, u32) {
         let (u, v) = (self.half_u, self.half_v);
         // Wound so that the sums come out positive in front.
-        let corners = [
+        let seen = [
             offset - u - v,
             offset - u + v,
             offset + u + v,
             offset + u - v,
         ]
-        .map(|c| c.normalize_or_zero());
+        .map(|c| c.normalize_or_zero_with_inv_length());
+        let corners = seen.map(|(c, _, _)| c);
         let half_sum = |ring: &[Vec3<S>]| {
             let sum = ring
                 .iter()
@@ -170,16 +177,16 @@ impl<S: Scalar> QuadLight<S> {
                 .fold(Vec3::ZERO, |sum, (&a, &b)| sum + edge_vector(a, b));
             sum.scale(S::HALF)
         };
-        let phi = half_sum(&corners);
+        let (phi, k) = self
+            .small_vector(&seen)
+            .unwrap_or_else(|| (half_sum(&corners), 0));
         if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
-            return (phi, phi.dot(n).max0());
+            return (phi, phi.dot(n).max0(), k);
         }
         let mut polygon = [Vec3::ZERO; 5];
         let mut count = 0;
         let mut keep = |w: Vec3<S>| {
-            if let (Some(slot), Some((unit, _))) =
-                (polygon.get_mut(count), w.normalize_with_inv_length())
-            {
+            if let (Some(slot), Some(unit)) = (polygon.get_mut(count), direction(w)) {
                 *slot = unit;
                 count += 1;
             }
@@ -196,7 +203,75 @@ impl<S: Scalar> QuadLight<S> {
             }
         }
         let clipped = half_sum(polygon.get(..count).unwrap_or(&[]));
-        (phi, clipped.dot(n).max0())
+        (phi, times_4_pow(clipped.dot(n).max0(), k), k)
+    }
+
+    /// `Φ` where every edge spans at most 14.4° (`a_i . a_{i+1} ≥ 31/32`, a rectangle small
+    /// or far from `x`), else `None`. There the edges' terms `θ_i ĉ_i` are each about the
+    /// angle `θ` and cancel to `|Φ| ≈ θ²`, so summing them loses the ratio `1/θ` of each
+    /// rounding twice over (f32 was 3.5e-5 off for a 3.2 × 4.2 quad 1670 away). Instead
+    /// `Σ θ_i ĉ_i = Σ a_i × a_{i+1} + Σ (θ_i/sin θ_i − 1) a_i × a_{i+1}`, the first sum as
+    /// `(a_2 − a_0) × ((a_3 − a_0) − (a_1 − a_0))` from differences of corners computed without
+    /// cancellation, `a_i − a_0 = r_i (w_i − k_i a_0)` (`w_i = v_i − v_0`, a sum of edges;
+    /// `k_i = |v_i| − |v_0| = w_i . (a_0 + a_i) / (1 + a_0 . a_i)`; `r_i = 1/|v_i|`), the
+    /// second from the series `θ/sin θ − 1 = t (2/3 + 8/15 t + 16/35 t² + 128/315 t³)` in
+    /// `t = |b − a|²/4 = sin²(θ/2) ≤ 1/64` (the next term is below 2^-21 of `|Φ|`).
+    ///
+    /// Returned times `4^k`, with `k` (at most 10) the doublings that bring the largest
+    /// difference near ½: the flat part keeps its bits in fixed point however small.
+    fn small_vector(&self, seen: &[(Vec3<S>, S::InvLength, bool); 4]) -> Option<(Vec3<S>, u32)> {
+        let h = S::HALF;
+        let near = S::ONE - h * h * h * h * h;
+        let [(a0, _, ok0), (a1, r1, ok1), (a2, r2, ok2), (a3, r3, ok3)] = *seen;
+        let close = |a: Vec3<S>, b: Vec3<S>| a.dot(b) >= near;
+        if !(ok0 && ok1 && ok2 && ok3)
+            || !(close(a0, a1) && close(a1, a2) && close(a2, a3) && close(a3, a0))
+        {
+            return None;
+        }
+        let (u, v) = (self.half_u, self.half_v);
+        // `half_w` is `w_i / 2`, so that fixed point holds `k_i / 2` (at most 1260 here).
+        let difference = |half_w: Vec3<S>, a: Vec3<S>, r: S::InvLength| {
+            // 1/(1 + a_0 . a) = 1/(2 − s) = ½ Σ (s/2)^j with s = 1 − a_0 . a ≤ 0.124.
+            let q = (S::ONE - a0.dot(a)) * h;
+            let inv = h * (S::ONE + q * (S::ONE + q * (S::ONE + q * (S::ONE + q))));
+            let half_k = half_w.dot(a0 + a) * inv;
+            let t = half_w - a0.scale(half_k);
+            let t = Vec3::new(
+                t.x.mul_inv_length(r),
+                t.y.mul_inv_length(r),
+                t.z.mul_inv_length(r),
+            );
+            t + t
+        };
+        let d1 = difference(v, a1, r1);
+        let d2 = difference(u + v, a2, r2);
+        let d3 = difference(u, a3, r3);
+        let quarter = h * h;
+        let small = |d: Vec3<S>| {
+            let within = |t: S| t < quarter && t > -quarter;
+            within(d.x) && within(d.y) && within(d.z)
+        };
+        let (mut e1, mut e2, mut e3, mut k) = (d1, d2, d3, 0);
+        while k < 10 && small(e1) && small(e2) && small(e3) {
+            (e1, e2, e3, k) = (e1 + e1, e2 + e2, e3 + e3, k + 1);
+        }
+        let flat = e2.cross(e3 - e1);
+        let [c0, c1, c2, c3] = S::SMALL_EDGE;
+        // a × (b − a) = a × b, with the chord b − a known to its last bits; scaled as the
+        // flat part is (times 4^k: 2^k in the chord, 2^k in t), so that no rounding of these
+        // small terms is magnified.
+        let bend = |a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>| {
+            let t = chord.dot(chord) * h * h;
+            let scaled_t = scaled.dot(chord) * h * h;
+            a.cross(scaled)
+                .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
+        };
+        let bends = bend(a0, d1, e1)
+            + bend(a1, d2 - d1, e2 - e1)
+            + bend(a2, d3 - d2, e3 - e2)
+            + bend(a3, Vec3::ZERO - d3, Vec3::ZERO - e3);
+        Some(((flat + bends).scale(h), k))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -247,19 +322,20 @@ impl<S: Scalar> QuadLight<S> {
     ) -> Option<Factors<S>> {
         let (n, wr) = (p.normal, p.view);
         let offset = self.in_front(p.position)?;
-        let (phi, cosine_integral) = self.lambert(offset, n);
+        let (phi, cosine_integral, k) = self.lambert(offset, n);
         // |Φ| is the light's solid angle (for a small light; less for a large one), and the
         // most a unit normal gets: a longer normal does not brighten the light.
         // Its length, not `Φ . Φ/|Φ|`: a light that is small or far away has a |Φ| below
         // MIN_DISTANCE, where a direction would be refused (it went black: issue 14).
         let omega = S::length(phi.x, phi.y, phi.z);
-        let kd = self.radiance * min(cosine_integral, omega);
+        let kd = quarter_pow(self.radiance * min(cosine_integral, omega), k);
         let ks = if matches!(specular, Specular::None) {
             S::ZERO
         } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
             let toward = self.representative_point(offset, r);
-            highlight(specular, self.radiance * omega, omega, toward, n, wr)
+            let strength = quarter_pow(self.radiance * omega, k);
+            highlight(specular, strength, quarter_pow(omega, k), toward, n, wr)
         };
         Some(Factors {
             diffuse: kd,
@@ -279,6 +355,16 @@ fn min<S: Scalar>(a: S, b: S) -> S {
     if a < b { a } else { b }
 }
 
+/// `v · 4^k`, by doublings (exact).
+fn times_4_pow<S: Scalar>(v: S, k: u32) -> S {
+    (0..2 * k).fold(v, |v, _| v + v)
+}
+
+/// `v / 4^k`, by halvings (in fixed point each rounds down, together one rounding down).
+fn quarter_pow<S: Scalar>(v: S, k: u32) -> S {
+    (0..2 * k).fold(v, |v, _| v * S::HALF)
+}
+
 crate::light::light_fields!(
     QuadLight,
     "lightcore::QuadLight::new([0.0, 2.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.5; 3], 2.0).unwrap()",
@@ -290,11 +376,11 @@ impl<S: Scalar> QuadLight<S> {
     fn representative(&self, x: Vec3<S>) -> Option<(Vec3<S>, S, S::Pow2)> {
         let offset = self.in_front(x)?;
         // Φ does not depend on n: any normal will do.
-        let (phi, _) = self.lambert(offset, Vec3::ZERO);
-        let (direction, _) = phi.normalize_with_inv_length()?;
+        let (phi, _, k) = self.lambert(offset, Vec3::ZERO);
+        let direction = direction(phi)?;
         Some((
             direction,
-            self.radiance * phi.dot(direction),
+            quarter_pow(self.radiance * phi.dot(direction), k),
             S::Pow2::default(),
         ))
     }

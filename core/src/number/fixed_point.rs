@@ -96,6 +96,12 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
         out
     };
     #[cfg(feature = "area-lights")]
+    const SMALL_EDGE: [crate::number::Fx; 4] = {
+        let c = crate::number::scalar::SMALL_EDGE;
+        let fx = crate::number::fixed_point::fx_const;
+        [fx(c[0]), fx(c[1]), fx(c[2]), fx(c[3])]
+    };
+    #[cfg(feature = "area-lights")]
     const PI: crate::number::Fx = crate::number::fixed_point::fx_const(core::f64::consts::PI);
 }
 

@@ -85,6 +85,11 @@ impl crate::number::scalar::sealed::Sealed for f32 {
         out
     };
     #[cfg(feature = "area-lights")]
+    const SMALL_EDGE: [f32; 4] = {
+        let c = crate::number::scalar::SMALL_EDGE;
+        [c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32]
+    };
+    #[cfg(feature = "area-lights")]
     const PI: f32 = core::f32::consts::PI;
 }
 

@@ -23,6 +23,13 @@ pub(crate) const THETA_OVER_SINE: [f64; 9] = [
     0.01812825995416266,
 ];
 
+/// `(θ / sin θ − 1) / t ≈ c_0 + c_1 t + c_2 t² + c_3 t³` for `t = sin²(θ/2)`: the first terms
+/// of the series of `asin(x) / (x sqrt(1 − x²))` in `x² = t` (`2^(2n) (n!)² / (2n+1)!`). Used
+/// where `t ≤ 1/64` (an edge within 14.4°): the next term, `256/693 t⁴`, is then below 2^-21
+/// of the rectangle's `|Φ|`.
+#[cfg(feature = "area-lights")]
+pub(crate) const SMALL_EDGE: [f64; 4] = [2.0 / 3.0, 8.0 / 15.0, 16.0 / 35.0, 128.0 / 315.0];
+
 // `Rgb::from_srgb8`'s tables, generated at build time from the f64 curve.
 include!(concat!(env!("OUT_DIR"), "/srgb_decoded.rs"));
 
@@ -34,6 +41,9 @@ pub(crate) mod sealed {
         #[cfg(feature = "area-lights")]
         /// `θ / sin θ` as a polynomial in `cos θ` on [0, 1] ([`super::THETA_OVER_SINE`]).
         const THETA_OVER_SINE: [Self; 9];
+        #[cfg(feature = "area-lights")]
+        /// `(θ / sin θ − 1) / sin²(θ/2)` for small `θ` ([`super::SMALL_EDGE`]).
+        const SMALL_EDGE: [Self; 4];
         #[cfg(feature = "area-lights")]
         /// π.
         const PI: Self;
