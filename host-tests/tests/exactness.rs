@@ -416,3 +416,43 @@ fn the_disk_highlight_is_there_in_fixed_point() {
     }
     println!("largest share of the bound: {worst:.3}");
 }
+
+/// A disk 2047 in radius across the horizon of the point was dark in fixed point (a case of
+/// the whole-domain run: 464 for f64's 613; here 0.1220 for 0.1255 at 500, 60°): `1/sin α`
+/// went through `h = sqrt(d² + R²)`, which is beyond Q12.20 for such a disk (up to 5000) and
+/// saturated, so the horizon's wrap was too narrow. It now goes through
+/// `h/R = (d/h)(d/R) + R/h`.
+#[test]
+fn a_disk_beyond_the_fixed_point_range_across_the_horizon_is_not_dark() {
+    let light = LightParams::Disk {
+        center: [0.0; 3],
+        facing: [0.0, -1.0, 0.0],
+        radius: 2047.0,
+        color: [1.0; 3],
+        g: 1000.0,
+    };
+    for (d, tilt) in [
+        (500.0f32, 60.0f32),
+        (1000.0, 70.0),
+        (1766.0, 80.0),
+        (200.0, 85.0),
+    ] {
+        let (s, c) = tilt.to_radians().sin_cos();
+        let x = [0.0, -d, 0.0];
+        let n = [s, c, 0.0];
+        let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, n);
+        within(
+            fixed,
+            want,
+            FX_PLAIN.base,
+            &format!("fixed point at {d}, {tilt}°"),
+        );
+        let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+        within(
+            single,
+            want,
+            F32_PLAIN.base,
+            &format!("f32 at {d}, {tilt}°"),
+        );
+    }
+}

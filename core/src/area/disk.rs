@@ -141,9 +141,10 @@ impl<S: Scalar> DiskLight<S> {
         let (direction, _) = v.normalize_with_inv_length()?;
         let v_length = v.dot(direction);
         let (root, inv_root) = sqrt_and_inverse(v_length)?;
-        // h = d · (d/h) + R · (R/h), again without a square.
-        let h = d * d.mul_inv_length(inv_h) + self.radius * r;
-        let inv_s = h.mul_inv_length(self.inv_radius).mul_inv_length(inv_root);
+        // 1/sin α = (h/R) / sqrt|V|, h/R = (d/h)(d/R) + R/h: again without a square, and
+        // without h itself, which fixed point cannot hold for a disk 2047 across (up to 5000).
+        let h_over_r = d.mul_inv_length(inv_h) * d.mul_inv_length(self.inv_radius) + r;
+        let inv_s = h_over_r.mul_inv_length(inv_root);
         let (g, t) = self.target_distance.mul_inv_length_split(inv_h);
         Some(Seen {
             offset,
