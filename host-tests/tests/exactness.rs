@@ -456,3 +456,32 @@ fn a_disk_beyond_the_fixed_point_range_across_the_horizon_is_not_dark() {
         );
     }
 }
+
+/// A small quad with a far `g`, seen from close by, was clipped in fixed point before the
+/// BRDF: `g²/A · ∫ cos dω` (here 1600 · 3.0) passed Q12.20's 2048 (204.8 for 486.7 over
+/// `md = 0.1`, 0.01 below; a whole-domain case gave 543 for f64's 922). Its power of two now
+/// goes to the last product, as a point light's decay does.
+#[test]
+fn a_close_quad_light_with_a_far_g_is_not_clipped_before_the_last_product() {
+    let light = LightParams::Quad {
+        center: [0.0; 3],
+        u: [0.1, 0.0, 0.0],
+        v: [0.0, 0.0, 0.1],
+        color: [1.0; 3],
+        g: 4.0,
+    };
+    for (h, md) in [(0.01f32, 0.1f32), (0.02, 0.2), (0.05, 0.01)] {
+        let x = [0.0, -h, 0.0];
+        let up = [0.0, 1.0, 0.0];
+        let (fixed, want) = shade::<Fx>(&light, &lambert(md), x, up, up);
+        assert!(want > 10.0, "{want}");
+        within(
+            fixed,
+            want,
+            FX_PLAIN.base,
+            &format!("fixed point {h} below"),
+        );
+        let (single, want) = shade::<f32>(&light, &lambert(md), x, up, up);
+        within(single, want, F32_PLAIN.base, &format!("f32 {h} below"));
+    }
+}

@@ -328,19 +328,31 @@ impl<S: Scalar> QuadLight<S> {
         // Its length, not `Φ . Φ/|Φ|`: a light that is small or far away has a |Φ| below
         // MIN_DISTANCE, where a direction would be refused (it went black: issue 14).
         let omega = S::length(phi.x, phi.y, phi.z);
-        let kd = quarter_pow(self.radiance * min(cosine_integral, omega), k);
+        let lit = min(cosine_integral, omega);
+        // `g²/A · |Φ|` may pass fixed point's range (a small quad with a far `g`, close by):
+        // then its power of two goes to the last product, and the diffuse part is its share
+        // `lit/|Φ|` of it (`kd ≤ strength`, one exponent for both).
+        let (strength, pow2) = self.radiance.mul_split(omega);
+        let kd = if pow2 == S::Pow2::default() {
+            self.radiance * lit
+        } else {
+            match S::inv_length(phi.x, phi.y, phi.z) {
+                Some(inv) => strength * lit.mul_inv_length(inv),
+                None => strength,
+            }
+        };
         let ks = if matches!(specular, Specular::None) {
             S::ZERO
         } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
             let toward = self.representative_point(offset, r);
-            let strength = quarter_pow(self.radiance * omega, k);
+            let strength = quarter_pow(strength, k);
             highlight(specular, strength, quarter_pow(omega, k), toward, n, wr)
         };
         Some(Factors {
-            diffuse: kd,
+            diffuse: quarter_pow(kd, k),
             specular: ks,
-            pow2: S::Pow2::default(),
+            pow2,
         })
     }
 
@@ -378,11 +390,8 @@ impl<S: Scalar> QuadLight<S> {
         // Φ does not depend on n: any normal will do.
         let (phi, _, k) = self.lambert(offset, Vec3::ZERO);
         let direction = direction(phi)?;
-        Some((
-            direction,
-            quarter_pow(self.radiance * phi.dot(direction), k),
-            S::Pow2::default(),
-        ))
+        let (strength, pow2) = self.radiance.mul_split(phi.dot(direction));
+        Some((direction, quarter_pow(strength, k), pow2))
     }
 }
 
