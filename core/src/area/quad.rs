@@ -230,23 +230,9 @@ impl<S: Scalar> QuadLight<S> {
             return None;
         }
         let (u, v) = (self.half_u, self.half_v);
-        // `half_w` is `w_i / 2`, so that fixed point holds `k_i / 2` (at most 1260 here).
-        let difference = |half_w: Vec3<S>, a: Vec3<S>, r: S::InvLength| {
-            // 1/(1 + a_0 . a) = 1/(2 − s) = ½ Σ (s/2)^j with s = 1 − a_0 . a ≤ 0.124.
-            let q = (S::ONE - a0.dot(a)) * h;
-            let inv = h * (S::ONE + q * (S::ONE + q * (S::ONE + q * (S::ONE + q))));
-            let half_k = half_w.dot(a0 + a) * inv;
-            let t = half_w - a0.scale(half_k);
-            let t = Vec3::new(
-                t.x.mul_inv_length(r),
-                t.y.mul_inv_length(r),
-                t.z.mul_inv_length(r),
-            );
-            t + t
-        };
-        let d1 = difference(v, a1, r1);
-        let d2 = difference(u + v, a2, r2);
-        let d3 = difference(u, a3, r3);
+        let d1 = corner_difference(a0, v, a1, r1);
+        let d2 = corner_difference(a0, u + v, a2, r2);
+        let d3 = corner_difference(a0, u, a3, r3);
         let quarter = h * h;
         let small = |d: Vec3<S>| {
             let within = |t: S| t < quarter && t > -quarter;
@@ -257,16 +243,6 @@ impl<S: Scalar> QuadLight<S> {
             (e1, e2, e3, k) = (e1 + e1, e2 + e2, e3 + e3, k + 1);
         }
         let flat = e2.cross(e3 - e1);
-        let [c0, c1, c2, c3] = S::SMALL_EDGE;
-        // a × (b − a) = a × b, with the chord b − a known to its last bits; scaled as the
-        // flat part is (times 4^k: 2^k in the chord, 2^k in t), so that no rounding of these
-        // small terms is magnified.
-        let bend = |a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>| {
-            let t = chord.dot(chord) * h * h;
-            let scaled_t = scaled.dot(chord) * h * h;
-            a.cross(scaled)
-                .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
-        };
         let bends = bend(a0, d1, e1)
             + bend(a1, d2 - d1, e2 - e1)
             + bend(a2, d3 - d2, e3 - e2)
@@ -361,6 +337,46 @@ impl<S: Scalar> QuadLight<S> {
         let offset = self.center - x;
         (offset.dot(self.facing) < S::ZERO).then_some(offset)
     }
+}
+
+/// `a − a_0` for unit corners `a_0 = v_0/|v_0|`, `a = v/|v|` (`r = 1/|v|`) from half their
+/// edge `half_w = (v − v_0)/2`, without cancellation: `r (w − k a_0)` with
+/// `k = |v| − |v_0| = w . (a_0 + a) / (1 + a_0 . a)`. Halves, so that fixed point holds
+/// `k/2` (at most 1260 where [`QuadLight::small_vector`] uses it). Not inlined: three calls.
+#[inline(never)]
+fn corner_difference<S: Scalar>(
+    a0: Vec3<S>,
+    half_w: Vec3<S>,
+    a: Vec3<S>,
+    r: S::InvLength,
+) -> Vec3<S> {
+    let h = S::HALF;
+    // 1/(1 + a_0 . a) = 1/(2 − s) = ½ Σ (s/2)^j with s = 1 − a_0 . a ≤ 0.124.
+    let q = (S::ONE - a0.dot(a)) * h;
+    let inv = h * (S::ONE + q * (S::ONE + q * (S::ONE + q * (S::ONE + q))));
+    let half_k = half_w.dot(a0 + a) * inv;
+    let t = half_w - a0.scale(half_k);
+    let t = Vec3::new(
+        t.x.mul_inv_length(r),
+        t.y.mul_inv_length(r),
+        t.z.mul_inv_length(r),
+    );
+    t + t
+}
+
+/// `(θ/sin θ − 1) a × b` for an edge from the unit corner `a` with chord `b − a`, times
+/// `4^k` where `scaled` is the chord times `2^k`: `a × (b − a) = a × b` with the chord known
+/// to its last bits, `θ/sin θ − 1` from [`SMALL_EDGE`](crate::number::scalar::SMALL_EDGE)
+/// at `t = |b − a|²/4`, and `t 2^k` from the scaled chord, so that no rounding of these small
+/// terms is magnified. Not inlined: four calls.
+#[inline(never)]
+fn bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>) -> Vec3<S> {
+    let [c0, c1, c2, c3] = S::SMALL_EDGE;
+    let quarter = S::HALF * S::HALF;
+    let t = chord.dot(chord) * quarter;
+    let scaled_t = scaled.dot(chord) * quarter;
+    a.cross(scaled)
+        .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
 }
 
 fn min<S: Scalar>(a: S, b: S) -> S {
