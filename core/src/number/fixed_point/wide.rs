@@ -136,6 +136,9 @@ mod halves {
     // percent of speed (docs/ARCHITECTURE.md).
     #[inline(never)]
     pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
+        if within_unit(a) && within_unit(b) {
+            return mul_q20_unit(a, b);
+        }
         let (ah, al) = (a >> 16, a & 0xFFFF);
         let (bh, bl) = (b >> 16, b & 0xFFFF);
         let (c1, c2) = (ah * bl, al * bh);
@@ -154,6 +157,29 @@ mod halves {
         } else {
             i32::MAX
         }
+    }
+
+    /// The bound of [`mul_q20_unit`]'s operands, 1.375 in Q12.20: above every unit vector's
+    /// component, cosine and power of one (most of the per-point products), with the
+    /// products below exact in 32 bits.
+    const UNIT: i32 = 0x16_0000;
+
+    /// Whether `|a| ≤ UNIT`: one addition and one unsigned comparison.
+    #[inline(always)]
+    const fn within_unit(a: i32) -> bool {
+        a.wrapping_add(UNIT) as u32 <= 2 * UNIT as u32
+    }
+
+    /// [`mul_q20`] for `|a|, |b| ≤ UNIT`, from two products instead of four and with no
+    /// saturation: `a = ah · 2^10 + al` with `al` in [0, 2^10), so `a · b = p · 2^10 + q` with
+    /// `p = ah · b` (`|p| ≤ 1408 · UNIT < 2^31`) and `q = al · b` (`|q| < 2^10 · UNIT`), and
+    /// `floor(a · b / 2^20) = floor(p / 2^10) + floor(((p mod 2^10) · 2^10 + q) / 2^20)`, whose
+    /// sum in the second term is below `2^20 + 2^10 · UNIT < 2^31`.
+    #[inline(always)]
+    const fn mul_q20_unit(a: i32, b: i32) -> i32 {
+        let (ah, al) = (a >> 10, a & 0x3FF);
+        let (p, q) = (ah * b, al * b);
+        (p >> 10) + ((((p & 0x3FF) << 10) + q) >> 20)
     }
 
     /// Of the high word, or 32 plus that of the low word.
@@ -284,6 +310,30 @@ mod tests {
                 let q20 = q20.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
                 assert_eq!(halves::mul_q20(a as i32, b as i32), q20, "{a:#x} * {b:#x}");
             }
+        }
+    }
+
+    #[test]
+    fn the_two_product_path_is_exact_at_its_bounds() {
+        let edges = [
+            0, 1, 0x3FF, 0x400, 0x10_0000, 0x15_FFFF, 0x16_0000, 0x16_0001,
+        ];
+        let values = edges.iter().flat_map(|&e: &i32| [e, -e, e - 1, 1 - e]);
+        for a in values.clone() {
+            for b in values.clone() {
+                let q20 = ((a as i64 * b as i64) >> 20) as i32;
+                assert_eq!(halves::mul_q20(a, b), q20, "{a:#x} * {b:#x}");
+            }
+        }
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let within = |v: u32| (v % (2 * 0x16_0000 + 1)) as i32 - 0x16_0000;
+            let (a, b) = (within(state as u32), within((state >> 32) as u32));
+            let q20 = ((a as i64 * b as i64) >> 20) as i32;
+            assert_eq!(halves::mul_q20(a, b), q20, "{a:#x} * {b:#x}");
         }
     }
 
