@@ -336,6 +336,12 @@ pub fn shade_case_with_area_lights(max_lights: usize) -> BoxedStrategy<ShadeCase
     case_of(max_lights, light_for)
 }
 
+/// One area light (sphere, disk or quad, a third each) and everything else as
+/// [`shade_case`]: the area lights' measured share ([`area_light_for`]).
+pub fn area_light_case() -> BoxedStrategy<ShadeCase> {
+    case_of(1, area_light_for)
+}
+
 fn case_of(
     max_lights: usize,
     light: fn([f32; 3]) -> BoxedStrategy<LightParams>,

@@ -8,7 +8,7 @@ use lightcore::Scalar;
 use lightcore_host_tests::accepted::shade_case;
 use lightcore_host_tests::measure::{Path, contract_share, shade_by};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 
 fn run<S: Scalar + 'static>(cases: u32) {
     let config = Config {
@@ -47,4 +47,82 @@ fn f32_within_its_bound_over_the_accepted_domain() {
 #[test]
 fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
     run::<lightcore::Fx>(10_000);
+}
+
+/// How many of [`AREA_CASES`] fall outside the contract, per light model and backend, today
+/// (docs/RELIABILITY.md has the long run and what these cases are: mostly slivers cut by the
+/// surface's horizon, then points almost on a large light and small lights far away in fixed
+/// point). Of 2183 spheres, 2263 disks and 1554 quads.
+const AREA_OUTSIDE: [(&str, usize, usize); 3] =
+    [("sphere", 0, 0), ("disk", 3, 3), ("quad", 33, 14)];
+
+/// The share of the contract one backend uses on `case`, after the checks every case must
+/// pass: finite, non-negative colours, the same bits from both shading paths.
+fn share<S: Scalar + 'static>(
+    case: &lightcore_host_tests::domain::ShadeCase,
+) -> Result<f64, TestCaseError> {
+    let (general, _) = shade_by::<S>(case, Path::LightSet);
+    let (prepared, _) = shade_by::<S>(case, Path::Shader);
+    prop_assert_eq!(
+        general,
+        prepared,
+        "LightSet::shade and Shader::shade differ"
+    );
+    let (used, got, _) = contract_share::<S>(case);
+    prop_assert!(got.iter().all(|c| c.is_finite() && *c >= 0.0), "{got:?}");
+    Ok(used)
+}
+
+/// One area light each, a fixed seed.
+const AREA_CASES: u32 = 6_000;
+
+/// The area lights are not yet within the contract everywhere; this holds them to what they
+/// reach, a ratchet: over these fixed cases no more may fall outside than
+/// [`AREA_OUTSIDE`] (lower it when a change brings some in), every colour is finite and
+/// non-negative, and `LightSet::shade` and `Shader::shade` agree bit for bit. A change to
+/// the kernel that loses accuracy anywhere in the area lights' domain fails here.
+#[test]
+fn area_lights_keep_their_share_of_the_accepted_domain() {
+    use lightcore_host_tests::accepted::area_light_case;
+    use lightcore_host_tests::params::LightParams;
+    use std::cell::RefCell;
+    let config = Config {
+        cases: AREA_CASES,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[11; 32]);
+    let outside = RefCell::new([(0usize, 0usize, 0usize); 3]);
+    TestRunner::new_with_rng(config, rng)
+        .run(&area_light_case(), |case| {
+            let model = match case.lights.first() {
+                Some(LightParams::Sphere { .. }) => 0,
+                Some(LightParams::Disk { .. }) => 1,
+                _ => 2,
+            };
+            let shares = [share::<f32>(&case)?, share::<lightcore::Fx>(&case)?];
+            let mut o = outside.borrow_mut();
+            o[model].2 += 1;
+            o[model].0 += usize::from(shares[0] > 1.0);
+            o[model].1 += usize::from(shares[1] > 1.0);
+            Ok(())
+        })
+        .unwrap();
+    let outside = outside.into_inner();
+    let report: Vec<String> = AREA_OUTSIDE
+        .iter()
+        .zip(outside)
+        .map(|((name, _, _), (f32_out, fixed_out, cases))| {
+            format!("{name}: {cases} cases, {f32_out} outside in f32, {fixed_out} in fixed point")
+        })
+        .collect();
+    println!("{}", report.join("; "));
+    for ((name, f32_limit, fixed_limit), (f32_out, fixed_out, _)) in
+        AREA_OUTSIDE.iter().zip(outside)
+    {
+        assert!(
+            f32_out <= *f32_limit && fixed_out <= *fixed_limit,
+            "{name}: {f32_out} cases outside the contract in f32 (at most {f32_limit}), {fixed_out} in fixed point (at most {fixed_limit})"
+        );
+    }
 }
