@@ -146,9 +146,16 @@ impl Scalar for f32 {
     }
 
     fn clamp01(self) -> Self {
-        // Written so that NaN fails both comparisons and lands on 0.
-        if self > 0.0 {
-            if self < 1.0 { self } else { 1.0 }
+        // By the bits, as integers (a float comparison is four instructions on a Cortex-M4F):
+        // positive floats are ordered as their bits, negatives (also −0) are negative as
+        // `i32`, and NaN lands on 0.
+        let bits = self.to_bits() as i32;
+        if bits <= 0 {
+            0.0
+        } else if bits < 1.0f32.to_bits() as i32 {
+            self
+        } else if bits <= f32::INFINITY.to_bits() as i32 {
+            1.0
         } else {
             0.0
         }
@@ -214,8 +221,13 @@ impl Scalar for f32 {
     }
 
     fn sanitize(self) -> Self {
-        if self > 0.0 {
-            if self <= f32::MAX { self } else { f32::MAX }
+        // By the bits, one integer comparison in the common case: below those of +∞ are the
+        // non-negative finite values; +∞ itself saturates; negatives (also −0) and NaN give 0.
+        let bits = self.to_bits();
+        if bits < f32::INFINITY.to_bits() {
+            self
+        } else if bits == f32::INFINITY.to_bits() {
+            f32::MAX
         } else {
             0.0
         }

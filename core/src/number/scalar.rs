@@ -224,17 +224,23 @@ pub trait Scalar:
 /// assert_eq!(lightcore::powi(0.5f32, 0), 1.0);
 /// ```
 pub fn powi<S: Scalar>(base: S, exponent: u16) -> S {
-    let mut result = S::ONE;
+    if exponent == 0 {
+        return S::ONE;
+    }
+    // Squared up to the lowest set bit first, in a loop without a test of the bits: the
+    // result starts there as a copy, which is `1 · base^(2^i)` exactly in both backends.
     let mut square = base;
-    let mut e = exponent;
+    for _ in 0..exponent.trailing_zeros() {
+        square = square * square;
+    }
+    let mut result = square;
+    let mut e = exponent >> exponent.trailing_zeros() >> 1;
     while e != 0 {
+        square = square * square;
         if e & 1 == 1 {
             result = result * square;
         }
         e >>= 1;
-        if e != 0 {
-            square = square * square;
-        }
     }
     result
 }
