@@ -192,7 +192,9 @@ impl Scalar for f32 {
     fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (Self, bool) {
         let d2 = x * x + y * y + z * z;
         let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
-        let ok = d2 >= min && d2 <= f32::MAX;
+        // `min <= d2 <= f32::MAX` by the bits, one unsigned comparison (positive floats are
+        // ordered as their bits; infinity and NaN lie above).
+        let ok = d2.to_bits().wrapping_sub(min.to_bits()) <= f32::MAX.to_bits() - min.to_bits();
         // Selects, not branches: the root of a stand-in where the length is refused.
         let y = inv_sqrt(if ok { d2 } else { 1.0 });
         (if ok { y } else { 0.0 }, ok)
