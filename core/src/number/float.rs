@@ -146,19 +146,7 @@ impl Scalar for f32 {
     }
 
     fn clamp01(self) -> Self {
-        // By the bits, as integers (a float comparison is four instructions on a Cortex-M4F):
-        // positive floats are ordered as their bits, negatives (also −0) are negative as
-        // `i32`, and NaN lands on 0.
-        let bits = self.to_bits() as i32;
-        if bits <= 0 {
-            0.0
-        } else if bits < 1.0f32.to_bits() as i32 {
-            self
-        } else if bits <= f32::INFINITY.to_bits() as i32 {
-            1.0
-        } else {
-            0.0
-        }
+        compare::clamp01(self)
     }
 
     fn max0(self) -> Self {
@@ -192,9 +180,7 @@ impl Scalar for f32 {
     fn inv_length_or_zero(x: Self, y: Self, z: Self) -> (Self, bool) {
         let d2 = x * x + y * y + z * z;
         let min = Self::MIN_DISTANCE * Self::MIN_DISTANCE;
-        // `min <= d2 <= f32::MAX` by the bits, one unsigned comparison (positive floats are
-        // ordered as their bits; infinity and NaN lie above).
-        let ok = d2.to_bits().wrapping_sub(min.to_bits()) <= f32::MAX.to_bits() - min.to_bits();
+        let ok = compare::within(d2, min);
         // Selects, not branches: the root of a stand-in where the length is refused.
         let y = inv_sqrt(if ok { d2 } else { 1.0 });
         (if ok { y } else { 0.0 }, ok)
@@ -223,15 +209,131 @@ impl Scalar for f32 {
     }
 
     fn sanitize(self) -> Self {
-        // By the bits, one integer comparison in the common case: below those of +∞ are the
-        // non-negative finite values; +∞ itself saturates; negatives (also −0) and NaN give 0.
-        let bits = self.to_bits();
-        if bits < f32::INFINITY.to_bits() {
-            self
-        } else if bits == f32::INFINITY.to_bits() {
-            f32::MAX
-        } else {
-            0.0
+        compare::sanitize(self)
+    }
+}
+
+/// The comparisons of `clamp01`, `sanitize` and the distance check, in two forms that give the
+/// same value for every input (tested on the host, where both are compiled). On ARM (the
+/// Cortex-M4F) a float comparison is a `vcmp` and a `vmrs`, so they compare the bits as
+/// integers there: 360 to 300 instructions for a point light + Lambert + Blinn, 130 to 109
+/// for a directional light (with `powi`'s own change). On x86_64 and wasm32 a float
+/// comparison is one instruction and the batch loops vectorise it into float selects, which
+/// the integer form made larger (the small wasm module by 128 bytes, the simd128 one by
+/// 6.6 KB) and no faster: there they are comparisons.
+mod compare {
+    #[cfg(target_arch = "arm")]
+    pub(super) use bits::{clamp01, sanitize, within};
+    #[cfg(not(target_arch = "arm"))]
+    pub(super) use floats::{clamp01, sanitize, within};
+
+    #[cfg(any(target_arch = "arm", test))]
+    pub(super) mod bits {
+        /// Positive floats are ordered as their bits, negatives (also −0) are negative as
+        /// `i32`, and NaN lies beyond +∞.
+        #[inline(always)]
+        pub(crate) fn clamp01(v: f32) -> f32 {
+            let bits = v.to_bits() as i32;
+            if bits <= 0 {
+                0.0
+            } else if bits < 1.0f32.to_bits() as i32 {
+                v
+            } else if bits <= f32::INFINITY.to_bits() as i32 {
+                1.0
+            } else {
+                0.0
+            }
+        }
+
+        /// Below the bits of +∞ are the non-negative finite values (negatives and NaN lie
+        /// above as `u32`): one comparison in the common case.
+        #[inline(always)]
+        pub(crate) fn sanitize(v: f32) -> f32 {
+            let bits = v.to_bits();
+            if bits < f32::INFINITY.to_bits() {
+                v
+            } else if bits == f32::INFINITY.to_bits() {
+                f32::MAX
+            } else {
+                0.0
+            }
+        }
+
+        /// `min <= d2 <= f32::MAX` for `d2` not negative (a sum of squares) or NaN, and
+        /// `min` positive: one unsigned comparison.
+        #[inline(always)]
+        pub(crate) fn within(d2: f32, min: f32) -> bool {
+            d2.to_bits().wrapping_sub(min.to_bits()) <= f32::MAX.to_bits() - min.to_bits()
+        }
+    }
+
+    #[cfg(any(not(target_arch = "arm"), test))]
+    pub(super) mod floats {
+        /// Written so that NaN fails both comparisons and lands on 0.
+        #[inline(always)]
+        pub(crate) fn clamp01(v: f32) -> f32 {
+            if v > 0.0 {
+                if v < 1.0 { v } else { 1.0 }
+            } else {
+                0.0
+            }
+        }
+
+        #[inline(always)]
+        pub(crate) fn sanitize(v: f32) -> f32 {
+            if v > 0.0 {
+                if v <= f32::MAX { v } else { f32::MAX }
+            } else {
+                0.0
+            }
+        }
+
+        #[inline(always)]
+        pub(crate) fn within(d2: f32, min: f32) -> bool {
+            d2 >= min && d2 <= f32::MAX
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::{bits, floats};
+
+        #[test]
+        fn both_forms_agree_on_every_kind_of_value() {
+            let specials = [
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                f32::MIN_POSITIVE,
+                f32::MAX,
+                -f32::MAX,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                f32::NAN,
+                -f32::NAN,
+                f32::from_bits(1),
+                f32::from_bits(0x7FC0_0001),
+                f32::from_bits(0xFF80_0001),
+                1.0 - f32::EPSILON / 2.0,
+                1.0 + f32::EPSILON,
+            ];
+            // Every 997th bit pattern as well: all signs, exponents and NaN payloads.
+            let sweep = (0..=u32::MAX / 997).map(|k| f32::from_bits(k * 997));
+            let min = 2f32.powi(-40); // MIN_DISTANCE², as `inv_length_or_zero` passes it
+            for v in specials.into_iter().chain(sweep) {
+                assert_eq!(
+                    bits::clamp01(v).to_bits(),
+                    floats::clamp01(v).to_bits(),
+                    "{v:e}"
+                );
+                assert_eq!(
+                    bits::sanitize(v).to_bits(),
+                    floats::sanitize(v).to_bits(),
+                    "{v:e}"
+                );
+                assert_eq!(bits::within(v, min), floats::within(v, min), "{v:e}");
+            }
         }
     }
 }
