@@ -231,7 +231,6 @@ mod compare {
     pub(super) mod bits {
         /// Positive floats are ordered as their bits, negatives (also −0) are negative as
         /// `i32`, and NaN lies beyond +∞.
-        #[inline(always)]
         pub(crate) fn clamp01(v: f32) -> f32 {
             let bits = v.to_bits() as i32;
             if bits <= 0 {
@@ -247,7 +246,6 @@ mod compare {
 
         /// Below the bits of +∞ are the non-negative finite values (negatives and NaN lie
         /// above as `u32`): one comparison in the common case.
-        #[inline(always)]
         pub(crate) fn sanitize(v: f32) -> f32 {
             let bits = v.to_bits();
             if bits < f32::INFINITY.to_bits() {
@@ -261,7 +259,6 @@ mod compare {
 
         /// `min <= d2 <= f32::MAX` for `d2` not negative (a sum of squares) or NaN, and
         /// `min` positive: one unsigned comparison.
-        #[inline(always)]
         pub(crate) fn within(d2: f32, min: f32) -> bool {
             d2.to_bits().wrapping_sub(min.to_bits()) <= f32::MAX.to_bits() - min.to_bits()
         }
@@ -270,7 +267,6 @@ mod compare {
     #[cfg(any(not(target_arch = "arm"), test))]
     pub(super) mod floats {
         /// Written so that NaN fails both comparisons and lands on 0.
-        #[inline(always)]
         pub(crate) fn clamp01(v: f32) -> f32 {
             if v > 0.0 {
                 if v < 1.0 { v } else { 1.0 }
@@ -279,7 +275,6 @@ mod compare {
             }
         }
 
-        #[inline(always)]
         pub(crate) fn sanitize(v: f32) -> f32 {
             if v > 0.0 {
                 if v <= f32::MAX { v } else { f32::MAX }
@@ -288,7 +283,6 @@ mod compare {
             }
         }
 
-        #[inline(always)]
         pub(crate) fn within(d2: f32, min: f32) -> bool {
             d2 >= min && d2 <= f32::MAX
         }
