@@ -216,8 +216,9 @@ impl Scalar for f32 {
 /// The comparisons of `clamp01`, `sanitize` and the distance check, in two forms that give the
 /// same value for every input (tested on the host, where both are compiled). On ARM (the
 /// Cortex-M4F) a float comparison is a `vcmp` and a `vmrs`, so they compare the bits as
-/// integers there: 360 to 300 instructions for a point light + Lambert + Blinn, 130 to 109
-/// for a directional light (with `powi`'s own change). On x86_64 and wasm32 a float
+/// integers there, `sanitize` with its rare cases off the common path: 360 to 287
+/// instructions for a point light + Lambert + Blinn, 130 to 96 for a directional light (with
+/// `powi`'s own change). On x86_64 and wasm32 a float
 /// comparison is one instruction and the batch loops vectorise it into float selects, which
 /// the integer form made larger (the small wasm module by 128 bytes, the simd128 one by
 /// 6.6 KB) and no faster: there they are comparisons.
@@ -247,10 +248,18 @@ mod compare {
         /// Below the bits of +∞ are the non-negative finite values (negatives and NaN lie
         /// above as `u32`): one comparison in the common case.
         pub(crate) fn sanitize(v: f32) -> f32 {
-            let bits = v.to_bits();
-            if bits < f32::INFINITY.to_bits() {
+            if v.to_bits() < f32::INFINITY.to_bits() {
                 v
-            } else if bits == f32::INFINITY.to_bits() {
+            } else {
+                beyond(v)
+            }
+        }
+
+        /// +∞ saturates, negatives and NaN give 0: off the common path.
+        #[cold]
+        #[inline(never)]
+        fn beyond(v: f32) -> f32 {
+            if v.to_bits() == f32::INFINITY.to_bits() {
                 f32::MAX
             } else {
                 0.0
