@@ -216,12 +216,10 @@ impl Scalar for f32 {
 /// The comparisons of `clamp01`, `sanitize` and the distance check, in two forms that give the
 /// same value for every input (tested on the host, where both are compiled). On ARM (the
 /// Cortex-M4F) a float comparison is a `vcmp` and a `vmrs`, so they compare the bits as
-/// integers there, `sanitize` with its rare cases off the common path: 360 to 287
-/// instructions for a point light + Lambert + Blinn, 130 to 96 for a directional light (with
-/// `powi`'s own change). On x86_64 and wasm32 a float
-/// comparison is one instruction and the batch loops vectorise it into float selects, which
-/// the integer form made larger (the small wasm module by 128 bytes, the simd128 one by
-/// 6.6 KB) and no faster: there they are comparisons.
+/// integers there, `sanitize` with its rare cases off the common path. On x86_64 and wasm32 a
+/// float comparison is one instruction and the batch loops vectorise it into float selects,
+/// which the integer form made larger and slower: there they are comparisons
+/// (docs/ARCHITECTURE.md, BENCHMARKS.md).
 mod compare {
     #[cfg(target_arch = "arm")]
     pub(super) use bits::{clamp01, sanitize, within};
