@@ -24,15 +24,7 @@ fn run<S: Scalar + 'static>(cases: u32) {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]);
     TestRunner::new_with_rng(config, rng)
         .run(&shade_case(8), |case| {
-            let (general, _) = shade_by::<S>(&case, Path::LightSet);
-            let (prepared, _) = shade_by::<S>(&case, Path::Shader);
-            prop_assert_eq!(
-                general,
-                prepared,
-                "LightSet::shade and Shader::shade differ"
-            );
-            let (used, got, want) = contract_share::<S>(&case);
-            prop_assert!(got.iter().all(|c| c.is_finite() && *c >= 0.0), "{got:?}");
+            let (used, got, want) = checked_share::<S>(&case)?;
             prop_assert!(used <= 1.0, "{got:?} vs {want:?}: {used:.3} of the bound");
             Ok(())
         })
@@ -56,11 +48,12 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 const AREA_OUTSIDE: [(&str, usize, usize); 3] =
     [("sphere", 0, 0), ("disk", 3, 3), ("quad", 33, 14)];
 
-/// The share of the contract one backend uses on `case`, after the checks every case must
-/// pass: finite, non-negative colours, the same bits from both shading paths.
-fn share<S: Scalar + 'static>(
+/// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
+/// colour and f64's), after the checks every case must pass: finite, non-negative colours,
+/// the same bits from `LightSet::shade` and `Shader::shade`.
+fn checked_share<S: Scalar + 'static>(
     case: &lightcore_host_tests::domain::ShadeCase,
-) -> Result<f64, TestCaseError> {
+) -> Result<(f64, [f64; 3], [f64; 3]), TestCaseError> {
     let (general, _) = shade_by::<S>(case, Path::LightSet);
     let (prepared, _) = shade_by::<S>(case, Path::Shader);
     prop_assert_eq!(
@@ -68,9 +61,9 @@ fn share<S: Scalar + 'static>(
         prepared,
         "LightSet::shade and Shader::shade differ"
     );
-    let (used, got, _) = contract_share::<S>(case);
+    let (used, got, want) = contract_share::<S>(case);
     prop_assert!(got.iter().all(|c| c.is_finite() && *c >= 0.0), "{got:?}");
-    Ok(used)
+    Ok((used, got, want))
 }
 
 /// One area light each, a fixed seed.
@@ -84,7 +77,6 @@ const AREA_CASES: u32 = 6_000;
 #[test]
 fn area_lights_keep_their_share_of_the_accepted_domain() {
     use lightcore_host_tests::accepted::area_light_case;
-    use lightcore_host_tests::params::LightParams;
     use std::cell::RefCell;
     let config = Config {
         cases: AREA_CASES,
@@ -95,12 +87,14 @@ fn area_lights_keep_their_share_of_the_accepted_domain() {
     let outside = RefCell::new([(0usize, 0usize, 0usize); 3]);
     TestRunner::new_with_rng(config, rng)
         .run(&area_light_case(), |case| {
-            let model = match case.lights.first() {
-                Some(LightParams::Sphere { .. }) => 0,
-                Some(LightParams::Disk { .. }) => 1,
-                _ => 2,
+            let name = case.lights.first().map_or("", |l| l.model_name());
+            let Some(model) = AREA_OUTSIDE.iter().position(|(n, _, _)| *n == name) else {
+                return Err(TestCaseError::fail(format!("not an area light: {name}")));
             };
-            let shares = [share::<f32>(&case)?, share::<lightcore::Fx>(&case)?];
+            let shares = [
+                checked_share::<f32>(&case)?.0,
+                checked_share::<lightcore::Fx>(&case)?.0,
+            ];
             let mut o = outside.borrow_mut();
             o[model].2 += 1;
             o[model].0 += usize::from(shares[0] > 1.0);
