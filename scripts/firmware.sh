@@ -89,11 +89,14 @@ if ! $sizes_only; then
     host=$(cd ../.. && cargo run -q --release -p lightcore-led-strip --example checksum)
     echo "  [host] $host"
     grep -qF "$host" "$log" || { echo "error: the LED strip firmware's frames differ from the host's"; exit 1; }
-    # The check itself sees soft float where there is some: the size probe builds its lights
-    # from run-time f32 values.
+    echo "-- fixed-point lights built at run time from f32 values (the size probe): no soft float"
+    echo "   linked either (the f32 inputs are checked and converted in integers)"
     cargo build -q --release --target thumbv6m-none-eabi --bin size --features probe-fixed
+    no_soft_float "$(elf thumbv6m-none-eabi size)"
+    # The check itself sees soft float where there is some: the probe in the f32 backend.
+    cargo build -q --release --target thumbv6m-none-eabi --bin size --features probe-float
     if [ -z "$(soft_float "$(elf thumbv6m-none-eabi size)")" ]; then
-        echo "error: the soft-float check found nothing in the f32-built size probe: it checks nothing"; exit 1
+        echo "error: the soft-float check found nothing in the f32 size probe: it checks nothing"; exit 1
     fi
 
     echo "-- the LED strip firmware for an RP2040 board (no soft float linked either)"

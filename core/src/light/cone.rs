@@ -140,7 +140,7 @@ impl Cone<Fx> {
     pub const fn new_const(inner_cosine: f32, outer_cosine: f32) -> Result<Self, Error> {
         let c_in = attempt!(fx_cosine(inner_cosine, Parameter::InnerCosine));
         let c_out = attempt!(fx_cosine(outer_cosine, Parameter::OuterCosine));
-        if inner_cosine <= outer_cosine {
+        if crate::number::input::at_most(inner_cosine, outer_cosine) {
             return Err(err(Parameter::InnerCosine, Reason::NotAboveOuterCosine));
         }
         // Both within [-1, 1]: the difference of the bits is exact.

@@ -160,25 +160,37 @@ impl Fx {
     /// ```
     #[must_use]
     pub const fn from_f32(value: f32) -> Fx {
-        // `as` casts saturate and map NaN to 0, so this cannot panic (unlike
-        // `fixed`'s `saturating_from_num(f32)`, which keeps a NaN panic path).
-        let scaled = value * 1_048_576.0; // exact: a power of two
-        let whole = scaled as i64; // truncated toward zero
-        let rest = scaled - whole as f32;
-        let rounded = if rest >= 0.5 {
-            whole.saturating_add(1)
-        } else if rest <= -0.5 {
-            whole.saturating_sub(1)
+        // From the bits, in integers: on a core without an FPU a float product, subtraction,
+        // comparisons and conversions would each link a soft-float routine. The value is
+        // `m · 2^(e − 150)` with a 24-bit `m`, so its Q12.20 bits are `m · 2^(e − 130)`,
+        // rounded half away from zero and saturated (NaN is 0, as `as` casts give it).
+        let bits = value.to_bits();
+        let negative = bits >> 31 == 1;
+        let exponent = ((bits >> 23) & 0xFF) as i32;
+        let m = (bits & 0x7F_FFFF) | 0x80_0000;
+        let magnitude: u32 = if exponent == 0xFF && bits & 0x7F_FFFF != 0 {
+            0 // NaN
+        } else if exponent >= 138 {
+            u32::MAX // at least 2^31 · 2^20 in Q12.20, or infinite: saturated below
+        } else if exponent >= 130 {
+            m << (exponent - 130)
+        } else if exponent >= 106 {
+            // A right shift by 1..=24; the bit below the last one kept rounds.
+            let r = 130 - exponent;
+            (m >> r) + ((m >> (r - 1)) & 1)
         } else {
-            whole
+            0 // below 2^-21 (subnormals and 0 too): rounds to 0
         };
-        // Not `clamp`: `Ord::clamp` is not a `const fn`.
-        let bits = if rounded > i32::MAX as i64 {
+        let bits = if negative {
+            if magnitude >= 1 << 31 {
+                i32::MIN
+            } else {
+                -(magnitude as i32)
+            }
+        } else if magnitude > i32::MAX as u32 {
             i32::MAX
-        } else if rounded < i32::MIN as i64 {
-            i32::MIN
         } else {
-            rounded as i32
+            magnitude as i32
         };
         Fx::from_bits(bits)
     }
@@ -221,17 +233,33 @@ impl Fx {
 
     /// [`Scalar::recip`], as a `const fn` (the same function): `1/x` truncated toward zero
     /// as `fixed`'s `checked_div` gives it (tested), `None` for 0 or beyond the range.
+    ///
+    /// By long division, one quotient bit per step, in 32-bit integers: a 64-bit `/` is a
+    /// 1.4 KB routine on cores without a divider, for a function only constructors call.
     pub(crate) const fn reciprocal(self) -> Option<Fx> {
-        let bits = self.to_bits() as i64;
-        if bits == 0 {
+        let bits = self.to_bits();
+        let d = bits.unsigned_abs();
+        // 2^40 / d ≥ 2^31 below 513: beyond the range, but for −2^31 itself at d = 512.
+        if d < 512 || (d == 512 && bits > 0) {
             return None;
         }
-        let q = (1i64 << 40) / bits;
-        if q > i32::MAX as i64 || q < i32::MIN as i64 {
-            None
-        } else {
-            Some(Fx::from_bits(q as i32))
+        if d == 512 {
+            return Some(Fx::MIN);
         }
+        // The bits of 2^40 from the top: a 1 and then 40 zeros. `rem < d ≤ 2^31`, so
+        // `2 rem + 1` fits 32 bits, and the quotient is below 2^31.
+        let (mut rem, mut q, mut i) = (1u32, 0u32, 0);
+        while i < 40 {
+            rem <<= 1;
+            q <<= 1;
+            if rem >= d {
+                rem -= d;
+                q |= 1;
+            }
+            i += 1;
+        }
+        let q = q as i32;
+        Some(Fx::from_bits(if bits < 0 { -q } else { q }))
     }
 
     /// `n / (2^k · π)` rounded to nearest, in integers (no float, no division), for `n` up
@@ -720,6 +748,67 @@ mod tests {
         assert_eq!(Fx::MIN / -Fx::ONE, Fx::MAX);
         assert_eq!(-Fx::ONE / Fx::ZERO, Fx::MIN);
         assert_eq!(Fx::ZERO / Fx::ZERO, Fx::ZERO);
+    }
+
+    /// The float form `from_f32` had: scale, truncate, round half away from zero, saturate.
+    fn from_f32_by_float(value: f32) -> Fx {
+        let scaled = value * 1_048_576.0;
+        let whole = scaled as i64;
+        let rest = scaled - whole as f32;
+        let rounded = if rest >= 0.5 {
+            whole.saturating_add(1)
+        } else if rest <= -0.5 {
+            whole.saturating_sub(1)
+        } else {
+            whole
+        };
+        Fx::from_bits(rounded.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+    }
+
+    #[test]
+    fn from_f32_by_the_bits_is_the_float_form() {
+        // Every 997th bit pattern (all exponents, signs and NaNs on the way), the infinities,
+        // and every pattern near the exponents where the form changes.
+        let strided = (0..=u32::MAX / 997)
+            .map(|i| i * 997)
+            .chain([0x7F80_0000, 0xFF80_0000]);
+        let edges = [0u32, 105, 106, 107, 129, 130, 131, 137, 138, 139, 254, 255]
+            .into_iter()
+            .flat_map(|e| (0..4096u32).map(move |m| e << 23 | m | (m & 0xF) << 19))
+            .flat_map(|b| [b, b | 1 << 31, b | 0x7F_F000]);
+        for b in strided.chain(edges) {
+            let v = f32::from_bits(b);
+            assert_eq!(Fx::from_f32(v), from_f32_by_float(v), "{v:e} ({b:#x})");
+        }
+        for v in [
+            0.5 / 1_048_576.0,
+            -0.5 / 1_048_576.0,
+            2048.0,
+            -2048.0,
+            2_047.999_9,
+        ] {
+            assert_eq!(Fx::from_f32(v), from_f32_by_float(v), "{v:e}");
+        }
+    }
+
+    #[test]
+    fn reciprocals_are_the_64_bit_quotients_at_every_edge() {
+        let by_division = |bits: i32| {
+            let q = (1i64 << 40) / bits as i64;
+            i32::try_from(q).ok().map(Fx::from_bits)
+        };
+        let edges = (-1100..1100)
+            .chain(i32::MIN..i32::MIN + 1100)
+            .chain(i32::MAX - 1100..=i32::MAX)
+            .chain((0..31).flat_map(|k| [(1i32 << k) - 1, 1 << k, (1 << k) + 1, -(1 << k)]));
+        for bits in edges.filter(|&b| b != 0) {
+            assert_eq!(
+                Fx::from_bits(bits).reciprocal(),
+                by_division(bits),
+                "1/{bits}"
+            );
+        }
+        assert_eq!(Fx::ZERO.reciprocal(), None);
     }
 
     #[test]

@@ -1,6 +1,8 @@
 //! What the constructors take: `f32` values, checked and converted to the backend, or the
-//! backend's own values ([`Vec3`], [`Rgb`], [`Fx`]), checked in the backend's arithmetic, so
-//! that a firmware without an FPU builds its lights with no soft float linked.
+//! backend's own values ([`Vec3`], [`Rgb`], [`Fx`]), checked in the backend's arithmetic.
+//! The `f32` checks, the scaling of directions and the conversion to fixed point work on the
+//! bits in integers, so that a firmware without an FPU builds fixed-point lights from `f32`
+//! values with no soft float linked (the size probe's, checked with `llvm-nm`).
 //!
 //! The same checks, and the same [`Error`]s, whichever form is given: an `f32` input is first
 //! checked for being finite and within [`Scalar::MAX_VALUE`] (which a backend value always
@@ -79,14 +81,48 @@ fn backend_number<S: Scalar>(v: S, parameter: Parameter) -> Result<S, Error> {
 
 // The checks of `f32` inputs, as `const fn`s over the backend's `MAX_VALUE` (`max`), so that
 // the constructors that run at compile time (`new_const`, fixed point) check exactly as the
-// others do.
+// others do. They compare the bits as integers: on a core without an FPU each float
+// comparison is a call into soft float, which fixed-point firmware should not link.
+
+/// `|v|`'s bits: ordered as `|v|` is, NaN above infinity.
+const fn magnitude(v: f32) -> u32 {
+    v.to_bits() & 0x7FFF_FFFF
+}
+
+/// `v.is_finite()`.
+const fn finite(v: f32) -> bool {
+    magnitude(v) < 0x7F80_0000
+}
+
+/// `v < 0.0` (−0 is not below 0). The sign bit and a test for −0 (the bits 2^31): the same
+/// test by `magnitude(v) != 0` is one LLVM turns back into a float comparison.
+const fn below_zero(v: f32) -> bool {
+    (v.to_bits() as i32) < 0 && v.to_bits() != 1 << 31
+}
+
+/// `v > max` for `max ≥ 0`, not NaN.
+const fn above(v: f32, max: f32) -> bool {
+    v.to_bits() >> 31 == 0 && v.to_bits() > max.to_bits()
+}
+
+/// `a <= b` for `a` and `b` not NaN: ordered by the bits' magnitude, flipped for negatives.
+pub(crate) const fn at_most(a: f32, b: f32) -> bool {
+    const fn key(v: f32) -> i64 {
+        if v.to_bits() >> 31 == 1 {
+            -(magnitude(v) as i64)
+        } else {
+            v.to_bits() as i64
+        }
+    }
+    key(a) <= key(b)
+}
 
 /// `v` if finite and within ±`max`.
 pub(crate) const fn checked_number(v: f32, max: f32, parameter: Parameter) -> Result<f32, Error> {
-    if !v.is_finite() {
+    if !finite(v) {
         return Err(err(parameter, Reason::NotFinite));
     }
-    if v.abs() > max {
+    if magnitude(v) > max.to_bits() {
         return Err(err(parameter, Reason::OutOfRange));
     }
     Ok(v)
@@ -95,17 +131,17 @@ pub(crate) const fn checked_number(v: f32, max: f32, parameter: Parameter) -> Re
 /// `v` if finite, within `max` and positive.
 pub(crate) const fn checked_positive(v: f32, max: f32, parameter: Parameter) -> Result<f32, Error> {
     match checked_number(v, max, parameter) {
-        Ok(v) if v <= 0.0 => Err(err(parameter, Reason::NotPositive)),
+        Ok(v) if at_most(v, 0.0) => Err(err(parameter, Reason::NotPositive)),
         other => other,
     }
 }
 
 /// `v` if finite and within [-1, 1].
 pub(crate) const fn checked_cosine(v: f32, parameter: Parameter) -> Result<f32, Error> {
-    if !v.is_finite() {
+    if !finite(v) {
         return Err(err(parameter, Reason::NotFinite));
     }
-    if v < -1.0 || v > 1.0 {
+    if magnitude(v) > 1.0f32.to_bits() {
         return Err(err(parameter, Reason::NotACosine));
     }
     Ok(v)
@@ -136,13 +172,13 @@ pub(crate) const fn checked_color(
     let mut i = 0;
     while i < 3 {
         let v = c[i];
-        if !v.is_finite() {
+        if !finite(v) {
             return Err(err(parameter, Reason::NotFinite));
         }
-        if v < 0.0 {
+        if below_zero(v) {
             return Err(err(parameter, Reason::Negative));
         }
-        if v > max {
+        if above(v, max) {
             return Err(err(parameter, Reason::OutOfRange));
         }
         i += 1;
@@ -154,17 +190,80 @@ pub(crate) const fn checked_color(
 /// direction given in any units normalises without overflow or loss in fixed point; refused
 /// if not finite or zero.
 pub(crate) const fn scaled_direction(v: [f32; 3], parameter: Parameter) -> Result<[f32; 3], Error> {
-    if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
+    if !(finite(v[0]) && finite(v[1]) && finite(v[2])) {
         return Err(err(parameter, Reason::NotFinite));
     }
-    // Comparisons rather than `f32::max`, a call to `fmaxf` on some targets.
-    let (a, b, c) = (v[0].abs(), v[1].abs(), v[2].abs());
+    // The largest magnitude by the bits (not `f32::max`, a call to `fmaxf` on some targets).
+    let (a, b, c) = (magnitude(v[0]), magnitude(v[1]), magnitude(v[2]));
     let largest = if a > b { a } else { b };
     let largest = if c > largest { c } else { largest };
-    if largest == 0.0 {
+    if largest == 0 {
         return Err(err(parameter, Reason::ZeroLength));
     }
-    Ok([v[0] / largest, v[1] / largest, v[2] / largest])
+    let largest = f32::from_bits(largest);
+    Ok([
+        quotient(v[0], largest),
+        quotient(v[1], largest),
+        quotient(v[2], largest),
+    ])
+}
+
+/// `a / b` for `|a| <= b` and `b > 0`, both finite, with the bits of `f32` division (rounded to
+/// nearest, ties to even, subnormal results too), in integers: where there is no FPU, so
+/// that a direction given in `f32` links no soft-float division.
+const fn quotient(a: f32, b: f32) -> f32 {
+    /// `v`'s magnitude as `significand · 2^exponent`, the significand in [2^23, 2^24).
+    const fn unpack(v: u32) -> (u32, i32) {
+        let (field, fraction) = ((v >> 23) as i32, v & 0x7F_FFFF);
+        if field == 0 {
+            // Subnormal: shifted up to a leading bit at 23.
+            let shift = fraction.leading_zeros() as i32 - 8;
+            (fraction << shift, -149 - shift)
+        } else {
+            (fraction | 0x80_0000, field - 150)
+        }
+    }
+    let sign = a.to_bits() & 1 << 31;
+    if magnitude(a) == 0 {
+        return f32::from_bits(sign);
+    }
+    let (mut sa, mut ea) = unpack(magnitude(a));
+    let (sb, eb) = unpack(magnitude(b));
+    if sa < sb {
+        sa <<= 1;
+        ea -= 1;
+    }
+    // sa / sb in [1, 2), to 26 bits by long division (`rem < sb < 2^24`, so `2 rem` fits),
+    // and whether anything is left below them.
+    let (mut q, mut rem, mut i) = (1u32, sa - sb, 0);
+    while i < 25 {
+        rem <<= 1;
+        q <<= 1;
+        if rem >= sb {
+            rem -= sb;
+            q |= 1;
+        }
+        i += 1;
+    }
+    // The quotient is q · 2^(e − 25); the biased exponent of a normal result is e + 127.
+    let e = ea - eb;
+    // Bits dropped: two below the 24 kept for a normal result, more for a subnormal one.
+    let dropped = if e + 127 >= 1 { 2 } else { -(e + 124) };
+    if dropped > 27 {
+        return f32::from_bits(sign); // below half the smallest subnormal
+    }
+    let kept = q >> dropped;
+    let half = 1u32 << (dropped - 1);
+    let below = q & ((half << 1) - 1);
+    let up = below > half || (below == half && (rem != 0 || kept & 1 == 1));
+    let kept = kept + up as u32;
+    let bits = if e + 127 >= 1 {
+        // kept in [2^23, 2^24]: a carry to 2^24 is the next exponent's 1.
+        (((e + 127) as u32) << 23) + kept - 0x80_0000
+    } else {
+        kept // a subnormal's fraction; a carry to 2^23 is the smallest normal's bits
+    };
+    f32::from_bits(sign | bits)
 }
 
 /// `target − position`, refused if `target` is not finite or equals `position`.
@@ -263,7 +362,7 @@ impl<S: Scalar> NumberInput<S> for f32 {
     }
 
     fn not_above(self, other: f32) -> bool {
-        self <= other
+        at_most(self, other)
     }
 }
 
@@ -412,6 +511,112 @@ pub(crate) fn color<S: Scalar>(
 
 #[cfg(test)]
 mod tests {
+    use super::{above, at_most, below_zero, finite, magnitude, quotient};
+
+    #[test]
+    fn quotients_by_long_division_are_f32_division() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut pairs = std::vec::Vec::new();
+        for _ in 0..300_000 {
+            let r = next();
+            // Any finite b > 0 and any |a| <= b; exponents near each other half the time,
+            // so that a and b also share most bits, and subnormals now and then.
+            let b = f32::from_bits((r as u32) % 0x7F80_0000).max(f32::from_bits(1));
+            let a = match r >> 62 {
+                0 => f32::from_bits((r >> 32) as u32 % (b.to_bits() + 1)),
+                1 => f32::from_bits(b.to_bits().saturating_sub((r >> 40) as u32 % 64)),
+                2 => f32::from_bits((r >> 33) as u32 % 0x80_0000),
+                _ => b * f32::from_bits(0x3F00_0000 | ((r >> 41) as u32 % 0x80_0000)),
+            };
+            let a = if a > b { b } else { a };
+            pairs.push((if r & 1 == 1 { -a } else { a }, b));
+        }
+        for (a, b) in [
+            (1.0, 3.0),
+            (-0.0, 1.0),
+            (0.0, f32::MIN_POSITIVE),
+            (1e-45, f32::MAX),
+        ] {
+            pairs.push((a, b));
+        }
+        pairs.extend([(f32::MAX, f32::MAX), (f32::from_bits(1), f32::from_bits(1))]);
+        pairs.extend([(f32::from_bits(3), f32::from_bits(0x7F00_0000)), (1.0, 1.5)]);
+        // Exact ties, which only subnormal results have: 0.5, 1.5, 2.5 and 3.5 subnormal steps.
+        for (bits, b) in [
+            (1, 2.0),
+            (3, 2.0),
+            (5, 2.0),
+            (7, 2.0),
+            (0x80_0001, 2.0),
+            (0x80_0003, 4.0),
+        ] {
+            pairs.push((f32::from_bits(bits), b));
+            pairs.push((-f32::from_bits(bits), b));
+        }
+        for (a, b) in pairs {
+            assert_eq!(quotient(a, b).to_bits(), (a / b).to_bits(), "{a:e} / {b:e}");
+        }
+    }
+
+    #[test]
+    fn comparisons_by_the_bits_are_the_float_ones() {
+        // Every 4999th bit pattern, every sign, and the values the checks compare with.
+        let mut values: std::vec::Vec<f32> = (0..=u32::MAX / 4999)
+            .map(|i| f32::from_bits(i * 4999))
+            .collect();
+        values.extend([
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            2047.0,
+            -2047.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ]);
+        values.extend([
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::MAX,
+            f32::MIN,
+            f32::NAN,
+        ]);
+        values.extend([1.0f32.next_up(), 1.0f32.next_down(), 2047.0f32.next_up()]);
+        let ordered: std::vec::Vec<f32> = values.iter().copied().filter(|v| !v.is_nan()).collect();
+        for &v in &values {
+            assert_eq!(finite(v), v.is_finite(), "{v:e}");
+            assert_eq!(
+                f32::from_bits(magnitude(v)).to_bits(),
+                v.abs().to_bits(),
+                "{v:e}"
+            );
+            if !v.is_nan() {
+                assert_eq!(below_zero(v), v < 0.0, "{v:e}");
+                for max in [0.0, 1.0, 2047.0, f32::MAX] {
+                    assert_eq!(above(v, max), v > max, "{v:e} > {max}");
+                }
+            }
+        }
+        // Pairs: about 2000 × 2000 of them, the special values among both.
+        let sample: std::vec::Vec<f32> = ordered
+            .iter()
+            .copied()
+            .step_by(431)
+            .chain(ordered[ordered.len() - 11..].iter().copied())
+            .collect();
+        for &a in &sample {
+            for &b in &sample {
+                assert_eq!(at_most(a, b), a <= b, "{a:e} <= {b:e}");
+            }
+        }
+    }
+
     use super::*;
     use crate::number::scalar::sealed::Sealed;
 
