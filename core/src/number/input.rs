@@ -84,6 +84,13 @@ fn backend_number<S: Scalar>(v: S, parameter: Parameter) -> Result<S, Error> {
 // others do. They compare the bits as integers: on a core without an FPU each float
 // comparison is a call into soft float, which fixed-point firmware should not link.
 
+/// Whether the `f32` checks and the directions' division use float instructions rather than
+/// integer arithmetic on the bits (the same results, tested): on wasm32 only, where they are
+/// the smaller code and the small module's size is a goal (the integer forms made it 16474
+/// bytes, over its 16 KiB, against 15982). Everywhere else the integer forms, so that the
+/// host tests run the code a Cortex-M0 runs.
+const FLOAT_FORMS: bool = cfg!(target_arch = "wasm32");
+
 /// `|v|`'s bits: ordered as `|v|` is, NaN above infinity.
 const fn magnitude(v: f32) -> u32 {
     v.to_bits() & 0x7FFF_FFFF
@@ -91,22 +98,34 @@ const fn magnitude(v: f32) -> u32 {
 
 /// `v.is_finite()`.
 const fn finite(v: f32) -> bool {
+    if FLOAT_FORMS {
+        return v.is_finite();
+    }
     magnitude(v) < 0x7F80_0000
 }
 
 /// `v < 0.0` (−0 is not below 0). The sign bit and a test for −0 (the bits 2^31): the same
 /// test by `magnitude(v) != 0` is one LLVM turns back into a float comparison.
 const fn below_zero(v: f32) -> bool {
+    if FLOAT_FORMS {
+        return v < 0.0;
+    }
     (v.to_bits() as i32) < 0 && v.to_bits() != 1 << 31
 }
 
 /// `v > max` for `max ≥ 0`, not NaN.
 const fn above(v: f32, max: f32) -> bool {
+    if FLOAT_FORMS {
+        return v > max;
+    }
     v.to_bits() >> 31 == 0 && v.to_bits() > max.to_bits()
 }
 
 /// `a <= b` for `a` and `b` not NaN: ordered by the bits' magnitude, flipped for negatives.
 pub(crate) const fn at_most(a: f32, b: f32) -> bool {
+    if FLOAT_FORMS {
+        return a <= b;
+    }
     const fn key(v: f32) -> i64 {
         if v.to_bits() >> 31 == 1 {
             -(magnitude(v) as i64)
@@ -210,8 +229,11 @@ pub(crate) const fn scaled_direction(v: [f32; 3], parameter: Parameter) -> Resul
 
 /// `a / b` for `|a| <= b` and `b > 0`, both finite, with the bits of `f32` division (rounded to
 /// nearest, ties to even, subnormal results too), in integers: where there is no FPU, so
-/// that a direction given in `f32` links no soft-float division.
+/// that a direction given in `f32` links no soft-float division ([`FLOAT_FORMS`]: `/` on wasm32).
 const fn quotient(a: f32, b: f32) -> f32 {
+    if FLOAT_FORMS {
+        return a / b;
+    }
     /// `v`'s magnitude as `significand · 2^exponent`, the significand in [2^23, 2^24).
     const fn unpack(v: u32) -> (u32, i32) {
         let (field, fraction) = ((v >> 23) as i32, v & 0x7F_FFFF);
