@@ -45,7 +45,7 @@ use crate::number::scalar::Scalar;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 use fixed::types::I12F20;
 
-mod wide;
+pub(crate) mod wide;
 
 // The backend's part of the sealed contract: its constants and exact helpers.
 impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
@@ -246,18 +246,9 @@ impl Fx {
         if d == 512 {
             return Some(Fx::MIN);
         }
-        // The bits of 2^40 from the top: a 1 and then 40 zeros. `rem < d ≤ 2^31`, so
-        // `2 rem + 1` fits 32 bits, and the quotient is below 2^31.
-        let (mut rem, mut q, mut i) = (1u32, 0u32, 0);
-        while i < 40 {
-            rem <<= 1;
-            q <<= 1;
-            if rem >= d {
-                rem -= d;
-                q |= 1;
-            }
-            i += 1;
-        }
+        // 2^40 is a 1 and 40 zeros: the remainder 1 (below d) and 40 steps. The quotient is
+        // below 2^31.
+        let (q, _) = wide::long_division(0, 1, d, 40);
         let q = q as i32;
         Some(Fx::from_bits(if bits < 0 { -q } else { q }))
     }

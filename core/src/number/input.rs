@@ -11,6 +11,7 @@
 //! directions, whose `f32` form is scaled to a largest component of 1 before it is rounded.
 
 use crate::error::{Error, Parameter, Reason, err};
+use crate::number::fixed_point::wide;
 use crate::number::{Fx, Rgb, Scalar, Vec3};
 
 mod sealed {
@@ -255,18 +256,9 @@ const fn quotient(a: f32, b: f32) -> f32 {
         sa <<= 1;
         ea -= 1;
     }
-    // sa / sb in [1, 2), to 26 bits by long division (`rem < sb < 2^24`, so `2 rem` fits),
-    // and whether anything is left below them.
-    let (mut q, mut rem, mut i) = (1u32, sa - sb, 0);
-    while i < 25 {
-        rem <<= 1;
-        q <<= 1;
-        if rem >= sb {
-            rem -= sb;
-            q |= 1;
-        }
-        i += 1;
-    }
+    // sa / sb in [1, 2) to 26 bits (the leading 1, then 25 steps), and whether anything is
+    // left below them.
+    let (q, rem) = wide::long_division(1, sa - sb, sb, 25);
     // The quotient is q · 2^(e − 25); the biased exponent of a normal result is e + 127.
     let e = ea - eb;
     // Bits dropped: two below the 24 kept for a normal result, more for a subnormal one.

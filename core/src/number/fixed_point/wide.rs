@@ -1,5 +1,5 @@
 //! Exact 32 × 32 → 64-bit products, and the 64-bit shifts and counts around them, for the
-//! fixed-point backend.
+//! fixed-point backend; and a long division for the constructors, on cores without a divider.
 //!
 //! On a core with a long multiply (Cortex-M3/M4/M7 `smull`/`umull`, RISC-V `mulh`, x86_64,
 //! wasm32) a widening product is one or two instructions, and these functions are just that.
@@ -12,6 +12,30 @@
 //! zeros are written in 32-bit halves there too. Both forms give the same bits on every input
 //! (tested here on the host, where both are compiled), so fixed point stays bit-identical
 //! across targets.
+
+/// `steps` more quotient bits of a division by `divisor`, one per step: the quotient so far
+/// `q` shifted up and completed, and the new remainder, each numerator bit taken as 0. Needs
+/// `rem < divisor ≤ 2^31`, so that `2 rem` fits. A few instructions per bit, for the
+/// constructors (the reciprocal of a cone's width, the scaling of an `f32` direction), where
+/// a `/` would link a division routine of 0.4 to 1.4 KB on a core without a divider.
+pub(crate) const fn long_division(
+    mut q: u32,
+    mut rem: u32,
+    divisor: u32,
+    steps: u32,
+) -> (u32, u32) {
+    let mut i = 0;
+    while i < steps {
+        rem <<= 1;
+        q <<= 1;
+        if rem >= divisor {
+            rem -= divisor;
+            q |= 1;
+        }
+        i += 1;
+    }
+    (q, rem)
+}
 
 /// `a · b`, exactly.
 #[inline(always)]
