@@ -85,11 +85,11 @@ fn backend_number<S: Scalar>(v: S, parameter: Parameter) -> Result<S, Error> {
 // others do. They compare the bits as integers: on a core without an FPU each float
 // comparison is a call into soft float, which fixed-point firmware should not link.
 
-/// Whether the `f32` checks and the directions' division use float instructions rather than
-/// integer arithmetic on the bits (the same results, tested): on wasm32 only, where they are
-/// the smaller code and the small module's size is a goal (the integer forms made it 16474
-/// bytes, over its 16 KiB, against 15982). Everywhere else the integer forms, so that the
-/// host tests run the code a Cortex-M0 runs.
+/// Whether the checks, subtraction and division of `f32` inputs use float instructions
+/// rather than integer arithmetic on the bits (the same results, tested): on wasm32 only,
+/// where they are the smaller code and the small module's size is a goal (the integer forms
+/// made it 16474 bytes, over its 16 KiB, against 15982). Everywhere else the integer forms,
+/// so that the host tests run the code a Cortex-M0 runs.
 const FLOAT_FORMS: bool = cfg!(target_arch = "wasm32");
 
 /// `|v|`'s bits: ordered as `|v|` is, NaN above infinity.
@@ -280,17 +280,85 @@ const fn quotient(a: f32, b: f32) -> f32 {
     f32::from_bits(sign | bits)
 }
 
+/// `a − b` for a finite `a`, with the bits of `f32` subtraction (rounded to nearest, ties to
+/// even; infinite where it overflows, −b where `b` is not finite), in integers, so that
+/// aiming a light at a target links no soft-float addition ([`FLOAT_FORMS`]: `-` on wasm32).
+const fn difference(a: f32, b: f32) -> f32 {
+    if FLOAT_FORMS {
+        return a - b;
+    }
+    let minus_b = b.to_bits() ^ 1 << 31;
+    if !finite(b) {
+        return f32::from_bits(minus_b);
+    }
+    // a + (−b), the larger magnitude as x.
+    let (x, y) = if magnitude(a) >= magnitude(b) {
+        (a.to_bits(), minus_b)
+    } else {
+        (minus_b, a.to_bits())
+    };
+    /// The significand with three bits below it (guard, round, sticky) and the exponent,
+    /// `value = s · 2^(e − 153)`; subnormals have `e = 1` and no leading bit.
+    const fn unpack(v: u32) -> (u32, i32) {
+        let field = ((v >> 23) & 0xFF) as i32;
+        let leading = if field == 0 { 0 } else { 0x80_0000 };
+        (
+            ((v & 0x7F_FFFF) | leading) << 3,
+            if field == 0 { 1 } else { field },
+        )
+    }
+    let sign = x & 1 << 31;
+    let ((sx, mut e), (sy, ey)) = (unpack(x), unpack(y));
+    if sy == 0 {
+        // y is ±0: x, but −0 + −0 is −0 and +0 + −0 is +0.
+        return f32::from_bits(if sx == 0 { x & y } else { x });
+    }
+    // y aligned to x's exponent, what is shifted out kept as the sticky bit.
+    let shift = (e - ey) as u32;
+    let sy = if shift >= 27 {
+        1
+    } else {
+        (sy >> shift) | ((sy & ((1 << shift) - 1)) != 0) as u32
+    };
+    let mut s = if (x ^ y) >> 31 == 0 { sx + sy } else { sx - sy };
+    if s == 0 {
+        return 0.0; // exact cancellation gives +0
+    }
+    if s >= 1 << 27 {
+        s = (s >> 1) | (s & 1);
+        e += 1;
+    }
+    while s < 1 << 26 && e > 1 {
+        s <<= 1;
+        e -= 1;
+    }
+    // Round to nearest, ties to even, on the three low bits. A carry to 2^24 is the next
+    // exponent's leading bit, and past the largest exponent, infinity.
+    let (kept, low) = (s >> 3, s & 7);
+    let kept = kept + (low > 4 || (low == 4 && kept & 1 == 1)) as u32;
+    let bits = (((e - 1) as u32) << 23) + kept;
+    f32::from_bits(
+        sign | if bits >= 0x7F80_0000 {
+            0x7F80_0000
+        } else {
+            bits
+        },
+    )
+}
+
 /// `target − position`, refused if `target` is not finite or equals `position`.
 pub(crate) const fn aim_between(position: [f32; 3], target: [f32; 3]) -> Result<[f32; 3], Error> {
-    if !(target[0].is_finite() && target[1].is_finite() && target[2].is_finite()) {
+    if !(finite(target[0]) && finite(target[1]) && finite(target[2])) {
         return Err(err(Parameter::Target, Reason::NotFinite));
     }
     let aim = [
-        target[0] - position[0],
-        target[1] - position[1],
-        target[2] - position[2],
+        difference(target[0], position[0]),
+        difference(target[1], position[1]),
+        difference(target[2], position[2]),
     ];
-    if aim[0] == 0.0 && aim[1] == 0.0 && aim[2] == 0.0 {
+    // All three ±0 (one test of the bits: the same test one value at a time is one LLVM
+    // turns back into float comparisons).
+    if (aim[0].to_bits() | aim[1].to_bits() | aim[2].to_bits()) << 1 == 0 {
         return Err(err(Parameter::Target, Reason::TargetAtPosition));
     }
     Ok(aim)
@@ -525,7 +593,71 @@ pub(crate) fn color<S: Scalar>(
 
 #[cfg(test)]
 mod tests {
-    use super::{above, at_most, below_zero, finite, magnitude, quotient};
+    use super::{above, at_most, below_zero, difference, finite, magnitude, quotient};
+
+    #[test]
+    fn differences_in_integers_are_f32_subtraction() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut pairs = std::vec::Vec::new();
+        for _ in 0..400_000 {
+            let r = next();
+            let a = f32::from_bits((r as u32 % 0x7F80_0000) | ((r >> 32) as u32 & 1 << 31));
+            // b: anything, near a (cancellation, the same exponent), a few steps from a,
+            // or small beside it (alignment, sticky bits).
+            let b = match (r >> 40) % 5 {
+                0 => f32::from_bits((r >> 20) as u32),
+                1 => f32::from_bits(
+                    a.to_bits()
+                        .wrapping_add((r >> 50) as u32 % 9)
+                        .wrapping_sub(4),
+                ),
+                2 => -f32::from_bits(
+                    a.to_bits()
+                        .wrapping_add((r >> 50) as u32 % 9)
+                        .wrapping_sub(4),
+                ),
+                3 => a * f32::from_bits(0x3F00_0000 | ((r >> 41) as u32 % 0x80_0000)),
+                _ => f32::from_bits((a.to_bits() & 0x807F_FFFF) | (((r >> 35) as u32 % 255) << 23)),
+            };
+            pairs.push((a, b));
+        }
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f32::MAX,
+            f32::MIN,
+            f32::MIN_POSITIVE,
+            1e-45,
+            -1e-45,
+        ];
+        for &a in &specials {
+            for b in specials
+                .into_iter()
+                .chain([f32::INFINITY, f32::NEG_INFINITY, f32::NAN])
+            {
+                pairs.push((a, b));
+            }
+        }
+        for (a, b) in pairs {
+            if !a.is_finite() {
+                continue;
+            }
+            let (ours, theirs) = (difference(a, b), a - b);
+            if theirs.is_nan() {
+                assert!(ours.is_nan(), "{a:e} − {b:e}: {ours:e}");
+            } else {
+                assert_eq!(ours.to_bits(), theirs.to_bits(), "{a:e} − {b:e}");
+            }
+        }
+    }
 
     #[test]
     fn quotients_by_long_division_are_f32_division() {

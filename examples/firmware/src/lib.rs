@@ -255,8 +255,8 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 
 /// What a typical firmware links of lightcore, for the size figures: one light of each
 /// punctual model built at run time in a light set of `L` (`PunctualLight`, which links no
-/// area-light code, or `Light`, which links every model), a Lambert + Blinn material, one
-/// shaded point, gamma-corrected to 8 bits. `inputs` are read at run time so that nothing is
+/// area-light code, or `Light`, which links every model), the cosine light aimed at a target,
+/// a Lambert + Blinn material, one shaded point, gamma-corrected to 8 bits. `inputs` are read at run time so that nothing is
 /// computed at compile time.
 pub fn size_probe<S: Scalar, L>(inputs: &[f32; 16]) -> u32
 where
@@ -277,7 +277,7 @@ where
         set.push(PointLight::new(p, l, Decay::new(2, v(8))?)?)?;
         set.push(SpotLight::new(p, l, l, cone, Decay::new(1, v(8))?)?)?;
         set.push(DirectionalSpotLight::new(p, l, l, cone)?)?;
-        set.push(CosineLight::new(p, l, l)?)?;
+        set.push(CosineLight::aimed_at(p, [v(9), v(10), v(11)], l)?)?;
         let m = Material::lambert(l)?.with_blinn(l, 32)?;
         Ok((set, m))
     };
@@ -317,7 +317,11 @@ pub fn size_probe_const(bits: &[i32; 9]) -> u32 {
             PunctualLight::DirectionalSpot(unwrap_const!(DirectionalSpotLight::new_const(
                 P, L, L, CONE
             ))),
-            PunctualLight::Cosine(unwrap_const!(CosineLight::new_const(P, L, L))),
+            PunctualLight::Cosine(unwrap_const!(CosineLight::aimed_at_const(
+                P,
+                [0.1, 0.0, 0.2],
+                L
+            ))),
         ],
         Ambient::Constant(Rgb::BLACK),
     );
