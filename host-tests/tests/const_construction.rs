@@ -99,6 +99,30 @@ fn const_constructors_give_what_the_run_time_ones_give() {
         if let Ok(s) = spot {
             assert_eq!(s.with_range_const(y), s.with_range(y));
         }
+        // Aimed at a target: the const and run-time forms agree, and both aim along
+        // `target − position` as f32 subtracts it (lightcore subtracts in integers).
+        let aimed = SpotLight::<Fx>::aimed_at(a, b, c, cone, decay);
+        assert_eq!(SpotLight::aimed_at_const(a, b, c, cone, decay), aimed);
+        let aim = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        if let Ok(aimed) = aimed {
+            assert_eq!(
+                Ok(aimed),
+                SpotLight::new(a, aim, c, cone, decay),
+                "{a:?} {b:?}"
+            );
+        }
+        let wide = Cone::<f32>::new(1.0, 0.0).unwrap();
+        if let Ok(aimed) = SpotLight::<f32>::aimed_at(a, b, c, wide, Decay::CONSTANT) {
+            assert_eq!(Ok(aimed), SpotLight::new(a, aim, c, wide, Decay::CONSTANT));
+        }
+        assert_eq!(
+            CosineLight::aimed_at_const(a, b, c),
+            CosineLight::<Fx>::aimed_at(a, b, c)
+        );
+        assert_eq!(
+            DirectionalSpotLight::aimed_at_const(a, b, c, cone),
+            DirectionalSpotLight::<Fx>::aimed_at(a, b, c, cone)
+        );
         assert_eq!(
             DirectionalSpotLight::new_const(a, b, c, cone),
             DirectionalSpotLight::<Fx>::new(a, b, c, cone)
