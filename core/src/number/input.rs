@@ -595,15 +595,19 @@ pub(crate) fn color<S: Scalar>(
 mod tests {
     use super::{above, at_most, below_zero, difference, finite, magnitude, quotient};
 
-    #[test]
-    fn differences_in_integers_are_f32_subtraction() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = move || {
+    /// A xorshift64 generator from `state`: reproducible draws of bits.
+    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
+        move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
             state
-        };
+        }
+    }
+
+    #[test]
+    fn differences_in_integers_are_f32_subtraction() {
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
         let mut pairs = std::vec::Vec::new();
         for _ in 0..400_000 {
             let r = next();
@@ -661,13 +665,7 @@ mod tests {
 
     #[test]
     fn quotients_by_long_division_are_f32_division() {
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
         let mut pairs = std::vec::Vec::new();
         for _ in 0..300_000 {
             let r = next();
