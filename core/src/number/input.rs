@@ -82,15 +82,23 @@ fn backend_number<S: Scalar>(v: S, parameter: Parameter) -> Result<S, Error> {
 
 // The checks of `f32` inputs, as `const fn`s over the backend's `MAX_VALUE` (`max`), so that
 // the constructors that run at compile time (`new_const`, fixed point) check exactly as the
-// others do. They compare the bits as integers: on a core without an FPU each float
-// comparison is a call into soft float, which fixed-point firmware should not link.
+// others do.
 
-/// Whether the checks, subtraction and division of `f32` inputs use float instructions
-/// rather than integer arithmetic on the bits (the same results, tested): on wasm32 only,
-/// where they are the smaller code and the small module's size is a goal (the integer forms
-/// made it 16474 bytes, over its 16 KiB, against 15982). Everywhere else the integer forms,
-/// so that the host tests run the code a Cortex-M0 runs.
-const FLOAT_FORMS: bool = cfg!(target_arch = "wasm32");
+/// Whether the comparisons, subtraction and division of `f32` inputs are float operations,
+/// or integer arithmetic on the bits ([`bits`]), with the same results (tested on the host,
+/// where both forms are compiled). The integer forms where there is no float unit, and each
+/// float operation would be a call into soft float, which fixed-point firmware should not
+/// link: ARM without the hard-float ABI (Cortex-M0, M0+, M3, or an M4 built for soft float)
+/// and RISC-V without F. Elsewhere the float instructions are the smaller code: with the
+/// integer forms the small wasm module was 16474 bytes (over its 16 KiB; 15982 without) and
+/// the Cortex-M4F size probe 600 bytes larger.
+const FLOAT_FORMS: bool = !cfg!(any(
+    all(target_arch = "arm", not(target_abi = "eabihf")),
+    all(
+        any(target_arch = "riscv32", target_arch = "riscv64"),
+        not(target_feature = "f")
+    ),
+));
 
 /// `|v|`'s bits: ordered as `|v|` is, NaN above infinity.
 const fn magnitude(v: f32) -> u32 {
@@ -100,41 +108,37 @@ const fn magnitude(v: f32) -> u32 {
 /// `v.is_finite()`.
 const fn finite(v: f32) -> bool {
     if FLOAT_FORMS {
-        return v.is_finite();
+        v.is_finite()
+    } else {
+        bits::finite(v)
     }
-    magnitude(v) < 0x7F80_0000
 }
 
-/// `v < 0.0` (−0 is not below 0). The sign bit and a test for −0 (the bits 2^31): the same
-/// test by `magnitude(v) != 0` is one LLVM turns back into a float comparison.
+/// `v < 0.0`.
 const fn below_zero(v: f32) -> bool {
     if FLOAT_FORMS {
-        return v < 0.0;
+        v < 0.0
+    } else {
+        bits::below_zero(v)
     }
-    (v.to_bits() as i32) < 0 && v.to_bits() != 1 << 31
 }
 
-/// `v > max` for `max ≥ 0`, not NaN.
+/// `v > max`, for `max ≥ 0`.
 const fn above(v: f32, max: f32) -> bool {
     if FLOAT_FORMS {
-        return v > max;
+        v > max
+    } else {
+        bits::above(v, max)
     }
-    v.to_bits() >> 31 == 0 && v.to_bits() > max.to_bits()
 }
 
-/// `a <= b` for `a` and `b` not NaN: ordered by the bits' magnitude, flipped for negatives.
+/// `a <= b`, for `a` and `b` not NaN.
 pub(crate) const fn at_most(a: f32, b: f32) -> bool {
     if FLOAT_FORMS {
-        return a <= b;
+        a <= b
+    } else {
+        bits::at_most(a, b)
     }
-    const fn key(v: f32) -> i64 {
-        if v.to_bits() >> 31 == 1 {
-            -(magnitude(v) as i64)
-        } else {
-            v.to_bits() as i64
-        }
-    }
-    key(a) <= key(b)
 }
 
 /// `v` if finite and within ±`max`.
@@ -228,122 +232,167 @@ pub(crate) const fn scaled_direction(v: [f32; 3], parameter: Parameter) -> Resul
     ])
 }
 
-/// `a / b` for `|a| <= b` and `b > 0`, both finite, with the bits of `f32` division (rounded to
-/// nearest, ties to even, subnormal results too), in integers: where there is no FPU, so
-/// that a direction given in `f32` links no soft-float division ([`FLOAT_FORMS`]: `/` on wasm32).
+/// `a / b`, for `|a| <= b` and `b > 0`, both finite.
 const fn quotient(a: f32, b: f32) -> f32 {
     if FLOAT_FORMS {
-        return a / b;
-    }
-    /// `v`'s magnitude as `significand · 2^exponent`, the significand in [2^23, 2^24).
-    const fn unpack(v: u32) -> (u32, i32) {
-        let (field, fraction) = ((v >> 23) as i32, v & 0x7F_FFFF);
-        if field == 0 {
-            // Subnormal: shifted up to a leading bit at 23.
-            let shift = fraction.leading_zeros() as i32 - 8;
-            (fraction << shift, -149 - shift)
-        } else {
-            (fraction | 0x80_0000, field - 150)
-        }
-    }
-    let sign = a.to_bits() & 1 << 31;
-    if magnitude(a) == 0 {
-        return f32::from_bits(sign);
-    }
-    let (mut sa, mut ea) = unpack(magnitude(a));
-    let (sb, eb) = unpack(magnitude(b));
-    if sa < sb {
-        sa <<= 1;
-        ea -= 1;
-    }
-    // sa / sb in [1, 2) to 26 bits (the leading 1, then 25 steps), and whether anything is
-    // left below them.
-    let (q, rem) = wide::long_division(1, sa - sb, sb, 25);
-    // The quotient is q · 2^(e − 25); the biased exponent of a normal result is e + 127.
-    let e = ea - eb;
-    // Bits dropped: two below the 24 kept for a normal result, more for a subnormal one.
-    let dropped = if e + 127 >= 1 { 2 } else { -(e + 124) };
-    if dropped > 27 {
-        return f32::from_bits(sign); // below half the smallest subnormal
-    }
-    let kept = q >> dropped;
-    let half = 1u32 << (dropped - 1);
-    let below = q & ((half << 1) - 1);
-    let up = below > half || (below == half && (rem != 0 || kept & 1 == 1));
-    let kept = kept + up as u32;
-    let bits = if e + 127 >= 1 {
-        // kept in [2^23, 2^24]: a carry to 2^24 is the next exponent's 1.
-        (((e + 127) as u32) << 23) + kept - 0x80_0000
+        a / b
     } else {
-        kept // a subnormal's fraction; a carry to 2^23 is the smallest normal's bits
-    };
-    f32::from_bits(sign | bits)
+        bits::quotient(a, b)
+    }
 }
 
-/// `a − b` for a finite `a`, with the bits of `f32` subtraction (rounded to nearest, ties to
-/// even; infinite where it overflows, −b where `b` is not finite), in integers, so that
-/// aiming a light at a target links no soft-float addition ([`FLOAT_FORMS`]: `-` on wasm32).
+/// `a − b`, for a finite `a`.
 const fn difference(a: f32, b: f32) -> f32 {
     if FLOAT_FORMS {
-        return a - b;
-    }
-    let minus_b = b.to_bits() ^ 1 << 31;
-    if !finite(b) {
-        return f32::from_bits(minus_b);
-    }
-    // a + (−b), the larger magnitude as x.
-    let (x, y) = if magnitude(a) >= magnitude(b) {
-        (a.to_bits(), minus_b)
+        a - b
     } else {
-        (minus_b, a.to_bits())
-    };
-    /// The significand with three bits below it (guard, round, sticky) and the exponent,
-    /// `value = s · 2^(e − 153)`; subnormals have `e = 1` and no leading bit.
-    const fn unpack(v: u32) -> (u32, i32) {
-        let field = ((v >> 23) & 0xFF) as i32;
-        let leading = if field == 0 { 0 } else { 0x80_0000 };
-        (
-            ((v & 0x7F_FFFF) | leading) << 3,
-            if field == 0 { 1 } else { field },
+        bits::difference(a, b)
+    }
+}
+
+/// The integer forms: arithmetic on the bits of `f32` values, with the results of the float
+/// operations (tested against them on the host, where both forms are compiled).
+mod bits {
+    use super::{magnitude, wide};
+
+    /// `v.is_finite()`.
+    pub(super) const fn finite(v: f32) -> bool {
+        magnitude(v) < 0x7F80_0000
+    }
+
+    /// `v < 0.0` (−0 is not below 0). The sign bit and a test for −0 (the bits 2^31): the same
+    /// test by `magnitude(v) != 0` is one LLVM turns back into a float comparison.
+    pub(super) const fn below_zero(v: f32) -> bool {
+        (v.to_bits() as i32) < 0 && v.to_bits() != 1 << 31
+    }
+
+    /// `v > max` for `max ≥ 0`, not NaN.
+    pub(super) const fn above(v: f32, max: f32) -> bool {
+        v.to_bits() >> 31 == 0 && v.to_bits() > max.to_bits()
+    }
+
+    /// `a <= b` for `a` and `b` not NaN: ordered by the bits' magnitude, flipped for negatives.
+    pub(super) const fn at_most(a: f32, b: f32) -> bool {
+        const fn key(v: f32) -> i64 {
+            if v.to_bits() >> 31 == 1 {
+                -(magnitude(v) as i64)
+            } else {
+                v.to_bits() as i64
+            }
+        }
+        key(a) <= key(b)
+    }
+
+    /// `a / b` for `|a| <= b` and `b > 0`, both finite, with the bits of `f32` division (rounded to
+    /// nearest, ties to even, subnormal results too), by long division.
+    pub(super) const fn quotient(a: f32, b: f32) -> f32 {
+        /// `v`'s magnitude as `significand · 2^exponent`, the significand in [2^23, 2^24).
+        const fn unpack(v: u32) -> (u32, i32) {
+            let (field, fraction) = ((v >> 23) as i32, v & 0x7F_FFFF);
+            if field == 0 {
+                // Subnormal: shifted up to a leading bit at 23.
+                let shift = fraction.leading_zeros() as i32 - 8;
+                (fraction << shift, -149 - shift)
+            } else {
+                (fraction | 0x80_0000, field - 150)
+            }
+        }
+        let sign = a.to_bits() & 1 << 31;
+        if magnitude(a) == 0 {
+            return f32::from_bits(sign);
+        }
+        let (mut sa, mut ea) = unpack(magnitude(a));
+        let (sb, eb) = unpack(magnitude(b));
+        if sa < sb {
+            sa <<= 1;
+            ea -= 1;
+        }
+        // sa / sb in [1, 2) to 26 bits (the leading 1, then 25 steps), and whether anything is
+        // left below them.
+        let (q, rem) = wide::long_division(1, sa - sb, sb, 25);
+        // The quotient is q · 2^(e − 25); the biased exponent of a normal result is e + 127.
+        let e = ea - eb;
+        // Bits dropped: two below the 24 kept for a normal result, more for a subnormal one.
+        let dropped = if e + 127 >= 1 { 2 } else { -(e + 124) };
+        if dropped > 27 {
+            return f32::from_bits(sign); // below half the smallest subnormal
+        }
+        let kept = q >> dropped;
+        let half = 1u32 << (dropped - 1);
+        let below = q & ((half << 1) - 1);
+        let up = below > half || (below == half && (rem != 0 || kept & 1 == 1));
+        let kept = kept + up as u32;
+        let bits = if e + 127 >= 1 {
+            // kept in [2^23, 2^24]: a carry to 2^24 is the next exponent's 1.
+            (((e + 127) as u32) << 23) + kept - 0x80_0000
+        } else {
+            kept // a subnormal's fraction; a carry to 2^23 is the smallest normal's bits
+        };
+        f32::from_bits(sign | bits)
+    }
+
+    /// `a − b` for a finite `a`, with the bits of `f32` subtraction (rounded to nearest, ties to
+    /// even; infinite where it overflows, −b where `b` is not finite), by an addition of the
+    /// significands.
+    pub(super) const fn difference(a: f32, b: f32) -> f32 {
+        let minus_b = b.to_bits() ^ 1 << 31;
+        if !finite(b) {
+            return f32::from_bits(minus_b);
+        }
+        // a + (−b), the larger magnitude as x.
+        let (x, y) = if magnitude(a) >= magnitude(b) {
+            (a.to_bits(), minus_b)
+        } else {
+            (minus_b, a.to_bits())
+        };
+        /// The significand with three bits below it (guard, round, sticky) and the exponent,
+        /// `value = s · 2^(e − 153)`; subnormals have `e = 1` and no leading bit.
+        const fn unpack(v: u32) -> (u32, i32) {
+            let field = ((v >> 23) & 0xFF) as i32;
+            let leading = if field == 0 { 0 } else { 0x80_0000 };
+            (
+                ((v & 0x7F_FFFF) | leading) << 3,
+                if field == 0 { 1 } else { field },
+            )
+        }
+        let sign = x & 1 << 31;
+        let ((sx, mut e), (sy, ey)) = (unpack(x), unpack(y));
+        if sy == 0 {
+            // y is ±0: x, but −0 + −0 is −0 and +0 + −0 is +0.
+            return f32::from_bits(if sx == 0 { x & y } else { x });
+        }
+        // y aligned to x's exponent, what is shifted out kept as the sticky bit.
+        let shift = (e - ey) as u32;
+        let sy = if shift >= 27 {
+            1
+        } else {
+            (sy >> shift) | ((sy & ((1 << shift) - 1)) != 0) as u32
+        };
+        let mut s = if (x ^ y) >> 31 == 0 { sx + sy } else { sx - sy };
+        if s == 0 {
+            return 0.0; // exact cancellation gives +0
+        }
+        if s >= 1 << 27 {
+            s = (s >> 1) | (s & 1);
+            e += 1;
+        }
+        while s < 1 << 26 && e > 1 {
+            s <<= 1;
+            e -= 1;
+        }
+        // Round to nearest, ties to even, on the three low bits. A carry to 2^24 is the next
+        // exponent's leading bit, and past the largest exponent, infinity.
+        let (kept, low) = (s >> 3, s & 7);
+        let kept = kept + (low > 4 || (low == 4 && kept & 1 == 1)) as u32;
+        let bits = (((e - 1) as u32) << 23) + kept;
+        f32::from_bits(
+            sign | if bits >= 0x7F80_0000 {
+                0x7F80_0000
+            } else {
+                bits
+            },
         )
     }
-    let sign = x & 1 << 31;
-    let ((sx, mut e), (sy, ey)) = (unpack(x), unpack(y));
-    if sy == 0 {
-        // y is ±0: x, but −0 + −0 is −0 and +0 + −0 is +0.
-        return f32::from_bits(if sx == 0 { x & y } else { x });
-    }
-    // y aligned to x's exponent, what is shifted out kept as the sticky bit.
-    let shift = (e - ey) as u32;
-    let sy = if shift >= 27 {
-        1
-    } else {
-        (sy >> shift) | ((sy & ((1 << shift) - 1)) != 0) as u32
-    };
-    let mut s = if (x ^ y) >> 31 == 0 { sx + sy } else { sx - sy };
-    if s == 0 {
-        return 0.0; // exact cancellation gives +0
-    }
-    if s >= 1 << 27 {
-        s = (s >> 1) | (s & 1);
-        e += 1;
-    }
-    while s < 1 << 26 && e > 1 {
-        s <<= 1;
-        e -= 1;
-    }
-    // Round to nearest, ties to even, on the three low bits. A carry to 2^24 is the next
-    // exponent's leading bit, and past the largest exponent, infinity.
-    let (kept, low) = (s >> 3, s & 7);
-    let kept = kept + (low > 4 || (low == 4 && kept & 1 == 1)) as u32;
-    let bits = (((e - 1) as u32) << 23) + kept;
-    f32::from_bits(
-        sign | if bits >= 0x7F80_0000 {
-            0x7F80_0000
-        } else {
-            bits
-        },
-    )
 }
 
 /// `target − position`, refused if `target` is not finite or equals `position`.
@@ -593,7 +642,8 @@ pub(crate) fn color<S: Scalar>(
 
 #[cfg(test)]
 mod tests {
-    use super::{above, at_most, below_zero, difference, finite, magnitude, quotient};
+    use super::bits::{above, at_most, below_zero, difference, finite, quotient};
+    use super::magnitude;
 
     /// A xorshift64 generator from `state`: reproducible draws of bits.
     fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
