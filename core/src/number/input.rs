@@ -1,8 +1,9 @@
 //! What the constructors take: `f32` values, checked and converted to the backend, or the
 //! backend's own values ([`Vec3`], [`Rgb`], [`Fx`]), checked in the backend's arithmetic.
-//! The `f32` checks, the scaling of directions and the conversion to fixed point work on the
-//! bits in integers, so that a firmware without an FPU builds fixed-point lights from `f32`
-//! values with no soft float linked (the size probe's, checked with `llvm-nm`).
+//! On a core without a float unit the `f32` checks, `target − position` and the scaling of
+//! directions work on the bits in integers ([`FLOAT_FORMS`]), and [`Fx::from_f32`] does
+//! everywhere, so that such firmware builds fixed-point lights from `f32` values with no soft
+//! float linked (the size probe's, checked with `llvm-nm`).
 //!
 //! The same checks, and the same [`Error`]s, whichever form is given: an `f32` input is first
 //! checked for being finite and within [`Scalar::MAX_VALUE`] (which a backend value always
