@@ -38,7 +38,8 @@ impl<S: Scalar> Blinn<S> {
     /// assert!((h.x - 0.5f32.sqrt()).abs() < 1e-6);
     /// ```
     pub fn half_vector(lx: Vec3<S>, wr: Vec3<S>) -> Vec3<S> {
-        (lx + wr).normalize_or_zero()
+        // The inlined form: a call to `normalize_or_zero` passes `h` through memory.
+        (lx + wr).normalize_or_zero_with_inv_length().0
     }
 
     /// `clamp(n . h)`, the cosine the exponent is applied to (0 where `h` is undefined).

@@ -218,7 +218,11 @@ fn unit_punctual<S: Scalar>(
     let (n, wr) = (point.normal, point.view);
     Factors {
         diffuse: Lambert::cosine(lx, n),
-        specular: specular.factor(lx, n, wr),
+        // Matched here, as in `punctual`: without it `factor` stays a call that returns 0.
+        specular: match specular {
+            Specular::None => S::ZERO,
+            s => s.factor(lx, n, wr),
+        },
         pow2: S::Pow2::default(),
     }
 }
