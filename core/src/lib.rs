@@ -101,7 +101,7 @@
 //!   set of [`PunctualLight`]s, or of one model ([`SceneLight`]), links none of it.
 //! - `defmt`: `defmt::Format` on every public type.
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
-//! - `rgb`: [`Rgb::to_rgb8_pixel`], giving the `rgb` crate's `RGB8` that `smart-leds` takes.
+//! - `rgb`: `Rgb::to_rgb8_pixel`, giving the `rgb` crate's `RGB8` that `smart-leds` takes.
 //! - `embedded-graphics`: `From` conversions to embedded-graphics' `Rgb565`, `Bgr565` and
 //!   `Rgb888` (sRGB-encoded).
 #![cfg_attr(not(test), no_std)]
