@@ -485,3 +485,88 @@ fn a_close_quad_light_with_a_far_g_is_not_clipped_before_the_last_product() {
         within(single, want, F32_PLAIN.base, &format!("f32 {h} below"));
     }
 }
+
+/// A sphere, disk or quad light more than 2047 from the point (coordinates within 1024 put
+/// lights up to 3547 away, a quad's corners further) was wrong in fixed point: the disk's
+/// `d`, `h` and height over its plane saturated at Q12.20's top, so a disk 2400 away was 1.6
+/// times too bright (a whole-domain case: 1.77e-3 for f64's 1.08e-3), the sphere's
+/// `1/sin α = d/R` saturated, so its horizon wrap was too narrow, and a quad's far corners
+/// saturated, so it was half as bright. Lengths from `c − x` are now taken from its half there.
+#[test]
+fn an_area_light_beyond_2047_is_neither_too_bright_nor_too_narrow() {
+    let disk = |radius: f32| LightParams::Disk {
+        center: [-1000.0; 3],
+        facing: [1.0; 3],
+        radius,
+        color: [1.0; 3],
+        g: 1000.0,
+    };
+    let sphere = |radius: f32| LightParams::Sphere {
+        center: [-1000.0; 3],
+        radius,
+        color: [1.0; 3],
+        g: 1000.0,
+    };
+    // Facing x, its corners up to 2750 from it on an axis.
+    let quad = |scale: f32| LightParams::Quad {
+        center: [-1000.0; 3],
+        u: [scale, -scale, 0.0],
+        v: [0.5 * scale, 0.5 * scale, -scale],
+        color: [1.0; 3],
+        g: 1000.0,
+    };
+    let x = [1000.0, 1000.0, 1000.0];
+    let toward = -(1.0f32 / 3.0).sqrt();
+    // Facing the light, and with the light at the horizon (n ⊥ lx: the wrap).
+    let facing = [toward; 3];
+    let s = (0.5f32).sqrt();
+    let across = [s, -s, 0.0];
+    for (light, what) in [
+        (disk(1.0), "disk 1 across"),
+        (disk(1500.0), "disk 1500 across"),
+        (sphere(1.0), "sphere 1 across"),
+        (sphere(2000.0), "sphere 2000 across"),
+        (quad(1000.0), "quad 1414 by 1225"),
+        (quad(100.0), "quad 141 by 122"),
+    ] {
+        for (n, how) in [(facing, "facing it"), (across, "at the horizon")] {
+            let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, n);
+            within(
+                fixed,
+                want,
+                FX_PLAIN.base,
+                &format!("fixed point, {what}, {how}"),
+            );
+            let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+            within(single, want, F32_PLAIN.base, &format!("f32, {what}, {how}"));
+        }
+        // The highlight, seen near the mirror direction: its representative point was taken
+        // from saturated lengths too (a disk 1 across gave 0.0338 for 0.0097).
+        let shiny = MaterialParams {
+            diffuse: None,
+            specular: SpecularParams::Blinn {
+                ms: [1.0; 3],
+                gamma: 8,
+            },
+            emission: [0.0; 3],
+            ambient: [0.0; 3],
+        };
+        let n = [0.0, 1.0, 0.0];
+        let wr = [0.5, 0.5f32.sqrt(), 0.5];
+        let (fixed, want) = shade::<Fx>(&light, &shiny, x, n, wr);
+        assert!(want > 1e-3, "{what}: {want}");
+        within(
+            fixed,
+            want,
+            FX_PLAIN.base,
+            &format!("fixed point, {what}, highlight"),
+        );
+        let (single, want) = shade::<f32>(&light, &shiny, x, n, wr);
+        within(
+            single,
+            want,
+            F32_PLAIN.base,
+            &format!("f32, {what}, highlight"),
+        );
+    }
+}

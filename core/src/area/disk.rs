@@ -2,7 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, highlight, horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
+    Seen, halved_if_far, highlight, horizon_cosine, positive, radius, sqrt_and_inverse,
+    target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -118,15 +119,20 @@ impl<S: Scalar> DiskLight<S> {
         if !positive(height) {
             return None;
         }
-        let in_plane = offset + f.scale(height);
         let (toward, _) = offset.normalize_with_inv_length()?;
-        let d = offset.dot(toward);
+        // The lengths below from the offset's half where it is beyond the backend's range:
+        // only their ratios to `h` are used (`g/h` and `h/R` from halves too).
+        let part = halved_if_far(offset, toward);
+        let (d, radius) = (part.distance, part.part(self.radius));
+        let height = if part.far {
+            -part.offset.dot(f)
+        } else {
+            height
+        };
+        let in_plane = part.offset + f.scale(height);
         // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
-        let inv_h = S::inv_length(d, self.radius, S::ZERO)?;
-        let (a, r) = (
-            height.mul_inv_length(inv_h),
-            self.radius.mul_inv_length(inv_h),
-        );
+        let inv_h = S::inv_length(d, radius, S::ZERO)?;
+        let (a, r) = (height.mul_inv_length(inv_h), radius.mul_inv_length(inv_h));
         let pb = in_plane.scale(S::ONE.mul_inv_length(inv_h));
         let b2 = pb.dot(pb);
         let four_r2b2 = (r * r) * b2 * (S::ONE + S::ONE + S::ONE + S::ONE);
@@ -143,11 +149,13 @@ impl<S: Scalar> DiskLight<S> {
         let (root, inv_root) = sqrt_and_inverse(v_length)?;
         // 1/sin α = (h/R) / sqrt|V|, h/R = (d/h)(d/R) + R/h: again without a square, and
         // without h itself, which fixed point cannot hold for a disk 2047 across (up to 5000).
-        let h_over_r = d.mul_inv_length(inv_h) * d.mul_inv_length(self.inv_radius) + r;
+        let d_over_r = part.whole(d.mul_inv_length(self.inv_radius));
+        let h_over_r = d.mul_inv_length(inv_h) * d_over_r + r;
         let inv_s = h_over_r.mul_inv_length(inv_root);
-        let (g, t) = self.target_distance.mul_inv_length_split(inv_h);
+        let (g, t) = part.part(self.target_distance).mul_inv_length_split(inv_h);
         Some(Seen {
-            offset,
+            offset: part.offset,
+            radius,
             direction,
             strength: g * g * v_length,
             pow2: S::pow2_product(t, t),
@@ -167,6 +175,7 @@ impl<S: Scalar> DiskLight<S> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
             offset,
+            radius,
             direction,
             strength,
             pow2,
@@ -179,7 +188,7 @@ impl<S: Scalar> DiskLight<S> {
             S::ZERO
         } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
-            let toward = self.representative_point(offset, r);
+            let toward = self.representative_point(offset, radius, r);
             highlight(specular, strength, S::PI * s * s, toward, n, wr)
         };
         Some(Factors {
@@ -189,21 +198,22 @@ impl<S: Scalar> DiskLight<S> {
         })
     }
 
-    /// The unit direction toward the disk's point nearest the reflected ray `r`.
-    fn representative_point(&self, offset: Vec3<S>, r: Vec3<S>) -> Vec3<S> {
+    /// The unit direction toward the disk's point nearest the reflected ray `r`, from `offset`
+    /// and `radius` as [`Seen`] gives them.
+    fn representative_point(&self, offset: Vec3<S>, radius: S, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
         let b = r.dot(f);
         let depth = offset.dot(f); // < 0: x is in front
         let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {
-            Some((u, _)) if v.dot(u) > self.radius => u.scale(self.radius),
+            Some((u, _)) if v.dot(u) > radius => u.scale(radius),
             _ => v,
         };
         if b < S::ZERO {
             // The hit is c + (r·depth − offset·b)/b; compare without dividing by b.
             let scaled_hit = r.scale(depth) - offset.scale(b);
             match scaled_hit.normalize_with_inv_length() {
-                Some((u, _)) if scaled_hit.dot(u) > self.radius * (-b) => {
-                    (offset - u.scale(self.radius)).normalize_or_zero()
+                Some((u, _)) if scaled_hit.dot(u) > radius * (-b) => {
+                    (offset - u.scale(radius)).normalize_or_zero()
                 }
                 _ => r, // the ray meets the disk
             }

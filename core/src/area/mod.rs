@@ -151,11 +151,14 @@ pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
     t * t * inv_s * (S::HALF * S::HALF)
 }
 
-/// What a sphere or disk light presents to a point: the offset `c − x`, the direction of its
-/// (vector) irradiance, `strength = Le·Ω/l`, and `sin α` and `1/sin α` of its angular radius
-/// (for the disk, of the sphere with the same vector irradiance).
+/// What a sphere or disk light presents to a point: the offset `c − x` and the radius (both
+/// halved where the offset is beyond the backend's range, [`halved_if_far`]: for the
+/// highlight's directions), the direction of its (vector) irradiance, `strength = Le·Ω/l`,
+/// and `sin α` and `1/sin α` of its angular radius (for the disk, of the sphere with the same
+/// vector irradiance).
 pub(crate) struct Seen<S: Scalar> {
     pub offset: Vec3<S>,
+    pub radius: S,
     pub direction: Vec3<S>,
     /// At most 1024 where `pow2` is not 0: the strength is `strength · 2^pow2`.
     pub strength: S,
@@ -166,6 +169,51 @@ pub(crate) struct Seen<S: Scalar> {
     pub inverse_sine: S,
     /// Whether `x` is inside the light or on it (a sphere's; never for a disk).
     pub inside: bool,
+}
+
+/// `c − x` as the sphere and disk measure lengths from it: the offset itself, or its half
+/// where its length is beyond the backend's largest value (fixed point holds 2047, and
+/// coordinates within 1024 put a light up to 3547 away: `d`, `h` and heights saturated
+/// there). Ratios of lengths from the half are those of the whole; a length from it is
+/// doubled back with [`Halved::whole`]. `toward` is the offset's direction.
+pub(crate) fn halved_if_far<S: Scalar>(offset: Vec3<S>, toward: Vec3<S>) -> Halved<S> {
+    let distance = offset.dot(toward);
+    if distance > S::LIMIT {
+        let offset = offset.scale(S::HALF);
+        Halved {
+            offset,
+            distance: offset.dot(toward),
+            far: true,
+        }
+    } else {
+        Halved {
+            offset,
+            distance,
+            far: false,
+        }
+    }
+}
+
+/// The result of [`halved_if_far`].
+pub(crate) struct Halved<S: Scalar> {
+    /// `c − x` or its half.
+    pub offset: Vec3<S>,
+    /// Its length.
+    pub distance: S,
+    /// Whether it is the half.
+    pub far: bool,
+}
+
+impl<S: Scalar> Halved<S> {
+    /// `v` halved as the offset was: a length to compare with lengths from the offset.
+    pub fn part(&self, v: S) -> S {
+        if self.far { v * S::HALF } else { v }
+    }
+
+    /// `v`, a ratio of a length from the offset to a whole one, as that of the whole.
+    pub fn whole(&self, v: S) -> S {
+        if self.far { v + v } else { v }
+    }
 }
 
 /// `v > 0`, false for NaN.

@@ -159,8 +159,8 @@ impl<S: Scalar> QuadLight<S> {
     /// horizon of `n`, else the same sum over the rectangle clipped to it. `offset = c − x`,
     /// with `x` in front of the light. Both times `4^k`, and `k`: a rectangle seen small has
     /// `|Φ| ≈ θ²` below fixed point's grid, so it is kept scaled until the last product.
-    fn lambert(&self, offset: Vec3<S>, n: Vec3<S>) -> (Vec3<S>, S, u32) {
-        let (u, v) = (self.half_u, self.half_v);
+    fn lambert(&self, frame: &Frame<S>, n: Vec3<S>) -> (Vec3<S>, S, u32) {
+        let (offset, u, v) = (frame.offset, frame.half_u, frame.half_v);
         // Wound so that the sums come out positive in front.
         let seen = [
             offset - u - v,
@@ -178,7 +178,7 @@ impl<S: Scalar> QuadLight<S> {
             sum.scale(S::HALF)
         };
         let (phi, k) = self
-            .small_vector(&seen)
+            .small_vector(frame, &seen)
             .unwrap_or_else(|| (half_sum(&corners), 0));
         if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
             return (phi, phi.dot(n).max0(), k);
@@ -219,7 +219,11 @@ impl<S: Scalar> QuadLight<S> {
     ///
     /// Returned times `4^k`, with `k` (at most 10) the doublings that bring the largest
     /// difference near ½: the flat part keeps its bits in fixed point however small.
-    fn small_vector(&self, seen: &[(Vec3<S>, S::InvLength, bool); 4]) -> Option<(Vec3<S>, u32)> {
+    fn small_vector(
+        &self,
+        frame: &Frame<S>,
+        seen: &[(Vec3<S>, S::InvLength, bool); 4],
+    ) -> Option<(Vec3<S>, u32)> {
         let h = S::HALF;
         let near = S::ONE - h * h * h * h * h;
         let [(a0, _, ok0), (a1, r1, ok1), (a2, r2, ok2), (a3, r3, ok3)] = *seen;
@@ -229,7 +233,7 @@ impl<S: Scalar> QuadLight<S> {
         {
             return None;
         }
-        let (u, v) = (self.half_u, self.half_v);
+        let (u, v) = (frame.half_u, frame.half_v);
         let d1 = corner_difference(a0, v, a1, r1);
         let d2 = corner_difference(a0, u + v, a2, r2);
         let d3 = corner_difference(a0, u, a3, r3);
@@ -251,10 +255,11 @@ impl<S: Scalar> QuadLight<S> {
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
-    fn representative_point(&self, offset: Vec3<S>, r: Vec3<S>) -> Vec3<S> {
+    fn representative_point(&self, frame: &Frame<S>, r: Vec3<S>) -> Vec3<S> {
+        let offset = frame.offset;
         let f = self.facing;
         let (eu, ev) = (self.axis_u, self.axis_v);
-        let (w, h) = (self.half_width, self.half_height);
+        let (w, h) = (frame.half_width, frame.half_height);
         let clamp = |t: S, limit: S| {
             if t >= -limit && t <= limit {
                 t
@@ -297,8 +302,8 @@ impl<S: Scalar> QuadLight<S> {
         specular: &Specular<S>,
     ) -> Option<Factors<S>> {
         let (n, wr) = (p.normal, p.view);
-        let offset = self.in_front(p.position)?;
-        let (phi, cosine_integral, k) = self.lambert(offset, n);
+        let frame = self.in_front(p.position)?;
+        let (phi, cosine_integral, k) = self.lambert(&frame, n);
         // |Φ| is the light's solid angle (for a small light; less for a large one), and the
         // most a unit normal gets: a longer normal does not brighten the light.
         // Its length, not `Φ . Φ/|Φ|`: a light that is small or far away has a |Φ| below
@@ -321,7 +326,7 @@ impl<S: Scalar> QuadLight<S> {
             S::ZERO
         } else {
             let r = Phong::reflect(wr, n); // the view's mirror direction
-            let toward = self.representative_point(offset, r);
+            let toward = self.representative_point(&frame, r);
             let strength = quarter_pow(strength, k);
             highlight(specular, strength, quarter_pow(omega, k), toward, n, wr)
         };
@@ -332,11 +337,50 @@ impl<S: Scalar> QuadLight<S> {
         })
     }
 
-    /// `c − x` for a point in front of the light.
-    fn in_front(&self, x: Vec3<S>) -> Option<Vec3<S>> {
+    /// The light seen from a point in front of it ([`Frame`]).
+    fn in_front(&self, x: Vec3<S>) -> Option<Frame<S>> {
         let offset = self.center - x;
-        (offset.dot(self.facing) < S::ZERO).then_some(offset)
+        if offset.dot(self.facing) >= S::ZERO {
+            return None;
+        }
+        // Where a corner may lie beyond the backend's range from x (fixed point: 2047; a
+        // corner of a quad 2047 across can be 3000 away on one axis), the frame's half.
+        let abs = |t: S| if t < S::ZERO { -t } else { t };
+        let (u, v) = (self.half_u, self.half_v);
+        let reach = |o: S, a: S, b: S| abs(o) + abs(a) + abs(b) > S::LIMIT;
+        let far =
+            reach(offset.x, u.x, v.x) || reach(offset.y, u.y, v.y) || reach(offset.z, u.z, v.z);
+        let h = S::HALF;
+        Some(if far {
+            Frame {
+                offset: offset.scale(h),
+                half_u: u.scale(h),
+                half_v: v.scale(h),
+                half_width: self.half_width * h,
+                half_height: self.half_height * h,
+            }
+        } else {
+            Frame {
+                offset,
+                half_u: u,
+                half_v: v,
+                half_width: self.half_width,
+                half_height: self.half_height,
+            }
+        })
     }
+}
+
+/// A quad light seen from a point: `c − x`, `u/2`, `v/2` and their lengths, all halved where
+/// a corner could lie beyond the backend's range from the point (as the sphere's and disk's
+/// lengths, [`halved_if_far`](crate::area::halved_if_far)): only directions and ratios of
+/// lengths are taken from them.
+struct Frame<S: Scalar> {
+    offset: Vec3<S>,
+    half_u: Vec3<S>,
+    half_v: Vec3<S>,
+    half_width: S,
+    half_height: S,
 }
 
 /// `a − a_0` for unit corners `a_0 = v_0/|v_0|`, `a = v/|v|` (`r = 1/|v|`) from half their
@@ -402,9 +446,9 @@ crate::light::light_fields!(
 impl<S: Scalar> QuadLight<S> {
     /// `lx` and the strength of the light seen as a point light at `x` (`illuminate`).
     fn representative(&self, x: Vec3<S>) -> Option<(Vec3<S>, S, S::Pow2)> {
-        let offset = self.in_front(x)?;
+        let frame = self.in_front(x)?;
         // Φ does not depend on n: any normal will do.
-        let (phi, _, k) = self.lambert(offset, Vec3::ZERO);
+        let (phi, _, k) = self.lambert(&frame, Vec3::ZERO);
         let direction = direction(phi)?;
         let (strength, pow2) = self.radiance.mul_split(phi.dot(direction));
         Some((direction, quarter_pow(strength, k), pow2))

@@ -1,6 +1,6 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{Seen, highlight, horizon_cosine, radius, target_distance};
+use crate::area::{Seen, halved_if_far, highlight, horizon_cosine, radius, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
 use crate::light::{Factors, Illumination, LightModel};
@@ -88,20 +88,22 @@ impl<S: Scalar> SphereLight<S> {
     fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let offset = self.center - x;
         let (lx, inv_d) = offset.normalize_with_inv_length()?;
-        let d = offset.dot(lx);
-        let outside = d > self.radius;
+        // `d/R` from the offset's half where `d` is beyond the backend's range.
+        let part = halved_if_far(offset, lx);
+        let outside = part.distance > part.part(self.radius);
         let ((a, t), s, inv_s) = if outside {
             (
                 self.target_distance.mul_inv_length_split(inv_d),
                 self.radius.mul_inv_length(inv_d),
-                d.mul_inv_length(self.inv_radius),
+                part.whole(part.distance.mul_inv_length(self.inv_radius)),
             )
         } else {
             let a = self.target_distance.mul_inv_length_split(self.inv_radius);
             (a, S::ONE, S::ONE)
         };
         Some(Seen {
-            offset,
+            offset: part.offset,
+            radius: part.part(self.radius),
             direction: lx,
             strength: a * a,
             pow2: S::pow2_product(t, t),
@@ -121,6 +123,7 @@ impl<S: Scalar> SphereLight<S> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
             offset,
+            radius,
             direction: lx,
             strength,
             pow2,
@@ -141,8 +144,8 @@ impl<S: Scalar> SphereLight<S> {
                 let on_ray = r.scale(offset.dot(r).max0());
                 let to_ray = on_ray - offset;
                 let closest = match to_ray.normalize_with_inv_length() {
-                    Some((u, inv)) if self.radius.mul_inv_length(inv) < S::ONE => {
-                        offset + u.scale(self.radius)
+                    Some((u, inv)) if radius.mul_inv_length(inv) < S::ONE => {
+                        offset + u.scale(radius)
                     }
                     _ => on_ray, // the ray passes through the sphere
                 };
