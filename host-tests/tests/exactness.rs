@@ -570,3 +570,48 @@ fn an_area_light_beyond_2047_is_neither_too_bright_nor_too_narrow() {
         );
     }
 }
+
+/// A disk seen from far away near its plane was too dim or too bright in fixed point (a
+/// whole-domain case: 0.4% off at 760 units; here, under a normal along the axis, black for
+/// 0.087 at 700, 10 below the plane, and 0.315 for 0.103 at 300, 2 below): the parallel form factor `1 − 2b²/(1 + q)`
+/// cancelled as `b` (the distance from the axis over `h`) neared 1, and `b` itself came from
+/// `1/h` rounded to Q12.20. It is now `2 (a² + r²) − 4r²b²/(1 + q)` over `1 + q`, from
+/// `a² + b² + r² = 1`, with `b` from each component times `1/h`.
+#[test]
+fn a_far_disk_seen_near_its_plane_keeps_the_bound() {
+    let light = LightParams::Disk {
+        center: [0.0; 3],
+        facing: [0.0, -1.0, 0.0],
+        radius: 1.0,
+        color: [50.0; 3],
+        g: 2047.0,
+    };
+    for (d, height) in [
+        (700.0f32, 10.0f32),
+        (1500.0, 30.0),
+        (300.0, 2.0),
+        (1000.0, 100.0),
+    ] {
+        let x = [d, -height, 0.0];
+        // Facing the disk's centre, and facing straight up at the disk's plane.
+        let len = (d * d + height * height).sqrt();
+        let toward = [-d / len, height / len, 0.0];
+        for n in [toward, [0.0, 1.0, 0.0], [-0.6, 0.8, 0.0]] {
+            let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, n);
+            assert!(want > 0.01, "{d}, {height}: {want}");
+            within(
+                fixed,
+                want,
+                FX_PLAIN.base,
+                &format!("fixed point at {d}, {height} below the plane, n {n:?}"),
+            );
+            let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+            within(
+                single,
+                want,
+                F32_PLAIN.base,
+                &format!("f32 at {d}, {height} below the plane, n {n:?}"),
+            );
+        }
+    }
+}

@@ -133,15 +133,21 @@ impl<S: Scalar> DiskLight<S> {
         // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
         let inv_h = S::inv_length(d, radius, S::ZERO)?;
         let (a, r) = (height.mul_inv_length(inv_h), radius.mul_inv_length(inv_h));
-        let pb = in_plane.scale(S::ONE.mul_inv_length(inv_h));
-        let b2 = pb.dot(pb);
-        let four_r2b2 = (r * r) * b2 * (S::ONE + S::ONE + S::ONE + S::ONE);
+        let pb = Vec3::new(
+            in_plane.x.mul_inv_length(inv_h),
+            in_plane.y.mul_inv_length(inv_h),
+            in_plane.z.mul_inv_length(inv_h),
+        );
+        let (a2, r2) = (a * a, r * r);
+        let four_r2b2 = r2 * pb.dot(pb) * (S::ONE + S::ONE + S::ONE + S::ONE);
         let inv_q = (S::ONE - four_r2b2).inv_sqrt()?;
         let q = (S::ONE - four_r2b2).mul_inv_length(inv_q);
         // Both parts divide by 1 + q: one inverse square root, squared in the applying.
         let inv = (S::ONE + q).inv_sqrt()?;
         let over = |x: S| x.mul_inv_length(inv).mul_inv_length(inv);
-        let parallel = (S::ONE - over(b2 + b2)).mul_inv_length(inv_q);
+        // 1 + q − 2b² = 2 (a² + r²) − 4r²b²/(1 + q), as a² + b² + r² = 1: the same without
+        // the cancellation of 1 − 2b²/(1 + q) for a point near the disk's plane (b near 1).
+        let parallel = over((a2 + r2) + (a2 + r2) - over(four_r2b2)).mul_inv_length(inv_q);
         let perpendicular = over(a + a).mul_inv_length(inv_q);
         let v = pb.scale(perpendicular) - f.scale(parallel);
         let (direction, _) = v.normalize_with_inv_length()?;
