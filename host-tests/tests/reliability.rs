@@ -775,3 +775,28 @@ fn quad_edges_must_be_perpendicular_and_its_radiance_must_fit_the_backend() {
     );
     assert!(QuadLight::<f32>::new(ABOVE, tiny, [0.0, 0.0, 0.01], OK, 10.0).is_ok());
 }
+
+/// A range or radius at the backend's smallest distance is accepted and one below it refused,
+/// in both backends alike, as the docs and `Scalar::inv_length` say ("below"): fixed point
+/// refused 2^-11 itself, which f32 accepts at its own smallest distance.
+#[test]
+fn a_range_or_radius_at_the_smallest_distance_is_accepted_and_below_it_refused() {
+    fn check<S: lightcore::Scalar>(below: f32) {
+        let at = S::MIN_DISTANCE;
+        assert!(lightcore::RangeWindow::<S>::new(at).is_ok());
+        assert!(lightcore::SphereLight::<S>::new([0.0; 3], at, [1.0; 3], 1.0).is_ok());
+        let e = lightcore::RangeWindow::<S>::new(below).unwrap_err();
+        assert_eq!(
+            (e.parameter, e.reason),
+            (Parameter::Range, Reason::OutOfRange)
+        );
+        let e = lightcore::SphereLight::<S>::new([0.0; 3], below, [1.0; 3], 1.0).unwrap_err();
+        assert_eq!(
+            (e.parameter, e.reason),
+            (Parameter::Radius, Reason::OutOfRange)
+        );
+    }
+    // Below: the next f32 down in f32, one unit of 2^-20 down in fixed point.
+    check::<f32>(f32::from_bits(f32::MIN_DISTANCE.to_bits() - 1));
+    check::<Fx>(Fx::MIN_DISTANCE - 1.0 / 1_048_576.0);
+}

@@ -203,8 +203,8 @@ impl Fx {
             (wide::mul_i32(v.to_bits(), v.to_bits()) as u64) >> 2
         }
         let a = sq(x) + sq(y) + sq(z);
-        // |v| > 2^-11  ⟺  a > 2^-22 · 2^38 = 2^16.
-        if a <= 1 << 16 {
+        // |v| ≥ 2^-11 (the smallest distance is accepted, as in f32)  ⟺  a ≥ 2^-22 · 2^38 = 2^16.
+        if a < 1 << 16 {
             return None;
         }
         Some(inverse_root(a))
