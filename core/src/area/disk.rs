@@ -133,11 +133,7 @@ impl<S: Scalar> DiskLight<S> {
         // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
         let inv_h = S::inv_length(d, radius, S::ZERO)?;
         let (a, r) = (height.mul_inv_length(inv_h), radius.mul_inv_length(inv_h));
-        let pb = Vec3::new(
-            in_plane.x.mul_inv_length(inv_h),
-            in_plane.y.mul_inv_length(inv_h),
-            in_plane.z.mul_inv_length(inv_h),
-        );
+        let pb = in_plane.mul_inv_length(inv_h);
         let (a2, r2) = (a * a, r * r);
         let four_r2b2 = r2 * pb.dot(pb) * (S::ONE + S::ONE + S::ONE + S::ONE);
         let inv_q = (S::ONE - four_r2b2).inv_sqrt()?;

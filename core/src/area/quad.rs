@@ -65,6 +65,8 @@ pub struct QuadLight<S: Scalar> {
     half_width: S,
     half_height: S,
     facing: Vec3<S>,
+    /// `|u/2| + |v/2|` per axis: how far the corners reach from the centre along each.
+    extent: Vec3<S>,
     /// `g² / A`.
     radiance: S,
     color: Rgb<S>,
@@ -125,6 +127,11 @@ impl<S: Scalar> QuadLight<S> {
             axis_v,
             half_width: half_u.dot(axis_u),
             half_height: half_v.dot(axis_v),
+            extent: Vec3::new(
+                abs(half_u.x) + abs(half_v.x),
+                abs(half_u.y) + abs(half_v.y),
+                abs(half_u.z) + abs(half_v.z),
+            ),
             facing,
             radiance: S::from_f32(radiance as f32),
             color: color(color_l, Parameter::LightColor)?,
@@ -345,11 +352,9 @@ impl<S: Scalar> QuadLight<S> {
         }
         // Where a corner may lie beyond the backend's range from x (fixed point: 2047; a
         // corner of a quad 2047 across can be 3000 away on one axis), the frame's half.
-        let abs = |t: S| if t < S::ZERO { -t } else { t };
-        let (u, v) = (self.half_u, self.half_v);
-        let reach = |o: S, a: S, b: S| abs(o) + abs(a) + abs(b) > S::LIMIT;
-        let far =
-            reach(offset.x, u.x, v.x) || reach(offset.y, u.y, v.y) || reach(offset.z, u.z, v.z);
+        let (u, v, e) = (self.half_u, self.half_v, self.extent);
+        let reach = |o: S, e: S| abs(o) + e > S::LIMIT;
+        let far = reach(offset.x, e.x) || reach(offset.y, e.y) || reach(offset.z, e.z);
         let h = S::HALF;
         Some(if far {
             Frame {
@@ -399,12 +404,7 @@ fn corner_difference<S: Scalar>(
     let q = (S::ONE - a0.dot(a)) * h;
     let inv = h * (S::ONE + q * (S::ONE + q * (S::ONE + q * (S::ONE + q))));
     let half_k = half_w.dot(a0 + a) * inv;
-    let t = half_w - a0.scale(half_k);
-    let t = Vec3::new(
-        t.x.mul_inv_length(r),
-        t.y.mul_inv_length(r),
-        t.z.mul_inv_length(r),
-    );
+    let t = (half_w - a0.scale(half_k)).mul_inv_length(r);
     t + t
 }
 
@@ -421,6 +421,10 @@ fn bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>) -> Vec3<S> {
     let scaled_t = scaled.dot(chord) * quarter;
     a.cross(scaled)
         .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
+}
+
+fn abs<S: Scalar>(t: S) -> S {
+    if t < S::ZERO { -t } else { t }
 }
 
 fn min<S: Scalar>(a: S, b: S) -> S {

@@ -109,12 +109,17 @@ impl<S: Scalar> Vec3<S> {
     /// ```
     pub fn normalize_with_inv_length(self) -> Option<(Self, S::InvLength)> {
         let inv = S::inv_length(self.x, self.y, self.z)?;
-        let dir = Vec3::new(
+        Some((self.mul_inv_length(inv), inv))
+    }
+
+    /// Each component times `inv` ([`Scalar::mul_inv_length`]): `v / |w|` for `inv = 1/|w|`.
+    #[inline(always)]
+    pub(crate) fn mul_inv_length(self, inv: S::InvLength) -> Self {
+        Vec3::new(
             self.x.mul_inv_length(inv),
             self.y.mul_inv_length(inv),
             self.z.mul_inv_length(inv),
-        );
-        Some((dir, inv))
+        )
     }
 
     /// `v / |v|`, or the zero vector when `|v|` is below [`Scalar::MIN_DISTANCE`] or not finite.
@@ -136,11 +141,7 @@ impl<S: Scalar> Vec3<S> {
     #[inline(always)]
     pub(crate) fn normalize_or_zero_with_inv_length(self) -> (Self, S::InvLength, bool) {
         let (inv, ok) = S::inv_length_or_zero(self.x, self.y, self.z);
-        let dir = Vec3::new(
-            self.x.mul_inv_length(inv),
-            self.y.mul_inv_length(inv),
-            self.z.mul_inv_length(inv),
-        );
+        let dir = self.mul_inv_length(inv);
         // A select: a refused length may be infinite, and ∞ · 0 is NaN.
         (if ok { dir } else { Vec3::ZERO }, inv, ok)
     }
