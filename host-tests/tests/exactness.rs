@@ -140,15 +140,17 @@ fn a_quad_light_seen_small_keeps_the_f32_bound() {
 }
 
 /// Beside a long, thin quad (2.3 mm by 129, seen from 18 mm, a case of the whole-domain
-/// run) fixed point gave nothing (f64 0.0324): its long edges span nearly a half-turn, the
-/// cross products of their nearly opposite corners were shorter than the 2^-11 below which
-/// `normalize` refuses a length, and the edges' terms and the horizon's crossings were
-/// dropped. They are now directions (`area::direction`). Q12.20 holds the corners'
-/// directions to 2^-20, which against the quad's width over its distance leaves a few parts
-/// in a hundred here (f32: 2.5e-3): beyond the contract's bounds (the area lights'
-/// whole-domain rows in docs/RELIABILITY.md), so this asserts 5% (f32: 1%).
+/// run, cut by the surface's horizon) fixed point gave nothing (f64 0.0324): its long edges
+/// span nearly a half-turn, and the cross products of their nearly opposite corners were
+/// shorter than the 2^-11 below which `normalize` refuses a length. They became directions
+/// (`area::direction`), but fixed point was still 1.7e-2 off and f32 2.5e-3: the planes of the
+/// long edges and the horizon's crossings came from the corners' directions, whose rounding
+/// (2^-20, 2^-24) is magnified by the distance to a corner over the distance to the edge, and
+/// again by the width over the distance where the two long edges' terms cancel. Both now
+/// come from the edge's midpoint and direction (the horizon's edges lie in `n`'s plane), and
+/// the case keeps the plain bounds.
 #[test]
-fn a_point_beside_a_long_thin_quad_is_lit_in_fixed_point() {
+fn a_point_beside_a_long_thin_quad_keeps_the_bound() {
     let light = LightParams::Quad {
         center: [455.07214, -0.013813019, 304.2985],
         u: [0.0015516281, -0.0016727448, 0.00024032593],
@@ -161,11 +163,42 @@ fn a_point_beside_a_long_thin_quad_is_lit_in_fixed_point() {
     let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, n, n);
     let (single, _) = shade::<f32>(&light, &lambert(1.0), x, n, n);
     assert!(want > 0.03, "{want}");
-    let e = (fixed - want).abs() / want;
-    assert!(e < 0.05, "fixed point beside the quad: {fixed} vs {want}");
-    // f32 has the same cancellation at its own grid: 2.5e-3 here (8e-5 absolute).
-    let e = (single - want).abs() / want;
-    assert!(e < 0.01, "f32 beside the quad: {single} vs {want}");
+    within(fixed, want, FX_PLAIN.base, "fixed point beside the quad");
+    within(single, want, F32_PLAIN.base, "f32 beside the quad");
+}
+
+/// The same cancellation without the horizon: a quad 2000 long and 5 mm wide, far from the
+/// origin and turned in its plane, over points 5 cm below it near its middle (within 50 along
+/// it, 2 cm across), whose horizon it lies wholly above. With the long edges' planes from the
+/// corners f32 was 2.1e-4 off here (fixed point 7.4e-4, within its bound). Further along, the
+/// midpoint's own offset rounds by f32's grid at that distance: 3.5e-5 at 200 along.
+#[test]
+fn a_point_under_the_middle_of_a_long_thin_quad_keeps_the_bound() {
+    let (l, w) = (2000.0f32, 0.005f32);
+    let light = LightParams::Quad {
+        center: [300.25, 40.0, -500.5],
+        u: [0.6 * l, 0.0, 0.8 * l],
+        v: [-0.8 * w, 0.0, 0.6 * w],
+        color: [1.0; 3],
+        g: 1.0,
+    };
+    let up = [0.0, 1.0, 0.0];
+    for i in -2..=2 {
+        for j in -2..=2 {
+            let (along, across) = (i as f32 * 25.0, j as f32 * 0.01);
+            let x = [
+                300.25 + 0.6 * along - 0.8 * across,
+                39.95,
+                -500.5 + 0.8 * along + 0.6 * across,
+            ];
+            let (fixed, want) = shade::<Fx>(&light, &lambert(1.0), x, up, up);
+            let (single, _) = shade::<f32>(&light, &lambert(1.0), x, up, up);
+            assert!(want > 1e-3, "{want}");
+            let at = format!("{along} along, {across} across");
+            within(fixed, want, FX_PLAIN.base, &format!("fixed point, {at}"));
+            within(single, want, F32_PLAIN.base, &format!("f32, {at}"));
+        }
+    }
 }
 
 /// `LightSet::shade` saturated `l · (g/d)^beta` at 2048 before the BRDF in fixed point: a

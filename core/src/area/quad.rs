@@ -24,6 +24,10 @@ use crate::number::{Rgb, Scalar, Vec3};
 ///   edge spans at most 14.4° (a quad small or far from `x`) the same sum is taken as
 ///   `Σ a_i × a_{i+1}` from differences of the corners plus a short series in each edge's
 ///   chord, kept scaled by a power of four: the edges' terms would cancel to `|Φ| ≈ θ²`.
+///   Where an edge spans more than a right angle (`x` near its line), its plane through `x`
+///   and its crossing with the horizon come from the edge's midpoint and direction, not from
+///   its nearly opposite corners, whose rounding a sliver's two long edges, cancelling to
+///   its width, would magnify; the horizon's own edges lie in the plane of `n`.
 /// - specular (Phong, Blinn): the representative point, where the reflected ray
 ///   `2 (wr . n) n − wr` meets the light's plane, clamped into the rectangle (or, for a ray that
 ///   does not meet the plane, the rectangle's point nearest where the ray is at distance
@@ -177,36 +181,78 @@ impl<S: Scalar> QuadLight<S> {
         ]
         .map(|c| c.normalize_or_zero_with_inv_length());
         let corners = seen.map(|(c, _, _)| c);
-        let half_sum = |ring: &[Vec3<S>]| {
+        // Edge i's plane through x, `ĉ_i`, from the edge's midpoint and direction: for an
+        // edge seen across nearly a half-turn (x close to its line) `a_i × a_{i+1}` keeps
+        // only the bits of the corners' rounding, which the long edges of a sliver, whose
+        // terms cancel to its width, magnify. An edge along the horizon lies in the plane
+        // of `n`.
+        let (eu, ev) = (self.axis_u, self.axis_v);
+        // Edge i's midpoint and unit direction (only where an edge needs them).
+        let midpoint = |edge: usize| match edge {
+            0 => Some((offset - u, ev)),
+            1 => Some((offset + v, eu)),
+            2 => Some((offset + u, -ev)),
+            3 => Some((offset - v, -eu)),
+            _ => None,
+        };
+        let plane = |edge: usize, cross: Vec3<S>| match midpoint(edge) {
+            Some((m, e)) => direction(direction(m)?.cross(e)),
+            None => {
+                let up = direction(n)?;
+                Some(if cross.dot(up) < S::ZERO { -up } else { up })
+            }
+        };
+        let half_sum = |ring: &[(Vec3<S>, usize)]| {
             let sum = ring
                 .iter()
                 .zip(ring.iter().cycle().skip(1))
-                .fold(Vec3::ZERO, |sum, (&a, &b)| sum + edge_vector(a, b));
+                .fold(Vec3::ZERO, |sum, (&(a, edge), &(b, _))| {
+                    sum + edge_vector(a, b, |cross| plane(edge, cross))
+                });
             sum.scale(S::HALF)
         };
-        let (phi, k) = self
-            .small_vector(frame, &seen)
-            .unwrap_or_else(|| (half_sum(&corners), 0));
+        let (phi, k) = self.small_vector(frame, &seen).unwrap_or_else(|| {
+            let [a0, a1, a2, a3] = corners;
+            (half_sum(&[(a0, 0), (a1, 1), (a2, 2), (a3, 3)]), 0)
+        });
         if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
             return (phi, phi.dot(n).max0(), k);
         }
-        let mut polygon = [Vec3::ZERO; 5];
+        // Each kept corner with the edge that leaves it: the original edge it lies on, or
+        // the horizon (`HORIZON`) from where the polygon goes below it.
+        const HORIZON: usize = 4;
+        let mut polygon = [(Vec3::ZERO, HORIZON); 5];
         let mut count = 0;
-        let mut keep = |w: Vec3<S>| {
+        let mut keep = |w: Vec3<S>, edge: usize| {
             if let (Some(slot), Some(unit)) = (polygon.get_mut(count), direction(w)) {
-                *slot = unit;
+                *slot = (unit, edge);
                 count += 1;
             }
         };
-        for (&a, &b) in corners.iter().zip(corners.iter().cycle().skip(1)) {
+        for (edge, (&a, &b)) in corners
+            .iter()
+            .zip(corners.iter().cycle().skip(1))
+            .enumerate()
+        {
             let (da, db) = (a.dot(n), b.dot(n));
             if da >= S::ZERO {
-                keep(a);
+                keep(a, edge);
             }
             if (da >= S::ZERO) != (db >= S::ZERO) {
-                // Where the edge crosses the horizon: a positive combination on n . w = 0.
-                let abs = |t: S| if t < S::ZERO { -t } else { t };
-                keep(a.scale(abs(db)) + b.scale(abs(da)));
+                // Where the edge crosses the horizon, `p = m + t e` with `n . p = 0`, as
+                // `(n . e) p = (n . e) m − (n . m) e`, halved to stay in range: from the
+                // midpoint, as the planes are (a positive combination of the corners would
+                // cancel between nearly opposite ones).
+                let leaves = if da >= S::ZERO { HORIZON } else { edge };
+                let crossing = match (midpoint(edge), direction(n)) {
+                    (Some((m, e)), Some(up)) => {
+                        let (ne, nm) = (up.dot(e), up.dot(m));
+                        let p = m.scale(ne * S::HALF) - e.scale(nm * S::HALF);
+                        if ne < S::ZERO { -p } else { p }
+                    }
+                    _ => a.scale(abs(db)) + b.scale(abs(da)),
+                };
+                keep(crossing, leaves);
             }
         }
         let clipped = half_sum(polygon.get(..count).unwrap_or(&[]));
