@@ -181,51 +181,37 @@ impl<S: Scalar> QuadLight<S> {
         ]
         .map(|c| c.normalize_or_zero_with_inv_length());
         let corners = seen.map(|(c, _, _)| c);
-        // Edge i's plane through x, `ĉ_i`, from the edge's midpoint and direction: for an
-        // edge seen across nearly a half-turn (x close to its line) `a_i × a_{i+1}` keeps
-        // only the bits of the corners' rounding, which the long edges of a sliver, whose
-        // terms cancel to its width, magnify. An edge along the horizon lies in the plane
-        // of `n`.
-        let (eu, ev) = (self.axis_u, self.axis_v);
-        // Edge i's midpoint and unit direction (only where an edge needs them).
-        let midpoint = |edge: usize| match edge {
-            0 => Some((offset - u, ev)),
-            1 => Some((offset + v, eu)),
-            2 => Some((offset + u, -ev)),
-            3 => Some((offset - v, -eu)),
-            _ => None,
-        };
-        let plane = |edge: usize, cross: Vec3<S>| match midpoint(edge) {
-            Some((m, e)) => direction(direction(m)?.cross(e)),
-            None => {
-                let up = direction(n)?;
-                Some(if cross.dot(up) < S::ZERO { -up } else { up })
-            }
-        };
-        let half_sum = |ring: &[(Vec3<S>, usize)]| {
-            let sum = ring
-                .iter()
-                .zip(ring.iter().cycle().skip(1))
-                .fold(Vec3::ZERO, |sum, (&(a, edge), &(b, _))| {
-                    sum + edge_vector(a, b, |cross| plane(edge, cross))
-                });
+        // Edge i's plane through x from its midpoint and direction ([`edge_plane`]), the
+        // horizon's edges (`HORIZON`) from the plane of `n`.
+        const HORIZON: usize = 4;
+        let half_sum = |ring: &[Vec3<S>], edges: &[usize]| {
+            let next = ring.iter().cycle().skip(1);
+            let sum =
+                ring.iter()
+                    .zip(next)
+                    .zip(edges)
+                    .fold(Vec3::ZERO, |sum, ((&a, &b), &edge)| {
+                        sum + edge_vector(a, b, |cross| {
+                            edge_plane(self.edge_line(frame, edge), n, cross)
+                        })
+                    });
             sum.scale(S::HALF)
         };
-        let (phi, k) = self.small_vector(frame, &seen).unwrap_or_else(|| {
-            let [a0, a1, a2, a3] = corners;
-            (half_sum(&[(a0, 0), (a1, 1), (a2, 2), (a3, 3)]), 0)
-        });
+        let (phi, k) = self
+            .small_vector(frame, &seen)
+            .unwrap_or_else(|| (half_sum(&corners, &[0, 1, 2, 3]), 0));
         if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
             return (phi, phi.dot(n).max0(), k);
         }
         // Each kept corner with the edge that leaves it: the original edge it lies on, or
-        // the horizon (`HORIZON`) from where the polygon goes below it.
-        const HORIZON: usize = 4;
-        let mut polygon = [(Vec3::ZERO, HORIZON); 5];
+        // the horizon from where the polygon goes below it.
+        let (mut polygon, mut edges) = ([Vec3::ZERO; 5], [HORIZON; 5]);
         let mut count = 0;
         let mut keep = |w: Vec3<S>, edge: usize| {
-            if let (Some(slot), Some(unit)) = (polygon.get_mut(count), direction(w)) {
-                *slot = (unit, edge);
+            if let (Some(slot), Some(leaves), Some(unit)) =
+                (polygon.get_mut(count), edges.get_mut(count), direction(w))
+            {
+                (*slot, *leaves) = (unit, edge);
                 count += 1;
             }
         };
@@ -239,23 +225,13 @@ impl<S: Scalar> QuadLight<S> {
                 keep(a, edge);
             }
             if (da >= S::ZERO) != (db >= S::ZERO) {
-                // Where the edge crosses the horizon, `p = m + t e` with `n . p = 0`, as
-                // `(n . e) p = (n . e) m − (n . m) e`, halved to stay in range: from the
-                // midpoint, as the planes are (a positive combination of the corners would
-                // cancel between nearly opposite ones).
                 let leaves = if da >= S::ZERO { HORIZON } else { edge };
-                let crossing = match (midpoint(edge), direction(n)) {
-                    (Some((m, e)), Some(up)) => {
-                        let (ne, nm) = (up.dot(e), up.dot(m));
-                        let p = m.scale(ne * S::HALF) - e.scale(nm * S::HALF);
-                        if ne < S::ZERO { -p } else { p }
-                    }
-                    _ => a.scale(abs(db)) + b.scale(abs(da)),
-                };
+                let crossing = horizon_crossing(self.edge_line(frame, edge), n)
+                    .unwrap_or_else(|| a.scale(abs(db)) + b.scale(abs(da)));
                 keep(crossing, leaves);
             }
         }
-        let clipped = half_sum(polygon.get(..count).unwrap_or(&[]));
+        let clipped = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
         (phi, times_4_pow(clipped.dot(n).max0(), k), k)
     }
 
@@ -390,6 +366,21 @@ impl<S: Scalar> QuadLight<S> {
         })
     }
 
+    /// Edge `edge` of the rectangle seen in `frame` (wound as [`lambert`](Self::lambert)
+    /// winds it): its midpoint's offset from `x` and its unit direction; `None` past the
+    /// four (the horizon's edges).
+    fn edge_line(&self, frame: &Frame<S>, edge: usize) -> Option<(Vec3<S>, Vec3<S>)> {
+        let (u, v, eu, ev) = (frame.half_u, frame.half_v, self.axis_u, self.axis_v);
+        let (side, along) = match edge {
+            0 => (-u, ev),
+            1 => (v, eu),
+            2 => (u, -ev),
+            3 => (-v, -eu),
+            _ => return None,
+        };
+        Some((frame.offset + side, along))
+    }
+
     /// The light seen from a point in front of it ([`Frame`]).
     fn in_front(&self, x: Vec3<S>) -> Option<Frame<S>> {
         let offset = self.center - x;
@@ -485,6 +476,41 @@ fn times_4_pow<S: Scalar>(v: S, k: u32) -> S {
 /// `v / 4^k`, by halvings (in fixed point each rounds down, together one rounding down).
 fn quarter_pow<S: Scalar>(v: S, k: u32) -> S {
     (0..2 * k).fold(v, |v, _| v * S::HALF)
+}
+
+/// The unit normal `ĉ` of the plane through `x` and the edge `line` (its midpoint's offset
+/// `m` and direction `e`: `m × e` normalised), on the side of `cross = a × b`: for an edge
+/// seen across nearly a half-turn (`x` close to its line) `a × b` keeps only the bits of the
+/// corners' rounding, which a sliver's two long edges, whose terms cancel to its width,
+/// magnify. A horizon edge's (`None`) is `n`'s, normalised. Not inlined: only edges
+/// spanning more than a right angle call it.
+#[inline(never)]
+fn edge_plane<S: Scalar>(
+    line: Option<(Vec3<S>, Vec3<S>)>,
+    n: Vec3<S>,
+    cross: Vec3<S>,
+) -> Option<Vec3<S>> {
+    match line {
+        Some((m, e)) => direction(direction(m)?.cross(e)),
+        None => {
+            let up = direction(n)?;
+            Some(if cross.dot(up) < S::ZERO { -up } else { up })
+        }
+    }
+}
+
+/// Where the edge `line` (midpoint offset `m`, direction `e`) crosses the horizon of `n`,
+/// from the line as the planes are (a positive combination of nearly opposite corners would
+/// cancel): `p = m + t e` with `up . p = 0` (`up = n/|n|`), as
+/// `(up . e) p = (up . e) m − (up . m) e`,
+/// halved to stay in range, its sign made positive. Not inlined: only a rectangle the
+/// horizon cuts calls it.
+#[inline(never)]
+fn horizon_crossing<S: Scalar>(line: Option<(Vec3<S>, Vec3<S>)>, n: Vec3<S>) -> Option<Vec3<S>> {
+    let ((m, e), up) = (line?, direction(n)?);
+    let (ne, nm) = (up.dot(e), up.dot(m));
+    let p = m.scale(ne * S::HALF) - e.scale(nm * S::HALF);
+    Some(if ne < S::ZERO { -p } else { p })
 }
 
 crate::light::light_fields!(
