@@ -4,7 +4,8 @@
 # rust-toolchain.toml through rustup.
 #
 #   scripts/test.sh           everything (CI runs this)
-#   scripts/test.sh --quick   the edit loop: format, clippy and the workspace's tests (minutes)
+#   scripts/test.sh --quick   the edit loop: format, clippy, the workspace's tests and docs/'s
+#                             images (minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,11 +20,31 @@ scratch="$(mktemp -d)"
 export TMPDIR="$scratch"
 trap 'rm -rf "$scratch"' EXIT
 
+# README's main command and the examples' images in docs/: each must be what its command
+# writes (a change to the kernel that moves a pixel fails here, in the quick tier too).
+images() {
+    step "README's main command: the gallery, which must match the image README shows"
+    local gallery tmp
+    gallery="$(mktemp -d)/gallery.png"
+    cargo run --release -p lightcore-preview -- render -o "$gallery"
+    cmp "$gallery" docs/gallery.png || { echo "docs/gallery.png is not what the command writes: regenerate it"; exit 1; }
+
+    step "the examples' images in docs/ are what their commands write"
+    tmp="$(mktemp -d)"
+    cargo run -q --release -p lightcore-preview -- render examples/scenes/studio.json --backend all --size 240x180 -o "$tmp/studio.png" > /dev/null
+    cmp "$tmp/studio.png" docs/studio.png || { echo "docs/studio.png is stale: regenerate it (README's command)"; exit 1; }
+    cargo run -q --release -p lightcore-led-strip --example strip-png -- "$tmp/led-strip.png"
+    cmp "$tmp/led-strip.png" docs/led-strip.png || { echo "docs/led-strip.png is stale: regenerate it"; exit 1; }
+    cargo run -q --release -p lightcore-display --example sphere-png -- "$tmp/display.png"
+    cmp "$tmp/display.png" docs/display.png || { echo "docs/display.png is stale: regenerate it"; exit 1; }
+}
+
 if $quick; then
-    step "quick: format, clippy, the workspace's tests (the full run adds targets, firmware, web, fuzzing, benchmarks)"
+    step "quick: format, clippy, the workspace's tests, docs/ images (the full run adds targets, firmware, web, fuzzing, benchmarks)"
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
     cargo test --workspace --all-features
+    images
     echo
     echo "Quick checks passed (scripts/test.sh without --quick runs everything)."
     exit 0
@@ -70,17 +91,7 @@ rustup toolchain install "$msrv" --profile minimal
 cargo "+$msrv" check -p lightcore --all-features
 cargo "+$msrv" check -p lightcore --no-default-features
 
-step "README's main command: the gallery, which must match the image README shows"
-gallery="$(mktemp -d)/gallery.png"
-cargo run --release -p lightcore-preview -- render -o "$gallery"
-cmp "$gallery" docs/gallery.png || { echo "docs/gallery.png is not what the command writes: regenerate it"; exit 1; }
-
-step "the examples' images in docs/ are what their commands write"
-tmp="$(mktemp -d)"
-cargo run -q --release -p lightcore-led-strip --example strip-png -- "$tmp/led-strip.png"
-cmp "$tmp/led-strip.png" docs/led-strip.png || { echo "docs/led-strip.png is stale: regenerate it"; exit 1; }
-cargo run -q --release -p lightcore-display --example sphere-png -- "$tmp/display.png"
-cmp "$tmp/display.png" docs/display.png || { echo "docs/display.png is stale: regenerate it"; exit 1; }
+images
 
 step "on the metal: golden cases under QEMU, the no-panic link proof, the examples, sizes"
 bash scripts/firmware.sh
