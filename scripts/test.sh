@@ -12,7 +12,9 @@ cd "$(dirname "$0")/.."
 quick=false
 [ "${1:-}" = --quick ] && quick=true
 
-step() { printf '\n== %s\n' "$*"; }
+# Each step says when it starts, and how long the run has taken so far: where CI's time goes.
+start=$SECONDS
+step() { printf '\n== %s (at %d s)\n' "$*" $((SECONDS - start)); }
 
 # Everything the run (and each tool it starts) writes to the temporary directory goes into one
 # folder, removed when it ends, passed or not.
@@ -46,7 +48,7 @@ if $quick; then
     cargo test --workspace --all-features
     images
     echo
-    echo "Quick checks passed (scripts/test.sh without --quick runs everything)."
+    echo "Quick checks passed in $((SECONDS - start)) s (scripts/test.sh without --quick runs everything)."
     exit 0
 fi
 
@@ -112,4 +114,4 @@ step "the area lights against the rendering integral (the table README quotes)"
 cargo run -p lightcore-host-tests --release --bin area-report
 
 echo
-echo "All checks passed."
+echo "All checks passed in $((SECONDS - start)) s."
