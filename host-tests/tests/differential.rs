@@ -45,7 +45,7 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// (docs/RELIABILITY.md has the long run and what these cases are: mostly slivers seen from
 /// thousands of times their width, then points almost on a large light and small lights far
 /// away in fixed point). Of 2183 spheres, 2263 disks and 1554 quads.
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 2, 1), ("quad", 10, 3)];
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 2, 1), ("quad", 3, 3)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

@@ -201,6 +201,53 @@ fn a_point_under_the_middle_of_a_long_thin_quad_keeps_the_bound() {
     }
 }
 
+/// A sliver seen from thousands of times its width, beside it: its two long edges span less
+/// than a right angle each, and their terms cancel to the width over the distance, so each
+/// corner's rounding was magnified that much: f32 was 15% off here, cut by the horizon (2 mm
+/// by 1000, 105 away), and 1.4e-3 whole above it (2000 by 8 cm, 1700 away). Both are now
+/// summed from the short edges' corner differences (cut by the horizon, and the exact
+/// difference of its two crossings), which cancel nothing: `QuadLight`'s `sliver_vector`.
+/// Asserted relative to the light (1e-5), stricter than the contract's absolute part.
+/// Fixed point, whose corner differences here are a few units of 2^-20, stays outside.
+#[test]
+fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
+    let relative = |got: f64, want: f64, what: &str| {
+        let e = (got - want).abs() / want;
+        assert!(
+            e <= 1e-5,
+            "{what}: got {got}, want {want} (relative error {e:e})"
+        );
+    };
+    let cut = LightParams::Quad {
+        center: [319.18625, 409.61627, 585.4978],
+        u: [0.0019445419, -0.0001039505, -0.0003938675],
+        v: [183.67915, -257.76794, 974.6081],
+        color: [1.0; 3],
+        g: 29.614029,
+    };
+    let (x, n) = (
+        [406.35886, 395.97855, 500.76132],
+        [0.96331596, 0.049725533, 0.26372242],
+    );
+    let (single, want) = shade::<f32>(&cut, &lambert(1.0), x, n, n);
+    assert!(want > 1e-5, "{want}");
+    relative(single, want, "f32, cut by the horizon");
+    let whole = LightParams::Quad {
+        center: [99.62474, 580.62195, -889.53723],
+        u: [585.97, -1217.9668, 1537.337],
+        v: [-0.07364941, 0.0084095, 0.034734726],
+        color: [1.0; 3],
+        g: 40.362743,
+    };
+    let (x, n) = (
+        [9.536743e-6, -802.088, 614.1298],
+        [0.041026115, 0.9984112, 0.038619995],
+    );
+    let (single, want) = shade::<f32>(&whole, &lambert(1.0), x, n, n);
+    assert!(want > 1e-5, "{want}");
+    relative(single, want, "f32, whole above the horizon");
+}
+
 /// `LightSet::shade` saturated `l · (g/d)^beta` at 2048 before the BRDF in fixed point: a
 /// point light `l = 50, g = 10, beta = 2` at distance 1 over `md = 0.1` gave 204.8, not 500.
 /// It now adds `(l · md) · (k · cos)`, as `Shader` does.

@@ -27,7 +27,10 @@ use crate::number::{Rgb, Scalar, Vec3};
 ///   Where an edge spans more than a right angle (`x` near its line), its plane through `x`
 ///   and its crossing with the horizon come from the edge's midpoint and direction, not from
 ///   its nearly opposite corners, whose rounding a sliver's two long edges, cancelling to
-///   its width, would magnify; the horizon's own edges lie in the plane of `n`.
+///   its width, would magnify; the horizon's own edges lie in the plane of `n`. In f32 a
+///   sliver seen from far beside it (short edges within 2.5°) is summed from its short
+///   edges' corner differences, whole or cut across by the horizon, so that its long edges'
+///   terms do not cancel.
 /// - specular (Phong, Blinn): the representative point, where the reflected ray
 ///   `2 (wr . n) n − wr` meets the light's plane, clamped into the rectangle (or, for a ray that
 ///   does not meet the plane, the rectangle's point nearest where the ray is at distance
@@ -197,9 +200,26 @@ impl<S: Scalar> QuadLight<S> {
                     });
             sum.scale(S::HALF)
         };
-        let (phi, k) = self
-            .small_vector(frame, &seen)
-            .unwrap_or_else(|| (half_sum(&corners, &[0, 1, 2, 3]), 0));
+        // Both special sums need one of the first two edges within 14.4° (`small_vector`,
+        // `sliver_vector`): one test for the common case.
+        let h = S::HALF;
+        let near = S::ONE - h * h * h * h * h;
+        let c01 = corners[0].dot(corners[1]);
+        let c12 = if c01 >= near || S::SLIVER_SUMS {
+            corners[1].dot(corners[2])
+        } else {
+            S::ZERO // not needed: without sliver sums only small_vector, which needs c01
+        };
+        let cosines = (c01, c12);
+        let special = if cosines.0 >= near || cosines.1 >= near {
+            self.small_vector(frame, &seen, cosines).or_else(|| {
+                let sliver = S::SLIVER_SUMS.then(|| self.sliver_vector(frame, &seen, cosines));
+                Some((sliver.flatten()?, 0))
+            })
+        } else {
+            None
+        };
+        let (phi, k) = special.unwrap_or_else(|| (half_sum(&corners, &[0, 1, 2, 3]), 0));
         if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
             return (phi, phi.dot(n).max0(), k);
         }
@@ -231,7 +251,10 @@ impl<S: Scalar> QuadLight<S> {
                 keep(crossing, leaves);
             }
         }
-        let clipped = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
+        let clipped = S::SLIVER_SUMS
+            .then(|| self.clipped_sliver_vector(frame, &seen, &edges, count, n))
+            .flatten()
+            .unwrap_or_else(|| half_sum(polygon.get(..count).unwrap_or(&[]), &edges));
         (phi, times_4_pow(clipped.dot(n).max0(), k), k)
     }
 
@@ -252,13 +275,14 @@ impl<S: Scalar> QuadLight<S> {
         &self,
         frame: &Frame<S>,
         seen: &[(Vec3<S>, S::InvLength, bool); 4],
+        (c01, c12): (S, S),
     ) -> Option<(Vec3<S>, u32)> {
         let h = S::HALF;
         let near = S::ONE - h * h * h * h * h;
         let [(a0, _, ok0), (a1, r1, ok1), (a2, r2, ok2), (a3, r3, ok3)] = *seen;
         let close = |a: Vec3<S>, b: Vec3<S>| a.dot(b) >= near;
         if !(ok0 && ok1 && ok2 && ok3)
-            || !(close(a0, a1) && close(a1, a2) && close(a2, a3) && close(a3, a0))
+            || !(c01 >= near && c12 >= near && close(a2, a3) && close(a3, a0))
         {
             return None;
         }
@@ -281,6 +305,90 @@ impl<S: Scalar> QuadLight<S> {
             + bend(a2, d3 - d2, e3 - e2)
             + bend(a3, Vec3::ZERO - d3, Vec3::ZERO - e3);
         Some(((flat + bends).scale(h), k))
+    }
+
+    /// `Φ` where two opposite edges each span at most 2.5° ([`sliver_near`]) and the other
+    /// two less than a right angle (a sliver seen from far beside it), else `None`. There
+    /// the long edges' terms, each about their angle, cancel to the width over the distance.
+    /// The same sum ([`sliver_sum`]) from the short edges' corner differences, computed
+    /// without cancellation as [`small_vector`](Self::small_vector) computes them. f32 only
+    /// ([`SLIVER_SUMS`](crate::number::scalar::sealed::Sealed::SLIVER_SUMS)); `c01`, `c12`
+    /// are `a_0 . a_1` and `a_1 . a_2`.
+    #[inline(never)] // a rare path: only its first test is paid for
+    fn sliver_vector(
+        &self,
+        frame: &Frame<S>,
+        seen: &[(Vec3<S>, S::InvLength, bool); 4],
+        (c01, c12): (S, S),
+    ) -> Option<Vec3<S>> {
+        let h = S::HALF;
+        let near = sliver_near::<S>();
+        let [(a0, _, ok0), (a1, r1, ok1), (a2, r2, ok2), (a3, r3, ok3)] = *seen;
+        if !(ok0 && ok1 && ok2 && ok3) {
+            return None;
+        }
+        let close = |a: Vec3<S>, b: Vec3<S>| a.dot(b) >= near;
+        // The corners from a short edge's start, that edge's half, the inverse lengths of the
+        // ends of the two short edges.
+        let (b, w, r, s) = if c01 >= near && close(a2, a3) {
+            ([a0, a1, a2, a3], frame.half_v, r1, r2)
+        } else if c12 >= near && close(a3, a0) {
+            ([a1, a2, a3, a0], frame.half_u, r2, r3)
+        } else {
+            return None;
+        };
+        let d1 = corner_difference(b[0], w, b[1], r);
+        let d2 = corner_difference(b[3], w, b[2], s);
+        Some(sliver_sum(b, d1, d2)?.scale(h))
+    }
+
+    /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
+    /// clipped polygon is the two corners of a short edge `j` above the horizon, and where
+    /// the long edges `j + 1` and `j + 3` cross it ([`horizon_crossing`]), whose difference,
+    /// the short horizon edge, is `±(w (up . e) − e (up . w))` exactly (`w` edge `j`'s half,
+    /// `e` edge `j + 1`'s direction). `None` for any other polygon (`edges` its labels).
+    #[inline(never)]
+    fn clipped_sliver_vector(
+        &self,
+        frame: &Frame<S>,
+        seen: &[(Vec3<S>, S::InvLength, bool); 4],
+        edges: &[usize; 5],
+        count: usize,
+        n: Vec3<S>,
+    ) -> Option<Vec3<S>> {
+        const HORIZON: usize = 4;
+        let at = |i: usize| edges.get(i % 4).copied();
+        let horizon = (0..4).find(|&i| at(i) == Some(HORIZON))?;
+        let j = at(horizon + 2)?;
+        if count != 4 || at(horizon + 3)? != (j + 1) % 4 || at(horizon + 1)? != (j + 3) % 4 {
+            return None;
+        }
+        let h = S::HALF;
+        let near = sliver_near::<S>();
+        let (b0, _, ok0) = *seen.get(j)?;
+        let (b1, r1, ok1) = *seen.get((j + 1) % 4)?;
+        let (u, v) = (frame.half_u, frame.half_v);
+        let w = match j {
+            0 => v,
+            1 => u,
+            2 => -v,
+            _ => -u,
+        };
+        let (m1, e1) = self.edge_line(frame, (j + 1) % 4)?;
+        let up = direction(n)?;
+        let p1 = horizon_crossing(Some((m1, e1)), n)?;
+        let p3 = horizon_crossing(self.edge_line(frame, (j + 3) % 4), n)?;
+        let (x1, s1) = p1.normalize_with_inv_length()?;
+        let (x3, _) = p3.normalize_with_inv_length()?;
+        if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= near) {
+            return None;
+        }
+        let d1 = corner_difference(b0, w, b1, r1);
+        let ne = up.dot(e1);
+        let across = w.scale(ne) - e1.scale(up.dot(w)); // p1 − p3
+        let across = if ne < S::ZERO { -across } else { across };
+        let d2 = corner_difference(x3, across.scale(h), x1, s1);
+        Some(sliver_sum([b0, b1, x1, x3], d1, d2)?.scale(h))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -443,6 +551,45 @@ fn corner_difference<S: Scalar>(
     let half_k = half_w.dot(a0 + a) * inv;
     let t = (half_w - a0.scale(half_k)).mul_inv_length(r);
     t + t
+}
+
+/// `Σ θ_i ĉ_i` over the quadrilateral of unit corners `b` whose edges `b_0 b_1` and
+/// `b_2 b_3` are short, from their differences `d_1 = b_1 − b_0` and `d_2 = b_2 − b_3` known
+/// to their last bits; `None` unless the two long edges span less than a right angle. With
+/// `D = b_2 − b_0`: `Σ b_i × b_{i+1} = (d_1 + d_2) × D`; the short edges' `θ/sin θ − 1` from
+/// [`bend`]; the long edges' `(p_1 − 1)(b_1 × b_2 + b_3 × b_0) + (p_3 − p_1) b_3 × b_0`
+/// (`p = θ/sin θ` from [`THETA_OVER_SINE`](crate::number::scalar::sealed::Sealed::THETA_OVER_SINE)
+/// at `y = cos θ`), where `b_1 × b_2 + b_3 × b_0 = b_0 × d_2 + d_1 × b_3 + d_1 × d_2`, and
+/// `p_3 − p_1` is the polynomial's divided difference times
+/// `y_3 − y_1 = −(b_0 . d_2 + d_1 . b_3 + d_1 . d_2)`: nothing that cancels.
+#[inline(never)]
+fn sliver_sum<S: Scalar>(b: [Vec3<S>; 4], d1: Vec3<S>, d2: Vec3<S>) -> Option<Vec3<S>> {
+    let [b0, b1, b2, b3] = b;
+    let (y1, y3) = (b1.dot(b2), b3.dot(b0));
+    if y1 < S::ZERO || y3 < S::ZERO {
+        return None;
+    }
+    let flat = (d1 + d2).cross(b2 - b0);
+    let short = bend(b0, d1, d1) + bend(b2, Vec3::ZERO - d2, Vec3::ZERO - d2);
+    let pair = b0.cross(d2) + d1.cross(b3) + d1.cross(d2);
+    let dy = b0.dot(d2) + d1.dot(b3) + d1.dot(d2); // y_1 − y_3
+    // p(y_3) and the divided difference p[y_1, y_3], by one Horner pass.
+    let (p3, slope) = S::THETA_OVER_SINE
+        .iter()
+        .rev()
+        .fold((S::ZERO, S::ZERO), |(q, dd), &c| (c + y3 * q, q + y1 * dd));
+    let p1 = p3 + slope * dy;
+    let long = pair.scale(p1 - S::ONE) - b3.cross(b0).scale(slope * dy);
+    Some(flat + short + long)
+}
+
+/// `1 − 2^-10`: a sliver's short edges span at most 2.5° (`a . b` at least this). Only
+/// there do its long edges cancel enough for [`sliver_sum`] to be the better sum: for a quad
+/// whose edges are all wide its own terms cancel as the plain sum's do.
+fn sliver_near<S: Scalar>() -> S {
+    let h = S::HALF;
+    let h5 = h * h * h * h * h;
+    S::ONE - h5 * h5
 }
 
 /// `(θ/sin θ − 1) a × b` for an edge from the unit corner `a` with chord `b − a`, times
