@@ -186,7 +186,6 @@ impl<S: Scalar> QuadLight<S> {
         let corners = seen.map(|(c, _, _)| c);
         // Edge i's plane through x from its midpoint and direction ([`edge_plane`]), the
         // horizon's edges (`HORIZON`) from the plane of `n`.
-        const HORIZON: usize = 4;
         let half_sum = |ring: &[Vec3<S>], edges: &[usize]| {
             let next = ring.iter().cycle().skip(1);
             let sum =
@@ -331,9 +330,9 @@ impl<S: Scalar> QuadLight<S> {
         // The corners from a short edge's start, that edge's half, the inverse lengths of the
         // ends of the two short edges.
         let (b, w, r, s) = if c01 >= near && close(a2, a3) {
-            ([a0, a1, a2, a3], frame.half_v, r1, r2)
+            ([a0, a1, a2, a3], frame.half_edge(0), r1, r2)
         } else if c12 >= near && close(a3, a0) {
-            ([a1, a2, a3, a0], frame.half_u, r2, r3)
+            ([a1, a2, a3, a0], frame.half_edge(1), r2, r3)
         } else {
             return None;
         };
@@ -356,7 +355,6 @@ impl<S: Scalar> QuadLight<S> {
         count: usize,
         n: Vec3<S>,
     ) -> Option<Vec3<S>> {
-        const HORIZON: usize = 4;
         let at = |i: usize| edges.get(i % 4).copied();
         let horizon = (0..4).find(|&i| at(i) == Some(HORIZON))?;
         let j = at(horizon + 2)?;
@@ -367,13 +365,7 @@ impl<S: Scalar> QuadLight<S> {
         let near = sliver_near::<S>();
         let (b0, _, ok0) = *seen.get(j)?;
         let (b1, r1, ok1) = *seen.get((j + 1) % 4)?;
-        let (u, v) = (frame.half_u, frame.half_v);
-        let w = match j {
-            0 => v,
-            1 => u,
-            2 => -v,
-            _ => -u,
-        };
+        let w = frame.half_edge(j);
         let (m1, e1) = self.edge_line(frame, (j + 1) % 4)?;
         let up = direction(n)?;
         let p1 = horizon_crossing(Some((m1, e1)), n)?;
@@ -478,15 +470,16 @@ impl<S: Scalar> QuadLight<S> {
     /// winds it): its midpoint's offset from `x` and its unit direction; `None` past the
     /// four (the horizon's edges).
     fn edge_line(&self, frame: &Frame<S>, edge: usize) -> Option<(Vec3<S>, Vec3<S>)> {
-        let (u, v, eu, ev) = (frame.half_u, frame.half_v, self.axis_u, self.axis_v);
-        let (side, along) = match edge {
-            0 => (-u, ev),
-            1 => (v, eu),
-            2 => (u, -ev),
-            3 => (-v, -eu),
+        let (eu, ev) = (self.axis_u, self.axis_v);
+        let along = match edge {
+            0 => ev,
+            1 => eu,
+            2 => -ev,
+            3 => -eu,
             _ => return None,
         };
-        Some((frame.offset + side, along))
+        // The midpoint is the centre plus the half of the edge before it.
+        Some((frame.offset + frame.half_edge(edge + 3), along))
     }
 
     /// The light seen from a point in front of it ([`Frame`]).
@@ -521,6 +514,10 @@ impl<S: Scalar> QuadLight<S> {
     }
 }
 
+/// The label of a clipped polygon's edge along the horizon (edges 0 to 3 are the
+/// rectangle's, wound as [`QuadLight::lambert`] winds them).
+const HORIZON: usize = 4;
+
 /// A quad light seen from a point: `c − x`, `u/2`, `v/2` and their lengths, all halved where
 /// a corner could lie beyond the backend's range from the point (as the sphere's and disk's
 /// lengths, [`halved_if_far`](crate::area::halved_if_far)): only directions and ratios of
@@ -531,6 +528,20 @@ struct Frame<S: Scalar> {
     half_v: Vec3<S>,
     half_width: S,
     half_height: S,
+}
+
+impl<S: Scalar> Frame<S> {
+    /// Half of edge `edge` (modulo 4) as [`QuadLight::lambert`] winds the corners:
+    /// `v, u, −v, −u`.
+    fn half_edge(&self, edge: usize) -> Vec3<S> {
+        let (u, v) = (self.half_u, self.half_v);
+        match edge % 4 {
+            0 => v,
+            1 => u,
+            2 => -v,
+            _ => -u,
+        }
+    }
 }
 
 /// `a − a_0` for unit corners `a_0 = v_0/|v_0|`, `a = v/|v|` (`r = 1/|v|`) from half their
