@@ -18,11 +18,13 @@ figures="$work/figures"
 touch "$figures"
 cd "$here/../examples/firmware"
 
-# bench TARGET MACHINE CORE FACTOR [SUFFIX TARGET_DIR FEATURES]: FACTOR instructions per
-# SysTick tick under icount; SUFFIX is added to each figure's name.
+# bench TARGET MACHINE CORE FACTOR [SUFFIX FEATURES TARGET_DIR]: FACTOR instructions per
+# SysTick tick under icount; SUFFIX is added to each figure's name. The builds share one target
+# directory (as in firmware.sh: cargo keeps each variant's artifacts apart there), but for
+# RUSTC_BOOTSTRAP=1 (firmware.sh's target/float-math).
 bench() {
-    local dir=${6:-target}
-    cargo build -q --release --target "$1" --bin bench --features "bench${7:-}" --target-dir "$dir"
+    local dir=${7:-target}
+    cargo build -q --release --target "$1" --bin bench --features "bench${6:-}" --target-dir "$dir"
     timeout 300 qemu-system-arm -machine "$2" -icount shift=0 -nographic \
         -semihosting-config enable=on,target=native -kernel "$dir/$1/release/bench" > "$work/qemu.log" 2>&1
     awk -v core="$3" -v k="$4" -v suffix="${5:-}" '$1 == "ticks" {
@@ -34,7 +36,7 @@ bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40
 # The f32 backend with the hardware square root (`--cfg lightcore_float_math`, which needs
 # nightly's `core_float_math`: RUSTC_BOOTSTRAP=1 lets the pinned stable compiler build it).
 RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \
-    bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40 _hardware_sqrt target/float-math \
+    bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40 _hardware_sqrt "" target/float-math \
     | grep '_f32_hardware_sqrt'
 # As a user's own firmware may build it: the compiler's default release profile (opt-level 3,
 # no LTO, 16 codegen units). Without LTO the no-panic proof does not hold (panic paths of
@@ -42,7 +44,7 @@ RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \
 for core in "thumbv6m-none-eabi microbit cortex-m0 62.5" "thumbv7em-none-eabihf mps2-an386 cortex-m4f 40"; do
     # shellcheck disable=SC2086
     CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
-        bench $core _default_profile target/default-profile ,exit-on-panic
+        bench $core _default_profile ,exit-on-panic
 done
 value() { awk -v n="$1" '$2 == n { print $3 }' "$figures"; }
 awk -v f="$(value instructions_cortex-m0_point+lambert+blinn_f32)" -v x="$(value instructions_cortex-m0_point+lambert+blinn_fixed)" \
@@ -76,11 +78,11 @@ node examples/web/bench.mjs | tee -a "$figures"
 cd "$here/../examples/firmware"
 need addr2line binutils
 profile() { # profile TARGET MACHINE [--lines]: per function, or per source line
-    cargo build -q --release --target "$1" --bin bench --features profile --target-dir target/profile
+    cargo build -q --release --target "$1" --bin bench --features profile
     timeout 600 qemu-system-arm -machine "$2" -icount shift=0 -nographic -semihosting-config enable=on,target=native \
-        -d in_asm,exec,nochain -D "$work/trace.log" -kernel "target/profile/$1/release/bench" > /dev/null
+        -d in_asm,exec,nochain -D "$work/trace.log" -kernel "target/$1/release/bench" > /dev/null
     if [ "${3:-}" = --lines ]; then
-        python3 profile.py "$work/trace.log" --lines "target/profile/$1/release/bench"
+        python3 profile.py "$work/trace.log" --lines "target/$1/release/bench"
     else
         python3 profile.py "$work/trace.log"
     fi

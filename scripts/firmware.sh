@@ -11,8 +11,11 @@ cd "$here/../examples/firmware"
 sizes_only=false
 [ "${1:-}" = "--sizes-only" ] && sizes_only=true
 
-release=target
-elf() { echo "$release/$1/release/$2"; }
+# One target directory for the builds: cargo keeps each feature set's, profile's and
+# RUSTFLAGS' artifacts side by side there (only the binary in release/ is replaced), so the
+# host-side build dependencies are compiled once. Not for RUSTC_BOOTSTRAP=1 builds: that
+# variable reruns build scripts (proc-macro2's) and rebuilds the host side in place, both ways.
+elf() { echo "target/$1/release/$2"; }
 
 llvm_bin="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin"
 [ -x "$llvm_bin/llvm-nm" ] || { echo "error: llvm-nm is missing: rustup component add llvm-tools"; exit 1; }
@@ -34,7 +37,7 @@ if ! $sizes_only; then
     echo "-- format and clippy of the firmware crates (their own workspaces)"
     cargo fmt --check
     cargo clippy --release --target thumbv6m-none-eabi --bins -- -D warnings
-    cargo clippy --release --target thumbv7em-none-eabihf --bins --features defmt --target-dir target/defmt -- -D warnings
+    cargo clippy --release --target thumbv7em-none-eabihf --bins --features defmt -- -D warnings
     (cd ../led-strip-rp2040 && cargo fmt --check && cargo clippy --release -- -D warnings)
 
     run_qemu() { # run_qemu NAME QEMU ARGS...: run the golden firmware, output to a file.
@@ -74,8 +77,8 @@ if ! $sizes_only; then
     grep -qF "$host" "$log" || { echo "error: the display firmware's fixed-point frames differ from the host's"; exit 1; }
 
     echo "-- the defmt firmware (lightcore's defmt feature, logging over semihosting)"
-    cargo build --release --target thumbv7em-none-eabihf --bin golden-defmt --features defmt --target-dir target/defmt
-    timeout 120 qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "target/defmt/thumbv7em-none-eabihf/release/golden-defmt" > "$log" 2>&1 \
+    cargo build --release --target thumbv7em-none-eabihf --bin golden-defmt --features defmt
+    timeout 120 qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "$(elf thumbv7em-none-eabihf golden-defmt)" > "$log" 2>&1 \
         || { echo "error: the defmt firmware failed"; exit 1; }
     echo "  ran; $(wc -c < "$log") bytes of defmt frames (decode with defmt-print)"
 

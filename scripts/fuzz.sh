@@ -36,8 +36,10 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(constructors shade scene param_block differential)
 
 if ! cargo fuzz --version > /dev/null 2>&1; then
-    echo "-- installing cargo-fuzz"
-    cargo install cargo-fuzz --locked --version 0.13.2
+    # A debug build: cargo-fuzz only starts cargo and libFuzzer, and it installs in 55 s
+    # instead of 139 (2026-12-17, this machine, 2 cores).
+    echo "-- installing cargo-fuzz 0.13.2 from crates.io (cargo install --debug)"
+    cargo install cargo-fuzz --locked --version 0.13.2 --debug
 fi
 if rustup run nightly rustc --version > /dev/null 2>&1; then
     fuzz=(cargo +nightly fuzz)

@@ -63,17 +63,22 @@ step "clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy -p lightcore --all-targets --all-features -- -D warnings
 cargo clippy -p lightcore --all-targets --no-default-features -- -D warnings
-(cd host-tests/fuzz && cargo fmt --check && cargo clippy --all-targets -- -D warnings)
+# The fuzz crate is a workspace of its own with the same locked versions: in the main target
+# directory it reuses the checks above rather than checking every dependency again.
+(cd host-tests/fuzz && cargo fmt --check && CARGO_TARGET_DIR=../../target cargo clippy --all-targets -- -D warnings)
 
 step "docs (broken links fail)"
 RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features
 
-step "lightcore builds for every target, default and all features"
+step "lightcore on every target: checked with default, all and no default features, built with all"
+# A library's build adds only code generation to the check (generic code waits for a user);
+# the firmware and the wasm modules below build and run release binaries with the default
+# features and without them on each target, so the release build here is the one with all.
 for target in thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-elf wasm32-unknown-unknown; do
     echo "-- $target"
-    cargo build -p lightcore --target "$target"
+    cargo check -p lightcore --target "$target"
+    cargo check -p lightcore --target "$target" --no-default-features
     cargo build -p lightcore --target "$target" --release --all-features
-    cargo build -p lightcore --target "$target" --release --no-default-features
 done
 
 step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
@@ -81,7 +86,8 @@ cargo test --workspace --all-features
 cargo test -p lightcore --no-default-features
 
 step "the published crate: cargo package, the packaged crate's doc tests outside the workspace, the MSRV"
-cargo package -p lightcore
+# No verify build: the packaged crate's doc tests below build it outside the workspace.
+cargo package -p lightcore --no-verify
 root="$(pwd)"
 pkg="$(mktemp -d)"
 crate=$(ls -t target/package/lightcore-*.crate | head -n 1)

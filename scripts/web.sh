@@ -25,18 +25,22 @@ cargo clippy --release --no-default-features --features batch -- -D warnings
 # with simd128 (the batch path at opt-level 3, wasm-opt -O3: for speed; rustc vectorises
 # loops only at opt-levels 2 and 3). The package loads the simd128 one where the engine has it.
 stack="-C link-arg=-zstack-size=65536" # as .cargo/config.toml, which RUSTFLAGS replaces
+# One target directory: cargo keeps each module's artifacts (features, flags, opt-level) apart
+# there and builds the dependencies they share once; only the module in release/ is replaced.
+module=target/wasm32-unknown-unknown/release/lightcore_wasm.wasm
 build() { # build NAME SIMD CARGO-ARGS...
     local name=$1 simd=$2; shift 2
     local dir="target/modules/$name"
+    mkdir -p "$dir"
     if [ "$simd" = simd ]; then
         CARGO_PROFILE_RELEASE_OPT_LEVEL=3 RUSTFLAGS="-C target-feature=+simd128 $stack" \
-            cargo build -q --release --target-dir "$dir" --features batch "$@"
-        wasm-opt -O3 $features --enable-simd "$dir/wasm32-unknown-unknown/release/lightcore_wasm.wasm" -o "$web/package/wasm/$name.wasm"
+            cargo build -q --release --features batch "$@"
+        wasm-opt -O3 $features --enable-simd "$module" -o "$web/package/wasm/$name.wasm"
     else
-        cargo build -q --release --target-dir "$dir" "$@"
-        wasm-opt -Oz $features "$dir/wasm32-unknown-unknown/release/lightcore_wasm.wasm" -o "$web/package/wasm/$name.wasm"
+        cargo build -q --release "$@"
+        wasm-opt -Oz $features "$module" -o "$web/package/wasm/$name.wasm"
     fi
-    cp "$dir/wasm32-unknown-unknown/release/lightcore_wasm.wasm" "$dir/before-wasm-opt.wasm"
+    cp "$module" "$dir/before-wasm-opt.wasm"
 }
 build lightcore plain
 build lightcore-simd simd
