@@ -69,6 +69,8 @@ cargo clippy -p lightcore --all-targets --no-default-features -- -D warnings
 
 step "docs (broken links fail)"
 RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features
+# And the maintainers' view, with the private items (their links resolve in their modules).
+RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features --document-private-items
 
 step "lightcore on every target: checked with default, all and no default features, built with all"
 # A library's build adds only code generation to the check (generic code waits for a user);

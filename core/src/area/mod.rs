@@ -31,7 +31,7 @@ pub(crate) fn target_distance<S: Scalar>(g: f32) -> Result<S, Error> {
     Ok(Decay::<S>::inverse_squared(g)?.target_distance())
 }
 
-/// [`LightModel`] for an area light, declared once: `illuminate` from the model's
+/// [`LightModel`](crate::LightModel) for an area light, declared once: `illuminate` from the model's
 /// `representative(x)` (the direction `lx` it is seen in as a point light and its strength,
 /// `L = l · strength · 2^pow2`, `None` where it gives nothing), `reflected` from its factors.
 macro_rules! area_light_model {
@@ -144,7 +144,7 @@ pub(crate) fn sqrt_and_inverse<S: Scalar>(v: S) -> Option<(S, S::InvLength)> {
 /// wholly above the horizon (`c ≥ s`); 0 once it is wholly below (`c ≤ −s`); between them the
 /// Hermite wrap `(c + s)² / (4 s)` of Unreal Engine 4 (`SphereHorizonCosWrap`, Karis 2013),
 /// which meets both with value and slope (C¹). Its error against the exact integral is in
-/// host-tests (`area_lights.rs`) and on [`SphereLight`](crate::SphereLight).
+/// host-tests (`area_lights.rs`) and on [`SphereLight`].
 pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
     if c >= s {
         // A cosine: at most 1 (a normal longer than a unit cannot brighten the light).

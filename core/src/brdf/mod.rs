@@ -122,18 +122,18 @@ use specular_lobe;
 
 use crate::number::{Rgb, Scalar, Vec3};
 
-/// The largest specular exponent `gamma` a [`Phong`](crate::Phong) or
-/// [`Blinn`](crate::Blinn) BRDF accepts.
+/// The largest specular exponent `gamma` a [`Phong`] or
+/// [`Blinn`] BRDF accepts.
 pub const MAX_EXPONENT: u16 = 1024;
 
 /// A BRDF `fr(x, lx, wr)`, with the cosine term included (CONVENTIONS.md).
 ///
 /// `lx` is the unit direction toward the light, `n` the unit surface normal and `wr` the unit
-/// direction toward the viewer. Implemented by [`Lambert`](crate::Lambert),
-/// [`Phong`](crate::Phong), [`Blinn`](crate::Blinn) and [`Material`](crate::Material).
+/// direction toward the viewer. Implemented by [`Lambert`],
+/// [`Phong`], [`Blinn`] and [`Material`].
 ///
 /// The shading paths ([`LightSet::shade`](crate::LightSet::shade), [`Shader`](crate::Shader),
-/// [`shade_with`](crate::shade_with)) take a [`Material`](crate::Material), whose colour
+/// [`shade_with`](crate::shade_with)) take a [`Material`], whose colour
 /// products they compute in advance; a BRDF of your own is shaded over any lights by
 /// [`shade_with_brdf`](crate::shade_with_brdf), which has an example of one.
 ///

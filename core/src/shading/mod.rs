@@ -19,7 +19,7 @@ use crate::number::{Rgb, Scalar};
 /// `L(x, wr) = Le + La * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.
 ///
 /// `La` is the ambient light colour, `Le` and `ma` come from the material. Each light gives
-/// `(lx, L(l, lx))` through [`LightModel`]; the material gives `fr` through [`Brdf`](crate::Brdf).
+/// `(lx, L(l, lx))` through [`LightModel`]; the material gives `fr` through [`Brdf`].
 ///
 /// Accepts any input: a point at a light's position (that light contributes nothing), a
 /// zero or NaN normal (Lambert and Blinn give 0 for it, Phong uses `r = −lx`), NaN or
