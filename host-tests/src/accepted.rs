@@ -8,7 +8,8 @@
 //! | --- | --- |
 //! | coordinates (points, light positions) | [-1024, 1024] each, edges included |
 //! | distance \|p − x\| | log-uniform from [`MIN_DISTANCE`] to 3547, or wherever `p` falls |
-//! | colours `l`, `md`, `ms`, `Le`, `ma`, `La` | 0, or log-uniform from 2^-20 to 2047, edges included |
+//! | colours `l`, `md`, `ms`, `Le`, `ma`, `La`, sky, ground | 0, or log-uniform from 2^-20 to 2047, edges included |
+//! | ambient light | black two times in six, a colour two, a hemisphere (any `up`) two |
 //! | target distance `g`, range `r` | log-uniform from 2^-11 to 2047, edges included |
 //! | cones | any `c_out` in [-1, 1), `c_in − c_out` log-uniform from 1/2047 up |
 //! | exponent | 1 to 1024, edges included |
@@ -18,7 +19,7 @@
 //! decade of every parameter is tried about as often as every other.
 
 use crate::domain::{ShadeCase, log_uniform, unit64};
-use crate::params::{LightParams, MaterialParams, SpecularParams};
+use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 use proptest::prelude::*;
 
 /// Largest coordinate of the contract.
@@ -342,6 +343,15 @@ pub fn area_light_case() -> BoxedStrategy<ShadeCase> {
     case_of(1, area_light_for)
 }
 
+/// A hemisphere ambient light: any sky and ground colours, `up` anywhere (of length 2^-10 to 2^10).
+pub fn hemisphere() -> impl Strategy<Value = HemisphereParams> {
+    (color(), color(), unit64(), -10.0f64..10.0).prop_map(|(sky, ground, up, e)| HemisphereParams {
+        sky,
+        ground,
+        up: f32x3(up.map(|c| c * e.exp2())),
+    })
+}
+
 fn case_of(
     max_lights: usize,
     light: fn([f32; 3]) -> BoxedStrategy<LightParams>,
@@ -350,20 +360,21 @@ fn case_of(
         point(),
         1..=max_lights,
         material(),
-        prop_oneof![2 => Just([0.0f32; 3]), 1 => color()],
+        prop_oneof![1 => Just([0.0f32; 3]), 1 => color()],
+        prop_oneof![2 => Just(None), 1 => hemisphere().prop_map(Some)],
     )
-        .prop_flat_map(move |(x, count, material, la)| {
+        .prop_flat_map(move |(x, count, material, la, hemisphere)| {
             (
                 proptest::collection::vec(light(x), count),
-                Just((x, material, la)),
+                Just((x, material, la, hemisphere)),
             )
         })
-        .prop_flat_map(|(lights, (x, material, la))| {
+        .prop_flat_map(|(lights, (x, material, la, hemisphere))| {
             let lx = toward(&lights[0], x);
             normal_and_view(lx).prop_map(move |(n, wr)| ShadeCase {
                 lights: lights.clone(),
                 ambient_light: la,
-                hemisphere: None,
+                hemisphere,
                 material,
                 position: x,
                 normal: n,

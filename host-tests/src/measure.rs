@@ -229,11 +229,12 @@ pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
     let fixed = std::any::TypeId::of::<S>() == std::any::TypeId::of::<lightcore::Fx>();
     let (got, want) = shade_by::<S>(case, Path::LightSet);
     let got = rgb64(got);
+    let ambient = reference::AmbientLight::of(case.ambient_light, case.hemisphere);
     let a = reference::amplification(reference::Amplified::Shade(
         &case.lights,
         &case.material,
         case.position,
-    ));
+    )) + ambient.amplification(&case.material);
     let (h, undefined) = reference::half_vector_allowance(
         &case.lights,
         &case.material,
@@ -242,7 +243,8 @@ pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
         S::MIN_DISTANCE as f64,
     );
     let (bound, want, q) = if fixed {
-        let q = reference::quantisation(&case.lights, &case.material, case.position);
+        let q = reference::quantisation(&case.lights, &case.material, case.position)
+            + ambient.quantisation(&case.material);
         (crate::FX_WHOLE_DOMAIN, want.map(|w| w.min(FX_TOP)), q)
     } else {
         (crate::F32_BOUND, want, 0.0)

@@ -260,6 +260,34 @@ impl AmbientLight {
     pub fn of(la: [f32; 3], hemisphere: Option<HemisphereParams>) -> Self {
         hemisphere.map_or(AmbientLight::Constant(la), AmbientLight::Hemisphere)
     }
+
+    /// Its part of a shaded point's [`amplification`]: how far `La(n) * ma` moves per unit of
+    /// rounding in `n . up`, `0.5 · |sky − ground| · ma` (largest channel) for a hemisphere,
+    /// whose blend `k = 0.5 (n . up) + 0.5` follows the normal; 0 for a constant `La`.
+    pub fn amplification(&self, m: &MaterialParams) -> f64 {
+        match *self {
+            AmbientLight::Constant(_) => 0.0,
+            AmbientLight::Hemisphere(h) => (0..3)
+                .map(|i| 0.5 * (h.sky[i] as f64 - h.ground[i] as f64).abs() * m.ambient[i] as f64)
+                .fold(0.0, f64::max),
+        }
+    }
+
+    /// Its part of the fixed-point [`quantisation`] allowance: for a hemisphere, the two
+    /// products `sky * ma` and `ground * ma` times the blend's share, as a light's colour
+    /// product times its factor: `(1 + P_sky) + (1 + P_ground)` (largest channel each); 0 for
+    /// a constant `La`, whose one product saturates or rounds once.
+    pub fn quantisation(&self, m: &MaterialParams) -> f64 {
+        let product = |c: [f32; 3]| {
+            (0..3)
+                .map(|i| c[i] as f64 * m.ambient[i] as f64)
+                .fold(0.0, f64::max)
+        };
+        match *self {
+            AmbientLight::Constant(_) => 0.0,
+            AmbientLight::Hemisphere(h) => 2.0 + product(h.sky) + product(h.ground),
+        }
+    }
 }
 
 /// `L(x, wr) = Le + La(n) * ma + Σ_l L(l, lx) * fr(x, lx, wr)`.

@@ -44,8 +44,12 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// How many of [`AREA_CASES`] fall outside the contract, per light model and backend, today
 /// (docs/RELIABILITY.md has the long run and what these cases are: mostly slivers seen from
 /// thousands of times their width, then points almost on a large light and small lights far
-/// away in fixed point). Of 2183 spheres, 2263 disks and 1554 quads.
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 2, 1), ("quad", 3, 3)];
+/// away in fixed point). Of 2173 spheres, 2249 disks and 1578 quads. Since the draws gained
+/// hemisphere ambient lights (other cases, the same rates as the long run's: quads 0.4% in
+/// f32), from sphere 0/0, disk 2/1 and quad 3/3 of other cases. Each error is the area
+/// light's: six of the cases have a hemisphere, whose term is 0 in four (`ma = 0`) and far
+/// below the error in the other two.
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 2), ("disk", 0, 1), ("quad", 10, 7)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

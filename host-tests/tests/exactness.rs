@@ -695,3 +695,61 @@ fn a_far_disk_seen_near_its_plane_keeps_the_bound() {
         }
     }
 }
+
+/// A hemisphere ambient light's two colours were multiplied by `ma` (and `Le` added) once per
+/// material, and in fixed point saturated at 2048 before the blend by the normal: a sky of 2047
+/// over `ma = 2` gave 1024 at a normal across `up`, not 2047, and a ground of 1000 under a sky
+/// of 1500 over `ma = 1.9` gave 1915 near the ground (143° from `up`), not 1995. The products
+/// now saturate only after the blend, along both paths; f32 keeps its bound.
+#[test]
+fn a_hemisphere_ambient_beyond_the_range_is_not_clipped_before_the_blend() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::measure::{FX_TOP, Path, shade_by};
+    use lightcore_host_tests::params::HemisphereParams;
+    for (sky, ground, ma, le) in [
+        (2047.0f32, 0.0f32, 2.0f32, 0.0f32),
+        (1500.0, 1000.0, 1.9, 0.0),
+        (100.0, 3.0, 30.0, 1.5),
+        (0.5, 0.25, 0.5, 0.125),
+    ] {
+        for degrees in [0.0f32, 60.0, 90.0, 120.0, 143.13, 180.0] {
+            let (s, c) = degrees.to_radians().sin_cos();
+            let n = [s, c, 0.0];
+            let case = ShadeCase {
+                lights: Vec::new(),
+                ambient_light: [0.0; 3],
+                hemisphere: Some(HemisphereParams {
+                    sky: [sky; 3],
+                    ground: [ground; 3],
+                    up: [0.0, 1.0, 0.0],
+                }),
+                material: MaterialParams {
+                    ambient: [ma; 3],
+                    emission: [le; 3],
+                    ..lambert(0.5)
+                },
+                position: [0.0; 3],
+                normal: n,
+                view: n,
+            };
+            let what = format!("sky {sky}, ground {ground}, ma {ma}, Le {le} at {degrees}°");
+            for path in [Path::LightSet, Path::Shader] {
+                let (fixed, want) = shade_by::<Fx>(&case, path);
+                let got = fixed.r.to_f64();
+                within(
+                    got,
+                    want[0].min(FX_TOP),
+                    FX_PLAIN.base,
+                    &format!("fixed point, {what}"),
+                );
+                let (single, want) = shade_by::<f32>(&case, path);
+                within(
+                    single.r.to_f64(),
+                    want[0],
+                    F32_PLAIN.base,
+                    &format!("f32, {what}"),
+                );
+            }
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! [`Ambient`]: the ambient term of the rendering equation, constant or over a hemisphere.
 
 use crate::light::HemisphereAmbient;
-use crate::number::{Rgb, Scalar, Vec3};
+use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
 
 /// The ambient light `La` a surface receives: one colour everywhere, as CONVENTIONS.md's
 /// `La * ma`, or a [`HemisphereAmbient`] that depends on the normal.
@@ -38,13 +38,59 @@ impl<S: Scalar> Ambient<S> {
         }
     }
 
-    /// `Le + La(n) * ma` as an `Ambient`: what the shader adds before any light, computed
-    /// once per material (the hemisphere's two colours each get `* ma + Le`).
-    pub(crate) fn times_plus(&self, ma: Rgb<S>, le: Rgb<S>) -> Self {
+    /// `Le + La(n) * ma`: what the shader adds before any light, prepared once per material.
+    pub(crate) fn times_plus(&self, ma: Rgb<S>, le: Rgb<S>) -> AmbientTerm<S> {
         match self {
-            Ambient::Constant(la) => Ambient::Constant(le + *la * ma),
-            Ambient::Hemisphere(h) => {
-                Ambient::Hemisphere(h.with_colors(le + h.sky() * ma, le + h.ground() * ma))
+            Ambient::Constant(la) => AmbientTerm::Constant(le + *la * ma),
+            Ambient::Hemisphere(h) => AmbientTerm::Hemisphere {
+                up: h.up(),
+                emission: le,
+                sky: ColorProduct::new(h.sky(), ma),
+                ground: ColorProduct::new(h.ground(), ma),
+            },
+        }
+    }
+}
+
+/// `Le + La(n) * ma` for one material ([`Ambient::times_plus`]): the first term of every
+/// shading path's sum.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub(crate) enum AmbientTerm<S: Scalar> {
+    /// `Le + La * ma` (it saturates where `La * ma` does, as the true value is then beyond
+    /// the range too).
+    Constant(Rgb<S>),
+    /// `Le + (sky * ma) · k + (ground * ma) · (1 − k)`, `k` the sky's share at the normal
+    /// ([`HemisphereAmbient::sky_share`]): the two products saturate only there, after the
+    /// blend. Saturated before it, a sky of 2047 over `ma = 2` gave 1024 in fixed point at a
+    /// normal across `up`, not 2047.
+    Hemisphere {
+        /// `up`.
+        up: Vec3<S>,
+        /// `Le`.
+        emission: Rgb<S>,
+        /// `sky * ma`.
+        sky: ColorProduct<S>,
+        /// `ground * ma`.
+        ground: ColorProduct<S>,
+    },
+}
+
+impl<S: Scalar> AmbientTerm<S> {
+    /// The term at a surface with normal `n`.
+    #[inline(always)]
+    pub(crate) fn at(&self, n: Vec3<S>) -> Rgb<S> {
+        match self {
+            AmbientTerm::Constant(c) => *c,
+            AmbientTerm::Hemisphere {
+                up,
+                emission,
+                sky,
+                ground,
+            } => {
+                let k = HemisphereAmbient::sky_share(n, *up);
+                let none = S::Pow2::default();
+                *emission + (ground.times(S::ONE - k, none) + sky.times(k, none))
             }
         }
     }

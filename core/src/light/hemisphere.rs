@@ -57,16 +57,6 @@ impl<S: Scalar> HemisphereAmbient<S> {
         })
     }
 
-    /// The same blend between two colours already made (the shader folds the material's
-    /// `ma` and `Le` into them).
-    pub(crate) fn with_colors(self, sky: Rgb<S>, ground: Rgb<S>) -> Self {
-        HemisphereAmbient {
-            sky,
-            ground,
-            ..self
-        }
-    }
-
     /// The sky colour.
     ///
     /// ```
@@ -110,8 +100,13 @@ impl<S: Scalar> HemisphereAmbient<S> {
     /// assert!((la - 0.8).abs() < 1e-6); // 0.5 · 0.6 + 0.5
     /// ```
     pub fn at(&self, n: Vec3<S>) -> Rgb<S> {
-        let k = (S::HALF * n.dot(self.up) + S::HALF).clamp01();
+        let k = Self::sky_share(n, self.up);
         self.ground.scale(S::ONE - k) + self.sky.scale(k)
+    }
+
+    /// `k = clamp(0.5 · (n . up) + 0.5)`, the sky's share of the blend at `n`.
+    pub(crate) fn sky_share(n: Vec3<S>, up: Vec3<S>) -> S {
+        (S::HALF * n.dot(up) + S::HALF).clamp01()
     }
 }
 

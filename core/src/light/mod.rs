@@ -12,6 +12,7 @@ pub(crate) mod range_window;
 pub(crate) mod spot;
 
 pub use ambient::Ambient;
+pub(crate) use ambient::AmbientTerm;
 pub use cone::Cone;
 pub use cosine::CosineLight;
 pub use decay::Decay;

@@ -12,8 +12,8 @@ use crate::brdf::{Blinn, Lambert, Material, Phong, Specular, SurfacePoint};
 use crate::light::point::Positional;
 use crate::light::range_window::{Everywhere, Reach};
 use crate::light::{
-    Ambient, CosineLight, DirectionalLight, DirectionalSpotLight, Factors, PointLight, RangeWindow,
-    SpotLight, Toward,
+    AmbientTerm, CosineLight, DirectionalLight, DirectionalSpotLight, Factors, PointLight,
+    RangeWindow, SpotLight, Toward,
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
 
@@ -230,12 +230,12 @@ fn unit_punctual<S: Scalar>(
 /// The rendering equation at one point in the order every shading path adds it, so that
 /// they give the same bits: `C + Σ_l (l * md) · diffuse_l + (l * ms) · specular_l`, light by
 /// light, the specular term left out without a specular BRDF. `constant` is
-/// `Le + La(n) * ma` ([`Ambient::times_plus`]); `products` gives each light with
+/// `Le + La(n) * ma` ([`AmbientTerm`]); `products` gives each light with
 /// `(l * md, l * ms)`. Each light's term saturates once, at its last product.
 #[inline(always)]
 pub(crate) fn shade_point<'a, S: Scalar + 'a, L: Dispatch<S> + 'a>(
     products: impl IntoIterator<Item = (&'a L, (ColorProduct<S>, ColorProduct<S>))>,
-    constant: &Ambient<S>,
+    constant: &AmbientTerm<S>,
     specular: &Specular<S>,
     point: &SurfacePoint<S>,
 ) -> Rgb<S> {

@@ -2,7 +2,7 @@
 
 use crate::brdf::Material;
 use crate::brdf::SurfacePoint;
-use crate::light::Ambient;
+use crate::light::AmbientTerm;
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
 use crate::shading::kernel::{Batch, SurfacePoints, material_colors, shade_point};
 use crate::shading::{Light, LightSet, SceneLight};
@@ -37,7 +37,7 @@ pub struct Shader<'a, S: Scalar, const N: usize, L = Light<S>> {
     /// `(l * md, l * ms)` for each light.
     products: heapless::Vec<(ColorProduct<S>, ColorProduct<S>), N>,
     /// `Le + La(n) * ma`: a colour, or for a hemisphere ambient light a blend per point.
-    constant: Ambient<S>,
+    constant: AmbientTerm<S>,
     material: Material<S>,
 }
 
@@ -122,15 +122,15 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> Shader<'_, S, N, L> {
         let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
         let [nx, ny, nz] = points.normals;
         match self.constant {
-            Ambient::Constant(c) => {
+            AmbientTerm::Constant(c) => {
                 for (o, v) in [(&mut *out_r, c.r), (&mut *out_g, c.g), (&mut *out_b, c.b)] {
                     o.iter_mut().take(n).for_each(|x| *x = v);
                 }
             }
-            Ambient::Hemisphere(h) => {
+            hemisphere @ AmbientTerm::Hemisphere { .. } => {
                 let outs = out_r.iter_mut().zip(out_g.iter_mut()).zip(out_b.iter_mut());
                 for (i, ((r, g), b)) in outs.take(n).enumerate() {
-                    let c = h.at(Vec3::new(at(nx, i), at(ny, i), at(nz, i)));
+                    let c = hemisphere.at(Vec3::new(at(nx, i), at(ny, i), at(nz, i)));
                     (*r, *g, *b) = (c.r, c.g, c.b);
                 }
             }
