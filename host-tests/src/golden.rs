@@ -3,7 +3,8 @@
 //!
 //! The cases are 96 scenes drawn deterministically from the [`domain`](crate::domain), five
 //! edge cases (a point at a light, zero and NaN normals, coordinates beyond fixed point's
-//! range, an infinite view), and six of range windows and a hemisphere ambient light. Each holds its inputs, the Q12.20 bits that
+//! range, an infinite view), and seven of range windows and hemisphere ambient lights (one beyond
+//! fixed point's range once times `ma`). Each holds its inputs, the Q12.20 bits that
 //! [`LightSet::shade`](lightcore::LightSet::shade) gives on x86_64, its f32 result there
 //! (for information: f32 promises its bound, not its bits), and the f64 reference with the
 //! f32 bound. Who reads it:
@@ -138,6 +139,11 @@ pub fn range_and_hemisphere_cases() -> Vec<ShadeCase> {
         ground: [0.15, 0.1, 0.05],
         up: [0.0, 2.0, 0.0],
     };
+    let bright = HemisphereParams {
+        sky: [2047.0, 900.0, 3.0],
+        ground: [0.5, 1500.0, 0.0],
+        up: [0.0, 1.0, 0.0],
+    };
     let case = |x: [f32; 3], n: [f32; 3], hemisphere| ShadeCase {
         lights: vec![bulb, spot],
         ambient_light: [0.05; 3],
@@ -156,6 +162,16 @@ pub fn range_and_hemisphere_cases() -> Vec<ShadeCase> {
         case([-6.0, 0.0, 0.0], tilted, Some(sky)), // beyond both ranges
         case([0.0, 0.0, 0.0], [0.0, -1.0, 0.0], Some(sky)), // facing the ground
         case([0.5, 0.0, 0.0], up, None),       // ranges with the constant La
+        // A hemisphere beyond fixed point's range once times `ma`, with an emission: its
+        // products saturate only after the blend.
+        ShadeCase {
+            material: MaterialParams {
+                emission: [0.25; 3],
+                ambient: [2.0, 1.5, 0.75],
+                ..m
+            },
+            ..case([0.5, 0.0, 0.0], tilted, Some(bright))
+        },
     ]
 }
 

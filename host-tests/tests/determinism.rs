@@ -27,7 +27,7 @@ fn golden_fixture_is_what_the_generator_writes() {
 #[test]
 fn golden_fixture_reads_back_as_written() {
     let cases = from_json(&fixture()).expect("the fixture parses");
-    assert_eq!(cases.len(), 117);
+    assert_eq!(cases.len(), 118);
     assert_eq!(to_json(&cases), fixture());
 }
 

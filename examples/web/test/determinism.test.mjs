@@ -15,7 +15,7 @@ const num = (v) => (typeof v === 'string' ? Number(v) : v);
 for (const [file, options] of MODULES.filter(([, o]) => o.module === 'full')) {
   test(`${file}: fixed point gives the golden fixture's bits`, async (t) => {
     const lc = await loaded(file, options);
-    assert.equal(golden.cases.length, 117);
+    assert.equal(golden.cases.length, 118);
     let checked = 0;
     let f32Same = 0;
     for (const [k, c] of golden.cases.entries()) {
@@ -29,7 +29,7 @@ for (const [file, options] of MODULES.filter(([, o]) => o.module === 'full')) {
       const same = (a, b) => Object.is(a, b) || (Number.isNaN(a) && Number.isNaN(b));
       if (c.f32.map(num).every((v, ch) => same(Math.fround(v), f[ch]))) f32Same++;
     }
-    assert.equal(checked, 117);
+    assert.equal(checked, 118);
     t.diagnostic(`fixed point bit-identical: ${checked} of ${checked}; f32 bit-identical to x86_64 (information): ${f32Same} of ${checked}`);
   });
 }
