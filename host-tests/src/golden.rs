@@ -17,11 +17,9 @@
 //! bits (`"0x3f800000"`), every `f64` too, so NaN and infinity survive and nothing is rounded
 //! on the way.
 
-use crate::F32_BOUND;
 use crate::domain::{ShadeCase, shade_case};
-use crate::measure::shade_both;
+use crate::measure::{allowance, shade_both};
 use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
-use crate::reference::{Amplified, amplification};
 use lightcore::Fx;
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
@@ -264,12 +262,8 @@ pub fn generate() -> Vec<GoldenCase> {
         .map(|(case, in_domain)| {
             let (fixed, want) = shade_both::<Fx>(&case);
             let (float, _) = shade_both::<f32>(&case);
-            let a = amplification(Amplified::Shade(
-                &case.lights,
-                &case.material,
-                case.position,
-            ));
-            let tol_f32 = want.map(|w| F32_BOUND.base * w.abs().max(1.0) + F32_BOUND.per_unit * a);
+            let (bound, a, absolute) = allowance::<f32>(&case);
+            let tol_f32 = bound.allowed(want, a, absolute);
             GoldenCase {
                 fixed_bits: [fixed.r.to_bits(), fixed.g.to_bits(), fixed.b.to_bits()],
                 f32_bits: [float.r.to_bits(), float.g.to_bits(), float.b.to_bits()],

@@ -85,13 +85,16 @@ impl Bound {
 
     /// As [`ratio`](Self::ratio), with `absolute` more allowed in every component.
     pub fn ratio_with(&self, got: V3, want: V3, amplification: f64, absolute: f64) -> f64 {
+        let allowed = self.allowed(want, amplification, absolute);
         (0..3)
-            .map(|i| {
-                let allowed =
-                    self.base * want[i].abs().max(1.0) + self.per_unit * amplification + absolute;
-                (got[i] - want[i]).abs() / allowed
-            })
+            .map(|i| (got[i] - want[i]).abs() / allowed[i])
             .fold(0.0, f64::max)
+    }
+
+    /// The error allowed in each component of `want`: `base · max(1, |want|) + per_unit ·
+    /// amplification + absolute`.
+    pub fn allowed(&self, want: V3, amplification: f64, absolute: f64) -> V3 {
+        want.map(|w| self.base * w.abs().max(1.0) + self.per_unit * amplification + absolute)
     }
 }
 
@@ -221,14 +224,37 @@ pub const FX_TOP: f64 = 2048.0 - 1.0 / 1_048_576.0;
 /// `S` (at most 1 passes), with lightcore's and the reference's colours.
 ///
 /// The contract, per channel: f32 within [`crate::F32_BOUND`] of f64; fixed point within
-/// [`crate::FX_WHOLE_DOMAIN`] of `min(f64, top)`. The amplification is `A + Q + H`
-/// ([`reference::amplification`], [`reference::quantisation`] in fixed point, and the
-/// half-vector part of [`reference::half_vector_allowance`]), plus that function's absolute
-/// allowance where a Blinn half vector is too short for the backend. Along [`Path::LightSet`].
+/// [`crate::FX_WHOLE_DOMAIN`] of `min(f64, top)` ([`allowance`]). Along [`Path::LightSet`]:
+/// the largest error over the allowed one, lightcore's colour and the value compared with.
 pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
-    let fixed = std::any::TypeId::of::<S>() == std::any::TypeId::of::<lightcore::Fx>();
     let (got, want) = shade_by::<S>(case, Path::LightSet);
     let got = rgb64(got);
+    let want = if is_fixed::<S>() {
+        want.map(|w| w.min(FX_TOP))
+    } else {
+        want
+    };
+    let (bound, amplification, absolute) = allowance::<S>(case);
+    (
+        bound.ratio_with(got, want, amplification, absolute),
+        got,
+        want,
+    )
+}
+
+fn is_fixed<S: 'static>() -> bool {
+    std::any::TypeId::of::<S>() == std::any::TypeId::of::<lightcore::Fx>()
+}
+
+/// What the contract allows backend `S` on `case` ([`Bound::allowed`] of f64's colour, or in
+/// fixed point of `min(f64, top)`): the bound, the amplification `A + Q + H` ([`reference::amplification`] and
+/// the ambient light's, [`reference::quantisation`] and the ambient light's in fixed point,
+/// and the half-vector part of [`reference::half_vector_allowance`]), and that function's
+/// absolute allowance where a Blinn half vector is too short for the backend. The golden
+/// fixture's and the wasm fixture's tolerances come from it, so every check of a case against
+/// f64 allows the same.
+pub fn allowance<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64) {
+    let fixed = is_fixed::<S>();
     let ambient = reference::AmbientLight::of(case.ambient_light, case.hemisphere);
     let a = reference::amplification(reference::Amplified::Shade(
         &case.lights,
@@ -242,12 +268,12 @@ pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
         case.view,
         S::MIN_DISTANCE as f64,
     );
-    let (bound, want, q) = if fixed {
+    let (bound, q) = if fixed {
         let q = reference::quantisation(&case.lights, &case.material, case.position)
             + ambient.quantisation(&case.material);
-        (crate::FX_WHOLE_DOMAIN, want.map(|w| w.min(FX_TOP)), q)
+        (crate::FX_WHOLE_DOMAIN, q)
     } else {
-        (crate::F32_BOUND, want, 0.0)
+        (crate::F32_BOUND, 0.0)
     };
-    (bound.ratio_with(got, want, a + q + h, undefined), got, want)
+    (bound, a + q + h, undefined)
 }

@@ -6,11 +6,12 @@
 //!
 //! `cargo run -p lightcore-host-tests --release --bin wasm-fixture -- OUT.json [CASES]`
 
+use lightcore_host_tests::FX_BOUND;
 use lightcore_host_tests::domain::{ShadeCase, shade_case};
 use lightcore_host_tests::golden;
+use lightcore_host_tests::measure::allowance;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
 use lightcore_host_tests::reference::{self, Amplified, amplification};
-use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
 use std::fmt::Write as _;
@@ -221,14 +222,14 @@ fn main() {
             reference::wide(case.normal),
             reference::wide(case.view),
         );
+        // f32: the contract's allowance, as the golden fixture's; fixed point: the domain's
+        // bound (these are the domain's cases and the area lights' golden ones).
+        let (f32_bound, f32_a, f32_absolute) = allowance::<f32>(&case);
         let a = amplification(Amplified::Shade(
             &case.lights,
             &case.material,
             case.position,
         ));
-        let tol = |b: lightcore_host_tests::measure::Bound| {
-            want.map(|w| b.base * w.abs().max(1.0) + b.per_unit * a)
-        };
         let _ = writeln!(
             json,
             "{{\"params\":{},\"x\":{},\"n\":{},\"wr\":{},\"want\":{},\"tol_f32\":{},\"tol_fixed\":{}}}{}",
@@ -237,8 +238,8 @@ fn main() {
             list(case.normal),
             list(case.view),
             list(want),
-            list(tol(F32_BOUND)),
-            list(tol(FX_BOUND)),
+            list(f32_bound.allowed(want, f32_a, f32_absolute)),
+            list(FX_BOUND.allowed(want, a, 0.0)),
             if k + 1 < cases { "," } else { "" }
         );
     }
