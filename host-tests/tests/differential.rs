@@ -48,8 +48,11 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// hemisphere ambient lights (other cases, the same rates as the long run's: quads 0.4% in
 /// f32), from sphere 0/0, disk 2/1 and quad 3/3 of other cases. Each error is the area
 /// light's: six of the cases have a hemisphere, whose term is 0 in four (`ma = 0`) and far
-/// below the error in the other two.
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 2), ("disk", 0, 1), ("quad", 10, 7)];
+/// below the error in the other two. The sphere's highlight seen from near a small sphere
+/// (`exactness::a_small_sphere_light_seen_from_near_it_keeps_its_highlight`) brought one of
+/// its two fixed-point cases in; the other is a point 1.17 R from the smallest sphere, whose
+/// offset in Q12.20 has about 600 units.
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 1), ("disk", 0, 1), ("quad", 10, 7)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

@@ -395,6 +395,37 @@ fn a_point_inside_or_at_a_sphere_light_gets_its_highlight_from_the_mirror_ray() 
     }
 }
 
+/// A small sphere light seen from near it (R = 2^-11, the smallest radius, at d = 1.35 R,
+/// covering 48 degrees around its centre) lost its highlight in fixed point: the sphere's
+/// point nearest the mirror ray, a third of 2^-11 from x, was too near x for a direction,
+/// and the direction toward the centre stood in for it (1/6.5 of the highlight in the case
+/// the differential test drew, at Phong 12; here 0.549 for 0.632 with the diffuse part). It
+/// is now found in lengths
+/// over d (`lx` and `sin α`), where it is far enough from x whatever the sphere's size.
+#[test]
+fn a_small_sphere_light_seen_from_near_it_keeps_its_highlight() {
+    let r = 1.0 / 2048.0;
+    let (n, wr) = ([0.0, 1.0, 0.0], [0.866_025_4, 0.5, 0.0]); // the mirror ray 60° off the axis
+    for spec in [
+        SpecularParams::Phong {
+            ms: [1.0; 3],
+            gamma: 12,
+        },
+        SpecularParams::Blinn {
+            ms: [1.0; 3],
+            gamma: 32,
+        },
+    ] {
+        for scale in [1.0f32, 3.0, 100.0] {
+            let (fixed, single, want) =
+                sphere_highlight(r * scale, 1.35 * r * scale, r * scale, spec, n, wr);
+            let what = format!("R {}, {spec:?}", r * scale);
+            within(fixed, want, FX_PLAIN.base, &format!("fixed point: {what}"));
+            within(single, want, F32_PLAIN.base, &format!("f32: {what}"));
+        }
+    }
+}
+
 /// A sphere light much nearer than its `g` saturated its strength `(g/d)²` at 2048 before the
 /// cosine and the highlight in fixed point (R = 0.05, g = 19.5 at 0.05: 43 894 in f64, 591 in
 /// fixed point); its power of two beyond the range is now applied last, as a point light's is.

@@ -122,14 +122,13 @@ impl<S: Scalar> SphereLight<S> {
     ) -> Option<Factors<S>> {
         let (n, wr) = (p.normal, p.view);
         let Seen {
-            offset,
-            radius,
             direction: lx,
             strength,
             pow2,
             sine: s,
             inverse_sine: inv_s,
             inside,
+            ..
         } = self.seen_from(p.position)?;
         let kd = strength * horizon_cosine(lx.dot(n), s, inv_s);
         let ks = if matches!(specular, Specular::None) {
@@ -140,13 +139,14 @@ impl<S: Scalar> SphereLight<S> {
             // Inside the sphere (or on it) the mirror ray meets the light whatever its
             // direction: the representative point is along it.
             let toward = if !inside {
-                // The point of the ray nearest the centre, then the sphere's point nearest it.
-                let on_ray = r.scale(offset.dot(r).max0());
-                let to_ray = on_ray - offset;
+                // The point of the ray nearest the centre, then the sphere's point nearest it,
+                // in lengths over d: `lx` for the centre, `sin α = R/d` for the radius. Lengths
+                // of their own would be those of a small sphere near x, too short for a
+                // direction in fixed point (2^-11) although the sphere covers much of the sky.
+                let on_ray = r.scale(lx.dot(r).max0());
+                let to_ray = on_ray - lx;
                 let closest = match to_ray.normalize_with_inv_length() {
-                    Some((u, inv)) if radius.mul_inv_length(inv) < S::ONE => {
-                        offset + u.scale(radius)
-                    }
+                    Some((u, inv)) if s.mul_inv_length(inv) < S::ONE => lx + u.scale(s),
                     _ => on_ray, // the ray passes through the sphere
                 };
                 // Just outside the surface the nearest point is nearly x itself, too near
