@@ -784,3 +784,71 @@ fn a_hemisphere_ambient_beyond_the_range_is_not_clipped_before_the_blend() {
         }
     }
 }
+
+/// Shade a light over a Lambert material (md = 1) from `x = 0` with `n` up, in both backends:
+/// `(fixed point, f32, f64)`, red channel.
+fn lit_from_below(light: &LightParams) -> (f64, f64, f64) {
+    let (n, wr) = ([0.0, 1.0, 0.0], [0.866_025_4, 0.5, 0.0]);
+    let (fixed, want) = shade::<Fx>(light, &lambert(1.0), [0.0; 3], n, wr);
+    let (single, _) = shade::<f32>(light, &lambert(1.0), [0.0; 3], n, wr);
+    (fixed, single, want)
+}
+
+/// A point nearer a disk light's centre than the backend's smallest distance (2^-11 in fixed
+/// point, 2^-20 in f32) received nothing, as a point at a point light does, although it sees
+/// the disk as well as any (`h = sqrt(d² + R²) ≥ R`): 0.0002 under a disk of radius 1 it
+/// was 0 in fixed point for 1.0, and so under the smallest disk at 0.3 R and 0.6 R. Its `d`
+/// is now the offset's length.
+#[test]
+fn a_point_at_a_disk_lights_centre_sees_the_disk() {
+    let disk = |r: f32, h: f32| LightParams::Disk {
+        center: [0.0, h, 0.0],
+        facing: [0.0, -1.0, 0.0],
+        radius: r,
+        color: [1.0; 3],
+        g: r,
+    };
+    let smallest = 1.0 / 2048.0;
+    for (r, h) in [
+        (1.0f32, 0.0002f32),
+        (smallest, 0.3 * smallest),
+        (smallest, 0.6 * smallest),
+    ] {
+        let (fixed, single, want) = lit_from_below(&disk(r, h));
+        let what = format!("R {r}, {h} under its centre");
+        within(fixed, want, FX_PLAIN.base, &format!("fixed point: {what}"));
+        within(single, want, F32_PLAIN.base, &format!("f32: {what}"));
+    }
+    // Below f32's smallest distance: 2^-23 under the smallest disk.
+    let (_, single, want) = lit_from_below(&disk(smallest, 1.0 / 8_388_608.0));
+    within(
+        single,
+        want,
+        F32_PLAIN.base,
+        "f32: 2^-23 under the smallest disk",
+    );
+}
+
+/// A small quad light seen from near it was black in fixed point: its corners, less than
+/// 2^-11 from the point, had no direction (the smallest quad, 2^-11 square, 0.3 of its edge
+/// away: 0 for 2.43). Its frame is now magnified 1024 times where every corner is within
+/// 2^-9 of the point (only directions and ratios of lengths are taken from it).
+#[test]
+fn a_small_quad_light_seen_from_near_it_is_not_black() {
+    let smallest = 1.0 / 2048.0;
+    for e in [smallest, 3.0 * smallest] {
+        for h in [0.3f32, 1.35] {
+            let quad = LightParams::Quad {
+                center: [0.0, h * e, 0.0],
+                u: [e, 0.0, 0.0],
+                v: [0.0, 0.0, e],
+                color: [1.0; 3],
+                g: e,
+            };
+            let (fixed, single, want) = lit_from_below(&quad);
+            let what = format!("edge {e}, {h} of it away");
+            within(fixed, want, FX_PLAIN.base, &format!("fixed point: {what}"));
+            within(single, want, F32_PLAIN.base, &format!("f32: {what}"));
+        }
+    }
+}

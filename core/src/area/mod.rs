@@ -209,6 +209,16 @@ pub(crate) struct Halved<S: Scalar> {
 }
 
 impl<S: Scalar> Halved<S> {
+    /// An offset shorter than the backend's smallest distance, whole: its length measured
+    /// as it is (a direction toward it would be zero).
+    pub fn near(offset: Vec3<S>) -> Self {
+        Halved {
+            offset,
+            distance: S::length(offset.x, offset.y, offset.z),
+            far: false,
+        }
+    }
+
     /// `v` halved as the offset was: a length to compare with lengths from the offset.
     pub fn part(&self, v: S) -> S {
         if self.far { v * S::HALF } else { v }

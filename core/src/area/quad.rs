@@ -490,18 +490,29 @@ impl<S: Scalar> QuadLight<S> {
         }
         // Where a corner may lie beyond the backend's range from x (fixed point: 2047; a
         // corner of a quad 2047 across can be 3000 away on one axis), the frame's half.
+        // Where every corner lies within 2^-9 of x on each axis (a small quad seen from near),
+        // the frame magnified 1024 times, so that the corners keep a direction: fixed point
+        // has none below 2^-11, a quad's smallest edge. (Magnified up to 1/16, one fixed-point
+        // case in 15 000 of differential-report's draws fell outside: not wider than needed.)
         let (u, v, e) = (self.half_u, self.half_v, self.extent);
         let reach = |o: S, e: S| abs(o) + e > S::LIMIT;
         let far = reach(offset.x, e.x) || reach(offset.y, e.y) || reach(offset.z, e.z);
         let h = S::HALF;
+        let sixteenth = (h * h) * (h * h);
+        let small = sixteenth * sixteenth * h; // 2^-9
+        let within = |o: S, e: S| abs(o) + e < small;
+        let near = || within(offset.x, e.x) && within(offset.y, e.y) && within(offset.z, e.z);
+        let scaled = |k: S| Frame {
+            offset: offset.scale(k),
+            half_u: u.scale(k),
+            half_v: v.scale(k),
+            half_width: self.half_width * k,
+            half_height: self.half_height * k,
+        };
         Some(if far {
-            Frame {
-                offset: offset.scale(h),
-                half_u: u.scale(h),
-                half_v: v.scale(h),
-                half_width: self.half_width * h,
-                half_height: self.half_height * h,
-            }
+            scaled(h)
+        } else if near() {
+            scaled(S::MAGNIFIER)
         } else {
             Frame {
                 offset,

@@ -86,6 +86,10 @@ pub(crate) mod sealed {
         /// constructor given the backend's own numbers checks them without float.
         const LIMIT: Self;
 
+        /// 1024: what the quad's frame is magnified by where all its lengths are below 2^-9,
+        /// so that its corners' directions stay above the backend's smallest distance.
+        const MAGNIFIER: Self;
+
         /// `n / (2^k · π)` (the BRDFs' inverse lobe solid angles), in fixed point with
         /// integers only.
         fn ratio_over_pi(n: u32, k: u32) -> Self;
