@@ -426,6 +426,29 @@ fn a_small_sphere_light_seen_from_near_it_keeps_its_highlight() {
     }
 }
 
+/// A point nearer a sphere light's centre than the backend's smallest distance (2^-11 in
+/// fixed point) received nothing, as at the centre itself, although it is inside the sphere
+/// like any other: 0.0002 from the centre of a sphere of radius 1 it was 0 in fixed point.
+/// Its direction toward the centre now comes from the offset magnified 1024 times.
+#[test]
+fn a_point_near_a_sphere_lights_centre_is_lit_as_inside_it() {
+    let blinn = SpecularParams::Blinn {
+        ms: [1.0; 3],
+        gamma: 32,
+    };
+    let (n, wr) = ([0.0, 1.0, 0.0], [0.6, 0.8, 0.0]);
+    for (r, d) in [(1.0f32, 0.0002f32), (0.01, 0.0004)] {
+        let (fixed, single, want) = sphere_highlight(r, d, 2.0 * r, blinn, n, wr);
+        let what = format!("R {r}, {d} from the centre");
+        within(fixed, want, FX_PLAIN.base, &format!("fixed point: {what}"));
+        within(single, want, F32_PLAIN.base, &format!("f32: {what}"));
+    }
+    // Below f32's smallest distance: 2^-23 from the centre of the smallest sphere.
+    let r = 1.0 / 2048.0;
+    let (_, single, want) = sphere_highlight(r, 1.0 / 8_388_608.0, r, blinn, n, wr);
+    within(single, want, F32_PLAIN.base, "f32: 2^-23 from the centre");
+}
+
 /// A sphere light much nearer than its `g` saturated its strength `(g/d)²` at 2048 before the
 /// cosine and the highlight in fixed point (R = 0.05, g = 19.5 at 0.05: 43 894 in f64, 591 in
 /// fixed point); its power of two beyond the range is now applied last, as a point light's is.

@@ -23,8 +23,8 @@ use crate::number::{Rgb, Scalar, Vec3};
 ///   `1 + Ω/Ω_lobe` with `Ω = π sin² α` (see [`Phong::inverse_lobe_solid_angle`](crate::Phong::inverse_lobe_solid_angle)).
 ///
 /// Inside the sphere (and on it) `d` is taken as `R`, and the representative point is along
-/// the mirror ray, which meets the light whatever its direction; at the centre the point
-/// receives nothing.
+/// the mirror ray, which meets the light whatever its direction; at the centre itself the
+/// point receives nothing.
 ///
 /// # Accuracy against the integral
 /// Measured by `lightcore-host-tests` (`tests/area_lights.rs` asserts, `area-report` prints)
@@ -87,7 +87,13 @@ impl<S: Scalar> SphereLight<S> {
     /// `lx` toward the centre, `(g/d)²` (with `d ≥ R`), `sin α` and `1/sin α`.
     fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let offset = self.center - x;
-        let (lx, inv_d) = offset.normalize_with_inv_length()?;
+        // A point nearer the centre than the backend's smallest distance is inside (R is at
+        // least that) and lit as any point inside: its direction toward the centre from the
+        // offset magnified (a power of two, exact). Only the centre itself has none.
+        let (lx, inv_d) = match offset.normalize_with_inv_length() {
+            Some(found) => found,
+            None => offset.scale(S::MAGNIFIER).normalize_with_inv_length()?,
+        };
         // `d/R` from the offset's half where `d` is beyond the backend's range.
         let part = halved_if_far(offset, lx);
         let outside = part.distance > part.part(self.radius);

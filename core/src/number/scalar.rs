@@ -86,8 +86,9 @@ pub(crate) mod sealed {
         /// constructor given the backend's own numbers checks them without float.
         const LIMIT: Self;
 
-        /// 1024: what the quad's frame is magnified by where all its lengths are below 2^-9,
-        /// so that its corners' directions stay above the backend's smallest distance.
+        /// 1024: what lengths too short for a direction are magnified by before one is taken
+        /// (exact in both backends): the quad's frame where all its lengths are below 2^-9, a
+        /// sphere's offset within the smallest distance of its centre.
         const MAGNIFIER: Self;
 
         /// `n / (2^k · π)` (the BRDFs' inverse lobe solid angles), in fixed point with
