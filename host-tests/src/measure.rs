@@ -247,12 +247,13 @@ fn is_fixed<S: 'static>() -> bool {
 }
 
 /// What the contract allows backend `S` on `case` ([`Bound::allowed`] of f64's colour, or in
-/// fixed point of `min(f64, top)`): the bound, the amplification `A + Q + H` ([`reference::amplification`] and
-/// the ambient light's, [`reference::quantisation`] and the ambient light's in fixed point,
-/// and the half-vector part of [`reference::half_vector_allowance`]), and that function's
-/// absolute allowance where a Blinn half vector is too short for the backend. The golden
-/// fixture's and the wasm fixture's tolerances come from it, so every check of a case against
-/// f64 allows the same.
+/// fixed point of `min(f64, top)`): the bound, the amplification `A + Q + H`
+/// ([`reference::amplification`] and the ambient light's, [`reference::quantisation`] and the
+/// ambient light's in fixed point, and the half-vector part of
+/// [`reference::half_vector_allowance`]), and that function's absolute allowance where a
+/// Blinn half vector is too short for the backend. The golden fixture's and the wasm
+/// fixture's f32 tolerances come from it (the wasm fixture's fixed-point one is the domain's
+/// [`crate::FX_BOUND`]).
 pub fn allowance<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64) {
     let fixed = is_fixed::<S>();
     let ambient = reference::AmbientLight::of(case.ambient_light, case.hemisphere);

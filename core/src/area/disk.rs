@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Halved, Seen, halved_if_far, highlight, horizon_cosine, positive, radius, sqrt_and_inverse,
-    target_distance,
+    Seen, direction_of_offset, halved_if_far, highlight, horizon_cosine, positive, radius,
+    sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -121,12 +121,10 @@ impl<S: Scalar> DiskLight<S> {
         }
         // The lengths below from the offset's half where it is beyond the backend's range:
         // only their ratios to `h` are used (`g/h` and `h/R` from halves too). A point nearer
-        // the centre than the backend's smallest distance has no direction toward it but sees
-        // the disk as well as any (`h ≥ R`): its `d` is the offset's length.
-        let part = match offset.normalize_with_inv_length() {
-            Some((toward, _)) => halved_if_far(offset, toward),
-            None => Halved::near(offset),
-        };
+        // the centre than the backend's smallest distance sees the disk as well as any
+        // (`h ≥ R`): its direction toward the centre from the magnified offset.
+        let (toward, _) = direction_of_offset(offset)?;
+        let part = halved_if_far(offset, toward);
         let (d, radius) = (part.distance, part.part(self.radius));
         let height = if part.far {
             -part.offset.dot(f)

@@ -175,6 +175,16 @@ pub(crate) struct Seen<S: Scalar> {
     pub inside: bool,
 }
 
+/// `v / |v|` and `1/|v|`; where `v` is shorter than the backend's smallest distance (but not
+/// zero), those of `v` magnified by [`MAGNIFIER`](crate::number::scalar::sealed::Sealed::MAGNIFIER)
+/// (exact: a power of two), so that a point that near a sphere's or disk's centre still sees
+/// the light. The inverse length is then the magnified vector's: for callers that use it only
+/// where `v` is long enough. `None` for a zero `v`.
+pub(crate) fn direction_of_offset<S: Scalar>(v: Vec3<S>) -> Option<(Vec3<S>, S::InvLength)> {
+    v.normalize_with_inv_length()
+        .or_else(|| v.scale(S::MAGNIFIER).normalize_with_inv_length())
+}
+
 /// `c − x` as the sphere and disk measure lengths from it: the offset itself, or its half
 /// where its length is beyond the backend's largest value (fixed point holds 2047, and
 /// coordinates within 1024 put a light up to 3547 away: `d`, `h` and heights saturated
@@ -209,16 +219,6 @@ pub(crate) struct Halved<S: Scalar> {
 }
 
 impl<S: Scalar> Halved<S> {
-    /// An offset shorter than the backend's smallest distance, whole: its length measured
-    /// as it is (a direction toward it would be zero).
-    pub fn near(offset: Vec3<S>) -> Self {
-        Halved {
-            offset,
-            distance: S::length(offset.x, offset.y, offset.z),
-            far: false,
-        }
-    }
-
     /// `v` halved as the offset was: a length to compare with lengths from the offset.
     pub fn part(&self, v: S) -> S {
         if self.far { v * S::HALF } else { v }

@@ -1,6 +1,8 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
-use crate::area::{Seen, halved_if_far, highlight, horizon_cosine, radius, target_distance};
+use crate::area::{
+    Seen, direction_of_offset, halved_if_far, highlight, horizon_cosine, radius, target_distance,
+};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
 use crate::light::{Factors, Illumination, LightModel};
@@ -88,12 +90,8 @@ impl<S: Scalar> SphereLight<S> {
     fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let offset = self.center - x;
         // A point nearer the centre than the backend's smallest distance is inside (R is at
-        // least that) and lit as any point inside: its direction toward the centre from the
-        // offset magnified (a power of two, exact). Only the centre itself has none.
-        let (lx, inv_d) = match offset.normalize_with_inv_length() {
-            Some(found) => found,
-            None => offset.scale(S::MAGNIFIER).normalize_with_inv_length()?,
-        };
+        // least that), where `inv_d` is not used, and lit as any point inside.
+        let (lx, inv_d) = direction_of_offset(offset)?;
         // `d/R` from the offset's half where `d` is beyond the backend's range.
         let part = halved_if_far(offset, lx);
         let outside = part.distance > part.part(self.radius);

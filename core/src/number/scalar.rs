@@ -88,7 +88,7 @@ pub(crate) mod sealed {
 
         /// 1024: what lengths too short for a direction are magnified by before one is taken
         /// (exact in both backends): the quad's frame where all its lengths are below 2^-9, a
-        /// sphere's offset within the smallest distance of its centre.
+        /// sphere's or disk's offset within the smallest distance of its centre.
         const MAGNIFIER: Self;
 
         /// `n / (2^k · π)` (the BRDFs' inverse lobe solid angles), in fixed point with
