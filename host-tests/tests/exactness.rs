@@ -875,3 +875,51 @@ fn a_small_quad_light_seen_from_near_it_is_not_black() {
         }
     }
 }
+
+/// A small disk light seen from near it lost its highlight in fixed point: the direction
+/// toward the disk's point nearest the mirror ray came from that point's offset, which for a
+/// small disk seen from near is shorter than the backend's smallest distance (2^-11) and had
+/// none (the differential test's case: the smallest disk, 1.5 R away and 0.8 R under its
+/// plane: 0 for 143 228 in f64). The representative point is now found in the offset and
+/// radius magnified 1024 times where both are below 2^-9 (a direction is the same at any
+/// scale).
+#[test]
+fn a_small_disk_light_seen_from_near_it_keeps_its_highlight() {
+    let smallest = 1.0 / 2048.0;
+    let (n, wr) = ([0.0, 1.0, 0.0], [-0.866_025_4, 0.5, 0.0]); // the mirror ray 60° off the axis
+    for spec in [
+        SpecularParams::Phong {
+            ms: [1.0; 3],
+            gamma: 12,
+        },
+        SpecularParams::Blinn {
+            ms: [1.0; 3],
+            gamma: 32,
+        },
+    ] {
+        for (r, side, height) in [
+            (smallest, 1.3, 0.8),
+            (smallest, 1.1, 0.3),
+            (1.5 * smallest, 1.2, 0.5),
+        ] {
+            let light = LightParams::Disk {
+                center: [-side * r, height * r, 0.0],
+                facing: [0.0, -1.0, 0.0],
+                radius: r,
+                color: [1.0; 3],
+                g: r,
+            };
+            let m = MaterialParams {
+                diffuse: None,
+                specular: spec,
+                emission: [0.0; 3],
+                ambient: [0.0; 3],
+            };
+            let (fixed, want) = shade::<Fx>(&light, &m, [0.0; 3], n, wr);
+            let (single, _) = shade::<f32>(&light, &m, [0.0; 3], n, wr);
+            let what = format!("R {r}, {side} R aside, {height} R under, {spec:?}");
+            within(fixed, want, FX_PLAIN.base, &format!("fixed point: {what}"));
+            within(single, want, F32_PLAIN.base, &format!("f32: {what}"));
+        }
+    }
+}

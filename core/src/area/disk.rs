@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, halved_if_far, highlight, horizon_cosine, positive, radius,
-    sqrt_and_inverse, target_distance,
+    Seen, abs, direction_of_offset, halved_if_far, highlight, horizon_cosine, magnified_below,
+    positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -206,6 +206,17 @@ impl<S: Scalar> DiskLight<S> {
     /// and `radius` as [`Seen`] gives them.
     fn representative_point(&self, offset: Vec3<S>, radius: S, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
+        // A direction is the same at any scale: where the offset and the radius are both
+        // below 2^-9 (a small disk seen from near), from both magnified 1024 times, as the
+        // nearest point's offset may be too short for a direction in fixed point (2^-11).
+        let small = magnified_below();
+        let near = |v: S| abs(v) < small;
+        let (offset, radius) =
+            if radius < small && near(offset.x) && near(offset.y) && near(offset.z) {
+                (offset.scale(S::MAGNIFIER), radius * S::MAGNIFIER)
+            } else {
+                (offset, radius)
+            };
         let b = r.dot(f);
         let depth = offset.dot(f); // < 0: x is in front
         let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {

@@ -230,6 +230,21 @@ impl<S: Scalar> Halved<S> {
     }
 }
 
+/// 2^-9: below it on every axis, lengths are magnified by
+/// [`MAGNIFIER`](crate::number::scalar::sealed::Sealed::MAGNIFIER) before a direction is taken
+/// from them (a quad's frame, a disk's representative point), so that the magnified ones stay
+/// below 2 and a difference of them keeps a direction in fixed point (none below 2^-11).
+pub(crate) fn magnified_below<S: Scalar>() -> S {
+    let h = S::HALF;
+    let sixteenth = (h * h) * (h * h);
+    sixteenth * sixteenth * h
+}
+
+/// `|t|`.
+pub(crate) fn abs<S: Scalar>(t: S) -> S {
+    if t < S::ZERO { -t } else { t }
+}
+
 /// `v > 0`, false for NaN.
 pub(crate) fn positive<S: Scalar>(v: S) -> bool {
     matches!(v.partial_cmp(&S::ZERO), Some(core::cmp::Ordering::Greater))

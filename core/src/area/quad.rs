@@ -1,6 +1,6 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
-use crate::area::{direction, edge_vector, highlight, target_distance};
+use crate::area::{abs, direction, edge_vector, highlight, magnified_below, target_distance};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Factors, Illumination, LightModel};
@@ -498,9 +498,7 @@ impl<S: Scalar> QuadLight<S> {
         let reach = |o: S, e: S| abs(o) + e > S::LIMIT;
         let far = reach(offset.x, e.x) || reach(offset.y, e.y) || reach(offset.z, e.z);
         let h = S::HALF;
-        let sixteenth = (h * h) * (h * h);
-        let small = sixteenth * sixteenth * h; // 2^-9
-        let within = |o: S, e: S| abs(o) + e < small;
+        let within = |o: S, e: S| abs(o) + e < magnified_below();
         let near = || within(offset.x, e.x) && within(offset.y, e.y) && within(offset.z, e.z);
         let scaled = |k: S| Frame {
             offset: offset.scale(k),
@@ -627,10 +625,6 @@ fn bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>) -> Vec3<S> {
     let scaled_t = scaled.dot(chord) * quarter;
     a.cross(scaled)
         .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
-}
-
-fn abs<S: Scalar>(t: S) -> S {
-    if t < S::ZERO { -t } else { t }
 }
 
 fn min<S: Scalar>(a: S, b: S) -> S {
