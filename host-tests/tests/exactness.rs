@@ -880,8 +880,8 @@ fn a_small_quad_light_seen_from_near_it_is_not_black() {
 /// toward the disk's point nearest the mirror ray came from that point's offset, which for a
 /// small disk seen from near is shorter than the backend's smallest distance (2^-11) and had
 /// none (the differential test's case: the smallest disk, 1.5 R away and 0.8 R under its
-/// plane: 0 for 143 228 in f64). The representative point is now found in the offset and
-/// radius magnified 1024 times where both are below 2^-9 (a direction is the same at any
+/// plane: 0 for 143 228 in f64). The representative point is now found from the offset and
+/// radius doubled until the offset reaches 1/4 on some axis (a direction is the same at any
 /// scale).
 #[test]
 fn a_small_disk_light_seen_from_near_it_keeps_its_highlight() {
@@ -921,5 +921,55 @@ fn a_small_disk_light_seen_from_near_it_keeps_its_highlight() {
             within(fixed, want, FX_PLAIN.base, &format!("fixed point: {what}"));
             within(single, want, F32_PLAIN.base, &format!("f32: {what}"));
         }
+    }
+}
+
+/// A point within 10^-3 of a large disk light's centre got its highlight 7 times too bright
+/// in fixed point (differential-report's case: radius 20.7, 2^-10 from the centre and 2.6e-4
+/// from the plane, a Phong lobe of 4e-4 toward the representative point, magnified by a
+/// strength of 5700 and `ms` 2047: 697 for 98.9). The direction toward that point kept about
+/// ten bits, from an offset of a thousand units of 2^-20; it is now found from the offset
+/// doubled until it reaches 1/4 on some axis (10 × 2^-10 away, 11 times the bound before, and
+/// still 7 times with the offset magnified only below 2^-9).
+#[test]
+fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::measure::contract_share;
+    let center = [1023.99963f32, 999.5915, -299.566];
+    let from_center = [0.00037f32, -0.0009, -0.00025];
+    for k in [1.0f32, 3.0, 10.0] {
+        let case = ShadeCase {
+            lights: vec![LightParams::Disk {
+                center,
+                facing: [0.731_835_4, -0.169_919_97, 0.659_957_9],
+                radius: 20.741_354,
+                color: [0.040_824_89; 3],
+                g: 1571.1113,
+            }],
+            ambient_light: [0.0; 3],
+            hemisphere: None,
+            material: MaterialParams {
+                diffuse: None,
+                specular: SpecularParams::Phong {
+                    ms: [2047.0; 3],
+                    gamma: 1,
+                },
+                emission: [0.0; 3],
+                ambient: [0.0; 3],
+            },
+            position: [0, 1, 2].map(|i| center[i] + k * from_center[i]),
+            normal: [-0.135_160_45, -0.695_516_6, 0.705_682_75],
+            view: [-0.631_187_4, -0.680_530_55, -0.372_129_44],
+        };
+        let (fixed, got, want) = contract_share::<Fx>(&case);
+        assert!(
+            fixed <= 1.0,
+            "fixed point, {k} × 2^-10 from the centre: {got:?} for {want:?} ({fixed:.2} of the bound)"
+        );
+        let (single, got, want) = contract_share::<f32>(&case);
+        assert!(
+            single <= 1.0,
+            "f32, {k} × 2^-10 from the centre: {got:?} for {want:?} ({single:.2} of the bound)"
+        );
     }
 }

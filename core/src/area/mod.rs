@@ -230,10 +230,10 @@ impl<S: Scalar> Halved<S> {
     }
 }
 
-/// 2^-9: below it on every axis, lengths are magnified by
-/// [`MAGNIFIER`](crate::number::scalar::sealed::Sealed::MAGNIFIER) before a direction is taken
-/// from them (a quad's frame, a disk's representative point), so that the magnified ones stay
-/// below 2 and a difference of them keeps a direction in fixed point (none below 2^-11).
+/// 2^-9: where every corner of a quad's frame lies within it of the point on each axis, the
+/// frame is magnified by [`MAGNIFIER`](crate::number::scalar::sealed::Sealed::MAGNIFIER)
+/// before directions are taken from it, so that the magnified lengths stay below 2 and the
+/// corners keep a direction in fixed point (none below 2^-11).
 pub(crate) fn magnified_below<S: Scalar>() -> S {
     let h = S::HALF;
     let sixteenth = (h * h) * (h * h);
