@@ -973,3 +973,100 @@ fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
         );
     }
 }
+
+/// A point within a few 10^-3 of a thin quad light's middle got a wrong highlight in fixed
+/// point, the direction toward its representative point kept few bits of a short offset:
+/// differential-report's cases (a quad 0.9 by 5e-4 seen from 5e-4: 2.32 for 0.674; 2e-3
+/// from a sliver 0.02 by 1900: 11.6 for 11.1; a quad 180 by 0.02 seen from 7e-4: 0 for
+/// 0.009). It is now found from the offset and half extents doubled until the offset reaches
+/// 1/4 on some axis, as the disk's.
+#[test]
+fn a_point_near_a_thin_quad_lights_middle_keeps_its_highlight() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::measure::contract_share;
+    let case = |light: LightParams, diffuse, specular, (position, normal, view)| ShadeCase {
+        lights: vec![light],
+        ambient_light: [0.0; 3],
+        hemisphere: None,
+        material: MaterialParams {
+            diffuse,
+            specular,
+            emission: [0.0; 3],
+            ambient: [0.0; 3],
+        },
+        position,
+        normal,
+        view,
+    };
+    let cases = [
+        case(
+            LightParams::Quad {
+                center: [-221.943_73, 0.001_002_311_7, 0.733_915_3],
+                u: [0.891_372_7, -0.161_061_29, 0.265_126_23],
+                v: [0.000_149_726_87, 6.866_455e-5, -0.000_460_624_7],
+                color: [0.000_130_653_38, 1.585_166_9, 1.907_348_6e-6],
+                g: 0.043_125_153,
+            },
+            Some([1.907_348_6e-6; 3]),
+            SpecularParams::Blinn {
+                ms: [65.283_43, 0.295_422_55, 15.220_852],
+                gamma: 1,
+            },
+            (
+                [-221.943_44, 0.001_345_634_5, 0.734_221_46],
+                [-0.116_120_34, 0.966_296_2, 0.229_754_45],
+                [-0.090_696_335, 0.989_122_4, 0.115_805_626],
+            ),
+        ),
+        case(
+            LightParams::Quad {
+                center: [-977.549, 0.095_218_66, 626.3465],
+                u: [0.008_163_452, -0.013_195_038, -0.016_414_642],
+                v: [-1574.3939, -1018.3233, 35.636_356],
+                color: [0.014_195_442, 0.000_764_846_8, 1140.5851],
+                g: 17.004_192,
+            },
+            Some([0.001_402_854_9, 0.0, 0.0]),
+            SpecularParams::Blinn {
+                ms: [0.005_352_974; 3],
+                gamma: 1,
+            },
+            (
+                [-977.549_87, 0.096_314_43, 626.3474],
+                [-0.426_371_57, 0.550_048_8, -0.718_090_06],
+                [0.700_451_85, 0.047_447_205, -0.712_121],
+            ),
+        ),
+        case(
+            LightParams::Quad {
+                center: [-0.037_898_064, -414.8952, 15.406_964],
+                u: [-180.393_77, -48.422_016, -5.561_319_4],
+                v: [-3.719_33e-5, 0.002_360_344, -0.019_351_96],
+                color: [0.249_071_12, 1.730_965_6, 78.385_84],
+                g: 2.899_23,
+            },
+            None,
+            SpecularParams::Phong {
+                ms: [9.536_743e-6, 0.002_377_51, 9.536_743e-6],
+                gamma: 1,
+            },
+            (
+                [-0.038_537_025, -414.8954, 15.406_898],
+                [-0.513_969_4, 0.498_281_48, -0.698_248_86],
+                [0.082_448_006, -0.199_022_3, 0.976_520_54],
+            ),
+        ),
+    ];
+    for (i, case) in cases.iter().enumerate() {
+        let (fixed, got, want) = contract_share::<Fx>(case);
+        assert!(
+            fixed <= 1.0,
+            "fixed point, case {i}: {got:?} for {want:?} ({fixed:.2} of the bound)"
+        );
+        let (single, got, want) = contract_share::<f32>(case);
+        assert!(
+            single <= 1.0,
+            "f32, case {i}: {got:?} for {want:?} ({single:.2} of the bound)"
+        );
+    }
+}

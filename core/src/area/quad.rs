@@ -385,10 +385,21 @@ impl<S: Scalar> QuadLight<S> {
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
     fn representative_point(&self, frame: &Frame<S>, r: Vec3<S>) -> Vec3<S> {
-        let offset = frame.offset;
         let f = self.facing;
         let (eu, ev) = (self.axis_u, self.axis_v);
-        let (w, h) = (frame.half_width, frame.half_height);
+        // From the offset and half extents doubled until the offset reaches 1/4 on some axis,
+        // as the disk's (`disk::representative_point`): a short offset keeps few bits of
+        // the point's direction in fixed point.
+        let quarter = S::HALF * S::HALF;
+        let (mut offset, mut w, mut h) = (frame.offset, frame.half_width, frame.half_height);
+        let mut doublings = 0;
+        while abs(offset.x) < quarter && abs(offset.y) < quarter && abs(offset.z) < quarter {
+            if doublings == 24 {
+                break;
+            }
+            (offset, w, h) = (offset + offset, w + w, h + h);
+            doublings += 1;
+        }
         let clamp = |t: S, limit: S| {
             if t >= -limit && t <= limit {
                 t
