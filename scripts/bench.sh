@@ -33,6 +33,10 @@ bench() {
 }
 bench thumbv6m-none-eabi microbit cortex-m0 62.5
 bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40
+# Through a `Shader` made once (`Shader::shade`), as a loop over many points uses it: a build
+# of its own, as a firmware holding both paths compiles each differently.
+bench thumbv6m-none-eabi microbit cortex-m0 62.5 _prepared ,prepared
+bench thumbv7em-none-eabihf mps2-an386 cortex-m4f 40 _prepared ,prepared
 # The f32 backend with the hardware square root (`--cfg lightcore_float_math`, which needs
 # nightly's `core_float_math`: RUSTC_BOOTSTRAP=1 lets the pinned stable compiler build it).
 RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \

@@ -99,10 +99,18 @@ fn elapsed(start: u32, end: u32) -> u32 {
 fn measure<S: Scalar>(which: u8) -> Option<(u32, u32)> {
     let (lights, material) = case::<S>(which)?;
     let p = SurfacePoint::<S>::from_f32([0.1, 0.0, -0.2], [0.0, 1.0, 0.0], [0.0, 0.6, 0.8]);
-    // The loop with the shading.
+    // The loop with the shading: through `LightSet::shade`, or (feature `prepared`) a
+    // `Shader` made once, as a loop over many points (an LED strip's) uses it, with the
+    // colour products `l * md`, `l * ms` and the ambient term computed in advance. A build of
+    // its own: a firmware holding both paths compiles each differently (the inlining moves).
+    #[cfg(feature = "prepared")]
+    let shader = lightcore::Shader::new(&lights, &material);
     let t0 = SYST::get_current();
     for _ in 0..N {
+        #[cfg(not(feature = "prepared"))]
         black_box(lights.shade(&material, black_box(&p)));
+        #[cfg(feature = "prepared")]
+        black_box(shader.shade(black_box(&p)));
     }
     let t1 = SYST::get_current();
     // The same loop without it: the overhead to subtract.
