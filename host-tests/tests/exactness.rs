@@ -395,6 +395,18 @@ fn a_point_inside_or_at_a_sphere_light_gets_its_highlight_from_the_mirror_ray() 
     }
 }
 
+/// The highlights of the tests of lights seen from near: Phong 12 and Blinn 32.
+const PHONG_AND_BLINN: [SpecularParams; 2] = [
+    SpecularParams::Phong {
+        ms: [1.0; 3],
+        gamma: 12,
+    },
+    SpecularParams::Blinn {
+        ms: [1.0; 3],
+        gamma: 32,
+    },
+];
+
 /// A small sphere light seen from near it (R = 2^-11, the smallest radius, at d = 1.35 R,
 /// covering 48 degrees around its centre) lost its highlight in fixed point: the sphere's
 /// point nearest the mirror ray, a third of 2^-11 from x, was too near x for a direction,
@@ -406,16 +418,7 @@ fn a_point_inside_or_at_a_sphere_light_gets_its_highlight_from_the_mirror_ray() 
 fn a_small_sphere_light_seen_from_near_it_keeps_its_highlight() {
     let r = 1.0 / 2048.0;
     let (n, wr) = ([0.0, 1.0, 0.0], [0.866_025_4, 0.5, 0.0]); // the mirror ray 60° off the axis
-    for spec in [
-        SpecularParams::Phong {
-            ms: [1.0; 3],
-            gamma: 12,
-        },
-        SpecularParams::Blinn {
-            ms: [1.0; 3],
-            gamma: 32,
-        },
-    ] {
+    for spec in PHONG_AND_BLINN {
         for scale in [1.0f32, 3.0, 100.0] {
             let (fixed, single, want) =
                 sphere_highlight(r * scale, 1.35 * r * scale, r * scale, spec, n, wr);
@@ -887,16 +890,7 @@ fn a_small_quad_light_seen_from_near_it_is_not_black() {
 fn a_small_disk_light_seen_from_near_it_keeps_its_highlight() {
     let smallest = 1.0 / 2048.0;
     let (n, wr) = ([0.0, 1.0, 0.0], [-0.866_025_4, 0.5, 0.0]); // the mirror ray 60° off the axis
-    for spec in [
-        SpecularParams::Phong {
-            ms: [1.0; 3],
-            gamma: 12,
-        },
-        SpecularParams::Blinn {
-            ms: [1.0; 3],
-            gamma: 32,
-        },
-    ] {
+    for spec in PHONG_AND_BLINN {
         for (r, side, height) in [
             (smallest, 1.3, 0.8),
             (smallest, 1.1, 0.3),

@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, abs, direction_of_offset, halved_if_far, highlight, horizon_cosine, positive, radius,
-    sqrt_and_inverse, target_distance,
+    Seen, direction_of_offset, doubled_to_a_quarter, halved_if_far, highlight, horizon_cosine,
+    positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -206,23 +206,8 @@ impl<S: Scalar> DiskLight<S> {
     /// and `radius` as [`Seen`] gives them.
     fn representative_point(&self, offset: Vec3<S>, radius: S, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
-        // A direction is the same at any scale: from the offset and radius doubled (exactly)
-        // until the offset reaches 1/4 on some axis, as a short offset keeps few bits of
-        // the nearest point's direction in fixed point (2^-10 from a disk's centre, ten: its
-        // highlight was 7 times too bright), or none below 2^-11. A doubled radius saturates
-        // (beyond 2047) only where the comparisons with it are of lengths of the offset's order.
-        let quarter = S::HALF * S::HALF;
-        let (mut offset, mut radius) = (offset, radius);
-        let mut doublings = 0;
-        while abs(offset.x) < quarter && abs(offset.y) < quarter && abs(offset.z) < quarter {
-            // At most 20 in fixed point (an offset of one unit, 2^-20, to 2^-2 takes 18); the
-            // bound only ends the loop for an f32 offset too small to matter.
-            if doublings == 24 {
-                break;
-            }
-            (offset, radius) = (offset + offset, radius + radius);
-            doublings += 1;
-        }
+        // From the offset and radius doubled toward unit size, for the direction's bits.
+        let (offset, [radius]) = doubled_to_a_quarter(offset, [radius]);
         let b = r.dot(f);
         let depth = offset.dot(f); // < 0: x is in front
         let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {

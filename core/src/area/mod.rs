@@ -240,6 +240,31 @@ pub(crate) fn magnified_below<S: Scalar>() -> S {
     sixteenth * sixteenth * h
 }
 
+/// `offset` and `lengths` doubled (exactly) together until the offset reaches 1/4 on some
+/// axis: where a direction toward a point of the light is taken from them (a disk's or a
+/// quad's representative point), as it is the same at any scale and a short offset keeps few
+/// bits of it in fixed point (2^-10 from a disk's centre, ten: its highlight was 7 times too
+/// bright), or none below 2^-11. A doubled length saturates (beyond 2047) only where the
+/// comparisons with it are of lengths of the offset's order.
+pub(crate) fn doubled_to_a_quarter<S: Scalar, const N: usize>(
+    mut offset: Vec3<S>,
+    mut lengths: [S; N],
+) -> (Vec3<S>, [S; N]) {
+    let quarter = S::HALF * S::HALF;
+    // At most 20 doublings in fixed point (an offset of one unit, 2^-20, takes 18); the bound
+    // only ends the loop for an f32 offset too small to matter.
+    let mut doublings = 0;
+    while abs(offset.x) < quarter && abs(offset.y) < quarter && abs(offset.z) < quarter {
+        if doublings == 24 {
+            break;
+        }
+        offset = offset + offset;
+        lengths = lengths.map(|v| v + v);
+        doublings += 1;
+    }
+    (offset, lengths)
+}
+
 /// `|t|`.
 pub(crate) fn abs<S: Scalar>(t: S) -> S {
     if t < S::ZERO { -t } else { t }

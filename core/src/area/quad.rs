@@ -1,6 +1,8 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
-use crate::area::{abs, direction, edge_vector, highlight, magnified_below, target_distance};
+use crate::area::{
+    abs, direction, doubled_to_a_quarter, edge_vector, highlight, magnified_below, target_distance,
+};
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Factors, Illumination, LightModel};
@@ -387,19 +389,9 @@ impl<S: Scalar> QuadLight<S> {
     fn representative_point(&self, frame: &Frame<S>, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
         let (eu, ev) = (self.axis_u, self.axis_v);
-        // From the offset and half extents doubled until the offset reaches 1/4 on some axis,
-        // as the disk's (`disk::representative_point`): a short offset keeps few bits of
-        // the point's direction in fixed point.
-        let quarter = S::HALF * S::HALF;
-        let (mut offset, mut w, mut h) = (frame.offset, frame.half_width, frame.half_height);
-        let mut doublings = 0;
-        while abs(offset.x) < quarter && abs(offset.y) < quarter && abs(offset.z) < quarter {
-            if doublings == 24 {
-                break;
-            }
-            (offset, w, h) = (offset + offset, w + w, h + h);
-            doublings += 1;
-        }
+        // From the offset and half extents doubled toward unit size, for the direction's bits.
+        let (offset, [w, h]) =
+            doubled_to_a_quarter(frame.offset, [frame.half_width, frame.half_height]);
         let clamp = |t: S, limit: S| {
             if t >= -limit && t <= limit {
                 t
