@@ -51,8 +51,10 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// below the error in the other two. The sphere's highlight seen from near a small sphere
 /// (`exactness::a_small_sphere_light_seen_from_near_it_keeps_its_highlight`) brought one of
 /// its two fixed-point cases in; the other is a point 1.17 R from the smallest sphere, whose
-/// offset in Q12.20 has about 600 units.
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 1), ("disk", 0, 1), ("quad", 10, 7)];
+/// offset in Q12.20 has about 600 units. The disk's one fixed-point case, the smallest disk
+/// seen from near, came in when its offset and radius were doubled
+/// (`exactness::a_small_disk_light_seen_from_near_it_keeps_the_bound`).
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 1), ("disk", 0, 0), ("quad", 10, 7)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

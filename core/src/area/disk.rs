@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, doubled_to_a_quarter, halved_if_far, highlight, horizon_cosine,
-    positive, radius, sqrt_and_inverse, target_distance,
+    Seen, direction_of_offset, doubled_to_a_quarter, doubled_while_short, halved_if_far, highlight,
+    horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -125,13 +125,27 @@ impl<S: Scalar> DiskLight<S> {
         // (`h ≥ R`): its direction toward the centre from the magnified offset.
         let (toward, _) = direction_of_offset(offset)?;
         let part = halved_if_far(offset, toward);
-        let (d, radius) = (part.distance, part.part(self.radius));
-        let height = if part.far {
-            -part.offset.dot(f)
+        // A small disk seen from near it: the offset and radius doubled (exactly) while both
+        // are below 1/4, as the height and distance keep few bits otherwise in fixed point
+        // (the smallest disk seen from near: up to 176 times the bound). Only ratios of the doubled
+        // lengths are used: `d/R` from the doubled pair, `g/h` with `1/h` made whole again.
+        let (offset, radius, doublings) = if part.far {
+            (part.offset, part.part(self.radius), 0)
+        } else {
+            doubled_while_short(part.offset, self.radius)
+        };
+        let near = doublings > 0;
+        let d = if near {
+            offset.dot(toward)
+        } else {
+            part.distance
+        };
+        let height = if part.far || near {
+            -offset.dot(f)
         } else {
             height
         };
-        let in_plane = part.offset + f.scale(height);
+        let in_plane = offset + f.scale(height);
         // 1/h from the pair (d, R): no square of d, which fixed point could not hold.
         let inv_h = S::inv_length(d, radius, S::ZERO)?;
         let (a, r) = (height.mul_inv_length(inv_h), radius.mul_inv_length(inv_h));
@@ -153,12 +167,21 @@ impl<S: Scalar> DiskLight<S> {
         let (root, inv_root) = sqrt_and_inverse(v_length)?;
         // 1/sin α = (h/R) / sqrt|V|, h/R = (d/h)(d/R) + R/h: again without a square, and
         // without h itself, which fixed point cannot hold for a disk 2047 across (up to 5000).
-        let d_over_r = part.whole(d.mul_inv_length(self.inv_radius));
+        let d_over_r = if near {
+            d.mul_inv_length(S::inv_length(radius, S::ZERO, S::ZERO)?)
+        } else {
+            part.whole(d.mul_inv_length(self.inv_radius))
+        };
         let h_over_r = d.mul_inv_length(inv_h) * d_over_r + r;
         let inv_s = h_over_r.mul_inv_length(inv_root);
-        let (g, t) = part.part(self.target_distance).mul_inv_length_split(inv_h);
+        let (g, t) = if near {
+            let inv_h = S::inv_length_doubled(inv_h, doublings);
+            self.target_distance.mul_inv_length_split(inv_h)
+        } else {
+            part.part(self.target_distance).mul_inv_length_split(inv_h)
+        };
         Some(Seen {
-            offset: part.offset,
+            offset,
             radius,
             direction,
             strength: g * g * v_length,

@@ -265,6 +265,30 @@ pub(crate) fn doubled_to_a_quarter<S: Scalar, const N: usize>(
     (offset, lengths)
 }
 
+/// `offset` and `length` doubled (exactly) together while the offset is below 1/4 on every
+/// axis and the length below 1/4, and how many times: a small light seen from near it, whose
+/// ratios of lengths keep more bits so (fixed point holds a length of 2^-11 in 512 units).
+pub(crate) fn doubled_while_short<S: Scalar>(
+    mut offset: Vec3<S>,
+    mut length: S,
+) -> (Vec3<S>, S, u32) {
+    let quarter = S::HALF * S::HALF;
+    // At most 20 doublings in fixed point; the bound only ends the loop for an f32 offset too
+    // small to matter.
+    let mut doublings = 0;
+    while abs(offset.x) < quarter
+        && abs(offset.y) < quarter
+        && abs(offset.z) < quarter
+        && length < quarter
+        && doublings < 24
+    {
+        offset = offset + offset;
+        length = length + length;
+        doublings += 1;
+    }
+    (offset, length, doublings)
+}
+
 /// `|t|`.
 pub(crate) fn abs<S: Scalar>(t: S) -> S {
     if t < S::ZERO { -t } else { t }

@@ -73,6 +73,12 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     ) -> (crate::number::Fx, u32) {
         crate::number::fixed_point::mul_inv_length_split(self, inv)
     }
+    fn inv_length_doubled(
+        inv: crate::number::fixed_point::InvLength,
+        k: u32,
+    ) -> crate::number::fixed_point::InvLength {
+        inv.doubled(k)
+    }
     #[inline]
     fn pow2_product(a: u32, b: u32) -> u32 {
         a.saturating_add(b)
@@ -483,6 +489,16 @@ impl InvLength {
         mantissa: 0,
         shift: 42,
     };
+
+    /// `self · 2^k`: the same mantissa, the shift `k` smaller (at least 1, where
+    /// [`Scalar::mul_inv_length`]'s rounding shift is defined).
+    pub(crate) const fn doubled(self, k: u32) -> InvLength {
+        let shift = self.shift.saturating_sub(k);
+        InvLength {
+            mantissa: self.mantissa,
+            shift: if shift == 0 { 1 } else { shift },
+        }
+    }
 
     /// The value as a (rounded, saturated) Q12.20 number.
     ///
@@ -910,6 +926,30 @@ mod tests {
                 assert_eq!((v, s), (g.mul_inv_length(inv), 0));
             } else {
                 assert!(v.to_f64() >= 16.0 && v.to_f64() <= 32.0);
+            }
+        }
+    }
+
+    #[test]
+    fn an_inverse_length_doubled_is_that_of_the_vector_made_whole() {
+        // The inverse length of v · 2^k, doubled k times, is v's own: the same mantissa (the
+        // squared length normalises to the same m), the shift k larger.
+        for bits in [
+            [512, 0, 0],
+            [300, -400, 77],
+            [1, 2, 3],
+            [-600, 600, 600],
+            [70_000, 5, 0],
+        ] {
+            for k in 0..=10u32 {
+                let v = bits.map(Fx::from_bits);
+                let scaled = bits.map(|b| Fx::from_bits(b << k));
+                let whole = Fx::inverse_length(v[0], v[1], v[2]);
+                let made =
+                    Fx::inverse_length(scaled[0], scaled[1], scaled[2]).map(|i| i.doubled(k));
+                if let Some(w) = whole {
+                    assert_eq!(made, Some(w), "{bits:?} · 2^{k}");
+                }
             }
         }
     }

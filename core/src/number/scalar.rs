@@ -73,6 +73,12 @@ pub(crate) mod sealed {
         where
             Self: super::Scalar;
 
+        /// `inv · 2^k` (exact), for `k` up to 24: the inverse length of a vector `2^k` times
+        /// shorter than the one `inv` is of (a length doubled `k` times, made whole again).
+        fn inv_length_doubled(inv: Self::InvLength, k: u32) -> Self::InvLength
+        where
+            Self: super::Scalar;
+
         /// `2^a · 2^b`.
         fn pow2_product(a: Self::Pow2, b: Self::Pow2) -> Self::Pow2;
 
