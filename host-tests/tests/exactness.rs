@@ -395,6 +395,24 @@ fn a_point_inside_or_at_a_sphere_light_gets_its_highlight_from_the_mirror_ray() 
     }
 }
 
+/// Asserts that fixed point keeps the contract on `case` ([`contract_share`]), and f32 its
+/// own where `f32_too`.
+fn keeps_the_contract(case: &lightcore_host_tests::domain::ShadeCase, what: &str, f32_too: bool) {
+    use lightcore_host_tests::measure::contract_share;
+    let (fixed, got, want) = contract_share::<Fx>(case);
+    assert!(
+        fixed <= 1.0,
+        "fixed point, {what}: {got:?} for {want:?} ({fixed:.2} of the bound)"
+    );
+    if f32_too {
+        let (single, got, want) = contract_share::<f32>(case);
+        assert!(
+            single <= 1.0,
+            "f32, {what}: {got:?} for {want:?} ({single:.2} of the bound)"
+        );
+    }
+}
+
 /// The highlights of the tests of lights seen from near: Phong 12 and Blinn 32.
 const PHONG_AND_BLINN: [SpecularParams; 2] = [
     SpecularParams::Phong {
@@ -928,7 +946,6 @@ fn a_small_disk_light_seen_from_near_it_keeps_its_highlight() {
 #[test]
 fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
     use lightcore_host_tests::domain::ShadeCase;
-    use lightcore_host_tests::measure::contract_share;
     let center = [1023.99963f32, 999.5915, -299.566];
     let from_center = [0.00037f32, -0.0009, -0.00025];
     for k in [1.0f32, 3.0, 10.0] {
@@ -955,16 +972,7 @@ fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
             normal: [-0.135_160_45, -0.695_516_6, 0.705_682_75],
             view: [-0.631_187_4, -0.680_530_55, -0.372_129_44],
         };
-        let (fixed, got, want) = contract_share::<Fx>(&case);
-        assert!(
-            fixed <= 1.0,
-            "fixed point, {k} × 2^-10 from the centre: {got:?} for {want:?} ({fixed:.2} of the bound)"
-        );
-        let (single, got, want) = contract_share::<f32>(&case);
-        assert!(
-            single <= 1.0,
-            "f32, {k} × 2^-10 from the centre: {got:?} for {want:?} ({single:.2} of the bound)"
-        );
+        keeps_the_contract(&case, &format!("{k} × 2^-10 from the centre"), true);
     }
 }
 
@@ -977,7 +985,6 @@ fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
 #[test]
 fn a_point_near_a_thin_quad_lights_middle_keeps_its_highlight() {
     use lightcore_host_tests::domain::ShadeCase;
-    use lightcore_host_tests::measure::contract_share;
     let case = |light: LightParams, diffuse, specular, (position, normal, view)| ShadeCase {
         lights: vec![light],
         ambient_light: [0.0; 3],
@@ -1052,20 +1059,7 @@ fn a_point_near_a_thin_quad_lights_middle_keeps_its_highlight() {
         ),
     ];
     for (i, case) in cases.iter().enumerate() {
-        let (fixed, got, want) = contract_share::<Fx>(case);
-        assert!(
-            fixed <= 1.0,
-            "fixed point, case {i}: {got:?} for {want:?} ({fixed:.2} of the bound)"
-        );
-        // f32 misses its bound 1.0625 R aside and 0.0625 R under the rim (the last geometry,
-        // cases 10 to 12: 3.2 and 2.8 times at two of its normals; open, docs/RELIABILITY.md).
-        if i < 10 {
-            let (single, got, want) = contract_share::<f32>(case);
-            assert!(
-                single <= 1.0,
-                "f32, case {i}: {got:?} for {want:?} ({single:.2} of the bound)"
-            );
-        }
+        keeps_the_contract(case, &format!("case {i}"), true);
     }
 }
 
@@ -1078,7 +1072,6 @@ fn a_point_near_a_thin_quad_lights_middle_keeps_its_highlight() {
 #[test]
 fn a_small_disk_light_seen_from_near_it_keeps_the_bound() {
     use lightcore_host_tests::domain::ShadeCase;
-    use lightcore_host_tests::measure::contract_share;
     let smallest = 1.0f32 / 2048.0;
     let mut cases = vec![ShadeCase {
         lights: vec![LightParams::Disk {
@@ -1129,19 +1122,8 @@ fn a_small_disk_light_seen_from_near_it_keeps_the_bound() {
         }
     }
     for (i, case) in cases.iter().enumerate() {
-        let (fixed, got, want) = contract_share::<Fx>(case);
-        assert!(
-            fixed <= 1.0,
-            "fixed point, case {i}: {got:?} for {want:?} ({fixed:.2} of the bound)"
-        );
         // f32 misses its bound 1.0625 R aside and 0.0625 R under the rim (the last geometry,
         // cases 10 to 12: 3.2 and 2.8 times at two of its normals; open, docs/RELIABILITY.md).
-        if i < 10 {
-            let (single, got, want) = contract_share::<f32>(case);
-            assert!(
-                single <= 1.0,
-                "f32, case {i}: {got:?} for {want:?} ({single:.2} of the bound)"
-            );
-        }
+        keeps_the_contract(case, &format!("case {i}"), i < 10);
     }
 }
