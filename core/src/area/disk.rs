@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, doubled_to_a_quarter, doubled_while_short, halved_if_far, highlight,
-    horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
+    Seen, direction_of_offset, doubled_while_short, halved_if_far, highlight, horizon_cosine,
+    positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -127,12 +127,14 @@ impl<S: Scalar> DiskLight<S> {
         let part = halved_if_far(offset, toward);
         // A small disk seen from near it: the offset and radius doubled (exactly) while both
         // are below 1/4, as the height and distance keep few bits otherwise in fixed point
-        // (the smallest disk seen from near: up to 176 times the bound). Only ratios of the doubled
-        // lengths are used: `d/R` from the doubled pair, `g/h` with `1/h` made whole again.
+        // (the smallest disk seen from near: up to 176 times the bound). Only ratios of the
+        // doubled lengths are used: `d/R` and `g/h` with the inverse lengths scaled back.
         let (offset, radius, doublings) = if part.far {
             (part.offset, part.part(self.radius), 0)
         } else {
-            doubled_while_short(part.offset, self.radius)
+            let (offset, [radius], doublings) =
+                doubled_while_short(part.offset, [self.radius], true);
+            (offset, radius, doublings)
         };
         let near = doublings > 0;
         let d = if near {
@@ -168,14 +170,18 @@ impl<S: Scalar> DiskLight<S> {
         // 1/sin α = (h/R) / sqrt|V|, h/R = (d/h)(d/R) + R/h: again without a square, and
         // without h itself, which fixed point cannot hold for a disk 2047 across (up to 5000).
         let d_over_r = if near {
-            d.mul_inv_length(S::inv_length(radius, S::ZERO, S::ZERO)?)
+            // 1/R of the doubled radius: the light's own 1/R, halved as often (exact).
+            d.mul_inv_length(S::inv_length_times_pow2(
+                self.inv_radius,
+                -(doublings as i32),
+            ))
         } else {
             part.whole(d.mul_inv_length(self.inv_radius))
         };
         let h_over_r = d.mul_inv_length(inv_h) * d_over_r + r;
         let inv_s = h_over_r.mul_inv_length(inv_root);
         let (g, t) = if near {
-            let inv_h = S::inv_length_doubled(inv_h, doublings);
+            let inv_h = S::inv_length_times_pow2(inv_h, doublings as i32);
             self.target_distance.mul_inv_length_split(inv_h)
         } else {
             part.part(self.target_distance).mul_inv_length_split(inv_h)
@@ -230,7 +236,7 @@ impl<S: Scalar> DiskLight<S> {
     fn representative_point(&self, offset: Vec3<S>, radius: S, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
         // From the offset and radius doubled toward unit size, for the direction's bits.
-        let (offset, [radius]) = doubled_to_a_quarter(offset, [radius]);
+        let (offset, [radius], _) = doubled_while_short(offset, [radius], false);
         let b = r.dot(f);
         let depth = offset.dot(f); // < 0: x is in front
         let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {

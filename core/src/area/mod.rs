@@ -240,53 +240,34 @@ pub(crate) fn magnified_below<S: Scalar>() -> S {
     sixteenth * sixteenth * h
 }
 
-/// `offset` and `lengths` doubled (exactly) together until the offset reaches 1/4 on some
-/// axis: where a direction toward a point of the light is taken from them (a disk's or a
-/// quad's representative point), as it is the same at any scale and a short offset keeps few
-/// bits of it in fixed point (2^-10 from a disk's centre, ten: its highlight was 7 times too
-/// bright), or none below 2^-11. A doubled length saturates (beyond 2047) only where the
-/// comparisons with it are of lengths of the offset's order.
-pub(crate) fn doubled_to_a_quarter<S: Scalar, const N: usize>(
+/// `offset` and `lengths` doubled (exactly) together while the offset is below 1/4 on every
+/// axis (and, where `lengths_too`, every length below 1/4), and how many times: a direction
+/// or a ratio of lengths is the same at any scale, and a short offset keeps few bits of it in
+/// fixed point (2^-10 from a disk's centre, ten: its highlight was 7 times too bright), or
+/// none below 2^-11. The representative points take directions only, compared with lengths
+/// of the offset's order: their lengths may double past the range (saturating there). A
+/// disk's vector irradiance takes ratios of its radius too: `lengths_too`.
+pub(crate) fn doubled_while_short<S: Scalar, const N: usize>(
     mut offset: Vec3<S>,
     mut lengths: [S; N],
-) -> (Vec3<S>, [S; N]) {
+    lengths_too: bool,
+) -> (Vec3<S>, [S; N], u32) {
     let quarter = S::HALF * S::HALF;
+    let short = |v: S| abs(v) < quarter;
     // At most 20 doublings in fixed point (an offset of one unit, 2^-20, takes 18); the bound
     // only ends the loop for an f32 offset too small to matter.
     let mut doublings = 0;
-    while abs(offset.x) < quarter && abs(offset.y) < quarter && abs(offset.z) < quarter {
-        if doublings == 24 {
-            break;
-        }
+    while short(offset.x)
+        && short(offset.y)
+        && short(offset.z)
+        && (!lengths_too || lengths.iter().all(|&l| short(l)))
+        && doublings < 24
+    {
         offset = offset + offset;
         lengths = lengths.map(|v| v + v);
         doublings += 1;
     }
-    (offset, lengths)
-}
-
-/// `offset` and `length` doubled (exactly) together while the offset is below 1/4 on every
-/// axis and the length below 1/4, and how many times: a small light seen from near it, whose
-/// ratios of lengths keep more bits so (fixed point holds a length of 2^-11 in 512 units).
-pub(crate) fn doubled_while_short<S: Scalar>(
-    mut offset: Vec3<S>,
-    mut length: S,
-) -> (Vec3<S>, S, u32) {
-    let quarter = S::HALF * S::HALF;
-    // At most 20 doublings in fixed point; the bound only ends the loop for an f32 offset too
-    // small to matter.
-    let mut doublings = 0;
-    while abs(offset.x) < quarter
-        && abs(offset.y) < quarter
-        && abs(offset.z) < quarter
-        && length < quarter
-        && doublings < 24
-    {
-        offset = offset + offset;
-        length = length + length;
-        doublings += 1;
-    }
-    (offset, length, doublings)
+    (offset, lengths, doublings)
 }
 
 /// `|t|`.

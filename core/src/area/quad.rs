@@ -1,7 +1,7 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
 use crate::area::{
-    abs, direction, doubled_to_a_quarter, edge_vector, highlight, magnified_below, target_distance,
+    abs, direction, doubled_while_short, edge_vector, highlight, magnified_below, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
@@ -390,8 +390,8 @@ impl<S: Scalar> QuadLight<S> {
         let f = self.facing;
         let (eu, ev) = (self.axis_u, self.axis_v);
         // From the offset and half extents doubled toward unit size, for the direction's bits.
-        let (offset, [w, h]) =
-            doubled_to_a_quarter(frame.offset, [frame.half_width, frame.half_height]);
+        let (offset, [w, h], _) =
+            doubled_while_short(frame.offset, [frame.half_width, frame.half_height], false);
         let clamp = |t: S, limit: S| {
             if t >= -limit && t <= limit {
                 t

@@ -73,11 +73,11 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     ) -> (crate::number::Fx, u32) {
         crate::number::fixed_point::mul_inv_length_split(self, inv)
     }
-    fn inv_length_doubled(
+    fn inv_length_times_pow2(
         inv: crate::number::fixed_point::InvLength,
-        k: u32,
+        k: i32,
     ) -> crate::number::fixed_point::InvLength {
-        inv.doubled(k)
+        inv.times_pow2(k)
     }
     #[inline]
     fn pow2_product(a: u32, b: u32) -> u32 {
@@ -490,13 +490,19 @@ impl InvLength {
         shift: 42,
     };
 
-    /// `self · 2^k`: the same mantissa, the shift `k` smaller (at least 1, where
+    /// `self · 2^k`: the same mantissa, the shift `k` smaller (kept in 1..=63, where
     /// [`Scalar::mul_inv_length`]'s rounding shift is defined).
-    pub(crate) const fn doubled(self, k: u32) -> InvLength {
-        let shift = self.shift.saturating_sub(k);
+    pub(crate) const fn times_pow2(self, k: i32) -> InvLength {
+        let shift = self.shift as i32 - k;
         InvLength {
             mantissa: self.mantissa,
-            shift: if shift == 0 { 1 } else { shift },
+            shift: if shift < 1 {
+                1
+            } else if shift > 63 {
+                63
+            } else {
+                shift as u32
+            },
         }
     }
 
@@ -932,8 +938,8 @@ mod tests {
 
     #[test]
     fn an_inverse_length_doubled_is_that_of_the_vector_made_whole() {
-        // The inverse length of v · 2^k, doubled k times, is v's own: the same mantissa (the
-        // squared length normalises to the same m), the shift k larger.
+        // The inverse length of v · 2^k, times 2^k, is v's own: the same mantissa (the
+        // squared length normalises to the same m), the shift k larger; and back.
         for bits in [
             [512, 0, 0],
             [300, -400, 77],
@@ -945,10 +951,16 @@ mod tests {
                 let v = bits.map(Fx::from_bits);
                 let scaled = bits.map(|b| Fx::from_bits(b << k));
                 let whole = Fx::inverse_length(v[0], v[1], v[2]);
-                let made =
-                    Fx::inverse_length(scaled[0], scaled[1], scaled[2]).map(|i| i.doubled(k));
+                let scaled_inv = Fx::inverse_length(scaled[0], scaled[1], scaled[2]);
+                let made = scaled_inv.map(|i| i.times_pow2(k as i32));
                 if let Some(w) = whole {
                     assert_eq!(made, Some(w), "{bits:?} · 2^{k}");
+                    // And back: v's, halved k times, is that of v · 2^k.
+                    assert_eq!(
+                        Some(w.times_pow2(-(k as i32))),
+                        scaled_inv,
+                        "{bits:?} · 2^{k}"
+                    );
                 }
             }
         }

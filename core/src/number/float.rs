@@ -61,8 +61,9 @@ impl crate::number::scalar::sealed::Sealed for f32 {
     fn mul_inv_length_split(self, inv: f32) -> (f32, ()) {
         (Scalar::mul_inv_length(self, inv), ())
     }
-    fn inv_length_doubled(inv: f32, k: u32) -> f32 {
-        inv * (1u32 << (k & 31)) as f32
+    fn inv_length_times_pow2(inv: f32, k: i32) -> f32 {
+        let p = (1u32 << (k.unsigned_abs() & 31)) as f32;
+        if k >= 0 { inv * p } else { inv / p }
     }
     #[inline(always)]
     fn pow2_product(_: (), _: ()) {}

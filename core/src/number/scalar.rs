@@ -73,9 +73,10 @@ pub(crate) mod sealed {
         where
             Self: super::Scalar;
 
-        /// `inv · 2^k` (exact), for `k` up to 24: the inverse length of a vector `2^k` times
-        /// shorter than the one `inv` is of (a length doubled `k` times, made whole again).
-        fn inv_length_doubled(inv: Self::InvLength, k: u32) -> Self::InvLength
+        /// `inv · 2^k` (exact), for `k` from −24 to 24: the inverse length of a vector `2^k`
+        /// times shorter than the one `inv` is of (for `k > 0`, of a length doubled `k` times
+        /// made whole again; for `k < 0`, of a length doubled `−k` times).
+        fn inv_length_times_pow2(inv: Self::InvLength, k: i32) -> Self::InvLength
         where
             Self: super::Scalar;
 
