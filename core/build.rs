@@ -18,14 +18,39 @@ fn gamma22_to_linear(e: f64) -> f64 {
 }
 
 /// For each code k in 1..=255, the smallest linear value (as a Q0.24 key) that rounds to at
-/// least k: ceil(decode((k - 0.5) / 255) · 2^24).
+/// least k: ceil(decode((k - 0.5) / 255) · 2^24). Then the curve's buckets (`Curve` in
+/// src/output/encode.rs): each octave of keys from the one of the first threshold up to
+/// 2^24, cut into 16, and for each bucket how many thresholds lie below it (its first code).
 fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
-    writeln!(out, "pub(crate) static {name}: [u32; 255] = [").unwrap();
-    for k in 1..=255u32 {
-        let t = decode((k as f64 - 0.5) / 255.0) * 16_777_216.0;
-        writeln!(out, "    {},", t.ceil() as u32).unwrap();
+    let table: Vec<u32> = (1..=255u32)
+        .map(|k| (decode((k as f64 - 0.5) / 255.0) * 16_777_216.0).ceil() as u32)
+        .collect();
+    writeln!(out, "pub(crate) static {name}: Curve = Curve {{").unwrap();
+    writeln!(out, "    thresholds: [").unwrap();
+    for t in &table {
+        writeln!(out, "        {t},").unwrap();
     }
-    writeln!(out, "];").unwrap();
+    writeln!(out, "    ],").unwrap();
+    // Keys below 2^low are below every threshold (code 0); the bucket formula needs low ≥ 4.
+    let low = 31 - table[0].leading_zeros();
+    assert!(low >= 4 && table.windows(2).all(|w| w[0] <= w[1]));
+    writeln!(out, "    low_octave: {low},").unwrap();
+    writeln!(out, "    first_codes: &[").unwrap();
+    let mut widest = 0;
+    for e in low..24 {
+        for m in 0..16u32 {
+            let lo = (16 + m) << (e - 4);
+            let hi = (17 + m) << (e - 4);
+            let below = table.iter().filter(|&&t| t < lo).count();
+            let inside = table.iter().filter(|&&t| lo <= t && t < hi).count();
+            widest = widest.max(inside);
+            writeln!(out, "        {below},").unwrap();
+        }
+    }
+    writeln!(out, "    ],").unwrap();
+    writeln!(out, "}};").unwrap();
+    // `Curve::code` looks at the STEPS thresholds from a bucket's first code on.
+    assert!(widest <= 5, "{name}: {widest} thresholds in one bucket");
 }
 
 /// For each sRGB code k, its linear value: as f32 (rounded to nearest) and as Q12.20 bits

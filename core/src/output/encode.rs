@@ -2,13 +2,72 @@
 //!
 //! Every encoder clamps to [0, 1], then rounds to the nearest code. The transfer curves are
 //! tables of the 255 thresholds between codes (generated from the f64 curves at build time):
-//! encoding is a binary search, eight comparisons, no floats, no `powf`. For fixed-point
-//! input the result is **exactly** `round(255 · encode(v))` of the f64 curve; for `f32`
-//! input, values within 2^-24 of a threshold may land on the lower code.
+//! encoding counts the thresholds at or below the value, no floats, no `powf`. For
+//! fixed-point input the result is **exactly** `round(255 · encode(v))` of the f64 curve; for
+//! `f32` input, values within 2^-24 of a threshold may land on the lower code.
 
 use crate::number::{Rgb, Scalar};
 
+/// A transfer curve as its 255 thresholds (`thresholds[k]`, the smallest Q0.24 key of code
+/// `k + 1`) and, to find a key's place without a chain of eight dependent loads, buckets: each
+/// octave `[2^e, 2^(e+1))` of keys from `e = low_octave` on, cut into 16, with the code of each
+/// bucket's first key. No bucket holds more than [`Curve::STEPS`] thresholds (build.rs checks).
+pub(crate) struct Curve {
+    thresholds: [u32; 255],
+    low_octave: u32,
+    first_codes: &'static [u8],
+}
+
 include!(concat!(env!("OUT_DIR"), "/encode_tables.rs"));
+
+impl Curve {
+    /// The most thresholds in one bucket.
+    const STEPS: usize = 5;
+
+    /// How many thresholds `key` reaches: its code. A binary search on cores without a
+    /// count-leading-zeros instruction (ARMv6-M, ARMv8-M Baseline: there it would be a routine,
+    /// and the buckets' table costs flash); elsewhere the bucket's first code plus the
+    /// thresholds passed within it, whose loads do not wait on each other. The same code for
+    /// every key (tested, all 2^24 + 1 of them).
+    #[inline]
+    fn code(&self, key: u32) -> u8 {
+        #[cfg(lightcore_short_multiplier)]
+        {
+            self.searched(key)
+        }
+        #[cfg(not(lightcore_short_multiplier))]
+        {
+            self.bucketed(key)
+        }
+    }
+
+    #[cfg(any(lightcore_short_multiplier, test))]
+    fn searched(&self, key: u32) -> u8 {
+        self.thresholds.partition_point(|&t| t <= key) as u8
+    }
+
+    #[cfg(any(not(lightcore_short_multiplier), test))]
+    fn bucketed(&self, key: u32) -> u8 {
+        if key >> self.low_octave == 0 {
+            return 0;
+        }
+        // The octave, at least `low_octave` ≥ 4; its 16ths from the four bits below its top one.
+        let e = 31 - key.leading_zeros();
+        let bucket = ((e - self.low_octave) << 4 | (key >> (e - 4)) & 15) as usize;
+        // Past the table: the key 2^24, 1.0, beyond every threshold.
+        let Some(&first) = self.first_codes.get(bucket) else {
+            return 255;
+        };
+        let first = first as usize;
+        let passed = (0..Self::STEPS)
+            .map(|j| {
+                let t = self.thresholds.get(first + j).copied().unwrap_or(u32::MAX);
+                (t <= key) as usize
+            })
+            .sum::<usize>();
+        (first + passed) as u8
+    }
+}
 
 /// How linear light becomes an 8-bit code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -40,15 +99,10 @@ impl Encoding {
         match self {
             // (key · 255 + 2^23) >> 24 rounds 255 · v to nearest, exactly, in integers.
             Encoding::Linear => ((key as u64 * 255 + (1 << 23)) >> 24) as u8,
-            Encoding::Srgb => code(&SRGB_THRESHOLDS, key),
-            Encoding::Gamma22 => code(&GAMMA22_THRESHOLDS, key),
+            Encoding::Srgb => SRGB_THRESHOLDS.code(key),
+            Encoding::Gamma22 => GAMMA22_THRESHOLDS.code(key),
         }
     }
-}
-
-/// How many thresholds the key reaches: the code.
-fn code(thresholds: &[u32; 255], key: u32) -> u8 {
-    thresholds.partition_point(|&t| t <= key) as u8
 }
 
 /// Reduces an 8-bit code to `bits` bits by rounding: `(c · (2^bits − 1) + 127) / 255`.
@@ -149,8 +203,20 @@ impl<S: Scalar> Rgb<S> {
 
 #[cfg(test)]
 mod tests {
+    use super::{GAMMA22_THRESHOLDS, SRGB_THRESHOLDS};
     use crate::number::{Fx, Rgb, Scalar};
     use crate::output::Encoding;
+
+    /// The buckets give the binary search's code for every key, both curves.
+    #[test]
+    fn the_buckets_give_every_key_the_searched_code() {
+        for curve in [&SRGB_THRESHOLDS, &GAMMA22_THRESHOLDS] {
+            for key in 0..=1u32 << 24 {
+                assert_eq!(curve.bucketed(key), curve.searched(key), "key {key}");
+            }
+            assert_eq!(curve.bucketed(u32::MAX), 255);
+        }
+    }
 
     /// Over every 4 × 4 tile the dithered codes average the exact fraction `c · max / 255` of
     /// the 8-bit code within 1/16 of a step, for every code, and never pass the top code.
