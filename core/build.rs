@@ -34,8 +34,11 @@ fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
     // Keys below 2^low are below every threshold (code 0); the bucket formula needs low ≥ 4.
     let low = 31 - table[0].leading_zeros();
     assert!(low >= 4 && table.windows(2).all(|w| w[0] <= w[1]));
-    writeln!(out, "    low_octave: {low},").unwrap();
-    writeln!(out, "    first_codes: &[").unwrap();
+    // The buckets only where they are used (not on `lightcore_no_clz` cores, where they
+    // would cost flash: a static's fields are linked with it).
+    let buckets = "#[cfg(any(not(lightcore_no_clz), test))]";
+    writeln!(out, "    {buckets}\n    low_octave: {low},").unwrap();
+    writeln!(out, "    {buckets}\n    first_codes: &[").unwrap();
     let mut widest = 0;
     for e in low..24 {
         for m in 0..16u32 {
@@ -88,8 +91,19 @@ fn main() {
     // Set by the user (RUSTFLAGS, on nightly): the f32 backend's `core::f32::math::sqrt`.
     println!("cargo::rustc-check-cfg=cfg(lightcore_float_math)");
     let target = env::var("TARGET").unwrap_or_default();
-    if target.starts_with("thumbv6m") || target.starts_with("thumbv8m.base") {
+    let short_multiplier = target.starts_with("thumbv6m") || target.starts_with("thumbv8m.base");
+    if short_multiplier {
         println!("cargo::rustc-cfg=lightcore_short_multiplier");
+    }
+    // Cores without a count-leading-zeros instruction: those and RISC-V without Zbb (the
+    // ESP32-C3's riscv32imc), where `leading_zeros` is a routine. The 8-bit encoders use a
+    // binary search there rather than their bucket tables (`output::encode`).
+    println!("cargo::rustc-check-cfg=cfg(lightcore_no_clz)");
+    let arch = env::var("CARGO_CFG_TARGET_ARCH").unwrap_or_default();
+    let features = env::var("CARGO_CFG_TARGET_FEATURE").unwrap_or_default();
+    let zbb = features.split(',').any(|f| f == "zbb");
+    if short_multiplier || (arch.starts_with("riscv") && !zbb) {
+        println!("cargo::rustc-cfg=lightcore_no_clz");
     }
     println!("cargo::rerun-if-changed=build.rs");
 }

@@ -14,7 +14,9 @@ use crate::number::{Rgb, Scalar};
 /// bucket's first key. No bucket holds more than [`Curve::STEPS`] thresholds (build.rs checks).
 pub(crate) struct Curve {
     thresholds: [u32; 255],
+    #[cfg(any(not(lightcore_no_clz), test))]
     low_octave: u32,
+    #[cfg(any(not(lightcore_no_clz), test))]
     first_codes: &'static [u8],
 }
 
@@ -22,31 +24,32 @@ include!(concat!(env!("OUT_DIR"), "/encode_tables.rs"));
 
 impl Curve {
     /// The most thresholds in one bucket.
+    #[cfg(any(not(lightcore_no_clz), test))]
     const STEPS: usize = 5;
 
     /// How many thresholds `key` reaches: its code. A binary search on cores without a
-    /// count-leading-zeros instruction (ARMv6-M, ARMv8-M Baseline: there it would be a routine,
-    /// and the buckets' table costs flash); elsewhere the bucket's first code plus the
-    /// thresholds passed within it, whose loads do not wait on each other. The same code for
-    /// every key (tested, all 2^24 + 1 of them).
+    /// count-leading-zeros instruction (ARMv6-M, ARMv8-M Baseline, RISC-V without Zbb: there
+    /// it would be a routine, and the buckets' table costs flash); elsewhere the bucket's first
+    /// code plus the thresholds passed within it, whose loads do not wait on each other. The
+    /// same code for every key (tested, all 2^24 + 1 of them).
     #[inline]
     fn code(&self, key: u32) -> u8 {
-        #[cfg(lightcore_short_multiplier)]
+        #[cfg(lightcore_no_clz)]
         {
             self.searched(key)
         }
-        #[cfg(not(lightcore_short_multiplier))]
+        #[cfg(not(lightcore_no_clz))]
         {
             self.bucketed(key)
         }
     }
 
-    #[cfg(any(lightcore_short_multiplier, test))]
+    #[cfg(any(lightcore_no_clz, test))]
     fn searched(&self, key: u32) -> u8 {
         self.thresholds.partition_point(|&t| t <= key) as u8
     }
 
-    #[cfg(any(not(lightcore_short_multiplier), test))]
+    #[cfg(any(not(lightcore_no_clz), test))]
     fn bucketed(&self, key: u32) -> u8 {
         if key >> self.low_octave == 0 {
             return 0;
