@@ -1121,9 +1121,10 @@ fn a_small_disk_light_seen_from_near_it_keeps_the_bound() {
             });
         }
     }
+    // The last geometry, 1.0625 R aside and 0.0625 R under the rim, is where `1 − 4r²b²` and
+    // `1 + q − 2b²` cancelled to a few hundredths: f32 missed its bound there by 3.2 and 2.8
+    // times at two of its normals, before both came from forms without the cancellation.
     for (i, case) in cases.iter().enumerate() {
-        // f32 misses its bound 1.0625 R aside and 0.0625 R under the rim (the last geometry,
-        // cases 10 to 12: 3.2 and 2.8 times at two of its normals; open, docs/RELIABILITY.md).
-        keeps_the_contract(case, &format!("case {i}"), i < 10);
+        keeps_the_contract(case, &format!("case {i}"), true);
     }
 }

@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, doubled_while_short, halved_if_far, highlight, horizon_cosine,
-    positive, radius, sqrt_and_inverse, target_distance,
+    Seen, direction_of_offset, divide, doubled_while_short, halved_if_far, highlight,
+    horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -152,16 +152,31 @@ impl<S: Scalar> DiskLight<S> {
         let inv_h = S::inv_length(d, radius, S::ZERO)?;
         let (a, r) = (height.mul_inv_length(inv_h), radius.mul_inv_length(inv_h));
         let pb = in_plane.mul_inv_length(inv_h);
-        let (a2, r2) = (a * a, r * r);
-        let four_r2b2 = r2 * pb.dot(pb) * (S::ONE + S::ONE + S::ONE + S::ONE);
-        let inv_q = (S::ONE - four_r2b2).inv_sqrt()?;
-        let q = (S::ONE - four_r2b2).mul_inv_length(inv_q);
+        let (a2, b2, r2) = (a * a, pb.dot(pb), r * r);
+        // q² = 1 − 4r²b² = (a² + b² + r²)² − 4r²b² = a⁴ + 2a²(b² + r²) + (b² − r²)², a sum of
+        // squares: near the rim (b near r, a small) 1 − 4r²b² cancelled to a few hundredths.
+        let rim = b2 - r2;
+        let q2 = a2 * a2 + (a2 + a2) * (b2 + r2) + rim * rim;
+        let inv_q = q2.inv_sqrt()?;
+        let q = q2.mul_inv_length(inv_q);
         // Both parts divide by 1 + q: one inverse square root, squared in the applying.
         let inv = (S::ONE + q).inv_sqrt()?;
         let over = |x: S| x.mul_inv_length(inv).mul_inv_length(inv);
         // 1 + q − 2b² = 2 (a² + r²) − 4r²b²/(1 + q), as a² + b² + r² = 1: the same without
         // the cancellation of 1 − 2b²/(1 + q) for a point near the disk's plane (b near 1).
-        let parallel = over((a2 + r2) + (a2 + r2) - over(four_r2b2)).mul_inv_length(inv_q);
+        // Near the rim (q small) that cancels too; there 1 + q − 2b² = q − (b² − r² − a²),
+        // and just outside the rim (q near b² − r²) 4a²b² / (q + b² − r² − a²), as
+        // q² − (b² − r² − a²)² = 4a²b².
+        let excess = rim - a2;
+        let four = S::ONE + S::ONE + S::ONE + S::ONE;
+        let numerator = if q + q >= S::ONE {
+            (a2 + r2) + (a2 + r2) - over(r2 * b2 * four)
+        } else if positive(excess) {
+            divide(four * a2 * b2, q + excess)?
+        } else {
+            q - excess
+        };
+        let parallel = over(numerator).mul_inv_length(inv_q);
         let perpendicular = over(a + a).mul_inv_length(inv_q);
         let v = pb.scale(perpendicular) - f.scale(parallel);
         let (direction, _) = v.normalize_with_inv_length()?;
