@@ -71,6 +71,10 @@ impl crate::number::scalar::sealed::Sealed for f32 {
     fn times_pow2(self, _: ()) -> f32 {
         self
     }
+    #[inline(always)]
+    fn mul_near_unit(self, rhs: f32) -> f32 {
+        self * rhs
+    }
     fn srgb_decoded(code: u8) -> f32 {
         crate::number::scalar::SRGB_DECODED_F32
             .get(code as usize)

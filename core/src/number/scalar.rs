@@ -86,6 +86,12 @@ pub(crate) mod sealed {
         /// `self · 2^s`, saturated; `self` for `s = 0`.
         fn times_pow2(self, s: Self::Pow2) -> Self;
 
+        /// `self · rhs`, the same bits as `*`, for operands usually within 1 (the powers of a
+        /// cosine in `powi`). In fixed point on a core without a long multiply, the product's
+        /// two-multiply path for such operands is inlined there rather than called (the call
+        /// cost about as much as the product).
+        fn mul_near_unit(self, rhs: Self) -> Self;
+
         /// The linear value of the sRGB code `code`, from a table written at build time.
         fn srgb_decoded(code: u8) -> Self;
 
@@ -250,15 +256,18 @@ pub fn powi<S: Scalar>(base: S, exponent: u16) -> S {
     // Squared up to the lowest set bit first, in a loop without a test of the bits: the
     // result starts there as a copy, which is `1 · base^(2^i)` exactly in both backends.
     let mut square = base;
+    // Powers of a cosine, within 1: their products' fast path inlined (`mul_near_unit`; in
+    // dot products too it cost the Cortex-M0 size probe 140 bytes more for 1% fewer
+    // instructions).
     for _ in 0..exponent.trailing_zeros() {
-        square = square * square;
+        square = square.mul_near_unit(square);
     }
     let mut result = square;
     let mut e = exponent >> exponent.trailing_zeros() >> 1;
     while e != 0 {
-        square = square * square;
+        square = square.mul_near_unit(square);
         if e & 1 == 1 {
-            result = result * square;
+            result = result.mul_near_unit(square);
         }
         e >>= 1;
     }

@@ -76,6 +76,20 @@ pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
     }
 }
 
+/// [`mul_q20`], with the two-product path for operands within 1.375 inlined at the caller
+/// where the product is built from halves; the same bits.
+#[inline(always)]
+pub(crate) const fn mul_q20_near_unit(a: i32, b: i32) -> i32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_q20_near_unit(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        mul_q20(a, b)
+    }
+}
+
 /// The number of leading zeros of `a`.
 #[inline(always)]
 pub(crate) const fn leading_zeros(a: u64) -> u32 {
@@ -180,6 +194,16 @@ mod halves {
             i32::MIN
         } else {
             i32::MAX
+        }
+    }
+
+    /// [`mul_q20`] with its first test and two-product path inline, the rest a call.
+    #[inline(always)]
+    pub(crate) const fn mul_q20_near_unit(a: i32, b: i32) -> i32 {
+        if within_unit(a) && within_unit(b) {
+            mul_q20_unit(a, b)
+        } else {
+            mul_q20(a, b)
         }
     }
 
@@ -333,6 +357,8 @@ mod tests {
                 let q20 = (a as i32 as i64 * b as i32 as i64) >> 20;
                 let q20 = q20.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
                 assert_eq!(halves::mul_q20(a as i32, b as i32), q20, "{a:#x} * {b:#x}");
+                let near = halves::mul_q20_near_unit(a as i32, b as i32);
+                assert_eq!(near, q20, "{a:#x} * {b:#x}");
             }
         }
     }
@@ -358,6 +384,7 @@ mod tests {
             let (a, b) = (within(state as u32), within((state >> 32) as u32));
             let q20 = ((a as i64 * b as i64) >> 20) as i32;
             assert_eq!(halves::mul_q20(a, b), q20, "{a:#x} * {b:#x}");
+            assert_eq!(halves::mul_q20_near_unit(a, b), q20, "{a:#x} * {b:#x}");
         }
     }
 
