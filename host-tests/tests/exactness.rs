@@ -572,6 +572,51 @@ fn the_disk_highlight_is_there_in_fixed_point() {
     println!("largest share of the bound: {worst:.3}");
 }
 
+/// A small sphere or disk light across the horizon of the point was dark in fixed point: the
+/// horizon's wrap `(c + s)² / (4 s)` squared `c + s`, at most `2 sin α`, first, which
+/// underflows Q12.20 for a light under about 2^-10 across as seen (a disk 0.0049 in radius
+/// 10.5 away gave 0 for 0.030 in a case of the whole-domain run; here 0 for 3.375 at 10 with
+/// `g = 1000`, 14 times the bound). It now takes `(c + s) · (1/s)` first, at most 2. (Below
+/// 2^-11, where `1/s` is beyond Q12.20, the wrap is still too narrow: 0.0198 for 0.0299 in
+/// that case; docs/RELIABILITY.md.)
+#[test]
+fn a_small_light_across_the_horizon_is_not_dark_in_fixed_point() {
+    use lightcore_host_tests::domain::ShadeCase;
+    for radius in [0.006f32, 0.012] {
+        // The light 10 away along x; the normal tilted from y by up to half its angular radius.
+        for tilt in [-0.5f32, 0.0, 0.5] {
+            let a = tilt * radius / 10.0;
+            let lights = [
+                LightParams::Sphere {
+                    center: [10.0, 0.0, 0.0],
+                    radius,
+                    color: [1.0; 3],
+                    g: 1000.0,
+                },
+                LightParams::Disk {
+                    center: [10.0, 0.0, 0.0],
+                    facing: [-1.0, 0.0, 0.0],
+                    radius,
+                    color: [1.0; 3],
+                    g: 1000.0,
+                },
+            ];
+            for light in lights {
+                let case = ShadeCase {
+                    lights: vec![light],
+                    ambient_light: [0.0; 3],
+                    hemisphere: None,
+                    material: lambert(1.0),
+                    position: [0.0; 3],
+                    normal: [a.sin(), a.cos(), 0.0],
+                    view: [0.0, 1.0, 0.0],
+                };
+                keeps_the_contract(&case, &format!("R {radius}, tilt {tilt}, {light:?}"), true);
+            }
+        }
+    }
+}
+
 /// A disk 2047 in radius across the horizon of the point was dark in fixed point (a case of
 /// the whole-domain run: 464 for f64's 613; here 0.1220 for 0.1255 at 500, 60°): `1/sin α`
 /// went through `h = sqrt(d² + R²)`, which is beyond Q12.20 for such a disk (up to 5000) and
