@@ -576,13 +576,13 @@ fn the_disk_highlight_is_there_in_fixed_point() {
 /// horizon's wrap `(c + s)² / (4 s)` squared `c + s`, at most `2 sin α`, first, which
 /// underflows Q12.20 for a light under about 2^-10 across as seen (a disk 0.0049 in radius
 /// 10.5 away gave 0 for 0.030 in a case of the whole-domain run; here 0 for 3.375 at 10 with
-/// `g = 1000`, 14 times the bound). It now takes `(c + s) · (1/s)` first, at most 2. (Below
-/// 2^-11, where `1/s` is beyond Q12.20, the wrap is still too narrow: 0.0198 for 0.0299 in
-/// that case; docs/RELIABILITY.md.)
+/// `g = 1000`, 14 times the bound). It now takes `(c + s)/s`, at most 2, first: as
+/// `(c + s) · (1/s)`, and below 2^-11 across, where `1/s` is beyond Q12.20 (it saturated: the
+/// wrap was too narrow, 0.0198 for 0.0299 in that case), by a division by `s`.
 #[test]
 fn a_small_light_across_the_horizon_is_not_dark_in_fixed_point() {
     use lightcore_host_tests::domain::ShadeCase;
-    for radius in [0.006f32, 0.012] {
+    for radius in [0.003f32, 0.006, 0.012] {
         // The light 10 away along x; the normal tilted from y by up to half its angular radius.
         for tilt in [-0.5f32, 0.0, 0.5] {
             let a = tilt * radius / 10.0;

@@ -150,11 +150,17 @@ pub(crate) fn horizon_cosine<S: Scalar>(c: S, s: S, inv_s: S) -> S {
         // A cosine: at most 1 (a normal longer than a unit cannot brighten the light).
         return c.clamp01();
     }
-    // max0 also maps a NaN (from a NaN normal) to 0. `t · inv_s` first, at most 2: `t²` of a
-    // light under 2^-10 across underflows in fixed point (a small disk 10 away across the
-    // horizon gave 0 for 0.03).
+    // max0 also maps a NaN (from a NaN normal) to 0. `t/s` first, at most 2: `t²` of a light
+    // under 2^-10 across underflows in fixed point (a small disk 10 away across the horizon
+    // gave 0 for 0.03). Where `1/s` is beyond the backend's range (in fixed point below 2^-11
+    // across: it saturated, 0.0198 for 0.0299), `t/s` is a division by `s`.
     let t = (c + s).max0();
-    t * (t * inv_s) * (S::HALF * S::HALF)
+    let ratio = if inv_s < S::LIMIT {
+        t * inv_s
+    } else {
+        divide(t, s).unwrap_or(S::ZERO)
+    };
+    t * ratio * (S::HALF * S::HALF)
 }
 
 /// What a sphere or disk light presents to a point: the offset `c − x` and the radius (both
