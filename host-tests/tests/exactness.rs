@@ -572,6 +572,45 @@ fn the_disk_highlight_is_there_in_fixed_point() {
     println!("largest share of the bound: {worst:.3}");
 }
 
+/// The highlight of a weak area light seen at a grazing view lost its low bits in fixed point:
+/// Blinn's normalisation `f / (f + Ω/Ω_n)` multiplied the strength by `f = n . wr` (at least
+/// 1/16) before dividing by `f + Ω/Ω_n`, so a strength of 49 units of 2^-20 came back as 32.
+/// Times a bright light and specular colour that was 2.7 times the bound (differential-report's
+/// worst Blinn sphere: 70.6 for 108, a sphere 0.009 in radius 935 away). It now takes the
+/// ratio, in (0, 1], first.
+#[test]
+fn a_weak_area_lights_highlight_at_a_grazing_view_keeps_its_bits() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::params::HemisphereParams;
+    let case = ShadeCase {
+        lights: vec![LightParams::Sphere {
+            center: [-0.029_625_893, -9.536_743e-7, -1.073_885_9],
+            radius: 0.009_094_238,
+            color: [0.001_109_123_2, 0.266_183_85, 2047.0],
+            g: 6.389_192_6,
+        }],
+        ambient_light: [0.0; 3],
+        hemisphere: Some(HemisphereParams {
+            sky: [0.342_134_48, 0.051_568_03, 54.709_175],
+            ground: [9.536_743e-7, 2047.0, 0.003_956_794_7],
+            up: [-41.541_134, 37.446_8, -138.204_97],
+        }),
+        material: MaterialParams {
+            diffuse: None,
+            specular: SpecularParams::Blinn {
+                ms: [0.492_742_54, 9.536_743e-7, 1130.119_9],
+                gamma: 1024,
+            },
+            emission: [0.033_016_205, 0.0, 0.001_854_896_5],
+            ambient: [9.536_743e-7, 6.484_985e-5, 9.536_743e-7],
+        },
+        position: [68.252_41, 894.282_7, -265.503_14],
+        normal: [0.573_187_8, 0.150_133_13, 0.805_553_44],
+        view: [0.122_616_77, 0.969_314_6, -0.213_061_33],
+    };
+    keeps_the_contract(&case, "the grazing view of a far sphere", true);
+}
+
 /// A small sphere or disk light across the horizon of the point was dark in fixed point: the
 /// horizon's wrap `(c + s)² / (4 s)` squared `c + s`, at most `2 sin α`, first, which
 /// underflows Q12.20 for a light under about 2^-10 across as seen (a disk 0.0049 in radius

@@ -327,7 +327,10 @@ pub(crate) fn highlight<S: Scalar>(
     };
     let widening = facing + omega * specular.inverse_lobe_solid_angle();
     let lobe = specular.factor(toward, n, wr);
-    divide(strength * lobe * facing, widening).unwrap_or(S::ZERO)
+    // `f / (f + Ω/Ω_n)` first, in (0, 1]: times `f` before the division, a weak light's
+    // strength of a few dozen units of 2^-20 lost its low bits in fixed point (49 units at
+    // `f = 1/16` came back as 32).
+    strength * lobe * divide(facing, widening).unwrap_or(S::ZERO)
 }
 
 #[cfg(test)]
