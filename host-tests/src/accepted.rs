@@ -48,11 +48,13 @@ pub fn grid(v: f64) -> f32 {
     ((v * 1_048_576.0).round() / 1_048_576.0) as f32
 }
 
-/// `lo`, `hi`, or log-uniform between them: the edges one draw in five.
+/// `lo`, `hi`, or log-uniform between them: the edges one draw in five, all on the
+/// [`grid`] (the edge [`MIN_DISTANCE`] is not on it: as a sphere's radius it was held 0.1%
+/// apart by the two backends, which showed as fixed point missing the contract).
 pub fn magnitude(lo: f64, hi: f64) -> impl Strategy<Value = f32> + Clone {
     prop_oneof![
-        1 => Just(lo as f32),
-        1 => Just(hi as f32),
+        1 => Just(grid(lo)),
+        1 => Just(grid(hi)),
         8 => log_uniform(lo, hi).prop_map(grid),
     ]
 }

@@ -43,18 +43,16 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 
 /// How many of [`AREA_CASES`] fall outside the contract, per light model and backend, today
 /// (docs/RELIABILITY.md has the long run and what these cases are: mostly slivers seen from
-/// thousands of times their width, then points almost on a large light and small lights far
-/// away in fixed point). Of 2173 spheres, 2249 disks and 1578 quads. Since the draws gained
-/// hemisphere ambient lights (other cases, the same rates as the long run's: quads 0.4% in
-/// f32), from sphere 0/0, disk 2/1 and quad 3/3 of other cases. Each error is the area
-/// light's: six of the cases have a hemisphere, whose term is 0 in four (`ma = 0`) and far
-/// below the error in the other two. The sphere's highlight seen from near a small sphere
-/// (`exactness::a_small_sphere_light_seen_from_near_it_keeps_its_highlight`) brought one of
-/// its two fixed-point cases in; the other is a point 1.17 R from the smallest sphere, whose
-/// offset in Q12.20 has about 600 units. The disk's one fixed-point case, the smallest disk
-/// seen from near, came in when its offset and radius were doubled
-/// (`exactness::a_small_disk_light_seen_from_near_it_keeps_the_bound`).
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 1), ("disk", 0, 0), ("quad", 10, 7)];
+/// thousands of times their width, then points almost on a large light). Of 2128 spheres,
+/// 2260 disks and 1612 quads. Since the draws' edges are on the 2^-20 grid (other cases),
+/// from sphere 0/1, disk 0/0 and quad 10/7: the sphere's fixed-point case was a point 1.17 R
+/// from the smallest sphere, whose radius, 1.001 · 2^-11 and off the grid, the two backends
+/// held 0.1% apart. Before, since the draws gained hemisphere ambient lights, the sphere's
+/// highlight seen from near a small sphere
+/// (`exactness::a_small_sphere_light_seen_from_near_it_keeps_its_highlight`) and the
+/// smallest disk seen from near (`exactness::a_small_disk_light_seen_from_near_it_keeps_the_bound`)
+/// had each brought a fixed-point case in.
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 5, 4)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,
