@@ -598,7 +598,7 @@ fn a_weak_area_lights_highlight_at_a_grazing_view_keeps_its_bits() {
         material: MaterialParams {
             diffuse: None,
             specular: SpecularParams::Blinn {
-                ms: [0.492_742_54, 9.536_743e-7, 1130.119_9],
+                ms: [0.492_742_54, 9.536_743e-7, 1_130.119_9],
                 gamma: 1024,
             },
             emission: [0.033_016_205, 0.0, 0.001_854_896_5],

@@ -131,14 +131,6 @@ pub struct ColorProduct<S: Scalar> {
 }
 
 impl<S: Scalar> ColorProduct<S> {
-    /// Black.
-    pub(crate) fn black() -> Self {
-        ColorProduct {
-            value: Rgb::BLACK,
-            pow2: [S::Pow2::default(); 3],
-        }
-    }
-
     /// `a * b`.
     #[inline(always)]
     pub(crate) fn new(a: Rgb<S>, b: Rgb<S>) -> Self {

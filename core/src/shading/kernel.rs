@@ -227,24 +227,64 @@ fn unit_punctual<S: Scalar>(
     }
 }
 
+/// A light's colour products `(l * md, l * ms)`: made in advance ([`Shader`](crate::Shader)),
+/// or from `l`, `md` and `ms` where they are used ([`LightSet::shade`](crate::LightSet::shade):
+/// so `l * ms` is made only with a specular BRDF, in the branch that uses it).
+pub(crate) trait ColorProducts<S: Scalar> {
+    /// `l * md`.
+    fn diffuse(&self) -> ColorProduct<S>;
+    /// `l * ms`.
+    fn specular(&self) -> ColorProduct<S>;
+}
+
+impl<S: Scalar> ColorProducts<S> for (ColorProduct<S>, ColorProduct<S>) {
+    #[inline(always)]
+    fn diffuse(&self) -> ColorProduct<S> {
+        self.0
+    }
+    #[inline(always)]
+    fn specular(&self) -> ColorProduct<S> {
+        self.1
+    }
+}
+
+/// `l`, `md` and `ms`, whose products are made when asked for.
+#[derive(Clone, Copy)]
+pub(crate) struct Unmade<S> {
+    pub(crate) l: Rgb<S>,
+    pub(crate) md: Rgb<S>,
+    pub(crate) ms: Rgb<S>,
+}
+
+impl<S: Scalar> ColorProducts<S> for Unmade<S> {
+    #[inline(always)]
+    fn diffuse(&self) -> ColorProduct<S> {
+        ColorProduct::new(self.l, self.md)
+    }
+    #[inline(always)]
+    fn specular(&self) -> ColorProduct<S> {
+        ColorProduct::new(self.l, self.ms)
+    }
+}
+
 /// The rendering equation at one point in the order every shading path adds it, so that
 /// they give the same bits: `C + Σ_l (l * md) · diffuse_l + (l * ms) · specular_l`, light by
 /// light, the specular term left out without a specular BRDF. `constant` is
-/// `Le + La(n) * ma` ([`AmbientTerm`]); `products` gives each light with
+/// `Le + La(n) * ma` ([`AmbientTerm`]); `products` gives each light with its
 /// `(l * md, l * ms)`. Each light's term saturates once, at its last product.
 #[inline(always)]
-pub(crate) fn shade_point<'a, S: Scalar + 'a, L: Dispatch<S> + 'a>(
-    products: impl IntoIterator<Item = (&'a L, (ColorProduct<S>, ColorProduct<S>))>,
+pub(crate) fn shade_point<'a, S: Scalar + 'a, L: Dispatch<S> + 'a, P: ColorProducts<S>>(
+    products: impl IntoIterator<Item = (&'a L, P)>,
     constant: &AmbientTerm<S>,
     specular: &Specular<S>,
     point: &SurfacePoint<S>,
 ) -> Rgb<S> {
     let mut sum = constant.at(point.normal);
-    for (light, (lmd, lms)) in products {
+    for (light, products) in products {
         let f = light.factors_at(point, specular);
-        sum = sum + lmd.times(f.diffuse, f.pow2);
+        sum = sum + products.diffuse().times(f.diffuse, f.pow2);
         if !matches!(specular, Specular::None) {
-            sum = sum + lms.times(f.specular, f.pow2);
+            sum = sum + products.specular().times(f.specular, f.pow2);
         }
     }
     sum.sanitize()

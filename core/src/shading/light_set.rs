@@ -1,14 +1,14 @@
 //! [`LightSet`], the scene's lights.
 
-use crate::brdf::{Material, Specular, SurfacePoint};
+use crate::brdf::{Material, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Ambient, HemisphereAmbient};
 use crate::number::input::color;
 use crate::number::input::{ColorInput, VectorInput};
-use crate::number::{ColorProduct, Rgb, Scalar};
+use crate::number::{Rgb, Scalar};
 use crate::shading::Light;
 use crate::shading::SceneLight;
-use crate::shading::kernel::{material_colors, shade_point};
+use crate::shading::kernel::{Unmade, material_colors, shade_point};
 
 /// The lights of a scene, at most `N` of them of the kind `L`, and the ambient light colour
 /// `La`.
@@ -218,15 +218,11 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> LightSet<S, N, L> {
             .ambient
             .times_plus(material.ambient(), material.emission());
         let specular = material.specular();
-        let with_specular = !matches!(specular, Specular::None);
+        // The colour read once (in an enum of lights its place differs per model), the
+        // products made where they are used.
         let products = self.lights.iter().map(|l| {
-            // Without a specular BRDF, `l * ms` is never used.
-            let lms = if with_specular {
-                ColorProduct::new(l.light_color(), ms)
-            } else {
-                ColorProduct::black()
-            };
-            (l, (ColorProduct::new(l.light_color(), md), lms))
+            let l_color = l.light_color();
+            (l, Unmade { l: l_color, md, ms })
         });
         shade_point(products, &constant, &specular, point)
     }
