@@ -176,8 +176,11 @@ fn shade_into<S: Scalar>(
         let at = |c: usize, i: usize| r.gbuffer.get(c * n + i).copied().unwrap_or(0.0);
         let mut columns = [[S::ZERO; BATCH]; 9];
         for (c, column) in columns.iter_mut().enumerate() {
-            for (j, v) in column.iter_mut().take(count).enumerate() {
-                *v = S::from_f32(at(c, start + j));
+            // The column's slice of this batch, converted in one loop (no per-point index).
+            let from = c * n + start;
+            let part = r.gbuffer.get(from..from + count).unwrap_or(&[]);
+            for (v, x) in column.iter_mut().zip(part) {
+                *v = S::from_f32(*x);
             }
         }
         let mut out = [[S::ZERO; BATCH]; 3];
