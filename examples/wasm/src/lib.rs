@@ -173,7 +173,6 @@ fn shade_into<S: Scalar>(
     let mut start = 0;
     while start < n {
         let count = (n - start).min(BATCH);
-        let at = |c: usize, i: usize| r.gbuffer.get(c * n + i).copied().unwrap_or(0.0);
         let mut columns = [[S::ZERO; BATCH]; 9];
         for (c, column) in columns.iter_mut().enumerate() {
             // The column's slice of this batch, converted in one loop (no per-point index).
@@ -195,12 +194,17 @@ fn shade_into<S: Scalar>(
         };
         let [red, green, blue] = &mut out;
         shader.shade_batch(&points, [red, green, blue]);
+        // The normals as given (`put` tells a zero one), from the batch's slices.
+        let gbuffer = r.gbuffer;
+        let normals = [3, 4, 5].map(|c| {
+            let from = c * n + start;
+            gbuffer.get(from..from + count).unwrap_or(&[])
+        });
         for j in 0..count {
-            let i = start + j;
             let get = |o: &[S; BATCH]| o.get(j).copied().unwrap_or(S::ZERO);
             let shaded = Rgb::new(get(red), get(green), get(blue));
-            let normal = [at(3, i), at(4, i), at(5, i)];
-            put(r, i, normal, shaded, every, &raw);
+            let normal = normals.map(|c| c.get(j).copied().unwrap_or(0.0));
+            put(r, start + j, normal, shaded, every, &raw);
         }
         start += count;
     }
