@@ -576,8 +576,8 @@ fn the_disk_highlight_is_there_in_fixed_point() {
 /// Blinn's normalisation `f / (f + Ω/Ω_n)` multiplied the strength by `f = n . wr` (at least
 /// 1/16) before dividing by `f + Ω/Ω_n`, so a strength of 49 units of 2^-20 came back as 32.
 /// Times a bright light and specular colour that was 2.7 times the bound (differential-report's
-/// worst Blinn sphere: 70.6 for 108, a sphere 0.009 in radius 935 away). It now divides by
-/// `1 + (Ω/Ω_n) · (1/f)`.
+/// worst Blinn sphere: 70.6 for 108, a sphere 0.009 in radius 935 away). It now multiplies
+/// by `f / sqrt(f + Ω/Ω_n)` first, at most `sqrt f`, then by `1 / sqrt(f + Ω/Ω_n)`.
 #[test]
 fn a_weak_area_lights_highlight_at_a_grazing_view_keeps_its_bits() {
     use lightcore_host_tests::domain::ShadeCase;

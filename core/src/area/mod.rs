@@ -316,21 +316,29 @@ pub(crate) fn highlight<S: Scalar>(
     // Blinn's lobe, seen from wr, covers 8π (n . wr)/(gamma + 2) of the directions lx
     // (dω_l = 4 (wr . h) dω_h): it narrows as the view grazes. n . wr in [1/16, 1] (a cosine,
     // and a long normal must not make the lobe wider than it can be). With Ω_lobe = Ω_n · f,
-    // `1 + Ω/Ω_lobe = 1 + (Ω/Ω_n) · (1/f)`, and `1/f` is 1 for Phong. Not `f / (f + Ω/Ω_n)`:
-    // times `f` before the division, a weak light's strength of a few dozen units of 2^-20
-    // lost its low bits in fixed point (49 units at `f = 1/16` came back as 32), and the ratio
-    // taken first loses them where it is small (a light much larger than the lobe).
-    let inverse_facing = match specular {
+    // `1 / (1 + Ω/Ω_lobe) = f / (f + Ω/Ω_n)`: one inverse square root `1/sqrt(f + Ω/Ω_n)`, for
+    // Phong (f = 1) and Blinn alike.
+    let facing = match specular {
         Specular::Blinn(_) => {
             let sixteenth = (S::HALF * S::HALF) * (S::HALF * S::HALF);
             let f = n.dot(wr).clamp01();
-            divide(S::ONE, if f > sixteenth { f } else { sixteenth }).unwrap_or(S::ONE)
+            if f > sixteenth { f } else { sixteenth }
         }
         _ => S::ONE,
     };
-    let widening = S::ONE + omega * specular.inverse_lobe_solid_angle() * inverse_facing;
-    let lobe = specular.factor(toward, n, wr);
-    divide(strength * lobe, widening).unwrap_or(S::ZERO)
+    let widening = facing + omega * specular.inverse_lobe_solid_angle();
+    let Some(inv) = widening.inv_sqrt() else {
+        return S::ZERO;
+    };
+    let strength = strength * specular.factor(toward, n, wr);
+    match specular {
+        // Times `f / sqrt(f + Ω/Ω_n)` (at most `sqrt f`) before the last factor: times `f`
+        // first, a weak light's strength of a few dozen units of 2^-20 lost its low bits in
+        // fixed point (49 units at `f = 1/16` came back as 32); `f / (f + Ω/Ω_n)` first loses
+        // them where that is small (a light much larger than the lobe).
+        Specular::Blinn(_) => (strength * facing.mul_inv_length(inv)).mul_inv_length(inv),
+        _ => strength.mul_inv_length(inv).mul_inv_length(inv),
+    }
 }
 
 #[cfg(test)]
