@@ -292,8 +292,9 @@ fn d3(v: [f64; 3]) -> Value {
     )
 }
 
-/// A light as the fixture holds it: its serde form (`lightcore-params`), every `f32` as the
-/// hex string of its bits (as every other value in the fixture), so that nothing rounds.
+/// A light as the fixture holds it: as a scene file writes it (`lightcore-params`' serde form
+/// with the model in `type`, [`scene_json`](crate::scene_json)), every `f32` as the hex
+/// string of its bits (as every other value in the fixture), so that nothing rounds.
 fn light_json(l: &LightParams) -> Value {
     fn bits(v: Value) -> Value {
         match v {
@@ -303,7 +304,7 @@ fn light_json(l: &LightParams) -> Value {
             other => other,
         }
     }
-    bits(serde_json::to_value(l).unwrap_or(Value::Null))
+    crate::scene_json::tag_inside(bits(serde_json::to_value(l).unwrap_or(Value::Null)))
 }
 
 fn material_json(m: &MaterialParams) -> Value {
@@ -427,7 +428,7 @@ fn object<'a>(v: &'a Value, what: &str) -> Result<&'a Obj, String> {
 fn light_from(v: &Value) -> Result<LightParams, String> {
     fn numbers(v: &Value, key: &str) -> Result<Value, String> {
         Ok(match v {
-            Value::String(s) if key != "model" => {
+            Value::String(s) if key != "type" => {
                 let bits = u32::from_str_radix(s.trim_start_matches("0x"), 16)
                     .map_err(|e| format!("light.{key}: `{s}` is not f32 bits: {e}"))?;
                 serde_json::json!(f32::from_bits(bits) as f64)
@@ -445,7 +446,10 @@ fn light_from(v: &Value) -> Result<LightParams, String> {
             other => other.clone(),
         })
     }
-    serde_json::from_value(numbers(v, "")?).map_err(|e| format!("light: {e}"))
+    let mut light = numbers(v, "")?;
+    crate::scene_json::light_outside(&mut light)
+        .map_err(|e| format!("light.{}: {}", e.key, e.message))?;
+    serde_json::from_value(light).map_err(|e| format!("light: {e}"))
 }
 
 fn material_from(v: &Value) -> Result<MaterialParams, String> {

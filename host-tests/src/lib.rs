@@ -5,6 +5,7 @@
 //! - [`domain`]: the documented input domain, as proptest strategies.
 //! - [`measure`]: one case through both, and the error measure of the bounds.
 //! - [`golden`]: the golden cases, the fixture of fixed-point bits every target reproduces.
+//! - [`scene_json`]: a light as a scene file (and the fixture) writes it, read as [`params`].
 //!
 //! The bounds asserted by the tests in `tests/` are the constants below; `cargo run -p
 //! lightcore-host-tests --release --bin error-report` prints the measured figures README quotes.
@@ -28,6 +29,7 @@ pub mod measure;
 /// Light and material parameters: the `lightcore-params` crate (no_std, shared with the firmware).
 pub use lightcore_params as params;
 pub mod reference;
+pub mod scene_json;
 
 use measure::Bound;
 

@@ -4,6 +4,7 @@
 
 use lightcore::{Error as CoreError, Fx, Parameter, Scalar};
 use lightcore_host_tests::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
+use lightcore_host_tests::scene_json;
 use serde::Deserialize;
 use std::fmt;
 
@@ -23,8 +24,9 @@ pub struct SceneFile {
     /// A hemisphere ambient light, in place of `La`.
     #[serde(default)]
     pub hemisphere: Option<HemisphereFile>,
-    /// The lights.
-    pub lights: Vec<LightFile>,
+    /// The lights, each `{"type": "spot", ...}` with the fields of its model
+    /// (`lightcore-params`' serde form, read through [`parse_scene`]).
+    pub lights: Vec<LightParams>,
     /// The material of every surface that names none of its own.
     pub material: MaterialFile,
     /// The pinhole camera.
@@ -48,130 +50,6 @@ pub struct HemisphereFile {
 
 fn y_up() -> [f32; 3] {
     [0.0, 1.0, 0.0]
-}
-
-/// One light, tagged by its model: `{"type": "spot", ...}` in the file, read through
-/// [`parse_scene`] (externally tagged here, so that an error inside a light keeps its path).
-#[derive(Clone, Debug, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum LightFile {
-    /// `lx = d`, `L = l`.
-    Directional {
-        /// Toward the light.
-        d: [f32; 3],
-        /// Colour.
-        l: [f32; 3],
-    },
-    /// `L = l (g/|p − x|)^beta`.
-    Point {
-        /// Position.
-        p: [f32; 3],
-        /// Colour.
-        l: [f32; 3],
-        /// Decay exponent, 0, 1 or 2.
-        #[serde(default)]
-        beta: u8,
-        /// Target distance.
-        #[serde(default = "one")]
-        g: f32,
-        /// Range: the light fades to nothing at this distance (absent: no range).
-        #[serde(default)]
-        r: Option<f32>,
-    },
-    /// Spot on a point light.
-    Spot {
-        /// Position.
-        p: [f32; 3],
-        /// The direction it shines in (give this or `target`).
-        aim: Option<[f32; 3]>,
-        /// The point it is aimed at (give this or `aim`).
-        target: Option<[f32; 3]>,
-        /// Colour.
-        l: [f32; 3],
-        /// Cosine of the inner half-angle.
-        c_in: f32,
-        /// Cosine of the outer half-angle.
-        c_out: f32,
-        /// Decay exponent.
-        #[serde(default)]
-        beta: u8,
-        /// Target distance.
-        #[serde(default = "one")]
-        g: f32,
-        /// Range (absent: no range).
-        #[serde(default)]
-        r: Option<f32>,
-    },
-    /// Spot on a directional light.
-    DirectionalSpot {
-        /// Position.
-        p: [f32; 3],
-        /// The direction it shines in.
-        aim: Option<[f32; 3]>,
-        /// The point it is aimed at.
-        target: Option<[f32; 3]>,
-        /// Colour.
-        l: [f32; 3],
-        /// Cosine of the inner half-angle.
-        c_in: f32,
-        /// Cosine of the outer half-angle.
-        c_out: f32,
-    },
-    /// The cosine light.
-    Cosine {
-        /// Position.
-        p: [f32; 3],
-        /// The direction it shines in.
-        aim: Option<[f32; 3]>,
-        /// The point it is aimed at.
-        target: Option<[f32; 3]>,
-        /// Colour.
-        l: [f32; 3],
-    },
-    /// A sphere light (an area light): from afar, the point light with `l` and `g`.
-    Sphere {
-        /// Centre.
-        p: [f32; 3],
-        /// Radius.
-        radius: f32,
-        /// Colour.
-        l: [f32; 3],
-        /// Target distance.
-        #[serde(default = "one")]
-        g: f32,
-    },
-    /// A one-sided disk light facing `facing`.
-    Disk {
-        /// Centre.
-        p: [f32; 3],
-        /// The direction it faces (emits toward).
-        facing: [f32; 3],
-        /// Radius.
-        radius: f32,
-        /// Colour.
-        l: [f32; 3],
-        /// Target distance.
-        #[serde(default = "one")]
-        g: f32,
-    },
-    /// A one-sided rectangle with perpendicular edges `u` and `v`, facing `u × v`.
-    Quad {
-        /// Centre.
-        p: [f32; 3],
-        /// First edge (full length).
-        u: [f32; 3],
-        /// Second edge (full length).
-        v: [f32; 3],
-        /// Colour.
-        l: [f32; 3],
-        /// Target distance.
-        #[serde(default = "one")]
-        g: f32,
-    },
-}
-
-fn one() -> f32 {
-    1.0
 }
 
 /// The specular BRDF of a material.
@@ -231,7 +109,7 @@ fn default_fov() -> f32 {
     40.0
 }
 
-/// An analytic surface, tagged by its `type` as [`LightFile`] is.
+/// An analytic surface, tagged by its `type` as a light is.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Surface {
@@ -308,34 +186,41 @@ fn cut(mut text: String) -> String {
 }
 
 /// Reads a scene file: as [`parse`], with each light and surface, written
-/// `{"type": "spot", ...}`, read as `{"spot": {...}}`. serde reads an internally tagged object
-/// into a buffer first and loses the JSON path inside it; so an error in a light's field is
+/// `{"type": "spot", ...}`, read as `{"spot": {...}}` and a light's `target` as its `aim`
+/// (`lightcore_host_tests::scene_json`). serde reads an internally tagged object into a
+/// buffer first and loses the JSON path inside it; so an error in a light's field is
 /// reported as `lights[0].p`, not `lights[0]` at the object's end.
 pub fn parse_scene(text: &str) -> Result<SceneFile, SceneError> {
     use serde_json::Value;
     let mut value: Value = parse(text)?;
+    let mut targeted = Vec::new();
     for key in ["lights", "surfaces"] {
         let items = value.get_mut(key).and_then(Value::as_array_mut);
         for (i, item) in items.into_iter().flatten().enumerate() {
-            let Some(object) = item.as_object_mut() else {
-                continue; // not an object: serde names the type below
+            let moved = if key == "lights" {
+                scene_json::light_outside(item).map(|had| targeted.push(had))
+            } else {
+                scene_json::tag_outside(item)
             };
-            let tag = match object.remove("type") {
-                Some(Value::String(tag)) => tag,
-                Some(other) => {
-                    return Err(refused(
-                        format!("{key}[{i}].type"),
-                        format!("invalid type: {other}, expected a string"),
-                    ));
-                }
-                None => return Err(refused(format!("{key}[{i}]"), "missing field `type`")),
-            };
-            let fields = std::mem::take(object);
-            object.insert(tag, Value::Object(fields));
+            moved.map_err(|e| {
+                let path = match e.key {
+                    "" => format!("{key}[{i}]"),
+                    k => format!("{key}[{i}].{k}"),
+                };
+                refused(path, e.message)
+            })?;
         }
     }
     serde_path_to_error::deserialize(value).map_err(|e| {
-        let message = e.inner().to_string();
+        use serde_path_to_error::Segment;
+        let mut segments = e.path().iter();
+        let had_target = match (segments.next(), segments.next()) {
+            (Some(Segment::Map { key }), Some(Segment::Seq { index })) if key == "lights" => {
+                targeted.get(*index) == Some(&true)
+            }
+            _ => false,
+        };
+        let message = scene_json::unknown_field(&e.inner().to_string(), had_target);
         let mut path = json_path(e.path());
         if message.starts_with("unknown variant") {
             path.push_str(".type");
@@ -434,106 +319,6 @@ pub struct Scene {
     pub camera: Camera,
 }
 
-fn aim_of(
-    p: [f32; 3],
-    aim: Option<[f32; 3]>,
-    target: Option<[f32; 3]>,
-    path: &str,
-) -> Result<[f32; 3], SceneError> {
-    match (aim, target) {
-        (Some(a), None) => Ok(a),
-        // Named here, not as the `aim` it becomes: the file has no `aim`.
-        (None, Some(t)) if t == p => Err(refused(
-            format!("{path}.target"),
-            "must differ from the light's position `p`",
-        )),
-        (None, Some(t)) => Ok([t[0] - p[0], t[1] - p[1], t[2] - p[2]]),
-        (None, None) => Err(refused(path, "give `aim` or `target`")),
-        (Some(_), Some(_)) => Err(refused(path, "give `aim` or `target`, not both")),
-    }
-}
-
-fn light_params(light: &LightFile, path: &str) -> Result<LightParams, SceneError> {
-    Ok(match *light {
-        LightFile::Directional { d, l } => LightParams::Directional {
-            toward: d,
-            color: l,
-        },
-        LightFile::Point { p, l, beta, g, r } => LightParams::Point {
-            position: p,
-            color: l,
-            beta,
-            g,
-            range: r,
-        },
-        LightFile::Spot {
-            p,
-            aim,
-            target,
-            l,
-            c_in,
-            c_out,
-            beta,
-            g,
-            r,
-        } => LightParams::Spot {
-            position: p,
-            aim: aim_of(p, aim, target, path)?,
-            color: l,
-            c_in,
-            c_out,
-            beta,
-            g,
-            range: r,
-        },
-        LightFile::DirectionalSpot {
-            p,
-            aim,
-            target,
-            l,
-            c_in,
-            c_out,
-        } => LightParams::DirectionalSpot {
-            position: p,
-            aim: aim_of(p, aim, target, path)?,
-            color: l,
-            c_in,
-            c_out,
-        },
-        LightFile::Cosine { p, aim, target, l } => LightParams::Cosine {
-            position: p,
-            aim: aim_of(p, aim, target, path)?,
-            color: l,
-        },
-        LightFile::Sphere { p, radius, l, g } => LightParams::Sphere {
-            center: p,
-            radius,
-            color: l,
-            g,
-        },
-        LightFile::Disk {
-            p,
-            facing,
-            radius,
-            l,
-            g,
-        } => LightParams::Disk {
-            center: p,
-            facing,
-            radius,
-            color: l,
-            g,
-        },
-        LightFile::Quad { p, u, v, l, g } => LightParams::Quad {
-            center: p,
-            u,
-            v,
-            color: l,
-            g,
-        },
-    })
-}
-
 /// What a non-finite number in the file is refused with (JSON numbers beyond f32, such as
 /// 1e39, are read as infinity).
 const NOT_FINITE: &str = "must be finite (got NaN or infinity, or a number beyond f32)";
@@ -599,10 +384,7 @@ pub fn check(file: SceneFile) -> Result<Scene, SceneError> {
         }
         Ok(())
     }
-    let mut lights = Vec::new();
-    for (i, l) in file.lights.iter().enumerate() {
-        lights.push(light_params(l, &format!("lights[{i}]"))?);
-    }
+    let lights = file.lights.clone();
     let mut materials = vec![("material".to_string(), material_params(&file.material))];
     let mut files = vec![("material".to_string(), &file.material)];
     for (i, s) in file.surfaces.iter().enumerate() {

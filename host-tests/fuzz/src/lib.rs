@@ -5,6 +5,8 @@
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use lightcore::{Illumination, Rgb, Scalar, Vec3};
 use lightcore_params::{LightParams, MaterialParams, SpecularParams};
+use serde::de::{self, IntoDeserializer};
+use serde::Deserialize;
 
 /// Values where the edges are: zero of both signs, units, the cone and decay boundaries, the
 /// fixed-point range (±2047, 2^-20, 2^-11), f32's extremes, subnormals, infinities and NaN.
@@ -50,72 +52,169 @@ pub fn triple(u: &mut Unstructured) -> Result<[f32; 3]> {
     Ok([number(u)?, number(u)?, number(u)?])
 }
 
-/// No range half the time, else any number.
-fn range(u: &mut Unstructured) -> Result<Option<f32>> {
-    Ok(if u.arbitrary()? {
-        Some(number(u)?)
-    } else {
-        None
-    })
+/// Any light's parameters, valid or not: `lightcore-params`' own description of each model
+/// (its serde form) filled from the fuzzer's bytes by [`Drawn`], so that no model is named
+/// here. A model is one byte; each `f32` a [`number`]; an `Option` (a range) absent half
+/// the time.
+pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
+    LightParams::deserialize(Drawn(u)).map_err(|e| e.0)
 }
 
-/// Any light's parameters, valid or not.
-pub fn light_params(u: &mut Unstructured) -> Result<LightParams> {
-    Ok(match u.int_in_range(0u8..=7)? {
-        0 => LightParams::Directional {
-            toward: triple(u)?,
-            color: triple(u)?,
-        },
-        1 => LightParams::Point {
-            position: triple(u)?,
-            color: triple(u)?,
-            beta: u.arbitrary()?,
-            g: number(u)?,
-            range: range(u)?,
-        },
-        2 => LightParams::Spot {
-            position: triple(u)?,
-            aim: triple(u)?,
-            color: triple(u)?,
-            c_in: number(u)?,
-            c_out: number(u)?,
-            beta: u.arbitrary()?,
-            g: number(u)?,
-            range: range(u)?,
-        },
-        3 => LightParams::DirectionalSpot {
-            position: triple(u)?,
-            aim: triple(u)?,
-            color: triple(u)?,
-            c_in: number(u)?,
-            c_out: number(u)?,
-        },
-        4 => LightParams::Cosine {
-            position: triple(u)?,
-            aim: triple(u)?,
-            color: triple(u)?,
-        },
-        5 => LightParams::Sphere {
-            center: triple(u)?,
-            radius: number(u)?,
-            color: triple(u)?,
-            g: number(u)?,
-        },
-        6 => LightParams::Disk {
-            center: triple(u)?,
-            facing: triple(u)?,
-            radius: number(u)?,
-            color: triple(u)?,
-            g: number(u)?,
-        },
-        _ => LightParams::Quad {
-            center: triple(u)?,
-            u: triple(u)?,
-            v: triple(u)?,
-            color: triple(u)?,
-            g: number(u)?,
-        },
-    })
+/// A serde `Deserializer` that draws each value the type asks for from the fuzzer's bytes:
+/// the shapes the params crate uses (enums of struct variants, `f32`, small unsigned
+/// integers, arrays, options), and nothing else.
+pub struct Drawn<'u, 'a>(pub &'u mut Unstructured<'a>);
+
+/// Why [`Drawn`] stopped: the fuzzer's bytes ran out, or the type asked for a shape it does
+/// not draw.
+#[derive(Debug)]
+pub struct DrawError(pub libfuzzer_sys::arbitrary::Error);
+
+impl std::fmt::Display for DrawError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::error::Error for DrawError {}
+
+impl de::Error for DrawError {
+    fn custom<T: std::fmt::Display>(_: T) -> Self {
+        DrawError(libfuzzer_sys::arbitrary::Error::IncorrectFormat)
+    }
+}
+
+fn drawn<T>(r: Result<T>) -> std::result::Result<T, DrawError> {
+    r.map_err(DrawError)
+}
+
+impl<'de> de::Deserializer<'de> for Drawn<'_, '_> {
+    type Error = DrawError;
+
+    fn deserialize_any<V: de::Visitor<'de>>(
+        self,
+        _: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        Err(de::Error::custom("a shape Drawn does not draw"))
+    }
+
+    fn deserialize_f32<V: de::Visitor<'de>>(
+        self,
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        v.visit_f32(drawn(number(self.0))?)
+    }
+
+    fn deserialize_u8<V: de::Visitor<'de>>(self, v: V) -> std::result::Result<V::Value, DrawError> {
+        v.visit_u8(drawn(self.0.arbitrary())?)
+    }
+
+    fn deserialize_u16<V: de::Visitor<'de>>(
+        self,
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        v.visit_u16(drawn(self.0.arbitrary())?)
+    }
+
+    fn deserialize_option<V: de::Visitor<'de>>(
+        self,
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        if drawn(self.0.arbitrary::<bool>())? {
+            v.visit_some(self)
+        } else {
+            v.visit_none()
+        }
+    }
+
+    fn deserialize_tuple<V: de::Visitor<'de>>(
+        self,
+        len: usize,
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        v.visit_seq(Fields(self.0, len))
+    }
+
+    fn deserialize_enum<V: de::Visitor<'de>>(
+        self,
+        _: &'static str,
+        variants: &'static [&'static str],
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        let last = u8::try_from(variants.len().saturating_sub(1)).unwrap_or(u8::MAX);
+        let index = drawn(self.0.int_in_range(0..=last))?;
+        v.visit_enum(Variant(self.0, u32::from(index)))
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 u32 u64 f64 char str string bytes byte_buf unit unit_struct
+        newtype_struct seq tuple_struct map struct identifier ignored_any
+    }
+}
+
+/// `len` values in a row: an array's elements, a variant's fields in their order.
+struct Fields<'u, 'a>(&'u mut Unstructured<'a>, usize);
+
+impl<'de> de::SeqAccess<'de> for Fields<'_, '_> {
+    type Error = DrawError;
+
+    fn next_element_seed<T: de::DeserializeSeed<'de>>(
+        &mut self,
+        seed: T,
+    ) -> std::result::Result<Option<T::Value>, DrawError> {
+        if self.1 == 0 {
+            return Ok(None);
+        }
+        self.1 -= 1;
+        seed.deserialize(Drawn(self.0)).map(Some)
+    }
+}
+
+/// The variant drawn, by its index.
+struct Variant<'u, 'a>(&'u mut Unstructured<'a>, u32);
+
+impl<'de, 'u, 'a> de::EnumAccess<'de> for Variant<'u, 'a> {
+    type Error = DrawError;
+    type Variant = Self;
+
+    fn variant_seed<T: de::DeserializeSeed<'de>>(
+        self,
+        seed: T,
+    ) -> std::result::Result<(T::Value, Self), DrawError> {
+        let index: de::value::U32Deserializer<DrawError> = self.1.into_deserializer();
+        Ok((seed.deserialize(index)?, self))
+    }
+}
+
+impl<'de> de::VariantAccess<'de> for Variant<'_, '_> {
+    type Error = DrawError;
+
+    fn unit_variant(self) -> std::result::Result<(), DrawError> {
+        Ok(())
+    }
+
+    fn newtype_variant_seed<T: de::DeserializeSeed<'de>>(
+        self,
+        seed: T,
+    ) -> std::result::Result<T::Value, DrawError> {
+        seed.deserialize(Drawn(self.0))
+    }
+
+    fn tuple_variant<V: de::Visitor<'de>>(
+        self,
+        len: usize,
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        v.visit_seq(Fields(self.0, len))
+    }
+
+    fn struct_variant<V: de::Visitor<'de>>(
+        self,
+        fields: &'static [&'static str],
+        v: V,
+    ) -> std::result::Result<V::Value, DrawError> {
+        v.visit_seq(Fields(self.0, fields.len()))
+    }
 }
 
 /// Any material's parameters, valid or not.

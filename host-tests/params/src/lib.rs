@@ -11,71 +11,86 @@ use lightcore::{
 #[cfg(feature = "area-lights")]
 use lightcore::{DiskLight, QuadLight, SphereLight};
 
-/// One light's parameters, named as in CONVENTIONS.md: the one description of each light
-/// model outside lightcore. With the feature `serde`, a light is an object with its model's
-/// name in `model` (`"directional_spot"`) and these fields; its `Debug` form is Rust source
+/// One light's parameters: the one description of each light model outside lightcore.
+/// With the feature `serde`, its fields have the names of a scene file's light
+/// (docs/scene-format.md: `p`, `l`, `d`, `r`, with `beta` 0 and `g` 1 where a file leaves
+/// them out), externally tagged by the model's name (`{"directional_spot": {...}}`), which
+/// keeps the JSON path of an error inside a light; host-tests' `scene_json` moves the tag
+/// into the object's `type`, as files write it, and back. Its `Debug` form is Rust source
 /// that builds it (the firmware's build script writes the golden cases with it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",
     derive(serde::Serialize, serde::Deserialize),
-    serde(tag = "model", rename_all = "snake_case")
+    serde(rename_all = "snake_case", deny_unknown_fields)
 )]
 pub enum LightParams {
     /// Directional light toward `toward`.
     Directional {
         /// `d`, toward the light (any length).
+        #[cfg_attr(feature = "serde", serde(rename = "d"))]
         toward: [f32; 3],
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
     },
     /// Point light.
     Point {
         /// `p`.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         position: [f32; 3],
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
         /// `beta`.
+        #[cfg_attr(feature = "serde", serde(default))]
         beta: u8,
-        /// `g`.
+        /// `g` (1 if a file leaves it out).
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         g: f32,
         /// `r`, the range of the window `(clamp(1 − (d/r)^4))^2`, or `None` for no window.
         #[cfg_attr(
             feature = "serde",
-            serde(default, skip_serializing_if = "Option::is_none")
+            serde(rename = "r", default, skip_serializing_if = "Option::is_none")
         )]
         range: Option<f32>,
     },
     /// Spot light on a point light.
     Spot {
         /// `p`.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         position: [f32; 3],
         /// The direction it shines in (the axis `d` is minus this, normalised).
         aim: [f32; 3],
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
         /// `c_in`.
         c_in: f32,
         /// `c_out`.
         c_out: f32,
         /// `beta`.
+        #[cfg_attr(feature = "serde", serde(default))]
         beta: u8,
-        /// `g`.
+        /// `g` (1 if a file leaves it out).
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         g: f32,
         /// `r`, the range of the window, or `None`.
         #[cfg_attr(
             feature = "serde",
-            serde(default, skip_serializing_if = "Option::is_none")
+            serde(rename = "r", default, skip_serializing_if = "Option::is_none")
         )]
         range: Option<f32>,
     },
     /// Spot light on a directional light.
     DirectionalSpot {
         /// `p`.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         position: [f32; 3],
         /// The direction it shines in.
         aim: [f32; 3],
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
         /// `c_in`.
         c_in: f32,
@@ -85,52 +100,69 @@ pub enum LightParams {
     /// Cosine light.
     Cosine {
         /// `p`.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         position: [f32; 3],
         /// The direction it shines in.
         aim: [f32; 3],
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
     },
     #[cfg(feature = "area-lights")]
     /// Sphere light (an area light).
     Sphere {
         /// `c`, the centre.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         center: [f32; 3],
         /// `R`.
         radius: f32,
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
-        /// `g`.
+        /// `g` (1 if a file leaves it out).
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         g: f32,
     },
     #[cfg(feature = "area-lights")]
     /// Disk light (an area light).
     Disk {
         /// `c`, the centre.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         center: [f32; 3],
         /// The direction it faces (any length).
         facing: [f32; 3],
         /// `R`.
         radius: f32,
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
-        /// `g`.
+        /// `g` (1 if a file leaves it out).
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         g: f32,
     },
     #[cfg(feature = "area-lights")]
     /// Quad light (an area light): centre and perpendicular edges `u`, `v`, facing `u × v`.
     Quad {
         /// `c`, the centre.
+        #[cfg_attr(feature = "serde", serde(rename = "p"))]
         center: [f32; 3],
         /// The first edge.
         u: [f32; 3],
         /// The second edge.
         v: [f32; 3],
         /// `l`.
+        #[cfg_attr(feature = "serde", serde(rename = "l"))]
         color: [f32; 3],
-        /// `g`.
+        /// `g` (1 if a file leaves it out).
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         g: f32,
     },
+}
+
+/// `g`'s default in a file.
+#[cfg(feature = "serde")]
+fn one() -> f32 {
+    1.0
 }
 
 impl LightParams {
