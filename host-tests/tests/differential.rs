@@ -51,8 +51,10 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// highlight seen from near a small sphere
 /// (`exactness::a_small_sphere_light_seen_from_near_it_keeps_its_highlight`) and the
 /// smallest disk seen from near (`exactness::a_small_disk_light_seen_from_near_it_keeps_the_bound`)
-/// had each brought a fixed-point case in.
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 5, 4)];
+/// had each brought a fixed-point case in. The f32 quads from 5 to 1 since slivers seen from
+/// near beside their long edges are summed without cancellation
+/// (`exactness::a_sliver_seen_from_near_beside_it_keeps_the_f32_bound`).
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 1, 4)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

@@ -248,6 +248,54 @@ fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
     relative(single, want, "f32, whole above the horizon");
 }
 
+/// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
+/// the light and material made plain): each long edge spans more than a right angle, its term
+/// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the
+/// width over the distance. Summed as they were, f32 kept only the bits that cancellation
+/// leaves: 4.7% off in both cases (0.003140 for 0.003294; 6.39e-7 for 6.11e-7); 5e-7 and
+/// 2e-7 now, with `ĉ_1 + ĉ_3` from the edges' line and the short edge
+/// without cancellation (`quad::opposite_planes`) and the corners' terms from their
+/// differences, as for a sliver seen from far (`sliver_sum`). Asserted relative to the
+/// light (1e-5). Fixed point, which sums a sliver plainly, stays outside here.
+#[test]
+fn a_sliver_seen_from_near_beside_it_keeps_the_f32_bound() {
+    let cases = [
+        (
+            // 913 by 5e-4, 64 away, the long edges spanning 164° each.
+            LightParams::Quad {
+                center: [-928.2815, 676.2148, -493.4322],
+                u: [835.21313, 178.31712, 322.7699],
+                v: [-0.00016021729, 0.00043964386, 0.0001707077],
+                color: [1.0; 3],
+                g: 24.68372,
+            },
+            [-927.16785, 613.0863, -481.32886],
+            [-0.35816383, 0.49956894, 0.78876495],
+        ),
+        (
+            // 2047 by 5e-4, 354 away, 142° each.
+            LightParams::Quad {
+                center: [1024.0, -76.13974, -0.00048065186],
+                u: [0.00016117096, -0.00028896332, 0.0003604889],
+                v: [1891.7393, 740.8218, -250.42892],
+                color: [1.0; 3],
+                g: 0.64099216,
+            },
+            [879.1832, 0.39034176, 314.08038],
+            [-0.6745548, -0.114873886, -0.72923183],
+        ),
+    ];
+    for (i, (light, x, n)) in cases.iter().enumerate() {
+        let (single, want) = shade::<f32>(light, &lambert(1.0), *x, *n, *n);
+        assert!(want > 1e-7, "{want}");
+        let e = (single - want).abs() / want;
+        assert!(
+            e <= 1e-5,
+            "case {i}: got {single}, want {want} (relative error {e:e})"
+        );
+    }
+}
+
 /// `LightSet::shade` saturated `l · (g/d)^beta` at 2048 before the BRDF in fixed point: a
 /// point light `l = 50, g = 10, beta = 2` at distance 1 over `md = 0.1` gave 204.8, not 500.
 /// It now adds `(l · md) · (k · cos)`, as `Shader` does.

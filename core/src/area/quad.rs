@@ -1,7 +1,8 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
 use crate::area::{
-    abs, direction, doubled_while_short, edge_vector, highlight, magnified_below, target_distance,
+    abs, direction, divide, doubled_while_short, edge_vector, highlight, magnified_below,
+    sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
@@ -331,16 +332,18 @@ impl<S: Scalar> QuadLight<S> {
         let close = |a: Vec3<S>, b: Vec3<S>| a.dot(b) >= near;
         // The corners from a short edge's start, that edge's half, the inverse lengths of the
         // ends of the two short edges.
-        let (b, w, r, s) = if c01 >= near && close(a2, a3) {
-            ([a0, a1, a2, a3], frame.half_edge(0), r1, r2)
+        let (j, b, r, s) = if c01 >= near && close(a2, a3) {
+            (0, [a0, a1, a2, a3], r1, r2)
         } else if c12 >= near && close(a3, a0) {
-            ([a1, a2, a3, a0], frame.half_edge(1), r2, r3)
+            (1, [a1, a2, a3, a0], r2, r3)
         } else {
             return None;
         };
+        let w = frame.half_edge(j);
         let d1 = corner_difference(b[0], w, b[1], r);
         let d2 = corner_difference(b[3], w, b[2], s);
-        Some(sliver_sum(b, d1, d2)?.scale(h))
+        let planes = || opposite_planes(self.edge_line(frame, j + 1)?, w);
+        Some(sliver_sum(b, d1, d2, planes)?.scale(h))
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
@@ -382,7 +385,8 @@ impl<S: Scalar> QuadLight<S> {
         let across = w.scale(ne) - e1.scale(up.dot(w)); // p1 − p3
         let across = if ne < S::ZERO { -across } else { across };
         let d2 = corner_difference(x3, across.scale(h), x1, s1);
-        Some(sliver_sum([b0, b1, x1, x3], d1, d2)?.scale(h))
+        let planes = || opposite_planes((m1, e1), w);
+        Some(sliver_sum([b0, b1, x1, x3], d1, d2, planes)?.scale(h))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -578,32 +582,74 @@ fn corner_difference<S: Scalar>(
 
 /// `Σ θ_i ĉ_i` over the quadrilateral of unit corners `b` whose edges `b_0 b_1` and
 /// `b_2 b_3` are short, from their differences `d_1 = b_1 − b_0` and `d_2 = b_2 − b_3` known
-/// to their last bits; `None` unless the two long edges span less than a right angle. With
-/// `D = b_2 − b_0`: `Σ b_i × b_{i+1} = (d_1 + d_2) × D`; the short edges' `θ/sin θ − 1` from
-/// [`bend`]; the long edges' `(p_1 − 1)(b_1 × b_2 + b_3 × b_0) + (p_3 − p_1) b_3 × b_0`
-/// (`p = θ/sin θ` from [`THETA_OVER_SINE`](crate::number::scalar::sealed::Sealed::THETA_OVER_SINE)
-/// at `y = cos θ`), where `b_1 × b_2 + b_3 × b_0 = b_0 × d_2 + d_1 × b_3 + d_1 × d_2`, and
-/// `p_3 − p_1` is the polynomial's divided difference times
-/// `y_3 − y_1 = −(b_0 . d_2 + d_1 . b_3 + d_1 . d_2)`: nothing that cancels.
+/// to their last bits; `None` where one long edge spans less than a right angle and the
+/// other more. The short edges' `θ/sin θ − 1` from [`bend`]; with `p = θ/sin θ` from
+/// [`THETA_OVER_SINE`](crate::number::scalar::sealed::Sealed::THETA_OVER_SINE) at
+/// `y = |cos θ|`, the long edges' pair `b_1 × b_2 + b_3 × b_0 = b_0 × d_2 + d_1 × b_3 + d_1 × d_2`,
+/// and `p_3 − p_1` the polynomial's divided difference times
+/// `±(y_3 − y_1) = ∓(b_0 . d_2 + d_1 . b_3 + d_1 . d_2)`: nothing that cancels.
+///
+/// Long edges within a right angle (a sliver seen from far beside it), with `D = b_2 − b_0`:
+/// `Σ b_i × b_{i+1} = (d_1 + d_2) × D`, plus `(p_1 − 1) pair + (p_3 − p_1) b_3 × b_0`.
+/// Beyond it (seen from near, beside its long edges, where each edge's term is
+/// `π ĉ − p a × b`): `b_0 × d_1 − b_2 × d_2` for the short edges, plus
+/// `π (ĉ_1 + ĉ_3) − p_1 pair − (p_3 − p_1) b_3 × b_0`, the two planes' normals summed by
+/// `planes` ([`opposite_planes`]).
 #[inline(never)]
-fn sliver_sum<S: Scalar>(b: [Vec3<S>; 4], d1: Vec3<S>, d2: Vec3<S>) -> Option<Vec3<S>> {
+fn sliver_sum<S: Scalar>(
+    b: [Vec3<S>; 4],
+    d1: Vec3<S>,
+    d2: Vec3<S>,
+    planes: impl FnOnce() -> Option<Vec3<S>>,
+) -> Option<Vec3<S>> {
     let [b0, b1, b2, b3] = b;
     let (y1, y3) = (b1.dot(b2), b3.dot(b0));
-    if y1 < S::ZERO || y3 < S::ZERO {
+    let obtuse = y1 < S::ZERO;
+    if obtuse != (y3 < S::ZERO) {
         return None;
     }
-    let flat = (d1 + d2).cross(b2 - b0);
     let short = bend(b0, d1, d1) + bend(b2, Vec3::ZERO - d2, Vec3::ZERO - d2);
     let pair = b0.cross(d2) + d1.cross(b3) + d1.cross(d2);
     let dy = b0.dot(d2) + d1.dot(b3) + d1.dot(d2); // y_1 − y_3
+    let (y1, y3, dy) = if obtuse {
+        (-y1, -y3, -dy)
+    } else {
+        (y1, y3, dy)
+    };
     // p(y_3) and the divided difference p[y_1, y_3], by one Horner pass.
     let (p3, slope) = S::THETA_OVER_SINE
         .iter()
         .rev()
         .fold((S::ZERO, S::ZERO), |(q, dd), &c| (c + y3 * q, q + y1 * dd));
     let p1 = p3 + slope * dy;
-    let long = pair.scale(p1 - S::ONE) - b3.cross(b0).scale(slope * dy);
-    Some(flat + short + long)
+    let skew = b3.cross(b0).scale(slope * dy); // (p_1 − p_3) b_3 × b_0
+    if obtuse {
+        let edges = b0.cross(d1) - b2.cross(d2);
+        return Some(edges + short + planes()?.scale(S::PI) - pair.scale(p1) + skew);
+    }
+    let flat = (d1 + d2).cross(b2 - b0);
+    Some(flat + short + pair.scale(p1 - S::ONE) - skew)
+}
+
+/// `ĉ_1 + ĉ_3` for the planes through `x` and a sliver's two long edges, `ĉ_1` that of the
+/// line through `m` along `e` (`line`) and `ĉ_3` that of the line through `m − 2w` along
+/// `−e` (`w` half the short edge between them), without the cancellation of two nearly
+/// opposite unit vectors: with `A = m × e`, `W = w × e` and `B = A − 2W`,
+/// `A/|A| − B/|B| = 2W/|B| − 4 (A/|A|) (W . (A − W)) / ((|A| + |B|) |B|)`.
+#[inline(never)]
+fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>) -> Option<Vec3<S>> {
+    let a = m.cross(e);
+    let across = w.cross(e);
+    let b = a - across - across;
+    let (a_length, inv_a) = sqrt_and_inverse(a.dot(a))?;
+    let (b_length, inv_b) = sqrt_and_inverse(b.dot(b))?;
+    let bent = divide(across.dot(a - across), a_length + b_length)?;
+    let turned = a.mul_inv_length(inv_a).scale(bent + bent);
+    Some(
+        (across - turned)
+            .mul_inv_length(inv_b)
+            .scale(S::ONE + S::ONE),
+    )
 }
 
 /// `1 − 2^-10`: a sliver's short edges span at most 2.5° (`a . b` at least this). Only
