@@ -1,8 +1,8 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
 use crate::area::{
-    abs, direction, divide, doubled_while_short, edge_vector, highlight, magnified_below,
-    sqrt_and_inverse, target_distance,
+    abs, direction, doubled_while_short, edge_vector, highlight, magnified_below, sqrt_and_inverse,
+    target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
@@ -342,8 +342,7 @@ impl<S: Scalar> QuadLight<S> {
         let w = frame.half_edge(j);
         let d1 = corner_difference(b[0], w, b[1], r);
         let d2 = corner_difference(b[3], w, b[2], s);
-        let planes = || opposite_planes(self.edge_line(frame, j + 1)?, w);
-        Some(sliver_sum(b, d1, d2, planes)?.scale(h))
+        Some(sliver_sum(b, d1, d2, (self.edge_line(frame, j + 1), w))?.scale(h))
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
@@ -385,8 +384,7 @@ impl<S: Scalar> QuadLight<S> {
         let across = w.scale(ne) - e1.scale(up.dot(w)); // p1 − p3
         let across = if ne < S::ZERO { -across } else { across };
         let d2 = corner_difference(x3, across.scale(h), x1, s1);
-        let planes = || opposite_planes((m1, e1), w);
-        Some(sliver_sum([b0, b1, x1, x3], d1, d2, planes)?.scale(h))
+        Some(sliver_sum([b0, b1, x1, x3], d1, d2, (Some((m1, e1)), w))?.scale(h))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -594,13 +592,14 @@ fn corner_difference<S: Scalar>(
 /// Beyond it (seen from near, beside its long edges, where each edge's term is
 /// `π ĉ − p a × b`): `b_0 × d_1 − b_2 × d_2` for the short edges, plus
 /// `π (ĉ_1 + ĉ_3) − p_1 pair − (p_3 − p_1) b_3 × b_0`, the two planes' normals summed by
-/// `planes` ([`opposite_planes`]).
+/// [`opposite_planes`] from `long`: the line of the long edge from `b_1` and half the short
+/// edge from it to the other.
 #[inline(never)]
 fn sliver_sum<S: Scalar>(
     b: [Vec3<S>; 4],
     d1: Vec3<S>,
     d2: Vec3<S>,
-    planes: impl FnOnce() -> Option<Vec3<S>>,
+    (line, w): (Option<(Vec3<S>, Vec3<S>)>, Vec3<S>),
 ) -> Option<Vec3<S>> {
     let [b0, b1, b2, b3] = b;
     let (y1, y3) = (b1.dot(b2), b3.dot(b0));
@@ -625,7 +624,8 @@ fn sliver_sum<S: Scalar>(
     let skew = b3.cross(b0).scale(slope * dy); // (p_1 − p_3) b_3 × b_0
     if obtuse {
         let edges = b0.cross(d1) - b2.cross(d2);
-        return Some(edges + short + planes()?.scale(S::PI) - pair.scale(p1) + skew);
+        let planes = opposite_planes(line?, w)?;
+        return Some(edges + short + planes.scale(S::PI) - pair.scale(p1) + skew);
     }
     let flat = (d1 + d2).cross(b2 - b0);
     Some(flat + short + pair.scale(p1 - S::ONE) - skew)
@@ -643,7 +643,7 @@ fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>) -> Option<
     let b = a - across - across;
     let (a_length, inv_a) = sqrt_and_inverse(a.dot(a))?;
     let (b_length, inv_b) = sqrt_and_inverse(b.dot(b))?;
-    let bent = divide(across.dot(a - across), a_length + b_length)?;
+    let bent = across.dot(a - across) * (a_length + b_length).recip()?;
     let turned = a.mul_inv_length(inv_a).scale(bent + bent);
     Some(
         (across - turned)
