@@ -592,8 +592,8 @@ fn corner_difference<S: Scalar>(
 /// Beyond it (seen from near, beside its long edges, where each edge's term is
 /// `π ĉ − p a × b`): `b_0 × d_1 − b_2 × d_2` for the short edges, plus
 /// `π (ĉ_1 + ĉ_3) − p_1 pair − (p_3 − p_1) b_3 × b_0`, the two planes' normals summed by
-/// [`opposite_planes`] from `long`: the line of the long edge from `b_1` and half the short
-/// edge from it to the other.
+/// [`opposite_planes`] from `line` (the long edge from `b_1`: its midpoint's offset and
+/// direction) and `w` (half the short edge between the long ones).
 #[inline(never)]
 fn sliver_sum<S: Scalar>(
     b: [Vec3<S>; 4],
