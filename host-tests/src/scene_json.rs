@@ -50,7 +50,7 @@ pub fn tag_outside(item: &mut Value) -> Result<(), Refused> {
 
 /// A light from its file form: [`tag_outside`], with a `target` (an aimed light's point
 /// `t`) made the `aim` `t − p` the params crate holds, whatever the model (one without an
-/// `aim` is then refused by serde, which [`unknown_field`] names as the file has it).
+/// `aim` is then refused by serde, which [`as_written`] says as the file has it).
 /// Whether there was a `target`.
 pub fn light_outside(item: &mut Value) -> Result<bool, Refused> {
     let mut had_target = false;
@@ -126,13 +126,19 @@ pub fn tag_inside(item: Value) -> Value {
     }
 }
 
-/// serde's "unknown field `aim`" for a light whose file gave a `target` (which
-/// [`light_outside`] made an `aim`), said of `target`, as the file has it.
-pub fn unknown_field(message: &str, had_target: bool) -> String {
-    match message.strip_prefix("unknown field `aim`") {
+/// serde's message about a light, said as the file has it: a light that needs an `aim` may
+/// give a `target` instead (named in "missing field" and in the fields expected), and for
+/// one whose file gave a `target` ([`light_outside`] made it an `aim`), "unknown field
+/// `aim`" is about that `target`.
+pub fn as_written(message: &str, had_target: bool) -> String {
+    if message.starts_with("missing field `aim`") {
+        return "give `aim` or `target`".to_string();
+    }
+    let message = match message.strip_prefix("unknown field `aim`") {
         Some(rest) if had_target => format!("unknown field `target`{rest}"),
         _ => message.to_string(),
-    }
+    };
+    message.replace("`aim`,", "`aim` (or `target`),")
 }
 
 #[cfg(test)]
@@ -191,6 +197,22 @@ mod tests {
         assert_eq!(
             fault(json!({"p": [0, 0, 0]})).message,
             "missing field `type`"
+        );
+    }
+
+    #[test]
+    fn serdes_messages_about_an_aim_are_said_as_the_file_has_it() {
+        assert_eq!(
+            as_written("missing field `aim`", false),
+            "give `aim` or `target`"
+        );
+        assert_eq!(
+            as_written("unknown field `aim`, expected one of `p`, `l`", true),
+            "unknown field `target`, expected one of `p`, `l`"
+        );
+        assert_eq!(
+            as_written("unknown field `x`, expected one of `p`, `aim`, `l`", false),
+            "unknown field `x`, expected one of `p`, `aim` (or `target`), `l`"
         );
     }
 }

@@ -342,7 +342,7 @@ impl<S: Scalar> QuadLight<S> {
         let w = frame.half_edge(j);
         let d1 = corner_difference(b[0], w, b[1], r);
         let d2 = corner_difference(b[3], w, b[2], s);
-        Some(sliver_sum(b, d1, d2, (self.edge_line(frame, j + 1), w))?.scale(h))
+        Some(sliver_sum(b, d1, d2, self.edge_line(frame, j + 1), w)?.scale(h))
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
@@ -384,7 +384,7 @@ impl<S: Scalar> QuadLight<S> {
         let across = w.scale(ne) - e1.scale(up.dot(w)); // p1 − p3
         let across = if ne < S::ZERO { -across } else { across };
         let d2 = corner_difference(x3, across.scale(h), x1, s1);
-        Some(sliver_sum([b0, b1, x1, x3], d1, d2, (Some((m1, e1)), w))?.scale(h))
+        Some(sliver_sum([b0, b1, x1, x3], d1, d2, Some((m1, e1)), w)?.scale(h))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -599,7 +599,8 @@ fn sliver_sum<S: Scalar>(
     b: [Vec3<S>; 4],
     d1: Vec3<S>,
     d2: Vec3<S>,
-    (line, w): (Option<(Vec3<S>, Vec3<S>)>, Vec3<S>),
+    line: Option<(Vec3<S>, Vec3<S>)>,
+    w: Vec3<S>,
 ) -> Option<Vec3<S>> {
     let [b0, b1, b2, b3] = b;
     let (y1, y3) = (b1.dot(b2), b3.dot(b0));

@@ -220,8 +220,14 @@ pub fn parse_scene(text: &str) -> Result<SceneFile, SceneError> {
             }
             _ => false,
         };
-        let message = scene_json::unknown_field(&e.inner().to_string(), had_target);
+        let message = scene_json::as_written(&e.inner().to_string(), had_target);
         let mut path = json_path(e.path());
+        if had_target && message.starts_with("unknown field `target`") {
+            // The `aim` that `light_outside` put in the `target`'s place.
+            if let Some(light) = path.strip_suffix(".aim") {
+                path = format!("{light}.target");
+            }
+        }
         if message.starts_with("unknown variant") {
             path.push_str(".type");
         }

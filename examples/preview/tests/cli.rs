@@ -439,6 +439,17 @@ fn bad_scene_files_are_refused_and_nothing_is_written() {
             "lights[0]: give `aim` or `target`, not both",
         ),
         (
+            "neither aim nor target",
+            GOOD.replace("\"target\": [0, 0, 0], \"l\"", "\"l\""),
+            "lights[0]: give `aim` or `target`",
+        ),
+        (
+            "a target on a light that is not aimed",
+            GOOD.replace("\"type\": \"spot\"", "\"type\": \"point\"")
+                .replace(", \"c_in\": 0.9, \"c_out\": 0.8", ""),
+            "lights[0].target: unknown field `target`, expected one of `p`, `l`, `beta`, `g`, `r`",
+        ),
+        (
             "target at the light's position",
             GOOD.replace("\"target\": [0, 0, 0], \"l\"", "\"target\": [0, 3, 0], \"l\""),
             "lights[0].target: must differ from the light's position `p`",
