@@ -200,6 +200,36 @@ mod tests {
         );
     }
 
+    /// The `scene` fuzz target's dictionary (host-tests/fuzz/scene.dict) holds every light
+    /// model's name and field as scene files write them, read off the golden fixture's
+    /// lights (every model is among them): a model or field added to the params crate is
+    /// added there too, or this fails naming it.
+    #[test]
+    fn the_fuzz_dictionary_names_every_light_model_and_field() {
+        let dict = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/scene.dict"))
+            .expect("host-tests/fuzz/scene.dict");
+        let fixture = std::fs::read_to_string(crate::golden::fixture_path()).expect("the fixture");
+        let cases = crate::golden::from_json(&fixture).expect("the fixture parses");
+        let mut names = std::collections::BTreeSet::new();
+        for light in cases.iter().flat_map(|c| c.case.lights.iter()) {
+            let Value::Object(file) = tag_inside(serde_json::to_value(light).unwrap()) else {
+                panic!("{light:?} is not an object");
+            };
+            for (key, value) in &file {
+                names.insert(key.clone());
+                if key == "type" {
+                    names.insert(value.as_str().unwrap_or_default().to_string());
+                }
+            }
+        }
+        assert!(names.len() > 20, "{names:?}");
+        let missing: Vec<_> = names
+            .iter()
+            .filter(|name| !dict.contains(&format!("\"\\\"{name}\\\"\"")))
+            .collect();
+        assert!(missing.is_empty(), "scene.dict lacks {missing:?}");
+    }
+
     #[test]
     fn serdes_messages_about_an_aim_are_said_as_the_file_has_it() {
         assert_eq!(
