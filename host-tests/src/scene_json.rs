@@ -105,24 +105,17 @@ fn aim_toward(p: Option<&Value>, target: &Value) -> Result<Value, Refused> {
 /// [`tag_outside`] undone: `{"spot": {...}}` as `{"type":
 /// "spot", ...}`. Anything else is left as it is.
 pub fn tag_inside(item: Value) -> Value {
-    match item {
-        Value::Object(outer) if outer.len() == 1 => {
-            let (tag, fields) = outer.into_iter().next().unwrap_or_default();
-            match fields {
-                Value::Object(fields) => {
-                    let mut object = Map::new();
-                    object.insert("type".into(), Value::String(tag));
-                    object.extend(fields);
-                    Value::Object(object)
-                }
-                other => {
-                    let mut outer = Map::new();
-                    outer.insert(tag, other);
-                    Value::Object(outer)
-                }
-            }
+    let Value::Object(outer) = &item else {
+        return item;
+    };
+    match outer.iter().next() {
+        Some((tag, Value::Object(fields))) if outer.len() == 1 => {
+            let mut object = Map::new();
+            object.insert("type".into(), Value::String(tag.clone()));
+            object.extend(fields.clone());
+            Value::Object(object)
         }
-        other => other,
+        _ => item,
     }
 }
 

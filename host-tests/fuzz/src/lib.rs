@@ -205,7 +205,7 @@ impl<'de> de::VariantAccess<'de> for Variant<'_, '_> {
         len: usize,
         v: V,
     ) -> std::result::Result<V::Value, DrawError> {
-        v.visit_seq(Fields(self.0, len))
+        de::Deserializer::deserialize_tuple(Drawn(self.0), len, v)
     }
 
     fn struct_variant<V: de::Visitor<'de>>(
@@ -213,7 +213,7 @@ impl<'de> de::VariantAccess<'de> for Variant<'_, '_> {
         fields: &'static [&'static str],
         v: V,
     ) -> std::result::Result<V::Value, DrawError> {
-        v.visit_seq(Fields(self.0, fields.len()))
+        de::Deserializer::deserialize_tuple(Drawn(self.0), fields.len(), v)
     }
 }
 
