@@ -53,8 +53,9 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// smallest disk seen from near (`exactness::a_small_disk_light_seen_from_near_it_keeps_the_bound`)
 /// had each brought a fixed-point case in. The f32 quads from 5 to 1 since slivers seen from
 /// near beside their long edges are summed without cancellation
-/// (`exactness::a_sliver_seen_from_near_beside_it_keeps_the_f32_bound`).
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 1, 4)];
+/// (`exactness::a_sliver_seen_from_near_beside_it_keeps_the_f32_bound`); the fixed-point
+/// quads from 4 to 2 since fixed point sums slivers so too, from differences times `4^k`.
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 1, 2)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

@@ -208,16 +208,22 @@ fn a_point_under_the_middle_of_a_long_thin_quad_keeps_the_bound() {
 /// summed from the short edges' corner differences (cut by the horizon, and the exact
 /// difference of its two crossings), which cancel nothing: `QuadLight`'s `sliver_vector`.
 /// Asserted relative to the light (1e-5), stricter than the contract's absolute part.
-/// Fixed point, whose corner differences here are a few units of 2^-20, stays outside.
+/// Fixed point sums them so too, from the corner differences recomputed from the short edge
+/// times `4^k` (a few units of 2^-20 as they are): 3.9% and 0.8% off relative to the light
+/// (0 and 38% before, summed plainly). Where the rest is lost is not found yet: a sliver 913
+/// by 2.4e-3 seen from 63 beside it keeps 3e-5 in fixed point, its edges on the axes or not.
 #[test]
 fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
-    let relative = |got: f64, want: f64, what: &str| {
-        let e = (got - want).abs() / want;
-        assert!(
-            e <= 1e-5,
-            "{what}: got {got}, want {want} (relative error {e:e})"
-        );
+    let within = |bound: f64| {
+        move |got: f64, want: f64, what: &str| {
+            let e = (got - want).abs() / want;
+            assert!(
+                e <= bound,
+                "{what}: got {got}, want {want} (relative error {e:e})"
+            );
+        }
     };
+    let (relative, fixed_relative) = (within(1e-5), [within(0.05), within(0.01)]);
     let cut = LightParams::Quad {
         center: [319.18625, 409.61627, 585.4978],
         u: [0.0019445419, -0.0001039505, -0.0003938675],
@@ -232,6 +238,8 @@ fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
     let (single, want) = shade::<f32>(&cut, &lambert(1.0), x, n, n);
     assert!(want > 1e-5, "{want}");
     relative(single, want, "f32, cut by the horizon");
+    let (fixed, _) = shade::<lightcore::Fx>(&cut, &lambert(1.0), x, n, n);
+    fixed_relative[0](fixed, want, "fixed point, cut by the horizon");
     let whole = LightParams::Quad {
         center: [99.62474, 580.62195, -889.53723],
         u: [585.97, -1217.9668, 1537.337],
@@ -246,6 +254,8 @@ fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
     let (single, want) = shade::<f32>(&whole, &lambert(1.0), x, n, n);
     assert!(want > 1e-5, "{want}");
     relative(single, want, "f32, whole above the horizon");
+    let (fixed, _) = shade::<lightcore::Fx>(&whole, &lambert(1.0), x, n, n);
+    fixed_relative[1](fixed, want, "fixed point, whole above the horizon");
 }
 
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
@@ -256,7 +266,9 @@ fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
 /// 2e-7 now, with `ĉ_1 + ĉ_3` from the edges' line and the short edge
 /// without cancellation (`quad::opposite_planes`) and the corners' terms from their
 /// differences, as for a sliver seen from far (`sliver_sum`). Asserted relative to the
-/// light (1e-5). Fixed point, which sums a sliver plainly, stays outside here.
+/// light (1e-5). Fixed point, summed the same way with its differences and `W` times `4^k`,
+/// is 0.32% off in the first case (0 before, summed plainly); the second's 6.1e-7 is below
+/// its grid.
 #[test]
 fn a_sliver_seen_from_near_beside_it_keeps_the_f32_bound() {
     let cases = [
@@ -292,6 +304,12 @@ fn a_sliver_seen_from_near_beside_it_keeps_the_f32_bound() {
         assert!(
             e <= 1e-5,
             "case {i}: got {single}, want {want} (relative error {e:e})"
+        );
+        let (fixed, _) = shade::<lightcore::Fx>(light, &lambert(1.0), *x, *n, *n);
+        let bound = [0.005 * want, 2f64.powi(-20)][i];
+        assert!(
+            (fixed - want).abs() <= bound,
+            "case {i}: fixed point {fixed}, want {want}"
         );
     }
 }

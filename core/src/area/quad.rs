@@ -1,8 +1,7 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
 use crate::area::{
-    abs, direction, doubled_while_short, edge_vector, highlight, magnified_below, sqrt_and_inverse,
-    target_distance,
+    abs, direction, doubled_while_short, edge_vector, highlight, magnified_below, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
@@ -30,10 +29,11 @@ use crate::number::{Rgb, Scalar, Vec3};
 ///   Where an edge spans more than a right angle (`x` near its line), its plane through `x`
 ///   and its crossing with the horizon come from the edge's midpoint and direction, not from
 ///   its nearly opposite corners, whose rounding a sliver's two long edges, cancelling to
-///   its width, would magnify; the horizon's own edges lie in the plane of `n`. In f32 a
-///   sliver seen from far beside it (short edges within 2.5°) is summed from its short
-///   edges' corner differences, whole or cut across by the horizon, so that its long edges'
-///   terms do not cancel.
+///   its width, would magnify; the horizon's own edges lie in the plane of `n`. A sliver
+///   (short edges within 2.5°) is summed from its short edges' corner differences, whole or
+///   cut across by the horizon, so that its long edges' terms do not cancel; in fixed point
+///   they are taken from the short edge times `4^k`, as seen from far they are a few units
+///   of the grid.
 /// - specular (Phong, Blinn): the representative point, where the reflected ray
 ///   `2 (wr . n) n − wr` meets the light's plane, clamped into the rectangle (or, for a ray that
 ///   does not meet the plane, the rectangle's point nearest where the ray is at distance
@@ -207,17 +207,10 @@ impl<S: Scalar> QuadLight<S> {
         let h = S::HALF;
         let near = S::ONE - h * h * h * h * h;
         let c01 = corners[0].dot(corners[1]);
-        let c12 = if c01 >= near || S::SLIVER_SUMS {
-            corners[1].dot(corners[2])
-        } else {
-            S::ZERO // not needed: without sliver sums only small_vector, which needs c01
-        };
-        let cosines = (c01, c12);
+        let cosines = (c01, corners[1].dot(corners[2]));
         let special = if cosines.0 >= near || cosines.1 >= near {
-            self.small_vector(frame, &seen, cosines).or_else(|| {
-                let sliver = S::SLIVER_SUMS.then(|| self.sliver_vector(frame, &seen, cosines));
-                Some((sliver.flatten()?, 0))
-            })
+            self.small_vector(frame, &seen, cosines)
+                .or_else(|| self.sliver_vector(frame, &seen, cosines))
         } else {
             None
         };
@@ -253,11 +246,15 @@ impl<S: Scalar> QuadLight<S> {
                 keep(crossing, leaves);
             }
         }
-        let clipped = S::SLIVER_SUMS
-            .then(|| self.clipped_sliver_vector(frame, &seen, &edges, count, n))
-            .flatten()
-            .unwrap_or_else(|| half_sum(polygon.get(..count).unwrap_or(&[]), &edges));
-        (phi, times_4_pow(clipped.dot(n).max0(), k), k)
+        // Both times 4^k: the sliver's sum from its differences scaled so.
+        let clipped = match self.clipped_sliver_vector(frame, &seen, (&edges, count), n, k) {
+            Some(sum) => sum.dot(n).max0(),
+            None => {
+                let sum = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
+                times_4_pow(sum.dot(n).max0(), k)
+            }
+        };
+        (phi, clipped, k)
     }
 
     /// `Φ` where every edge spans at most 14.4° (`a_i . a_{i+1} ≥ 31/32`, a rectangle small
@@ -313,16 +310,17 @@ impl<S: Scalar> QuadLight<S> {
     /// two less than a right angle (a sliver seen from far beside it), else `None`. There
     /// the long edges' terms, each about their angle, cancel to the width over the distance.
     /// The same sum ([`sliver_sum`]) from the short edges' corner differences, computed
-    /// without cancellation as [`small_vector`](Self::small_vector) computes them. f32 only
-    /// ([`SLIVER_SUMS`](crate::number::scalar::sealed::Sealed::SLIVER_SUMS)); `c01`, `c12`
-    /// are `a_0 . a_1` and `a_1 . a_2`.
+    /// without cancellation as [`small_vector`](Self::small_vector) computes them, and again
+    /// from the short edge times `4^k` ([`sliver_doublings`]): seen from far, a sliver's
+    /// differences are a few units of fixed point's grid. Returned times `4^k`, with `k`.
+    /// `c01`, `c12` are `a_0 . a_1` and `a_1 . a_2`.
     #[inline(never)] // a rare path: only its first test is paid for
     fn sliver_vector(
         &self,
         frame: &Frame<S>,
         seen: &[(Vec3<S>, S::InvLength, bool); 4],
         (c01, c12): (S, S),
-    ) -> Option<Vec3<S>> {
+    ) -> Option<(Vec3<S>, u32)> {
         let h = S::HALF;
         let near = sliver_near::<S>();
         let [(a0, _, ok0), (a1, r1, ok1), (a2, r2, ok2), (a3, r3, ok3)] = *seen;
@@ -340,24 +338,38 @@ impl<S: Scalar> QuadLight<S> {
             return None;
         };
         let w = frame.half_edge(j);
-        let d1 = corner_difference(b[0], w, b[1], r);
-        let d2 = corner_difference(b[3], w, b[2], s);
-        Some(sliver_sum(b, d1, d2, self.edge_line(frame, j + 1), w)?.scale(h))
+        let differences = |w| {
+            [
+                corner_difference(b[0], w, b[1], r),
+                corner_difference(b[3], w, b[2], s),
+            ]
+        };
+        let d = differences(w);
+        let k = sliver_doublings(d, w);
+        let scaled = if k == 0 {
+            d
+        } else {
+            differences(times_4_pow(w, k))
+        };
+        let line = self.edge_line(frame, j + 1);
+        Some((sliver_sum(b, d, (scaled, k), line, w)?.scale(h), k))
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
     /// clipped polygon is the two corners of a short edge `j` above the horizon, and where
     /// the long edges `j + 1` and `j + 3` cross it ([`horizon_crossing`]), whose difference,
     /// the short horizon edge, is `±(w (up . e) − e (up . w))` exactly (`w` edge `j`'s half,
-    /// `e` edge `j + 1`'s direction). `None` for any other polygon (`edges` its labels).
+    /// `e` edge `j + 1`'s direction). `None` for any other polygon (`edges` its labels,
+    /// `count` its corners). Times `4^k`, the unclipped sum's power of four: of it as much as
+    /// [`sliver_doublings`] allows from the differences, the rest by doublings.
     #[inline(never)]
     fn clipped_sliver_vector(
         &self,
         frame: &Frame<S>,
         seen: &[(Vec3<S>, S::InvLength, bool); 4],
-        edges: &[usize; 5],
-        count: usize,
+        (edges, count): (&[usize; 5], usize),
         n: Vec3<S>,
+        k: u32,
     ) -> Option<Vec3<S>> {
         let at = |i: usize| edges.get(i % 4).copied();
         let horizon = (0..4).find(|&i| at(i) == Some(HORIZON))?;
@@ -379,12 +391,26 @@ impl<S: Scalar> QuadLight<S> {
         if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= near) {
             return None;
         }
-        let d1 = corner_difference(b0, w, b1, r1);
         let ne = up.dot(e1);
         let across = w.scale(ne) - e1.scale(up.dot(w)); // p1 − p3
         let across = if ne < S::ZERO { -across } else { across };
-        let d2 = corner_difference(x3, across.scale(h), x1, s1);
-        Some(sliver_sum([b0, b1, x1, x3], d1, d2, Some((m1, e1)), w)?.scale(h))
+        let differences = |w, across| {
+            [
+                corner_difference(b0, w, b1, r1),
+                corner_difference(x3, across, x1, s1),
+            ]
+        };
+        let d = differences(w, across.scale(h));
+        // Its own power of four, at most the unclipped sum's; the rest by doublings.
+        let own = sliver_doublings(d, w)
+            .min(sliver_doublings(d, across))
+            .min(k);
+        let scaled = match own {
+            0 => d,
+            _ => differences(times_4_pow(w, own), times_4_pow(across, own).scale(h)),
+        };
+        let sum = sliver_sum([b0, b1, x1, x3], d, (scaled, own), Some((m1, e1)), w)?;
+        Some(times_4_pow(sum.scale(h), k - own))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -597,8 +623,8 @@ fn corner_difference<S: Scalar>(
 #[inline(never)]
 fn sliver_sum<S: Scalar>(
     b: [Vec3<S>; 4],
-    d1: Vec3<S>,
-    d2: Vec3<S>,
+    [d1, d2]: [Vec3<S>; 2],
+    ([e1, e2], k): ([Vec3<S>; 2], u32),
     line: Option<(Vec3<S>, Vec3<S>)>,
     w: Vec3<S>,
 ) -> Option<Vec3<S>> {
@@ -608,13 +634,16 @@ fn sliver_sum<S: Scalar>(
     if obtuse != (y3 < S::ZERO) {
         return None;
     }
+    // Each term times 4^k: those linear in the differences from the scaled ones (`e`).
     let short = bend(b0, d1, d1) + bend(b2, Vec3::ZERO - d2, Vec3::ZERO - d2);
-    let pair = b0.cross(d2) + d1.cross(b3) + d1.cross(d2);
+    let short = times_4_pow(short, k); // third order in the differences: a few bits suffice
+    let pair = b0.cross(e2) + e1.cross(b3) + e1.cross(d2);
     let dy = b0.dot(d2) + d1.dot(b3) + d1.dot(d2); // y_1 − y_3
-    let (y1, y3, dy) = if obtuse {
-        (-y1, -y3, -dy)
+    let scaled_dy = b0.dot(e2) + e1.dot(b3) + e1.dot(d2);
+    let (y1, y3, dy, scaled_dy) = if obtuse {
+        (-y1, -y3, -dy, -scaled_dy)
     } else {
-        (y1, y3, dy)
+        (y1, y3, dy, scaled_dy)
     };
     // p(y_3) and the divided difference p[y_1, y_3], by one Horner pass.
     let (p3, slope) = S::THETA_OVER_SINE
@@ -622,13 +651,13 @@ fn sliver_sum<S: Scalar>(
         .rev()
         .fold((S::ZERO, S::ZERO), |(q, dd), &c| (c + y3 * q, q + y1 * dd));
     let p1 = p3 + slope * dy;
-    let skew = b3.cross(b0).scale(slope * dy); // (p_1 − p_3) b_3 × b_0
+    let skew = b3.cross(b0).scale(slope * scaled_dy); // (p_1 − p_3) b_3 × b_0
     if obtuse {
-        let edges = b0.cross(d1) - b2.cross(d2);
-        let planes = opposite_planes(line?, w)?;
+        let edges = b0.cross(e1) - b2.cross(e2);
+        let planes = opposite_planes(line?, w, k)?;
         return Some(edges + short + planes.scale(S::PI) - pair.scale(p1) + skew);
     }
-    let flat = (d1 + d2).cross(b2 - b0);
+    let flat = (e1 + e2).cross(b2 - b0);
     Some(flat + short + pair.scale(p1 - S::ONE) - skew)
 }
 
@@ -636,18 +665,37 @@ fn sliver_sum<S: Scalar>(
 /// line through `m` along `e` (`line`) and `ĉ_3` that of the line through `m − 2w` along
 /// `−e` (`w` half the short edge between them), without the cancellation of two nearly
 /// opposite unit vectors: with `A = m × e`, `W = w × e` and `B = A − 2W`,
-/// `A/|A| − B/|B| = 2W/|B| − 4 (A/|A|) (W . (A − W)) / ((|A| + |B|) |B|)`.
+/// `A/|A| − B/|B| = 2W/|B| − 4 Â (W . (Â − W/|A|)) ρ/|B|`, `ρ = 1/(1 + |B|/|A|)`. Times
+/// `4^k`, from `W` times `4^k` where it is linear: `W` is what a sliver seen from far has
+/// few bits of.
 #[inline(never)]
-fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>) -> Option<Vec3<S>> {
+fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>, k: u32) -> Option<Vec3<S>> {
     let a = m.cross(e);
     let across = w.cross(e);
+    let scaled = if k == 0 {
+        across
+    } else {
+        times_4_pow(w, k).cross(e)
+    };
     let b = a - across - across;
-    let (a_length, inv_a) = sqrt_and_inverse(a.dot(a))?;
-    let (b_length, inv_b) = sqrt_and_inverse(b.dot(b))?;
-    let bent = across.dot(a - across) * (a_length + b_length).recip()?;
-    let turned = a.mul_inv_length(inv_a).scale(bent + bent);
+    // Lengths from the vectors, not their squares: the line may be beyond 45 from `x`.
+    let (inv_a, inv_b) = (S::inv_length(a.x, a.y, a.z)?, S::inv_length(b.x, b.y, b.z)?);
+    let (a_length, b_length) = (S::length(a.x, a.y, a.z), S::length(b.x, b.y, b.z));
+    // Within 128 smallest distances of a line (1/16 in fixed point, 1.2e-4 in f32), the
+    // rounding of `A` or `B`, a few units of the grid, leaves their directions too few bits
+    // for a term many times `Φ`; the plain sum, with each edge's plane from its line, does
+    // better there (fixed point: 25 quads outside of 14 111 in `differential-report 300000
+    // 1 --area`, 2026-12-21; 69 with no limit, 40 with 16 smallest distances, 27 with 64).
+    let near = S::from_f32(S::MIN_DISTANCE * 128.0);
+    if a_length < near || b_length < near {
+        return None;
+    }
+    let a_unit = a.mul_inv_length(inv_a);
+    let rho = (S::ONE + b_length.mul_inv_length(inv_a)).recip()?;
+    let bent = scaled.dot(a_unit - across.mul_inv_length(inv_a)) * rho;
+    let turned = a_unit.scale(bent + bent);
     Some(
-        (across - turned)
+        (scaled - turned)
             .mul_inv_length(inv_b)
             .scale(S::ONE + S::ONE),
     )
@@ -682,8 +730,27 @@ fn min<S: Scalar>(a: S, b: S) -> S {
 }
 
 /// `v · 4^k`, by doublings (exact).
-fn times_4_pow<S: Scalar>(v: S, k: u32) -> S {
+fn times_4_pow<T: Copy + core::ops::Add<Output = T>>(v: T, k: u32) -> T {
     (0..2 * k).fold(v, |v, _| v + v)
+}
+
+/// Whether every component of `v` lies within `(−bound, bound)`.
+fn within<S: Scalar>(v: Vec3<S>, bound: S) -> bool {
+    let inside = |t: S| abs(t) < bound;
+    inside(v.x) && inside(v.y) && inside(v.z)
+}
+
+/// The `k` (at most 10) for which a sliver's corner differences `d`, a few units of fixed
+/// point's grid where it is seen from far, come within 1/4 times `4^k`, recomputed from its
+/// short edge's half `w` times `4^k` (kept within 1/64 of the backend's range, exact).
+fn sliver_doublings<S: Scalar>(d: [Vec3<S>; 2], w: Vec3<S>) -> u32 {
+    let h = S::HALF;
+    let (sixteenth, wide) = (quarter_pow(S::ONE, 2), S::LIMIT * quarter_pow(h, 3));
+    let (mut d, mut w, mut k) = (d, w, 0);
+    while k < 10 && d.iter().all(|&e| within(e, sixteenth)) && within(w, wide) {
+        (d, w, k) = (d.map(|e| times_4_pow(e, 1)), times_4_pow(w, 1), k + 1);
+    }
+    k
 }
 
 /// `v / 4^k`, by halvings (in fixed point each rounds down, together one rounding down).

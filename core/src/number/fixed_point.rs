@@ -115,8 +115,6 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     };
     #[cfg(feature = "area-lights")]
     const PI: crate::number::Fx = crate::number::fixed_point::fx_const(core::f64::consts::PI);
-    #[cfg(feature = "area-lights")]
-    const SLIVER_SUMS: bool = false;
 }
 
 // `inline` hints on the small arithmetic only (+, −, ×, negation, clamps, bit conversions),

@@ -100,8 +100,6 @@ impl crate::number::scalar::sealed::Sealed for f32 {
     };
     #[cfg(feature = "area-lights")]
     const PI: f32 = core::f32::consts::PI;
-    #[cfg(feature = "area-lights")]
-    const SLIVER_SUMS: bool = true;
 }
 
 // No `inline` hints: these are a few instructions each, which every build inlines on its

@@ -47,14 +47,6 @@ pub(crate) mod sealed {
         #[cfg(feature = "area-lights")]
         /// π.
         const PI: Self;
-        #[cfg(feature = "area-lights")]
-        /// Whether a quad seen as a sliver is summed from its short edges' corner differences
-        /// (`QuadLight`'s `sliver_vector`): in f32, where they hold the bits its long edges'
-        /// cancelling terms lose; not in fixed point, where a sliver's differences are a few
-        /// units of 2^-20 and the plain sum does about as well (of 60 000 one-light cases, 12
-        /// quads outside the contract either way; of the ratchet's 6000, 2 and 3), so its
-        /// code is not linked (7.8 KB of the full wasm module).
-        const SLIVER_SUMS: bool;
 
         /// A power of two a value is to be multiplied by, `2^s`, so that a product of
         /// colours and a decay can exceed the backend's range until the last product, which
