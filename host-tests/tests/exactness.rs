@@ -258,6 +258,38 @@ fn a_sliver_seen_from_far_beside_it_keeps_the_bound() {
     fixed_relative[1](fixed, want, "fixed point, whole above the horizon");
 }
 
+/// A point almost in a large quad's plane, near its middle, the horizon cutting the quad
+/// across (the worst fixed-point quad of `differential-report 300000 1 --area`, the light
+/// and material made plain): the clipped polygon's horizon edge spans nearly a half-turn, and
+/// its plane's side was taken from its ends' `a × b`, which kept too few bits in fixed point
+/// for the sign: the edge counted against the light, and the diffuse part was 0 for 2.866
+/// (times `g²/A`). Now the side is the horizon's own, from the polygon's winding
+/// (`quad::edge_plane`). Asserted relative to the light: 1e-5 in f32, 2^-9 in fixed point.
+#[test]
+fn a_point_almost_in_a_large_quads_plane_keeps_its_horizon_edge() {
+    let light = LightParams::Quad {
+        center: [-1023.9997, 724.67566, 197.98961],
+        u: [-37.87082, -1838.9388, -898.37555],
+        v: [-141.08275, -107.30408, 225.59448],
+        color: [1.0; 3],
+        g: 1024.0,
+    };
+    let (x, n) = (
+        [-1024.0, 724.67633, 197.98976],
+        [0.5089083, -0.031562805, 0.8602419],
+    );
+    let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+    let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
+    assert!(want > 1.0, "{want}");
+    for (got, bound, what) in [(single, 1e-5, "f32"), (fixed, 2f64.powi(-9), "fixed point")] {
+        let e = (got - want).abs() / want;
+        assert!(
+            e <= bound,
+            "{what}: got {got}, want {want} (relative error {e:e})"
+        );
+    }
+}
+
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
 /// the light and material made plain): each long edge spans more than a right angle, its term
 /// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the

@@ -196,9 +196,7 @@ impl<S: Scalar> QuadLight<S> {
                     .zip(next)
                     .zip(edges)
                     .fold(Vec3::ZERO, |sum, ((&a, &b), &edge)| {
-                        sum + edge_vector(a, b, |cross| {
-                            edge_plane(self.edge_line(frame, edge), n, cross)
-                        })
+                        sum + edge_vector(a, b, |_| edge_plane(self.edge_line(frame, edge), n))
                     });
             sum.scale(S::HALF)
         };
@@ -685,7 +683,8 @@ fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>, k: u32) ->
     // rounding of `A` or `B`, a few units of the grid, leaves their directions too few bits
     // for a term many times `Φ`; the plain sum, with each edge's plane from its line, does
     // better there (fixed point: 25 quads outside of 14 111 in `differential-report 300000
-    // 1 --area`, 2026-12-21; 69 with no limit, 40 with 16 smallest distances, 27 with 64).
+    // 1 --area`, 2026-12-21; 69 with no limit, 40 with 16 smallest distances, 27 with 64;
+    // measured before `edge_plane` took a horizon edge's side from the winding, 22 since).
     let near = S::from_f32(S::MIN_DISTANCE * 128.0);
     if a_length < near || b_length < near {
         return None;
@@ -759,23 +758,20 @@ fn quarter_pow<S: Scalar>(v: S, k: u32) -> S {
 }
 
 /// The unit normal `ĉ` of the plane through `x` and the edge `line` (its midpoint's offset
-/// `m` and direction `e`: `m × e` normalised), on the side of `cross = a × b`: for an edge
+/// `m` and direction `e`: `m × e` normalised), not from the corners' `a × b`: for an edge
 /// seen across nearly a half-turn (`x` close to its line) `a × b` keeps only the bits of the
 /// corners' rounding, which a sliver's two long edges, whose terms cancel to its width,
-/// magnify. A horizon edge's (`None`) is `n`'s, normalised. Not inlined: only edges
-/// spanning more than a right angle call it.
+/// magnify. A horizon edge's (`None`) is `n`'s, normalised, always on the side of `n`: the
+/// rectangle seen from in front is a convex polygon wound with positive triple products
+/// (`det(v_0, v_1, v_2) = −4 (v_0 . f) |u × v| > 0`), so is its part above the horizon, whose
+/// next corner lies above it; `a × b` of a horizon edge across nearly a half-turn (a point
+/// almost in a large quad's plane) had too few bits for that sign in fixed point. Not
+/// inlined: only edges spanning more than a right angle call it.
 #[inline(never)]
-fn edge_plane<S: Scalar>(
-    line: Option<(Vec3<S>, Vec3<S>)>,
-    n: Vec3<S>,
-    cross: Vec3<S>,
-) -> Option<Vec3<S>> {
+fn edge_plane<S: Scalar>(line: Option<(Vec3<S>, Vec3<S>)>, n: Vec3<S>) -> Option<Vec3<S>> {
     match line {
         Some((m, e)) => direction(direction(m)?.cross(e)),
-        None => {
-            let up = direction(n)?;
-            Some(if cross.dot(up) < S::ZERO { -up } else { up })
-        }
+        None => direction(n),
     }
 }
 
