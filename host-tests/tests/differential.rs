@@ -54,8 +54,10 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// had each brought a fixed-point case in. The f32 quads from 5 to 1 since slivers seen from
 /// near beside their long edges are summed without cancellation
 /// (`exactness::a_sliver_seen_from_near_beside_it_keeps_the_f32_bound`); the fixed-point
-/// quads from 4 to 2 since fixed point sums slivers so too, from differences times `4^k`.
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 1, 2)];
+/// quads from 4 to 2 since fixed point sums slivers so too, from differences times `4^k`,
+/// and to 1 since a sliver seen small is summed as a sliver
+/// (`exactness::a_sliver_seen_small_keeps_the_bound`).
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 1, 1)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

@@ -290,6 +290,69 @@ fn a_point_almost_in_a_large_quads_plane_keeps_its_horizon_edge() {
     }
 }
 
+/// A sliver seen small (every edge within 14.4°, one pair of edges spanning less than a
+/// sixteenth of the other's angle: three cases of the whole-domain run, the light and material made
+/// plain): the small quad's sum takes `Σ a_i × a_{i+1}` from the cross product of two
+/// differences of corners each about the long edge, which cancel to twice the long edge
+/// times the short one, so each one's rounding counted `long/short` times: f32 was 5.9e-3,
+/// 9.1e-4 and 8.4e-6 off (62 by 4.9e-4 from 1560, 107 by 7e-3 from 1066, 122 by 0.02 from
+/// 640), fixed point 36% in the third. A thin quad now takes the sliver's sum first, from
+/// its short edges' differences (4.2e-6, 2.3e-8, 5.4e-7; fixed point 9.9e-4). Asserted
+/// relative to the light: 1e-5 in f32, 2^-9 in fixed point where the light is above its
+/// grid (the first two give 8.8e-7 and 2.7e-5 here).
+#[test]
+fn a_sliver_seen_small_keeps_the_bound() {
+    let cases = [
+        (
+            [32.232555, 1024.0, 841.74786],
+            [-9.373581, -21.295464, -57.521404],
+            [0.0004196167, -0.00024986267, 2.3841858e-5],
+            4.209737,
+            [-100.89106, 0.01129055, -327.60828],
+            [-0.27979374, -0.33382225, 0.9001541],
+        ),
+        (
+            [-0.0001745224, 304.88495, -686.6748],
+            [0.0062732697, -0.002524376, 0.0019283295],
+            [39.998005, 99.40383, 0.005627632],
+            9.312005,
+            [-794.2217, 487.94025, 0.0008611679],
+            [-0.14411831, -0.7673855, -0.6247797],
+        ),
+        (
+            [-2.7656555e-5, -264.45358, 0.0],
+            [64.454865, -98.3007, 33.642788],
+            [-0.0027236938, -0.00784874, -0.017716408],
+            66.385796,
+            [513.78357, -62.715992, 324.29263],
+            [0.078977585, -0.990819, 0.109731674],
+        ),
+    ];
+    for (i, (center, u, v, g, x, n)) in cases.into_iter().enumerate() {
+        let light = LightParams::Quad {
+            center,
+            u,
+            v,
+            color: [1.0; 3],
+            g,
+        };
+        let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+        let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
+        assert!(want > 5e-7, "case {i}: {want}");
+        let mut checks = vec![(single, 1e-5, "f32")];
+        if want > 1e-3 {
+            checks.push((fixed, 2f64.powi(-9), "fixed point"));
+        }
+        for (got, bound, what) in checks {
+            let e = (got - want).abs() / want;
+            assert!(
+                e <= bound,
+                "case {i}, {what}: got {got}, want {want} (relative error {e:e})"
+            );
+        }
+    }
+}
+
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
 /// the light and material made plain): each long edge spans more than a right angle, its term
 /// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the

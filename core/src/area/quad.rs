@@ -30,10 +30,11 @@ use crate::number::{Rgb, Scalar, Vec3};
 ///   and its crossing with the horizon come from the edge's midpoint and direction, not from
 ///   its nearly opposite corners, whose rounding a sliver's two long edges, cancelling to
 ///   its width, would magnify; the horizon's own edges lie in the plane of `n`. A sliver
-///   (short edges within 2.5°) is summed from its short edges' corner differences, whole or
-///   cut across by the horizon, so that its long edges' terms do not cancel; in fixed point
-///   they are taken from the short edge times `4^k`, as seen from far they are a few units
-///   of the grid.
+///   (short edges within 2.5°; seen small, one pair of edges under a sixteenth of the
+///   other's angle) is summed from its short edges' corner differences, whole or
+///   cut across by the horizon, so that its long edges' terms do not cancel, taken again
+///   from the short edge times `4^k` (exact): seen from far they are a few units of fixed
+///   point's grid.
 /// - specular (Phong, Blinn): the representative point, where the reflected ray
 ///   `2 (wr . n) n − wr` meets the light's plane, clamped into the rectangle (or, for a ray that
 ///   does not meet the plane, the rectangle's point nearest where the ray is at distance
@@ -207,8 +208,20 @@ impl<S: Scalar> QuadLight<S> {
         let c01 = corners[0].dot(corners[1]);
         let cosines = (c01, corners[1].dot(corners[2]));
         let special = if cosines.0 >= near || cosines.1 >= near {
-            self.small_vector(frame, &seen, cosines)
-                .or_else(|| self.sliver_vector(frame, &seen, cosines))
+            // One pair of edges spanning less than a sixteenth of the other's angle (by its
+            // chord): a sliver, though seen small, whose short edges' differences the sliver
+            // sum keeps. From the chords, not `1 − cos`, which f32 rounds to nothing there.
+            // (A ratio of 4 took a 3.2 by 4.2 quad seen at 75° from 1670 out of the bound in
+            // fixed point; 16 leaves 19 fixed-point and 7 f32 quads outside in
+            // `differential-report 300000 1 --area`, 64 left 20 and 7.)
+            let (s0, s1) = (chord(corners[0], corners[1]), chord(corners[1], corners[2]));
+            if times_4_pow(s0, 2) < s1 || times_4_pow(s1, 2) < s0 {
+                self.sliver_vector(frame, &seen, cosines)
+                    .or_else(|| self.small_vector(frame, &seen, cosines))
+            } else {
+                self.small_vector(frame, &seen, cosines)
+                    .or_else(|| self.sliver_vector(frame, &seen, cosines))
+            }
         } else {
             None
         };
@@ -328,9 +341,12 @@ impl<S: Scalar> QuadLight<S> {
         let close = |a: Vec3<S>, b: Vec3<S>| a.dot(b) >= near;
         // The corners from a short edge's start, that edge's half, the inverse lengths of the
         // ends of the two short edges.
-        let (j, b, r, s) = if c01 >= near && close(a2, a3) {
+        let short = [c01 >= near && close(a2, a3), c12 >= near && close(a3, a0)];
+        // Where both pairs are short, the shorter one.
+        let first = chord(a0, a1) <= chord(a1, a2);
+        let (j, b, r, s) = if short[0] && (!short[1] || first) {
             (0, [a0, a1, a2, a3], r1, r2)
-        } else if c12 >= near && close(a3, a0) {
+        } else if short[1] {
             (1, [a1, a2, a3, a0], r2, r3)
         } else {
             return None;
@@ -731,6 +747,13 @@ fn min<S: Scalar>(a: S, b: S) -> S {
 /// `v · 4^k`, by doublings (exact).
 fn times_4_pow<T: Copy + core::ops::Add<Output = T>>(v: T, k: u32) -> T {
     (0..2 * k).fold(v, |v, _| v + v)
+}
+
+/// `|b − a|₁`, the chord between unit corners `a`, `b` summed over its axes: within `√3`
+/// of `2 sin(θ/2)`, with its bits where `θ` is small (a square would lose them in fixed point).
+fn chord<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> S {
+    let d = b - a;
+    abs(d.x) + abs(d.y) + abs(d.z)
 }
 
 /// Whether every component of `v` lies within `(−bound, bound)`.
