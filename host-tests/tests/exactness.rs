@@ -49,6 +49,15 @@ fn within(got: f64, want: f64, bound: f64, what: &str) {
     );
 }
 
+/// Asserts `|got − want| ≤ bound · want`, naming `what`.
+fn relative_within(got: f64, want: f64, bound: f64, what: &str) {
+    let e = (got - want).abs() / want;
+    assert!(
+        e <= bound,
+        "{what}: got {got}, want {want} (relative error {e:e})"
+    );
+}
+
 /// A small quad light went black in fixed point beyond about 2.7 units (and a 2 mm one in
 /// f32 beyond 2 units): its solid angle `|Φ|` was measured as `Φ . Φ/|Φ|`, and a `Φ` shorter
 /// than the backend's `MIN_DISTANCE` has no direction. It is now a length.
@@ -281,18 +290,13 @@ fn a_point_almost_in_a_large_quads_plane_keeps_its_horizon_edge() {
     let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
     let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
     assert!(want > 1.0, "{want}");
-    for (got, bound, what) in [(single, 1e-5, "f32"), (fixed, 2f64.powi(-9), "fixed point")] {
-        let e = (got - want).abs() / want;
-        assert!(
-            e <= bound,
-            "{what}: got {got}, want {want} (relative error {e:e})"
-        );
-    }
+    relative_within(single, want, 1e-5, "f32");
+    relative_within(fixed, want, 2f64.powi(-9), "fixed point");
 }
 
 /// A sliver seen small (every edge within 14.4°, one pair of edges spanning less than a
-/// sixteenth of the other's angle: three cases of the whole-domain run, the light and material made
-/// plain): the small quad's sum takes `Σ a_i × a_{i+1}` from the cross product of two
+/// sixteenth of the other's angle: three cases of the whole-domain run, the light and
+/// material made plain): the small quad's sum takes `Σ a_i × a_{i+1}` from the cross product of two
 /// differences of corners each about the long edge, which cancel to twice the long edge
 /// times the short one, so each one's rounding counted `long/short` times: f32 was 5.9e-3,
 /// 9.1e-4 and 8.4e-6 off (62 by 4.9e-4 from 1560, 107 by 7e-3 from 1066, 122 by 0.02 from
@@ -339,15 +343,13 @@ fn a_sliver_seen_small_keeps_the_bound() {
         let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
         let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
         assert!(want > 5e-7, "case {i}: {want}");
-        let mut checks = vec![(single, 1e-5, "f32")];
+        relative_within(single, want, 1e-5, &format!("case {i}, f32"));
         if want > 1e-3 {
-            checks.push((fixed, 2f64.powi(-9), "fixed point"));
-        }
-        for (got, bound, what) in checks {
-            let e = (got - want).abs() / want;
-            assert!(
-                e <= bound,
-                "case {i}, {what}: got {got}, want {want} (relative error {e:e})"
+            relative_within(
+                fixed,
+                want,
+                2f64.powi(-9),
+                &format!("case {i}, fixed point"),
             );
         }
     }

@@ -698,9 +698,9 @@ fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>, k: u32) ->
     // Within 128 smallest distances of a line (1/16 in fixed point, 1.2e-4 in f32), the
     // rounding of `A` or `B`, a few units of the grid, leaves their directions too few bits
     // for a term many times `Φ`; the plain sum, with each edge's plane from its line, does
-    // better there (fixed point: 25 quads outside of 14 111 in `differential-report 300000
-    // 1 --area`, 2026-12-21; 69 with no limit, 40 with 16 smallest distances, 27 with 64;
-    // measured before `edge_plane` took a horizon edge's side from the winding, 22 since).
+    // better there (`differential-report 300000 1 --area`, 2026-12-21, before the horizon
+    // edge's side and slivers seen small: fixed-point quads outside 25 of 14 111 with this
+    // limit, 69 with none, 40 with 16 smallest distances, 27 with 64).
     let near = S::from_f32(S::MIN_DISTANCE * 128.0);
     if a_length < near || b_length < near {
         return None;
@@ -764,7 +764,7 @@ fn within<S: Scalar>(v: Vec3<S>, bound: S) -> bool {
 
 /// The `k` (at most 10) for which a sliver's corner differences `d`, a few units of fixed
 /// point's grid where it is seen from far, come within 1/4 times `4^k`, recomputed from its
-/// short edge's half `w` times `4^k` (kept within 1/64 of the backend's range, exact).
+/// short edge's half `w` times `4^k` (kept within 1/32 of the backend's range, exact).
 fn sliver_doublings<S: Scalar>(d: [Vec3<S>; 2], w: Vec3<S>) -> u32 {
     let h = S::HALF;
     let (sixteenth, wide) = (quarter_pow(S::ONE, 2), S::LIMIT * quarter_pow(h, 3));
