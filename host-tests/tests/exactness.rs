@@ -355,6 +355,35 @@ fn a_sliver_seen_small_keeps_the_bound() {
     }
 }
 
+/// A sliver cut across by the horizon, seen from 200 times its width (4.27 by 7.3e-3, 1.49
+/// away; a case of the whole-domain run, the light and material made plain), where `n . Φ`
+/// is 4% of `|Φ|`: the clipped sum's short horizon edge, `p1 − p3`, was taken times `4^k`
+/// after its rounding, which kept a share of its length, and fixed point was 10.8% off; now
+/// it is made from the short edge times `4^k`, as the other differences are: 5.7% off. The
+/// rest is not found (taking the second crossing from the first and `p1 − p3` changed
+/// nothing). f32 is 3.8e-5 off relative to the light (0.18 here, within its absolute
+/// bound). Asserted: f32 within 1e-4, fixed point within 6% relative to the light (today's
+/// errors, as regression bounds).
+#[test]
+fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
+    let light = LightParams::Quad {
+        center: [-756.3739, -732.8431, 1024.0],
+        u: [-0.0063066483, 0.0026769638, 0.0026197433],
+        v: [0.44466305, 3.4609022, -2.4668446],
+        color: [1.0; 3],
+        g: 7.0,
+    };
+    let (x, n) = (
+        [-757.8126, -732.459, 1024.0],
+        [0.17894268, 0.4913435, 0.8523855],
+    );
+    let (single, want) = shade::<f32>(&light, &lambert(1.0), x, n, n);
+    let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
+    assert!(want > 1e-2, "{want}");
+    relative_within(single, want, 1e-4, "f32");
+    relative_within(fixed, want, 0.06, "fixed point");
+}
+
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
 /// the light and material made plain): each long edge spans more than a right angle, its term
 /// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the

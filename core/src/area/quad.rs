@@ -406,8 +406,12 @@ impl<S: Scalar> QuadLight<S> {
             return None;
         }
         let ne = up.dot(e1);
-        let across = w.scale(ne) - e1.scale(up.dot(w)); // p1 − p3
-        let across = if ne < S::ZERO { -across } else { across };
+        // p1 − p3 for the short edge's half `w` (linear in it: from `w` times `4^k` too).
+        let across_of = |w: Vec3<S>| {
+            let across = w.scale(ne) - e1.scale(up.dot(w));
+            if ne < S::ZERO { -across } else { across }
+        };
+        let across = across_of(w);
         let differences = |w, across| {
             [
                 corner_difference(b0, w, b1, r1),
@@ -421,7 +425,10 @@ impl<S: Scalar> QuadLight<S> {
             .min(k);
         let scaled = match own {
             0 => d,
-            _ => differences(times_4_pow(w, own), times_4_pow(across, own).scale(h)),
+            _ => {
+                let w = times_4_pow(w, own);
+                differences(w, across_of(w).scale(h))
+            }
         };
         let sum = sliver_sum([b0, b1, x1, x3], d, (scaled, own), Some((m1, e1)), w)?;
         Some(times_4_pow(sum.scale(h), k - own))
