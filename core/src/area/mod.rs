@@ -92,8 +92,9 @@ pub(crate) fn reflected<S: Scalar>(
 /// `Φ = ∫ lx dω`, and `n . Φ` the integral of `lx . n` over it. No `acos`:
 /// `(a × b) · θ/sin θ`, with `θ/sin θ` from [`Sealed::THETA_OVER_SINE`](crate::number::scalar::sealed::Sealed::THETA_OVER_SINE) at `y = a . b` for `y ≥ 0`.
 /// For `y < 0`, with `θ = π − θ'`, it is `π ĉ − (a × b) · θ'/sin θ'`, `ĉ` from `plane` where
-/// it gives one (it is given `a × b`), else the normalisation of `a × b` (`1 − y²` would lose the bits where `sin θ`
-/// is small). An edge of zero length gives 0.
+/// it gives one (the edge's plane known otherwise than from its corners), else the
+/// normalisation of `a × b` (`1 − y²` would lose the bits where `sin θ` is small). An edge of
+/// zero length gives 0.
 ///
 /// Accuracy (unit test below, `n . θ ĉ`): f32 within 4e-7 relative; `Fx` within 2^-17 plus
 /// `2^-18 / sin θ` for `y < 0`, where the edge nearly spans a half-turn (a point close to the
@@ -101,7 +102,7 @@ pub(crate) fn reflected<S: Scalar>(
 pub(crate) fn edge_vector<S: Scalar>(
     a: Vec3<S>,
     b: Vec3<S>,
-    plane: impl FnOnce(Vec3<S>) -> Option<Vec3<S>>,
+    plane: impl FnOnce() -> Option<Vec3<S>>,
 ) -> Vec3<S> {
     let cross = a.cross(b);
     let x = a.dot(b);
@@ -113,7 +114,7 @@ pub(crate) fn edge_vector<S: Scalar>(
     if x >= S::ZERO {
         return cross.scale(p);
     }
-    match plane(cross).or_else(|| direction(cross)) {
+    match plane().or_else(|| direction(cross)) {
         Some(c) => c.scale(S::PI) - cross.scale(p),
         None => Vec3::ZERO,
     }
@@ -397,8 +398,8 @@ mod tests {
                 let exact = theta * cr[2] / len;
                 (
                     exact,
-                    edge_vector(fa, fb, |_| None).dot(nf) as f64,
-                    edge_vector(q(a), q(b), |_| None).dot(nq).to_f64(),
+                    edge_vector(fa, fb, || None).dot(nf) as f64,
+                    edge_vector(q(a), q(b), || None).dot(nq).to_f64(),
                 )
             };
             let (exact, f, q) = run(a, b);

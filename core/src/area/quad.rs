@@ -197,7 +197,7 @@ impl<S: Scalar> QuadLight<S> {
                     .zip(next)
                     .zip(edges)
                     .fold(Vec3::ZERO, |sum, ((&a, &b), &edge)| {
-                        sum + edge_vector(a, b, |_| edge_plane(self.edge_line(frame, edge), n))
+                        sum + edge_vector(a, b, || edge_plane(self.edge_line(frame, edge), n))
                     });
             sum.scale(S::HALF)
         };
@@ -214,13 +214,14 @@ impl<S: Scalar> QuadLight<S> {
             // (A ratio of 4 took a 3.2 by 4.2 quad seen at 75° from 1670 out of the bound in
             // fixed point; 16 leaves 19 fixed-point and 7 f32 quads outside in
             // `differential-report 300000 1 --area`, 64 left 20 and 7.)
-            let (s0, s1) = (chord(corners[0], corners[1]), chord(corners[1], corners[2]));
+            let chords = (chord(corners[0], corners[1]), chord(corners[1], corners[2]));
+            let small = || self.small_vector(frame, &seen, cosines);
+            let sliver = || self.sliver_vector(frame, &seen, cosines, chords);
+            let (s0, s1) = chords;
             if times_4_pow(s0, 2) < s1 || times_4_pow(s1, 2) < s0 {
-                self.sliver_vector(frame, &seen, cosines)
-                    .or_else(|| self.small_vector(frame, &seen, cosines))
+                sliver().or_else(small)
             } else {
-                self.small_vector(frame, &seen, cosines)
-                    .or_else(|| self.sliver_vector(frame, &seen, cosines))
+                small().or_else(sliver)
             }
         } else {
             None
@@ -301,10 +302,7 @@ impl<S: Scalar> QuadLight<S> {
         let d2 = corner_difference(a0, u + v, a2, r2);
         let d3 = corner_difference(a0, u, a3, r3);
         let quarter = h * h;
-        let small = |d: Vec3<S>| {
-            let within = |t: S| t < quarter && t > -quarter;
-            within(d.x) && within(d.y) && within(d.z)
-        };
+        let small = |d: Vec3<S>| within(d, quarter);
         let (mut e1, mut e2, mut e3, mut k) = (d1, d2, d3, 0);
         while k < 10 && small(e1) && small(e2) && small(e3) {
             (e1, e2, e3, k) = (e1 + e1, e2 + e2, e3 + e3, k + 1);
@@ -324,13 +322,15 @@ impl<S: Scalar> QuadLight<S> {
     /// without cancellation as [`small_vector`](Self::small_vector) computes them, and again
     /// from the short edge times `4^k` ([`sliver_doublings`]): seen from far, a sliver's
     /// differences are a few units of fixed point's grid. Returned times `4^k`, with `k`.
-    /// `c01`, `c12` are `a_0 . a_1` and `a_1 . a_2`.
+    /// `c01`, `c12` are `a_0 . a_1` and `a_1 . a_2`, `chords` the edges' from `a_0` and `a_1`
+    /// ([`chord`]).
     #[inline(never)] // a rare path: only its first test is paid for
     fn sliver_vector(
         &self,
         frame: &Frame<S>,
         seen: &[(Vec3<S>, S::InvLength, bool); 4],
         (c01, c12): (S, S),
+        chords: (S, S),
     ) -> Option<(Vec3<S>, u32)> {
         let h = S::HALF;
         let near = sliver_near::<S>();
@@ -343,8 +343,7 @@ impl<S: Scalar> QuadLight<S> {
         // ends of the two short edges.
         let short = [c01 >= near && close(a2, a3), c12 >= near && close(a3, a0)];
         // Where both pairs are short, the shorter one.
-        let first = chord(a0, a1) <= chord(a1, a2);
-        let (j, b, r, s) = if short[0] && (!short[1] || first) {
+        let (j, b, r, s) = if short[0] && (!short[1] || chords.0 <= chords.1) {
             (0, [a0, a1, a2, a3], r1, r2)
         } else if short[1] {
             (1, [a1, a2, a3, a0], r2, r3)
@@ -701,7 +700,8 @@ fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>, k: u32) ->
     let b = a - across - across;
     // Lengths from the vectors, not their squares: the line may be beyond 45 from `x`.
     let (inv_a, inv_b) = (S::inv_length(a.x, a.y, a.z)?, S::inv_length(b.x, b.y, b.z)?);
-    let (a_length, b_length) = (S::length(a.x, a.y, a.z), S::length(b.x, b.y, b.z));
+    let (a_unit, b_unit) = (a.mul_inv_length(inv_a), b.mul_inv_length(inv_b));
+    let (a_length, b_length) = (a.dot(a_unit), b.dot(b_unit)); // no second root
     // Within 128 smallest distances of a line (1/16 in fixed point, 1.2e-4 in f32), the
     // rounding of `A` or `B`, a few units of the grid, leaves their directions too few bits
     // for a term many times `Φ`; the plain sum, with each edge's plane from its line, does
@@ -712,7 +712,6 @@ fn opposite_planes<S: Scalar>((m, e): (Vec3<S>, Vec3<S>), w: Vec3<S>, k: u32) ->
     if a_length < near || b_length < near {
         return None;
     }
-    let a_unit = a.mul_inv_length(inv_a);
     let rho = (S::ONE + b_length.mul_inv_length(inv_a)).recip()?;
     let bent = scaled.dot(a_unit - across.mul_inv_length(inv_a)) * rho;
     let turned = a_unit.scale(bent + bent);
