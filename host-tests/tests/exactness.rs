@@ -359,9 +359,11 @@ fn a_sliver_seen_small_keeps_the_bound() {
 /// away; a case of the whole-domain run, the light and material made plain), where `n . Φ`
 /// is 4% of `|Φ|`: the clipped sum's short horizon edge, `p1 − p3`, was taken times `4^k`
 /// after its rounding, which kept a share of its length, and fixed point was 10.8% off; now
-/// it is made from the short edge times `4^k`, as the other differences are: 5.7% off. The
-/// rest is not found (taking the second crossing from the first and `p1 − p3` changed
-/// nothing). f32 is 3.8e-5 off relative to the light (0.18 here, within its absolute
+/// it is made from the short edge times `4^k`, as the other differences are: 5.7% off, 5.3%
+/// since the crossings come from magnified lines and the clipped sum keeps its own power of
+/// four. The rest is not found (taking the second crossing from the first and `p1 − p3`
+/// changed nothing; a suspect, not measured: the crossings' place along the edge comes from
+/// `n . e`, 0.076 here, where a few units of 2^-20 are about 1e-5 of it). f32 is 3.8e-5 off relative to the light (0.18 here, within its absolute
 /// bound). Asserted: f32 within 1e-4, fixed point within 6% relative to the light (today's
 /// errors, as regression bounds).
 #[test]
@@ -382,6 +384,36 @@ fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     assert!(want > 1e-2, "{want}");
     relative_within(single, want, 1e-4, "f32");
     relative_within(fixed, want, 0.06, "fixed point");
+}
+
+/// A point three widths from a 0.6 by 0.0036 quad, whose horizon cuts the quad across (a
+/// case of the whole-domain run, its light and the material's blue kept): the clipped
+/// sliver's corners on the horizon come from the long edges' lines through their midpoints,
+/// 0.012 from the point, where fixed point kept few bits of the crossings' directions, and
+/// its sum was held to the unclipped sum's power of four, none here (the plain sum is kept
+/// that near the line): 13.93 for 12.83, 8.6% too bright. With the lines magnified (exactly,
+/// by doublings) before the crossings are found, and the clipped sum at its own power of
+/// four: within the plain bounds in both backends (0.08% off in fixed point).
+#[test]
+fn a_sliver_cut_by_the_horizon_near_its_line_takes_its_crossings_from_magnified_lines() {
+    let light = LightParams::Quad {
+        center: [-35.698532, 680.7305, 62.92588],
+        u: [-0.5001335, 0.005785942, -0.32188416],
+        v: [0.0005264282, 0.0034484863, -0.00075531006],
+        color: [1.6155214; 3],
+        g: 0.047607422,
+    };
+    let (x, n, wr) = (
+        [-35.703415, 680.7201, 62.92556],
+        [-0.22780037, -0.24312401, -0.9428663],
+        [-0.32203293, -0.71898746, 0.6159153],
+    );
+    let m = lambert(2047.0);
+    let (single, want) = shade::<f32>(&light, &m, x, n, wr);
+    let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
+    assert!(want > 12.8, "{want}");
+    within(single, want, F32_PLAIN.base, "f32");
+    within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with

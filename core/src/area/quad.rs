@@ -253,20 +253,35 @@ impl<S: Scalar> QuadLight<S> {
             }
             if (da >= S::ZERO) != (db >= S::ZERO) {
                 let leaves = if da >= S::ZERO { HORIZON } else { edge };
-                let crossing = horizon_crossing(self.edge_line(frame, edge), n)
+                // From the midpoint magnified: the crossing's direction at any scale.
+                let line = self
+                    .edge_line(frame, edge)
+                    .map(|(m, e)| (magnified([m]).0[0], e));
+                let crossing = horizon_crossing(line, n)
                     .unwrap_or_else(|| a.scale(abs(db)) + b.scale(abs(da)));
                 keep(crossing, leaves);
             }
         }
-        // Both times 4^k: the sliver's sum from its differences scaled so.
-        let clipped = match self.clipped_sliver_vector(frame, &seen, (&edges, count), n, k) {
-            Some(sum) => sum.dot(n).max0(),
-            None => {
-                let sum = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
-                times_4_pow(sum.dot(n).max0(), k)
-            }
+        // A clipped sliver's sum is times its own power of four, which may exceed `k` (where
+        // the unclipped sum was the plain one): both are then brought to the larger power, as
+        // far as `Φ` stays well within range, the rest of the clipped one's by halvings (it
+        // was held to `k`: 14 fixed-point quads outside in the run named below, now 12).
+        let Some((sum, own)) = self.clipped_sliver_vector(frame, &seen, (&edges, count), n) else {
+            let sum = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
+            return (phi, times_4_pow(sum.dot(n).max0(), k), k);
         };
-        (phi, clipped, k)
+        let clipped = sum.dot(n).max0();
+        let range = S::LIMIT * quarter_pow(S::HALF, 3);
+        let mut power = k;
+        while power < own && within(times_4_pow(phi, power + 1 - k), range) {
+            power += 1;
+        }
+        let clipped = if own > power {
+            quarter_pow(clipped, own - power)
+        } else {
+            times_4_pow(clipped, power - own)
+        };
+        (times_4_pow(phi, power - k), clipped, power)
     }
 
     /// `Φ` where every edge spans at most 14.4° (`a_i . a_{i+1} ≥ 31/32`, a rectangle small
@@ -373,8 +388,8 @@ impl<S: Scalar> QuadLight<S> {
     /// the long edges `j + 1` and `j + 3` cross it ([`horizon_crossing`]), whose difference,
     /// the short horizon edge, is `±(w (up . e) − e (up . w))` exactly (`w` edge `j`'s half,
     /// `e` edge `j + 1`'s direction). `None` for any other polygon (`edges` its labels,
-    /// `count` its corners). Times `4^k`, the unclipped sum's power of four: of it as much as
-    /// [`sliver_doublings`] allows from the differences, the rest by doublings.
+    /// `count` its corners). Times `4^k`, with `k` what [`sliver_doublings`] allows from the
+    /// differences.
     #[inline(never)]
     fn clipped_sliver_vector(
         &self,
@@ -382,8 +397,7 @@ impl<S: Scalar> QuadLight<S> {
         seen: &[(Vec3<S>, S::InvLength, bool); 4],
         (edges, count): (&[usize; 5], usize),
         n: Vec3<S>,
-        k: u32,
-    ) -> Option<Vec3<S>> {
+    ) -> Option<(Vec3<S>, u32)> {
         let at = |i: usize| edges.get(i % 4).copied();
         let horizon = (0..4).find(|&i| at(i) == Some(HORIZON))?;
         let j = at(horizon + 2)?;
@@ -396,9 +410,16 @@ impl<S: Scalar> QuadLight<S> {
         let (b1, r1, ok1) = *seen.get((j + 1) % 4)?;
         let w = frame.half_edge(j);
         let (m1, e1) = self.edge_line(frame, (j + 1) % 4)?;
+        let (m3, e3) = self.edge_line(frame, (j + 3) % 4)?;
         let up = direction(n)?;
-        let p1 = horizon_crossing(Some((m1, e1)), n)?;
-        let p3 = horizon_crossing(self.edge_line(frame, (j + 3) % 4), n)?;
+        // The crossings from the lines magnified with `w` (`across` is their difference): a
+        // point near a sliver's line has its midpoints a few widths away, where fixed point
+        // kept few bits of the crossings' directions (8.6% too bright 3 widths from a 0.6 by
+        // 0.0036 quad; `differential-report 300000 1 --area`: fixed-point quads outside
+        // 19 -> 14, with the plain sum's crossings magnified too).
+        let ([a1, a3, _], doublings) = magnified([m1, m3, w]);
+        let p1 = horizon_crossing(Some((a1, e1)), n)?;
+        let p3 = horizon_crossing(Some((a3, e3)), n)?;
         let (x1, s1) = p1.normalize_with_inv_length()?;
         let (x3, _) = p3.normalize_with_inv_length()?;
         if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= near) {
@@ -410,7 +431,7 @@ impl<S: Scalar> QuadLight<S> {
             let across = w.scale(ne) - e1.scale(up.dot(w));
             if ne < S::ZERO { -across } else { across }
         };
-        let across = across_of(w);
+        let across = across_of(times_2_pow(w, doublings));
         let differences = |w, across| {
             [
                 corner_difference(b0, w, b1, r1),
@@ -418,19 +439,16 @@ impl<S: Scalar> QuadLight<S> {
             ]
         };
         let d = differences(w, across.scale(h));
-        // Its own power of four, at most the unclipped sum's; the rest by doublings.
-        let own = sliver_doublings(d, w)
-            .min(sliver_doublings(d, across))
-            .min(k);
+        let own = sliver_doublings(d, w).min(sliver_doublings(d, across));
         let scaled = match own {
             0 => d,
             _ => {
                 let w = times_4_pow(w, own);
-                differences(w, across_of(w).scale(h))
+                differences(w, across_of(times_2_pow(w, doublings)).scale(h))
             }
         };
         let sum = sliver_sum([b0, b1, x1, x3], d, (scaled, own), Some((m1, e1)), w)?;
-        Some(times_4_pow(sum.scale(h), k - own))
+        Some((sum.scale(h), own))
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.
@@ -752,7 +770,24 @@ fn min<S: Scalar>(a: S, b: S) -> S {
 
 /// `v · 4^k`, by doublings (exact).
 fn times_4_pow<T: Copy + core::ops::Add<Output = T>>(v: T, k: u32) -> T {
-    (0..2 * k).fold(v, |v, _| v + v)
+    times_2_pow(v, 2 * k)
+}
+
+/// `v · 2^j`, by doublings (exact).
+fn times_2_pow<T: Copy + core::ops::Add<Output = T>>(v: T, j: u32) -> T {
+    (0..j).fold(v, |v, _| v + v)
+}
+
+/// `vectors` doubled together (exactly) while every component is below 1/4, and how many
+/// times (at most 20: an offset of one unit of fixed point's grid takes 18): lines through
+/// `x` keep their directions, and more of their bits.
+fn magnified<S: Scalar, const N: usize>(vectors: [Vec3<S>; N]) -> ([Vec3<S>; N], u32) {
+    let quarter = S::HALF * S::HALF;
+    let (mut vectors, mut j) = (vectors, 0);
+    while j < 20 && vectors.iter().all(|&v| within(v, quarter)) {
+        (vectors, j) = (vectors.map(|v| v + v), j + 1);
+    }
+    (vectors, j)
 }
 
 /// `|b − a|₁`, the chord between unit corners `a`, `b` summed over its axes: within `√3`
