@@ -254,9 +254,10 @@ impl<S: Scalar> QuadLight<S> {
             if (da >= S::ZERO) != (db >= S::ZERO) {
                 let leaves = if da >= S::ZERO { HORIZON } else { edge };
                 // From the midpoint magnified: the crossing's direction at any scale.
-                let line = self
-                    .edge_line(frame, edge)
-                    .map(|(m, e)| (magnified([m]).0[0], e));
+                let line = self.edge_line(frame, edge).map(|(mut m, e)| {
+                    magnify(core::slice::from_mut(&mut m));
+                    (m, e)
+                });
                 let crossing = horizon_crossing(line, n)
                     .unwrap_or_else(|| a.scale(abs(db)) + b.scale(abs(da)));
                 keep(crossing, leaves);
@@ -270,18 +271,7 @@ impl<S: Scalar> QuadLight<S> {
             let sum = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
             return (phi, times_4_pow(sum.dot(n).max0(), k), k);
         };
-        let clipped = sum.dot(n).max0();
-        let range = S::LIMIT * quarter_pow(S::HALF, 3);
-        let mut power = k;
-        while power < own && within(times_4_pow(phi, power + 1 - k), range) {
-            power += 1;
-        }
-        let clipped = if own > power {
-            quarter_pow(clipped, own - power)
-        } else {
-            times_4_pow(clipped, power - own)
-        };
-        (times_4_pow(phi, power - k), clipped, power)
+        common_power((phi, k), (sum.dot(n).max0(), own))
     }
 
     /// `Φ` where every edge spans at most 14.4° (`a_i . a_{i+1} ≥ 31/32`, a rectangle small
@@ -417,7 +407,9 @@ impl<S: Scalar> QuadLight<S> {
         // kept few bits of the crossings' directions (8.6% too bright 3 widths from a 0.6 by
         // 0.0036 quad; `differential-report 300000 1 --area`: fixed-point quads outside
         // 19 -> 14, with the plain sum's crossings magnified too).
-        let ([a1, a3, _], doublings) = magnified([m1, m3, w]);
+        let mut lines = [m1, m3, w];
+        let doublings = magnify(&mut lines);
+        let [a1, a3, _] = lines;
         let p1 = horizon_crossing(Some((a1, e1)), n)?;
         let p3 = horizon_crossing(Some((a3, e3)), n)?;
         let (x1, s1) = p1.normalize_with_inv_length()?;
@@ -768,6 +760,26 @@ fn min<S: Scalar>(a: S, b: S) -> S {
     if a < b { a } else { b }
 }
 
+/// `Φ · 4^k` and a clipped sum `c · 4^j` brought to one power of four, `j` as far as `Φ`
+/// stays well within range (exact), the rest of `c`'s by halvings: `(Φ', c', power)`.
+fn common_power<S: Scalar>((phi, k): (Vec3<S>, u32), (c, j): (S, u32)) -> (Vec3<S>, S, u32) {
+    let range = S::LIMIT * quarter_pow(S::HALF, 3);
+    let (mut phi, mut power) = (phi, k);
+    while power < j {
+        let next = times_4_pow(phi, 1);
+        if !within(next, range) {
+            break;
+        }
+        (phi, power) = (next, power + 1);
+    }
+    let c = if j > power {
+        quarter_pow(c, j - power)
+    } else {
+        times_4_pow(c, power - j)
+    };
+    (phi, c, power)
+}
+
 /// `v · 4^k`, by doublings (exact).
 fn times_4_pow<T: Copy + core::ops::Add<Output = T>>(v: T, k: u32) -> T {
     times_2_pow(v, 2 * k)
@@ -778,16 +790,17 @@ fn times_2_pow<T: Copy + core::ops::Add<Output = T>>(v: T, j: u32) -> T {
     (0..j).fold(v, |v, _| v + v)
 }
 
-/// `vectors` doubled together (exactly) while every component is below 1/4, and how many
-/// times (at most 20: an offset of one unit of fixed point's grid takes 18): lines through
-/// `x` keep their directions, and more of their bits.
-fn magnified<S: Scalar, const N: usize>(vectors: [Vec3<S>; N]) -> ([Vec3<S>; N], u32) {
+/// Doubles `vectors` together (exactly) while every component is below 1/4, and returns how
+/// many times (at most 20: an offset of one unit of fixed point's grid takes 18): lines
+/// through `x` keep their directions, and more of their bits.
+fn magnify<S: Scalar>(vectors: &mut [Vec3<S>]) -> u32 {
     let quarter = S::HALF * S::HALF;
-    let (mut vectors, mut j) = (vectors, 0);
+    let mut j = 0;
     while j < 20 && vectors.iter().all(|&v| within(v, quarter)) {
-        (vectors, j) = (vectors.map(|v| v + v), j + 1);
+        vectors.iter_mut().for_each(|v| *v = *v + *v);
+        j += 1;
     }
-    (vectors, j)
+    j
 }
 
 /// `|b − a|₁`, the chord between unit corners `a`, `b` summed over its axes: within `√3`
