@@ -56,8 +56,10 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// (`exactness::a_sliver_seen_from_near_beside_it_keeps_the_f32_bound`); the fixed-point
 /// quads from 4 to 2 since fixed point sums slivers so too, from differences times `4^k`,
 /// and to 1 since a sliver seen small is summed as a sliver
-/// (`exactness::a_sliver_seen_small_keeps_the_bound`).
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 1, 1)];
+/// (`exactness::a_sliver_seen_small_keeps_the_bound`); the f32 quads to 0 since a sliver
+/// seen from far takes its long diagonal from the corners' differences
+/// (`exactness::a_thin_quad_seen_small_from_far_takes_its_diagonal_from_the_corners`).
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 0, 1)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,

@@ -386,6 +386,32 @@ fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     relative_within(fixed, want, 0.06, "fixed point");
 }
 
+/// A thin quad seen small from far (0.88 by 0.029, 1200 away; a case of the whole-domain
+/// run, its colours kept): summed as a sliver, its long edges' term is the short edges'
+/// differences times the long diagonal `b_2 − b_0`, which was a subtraction of two unit
+/// corners 7e-4 apart and kept only the bits of their rounding: f32 0.48809 for 0.48814
+/// (1.1e-4 off, 4.7 times its bound). The diagonal now comes from its half, `u + v`, as the
+/// other differences do: within the plain f32 bound. (Fixed point's factor here, 1.2e-7, is
+/// below its grid: the contract's allowance for its quantisation covers it.)
+#[test]
+fn a_thin_quad_seen_small_from_far_takes_its_diagonal_from_the_corners() {
+    let light = LightParams::Quad {
+        center: [181.48962, 681.09955, 44.71651],
+        u: [0.32403088, 0.4951706, -0.6525898],
+        v: [-0.017747879, 0.021137238, 0.0072259903],
+        color: [2047.0; 3],
+        g: 1.4630604,
+    };
+    let (x, n, wr) = (
+        [1024.0, -169.13806, 8.392334e-5],
+        [-0.31067276, 0.28451157, -0.9069376],
+        [0.8834448, 0.31025505, -0.35109425],
+    );
+    let (single, want) = shade::<f32>(&light, &lambert(2047.0), x, n, wr);
+    assert!(want > 0.48, "{want}");
+    within(single, want, F32_PLAIN.base, "f32");
+}
+
 /// A point three widths from a 0.6 by 0.0036 quad, whose horizon cuts the quad across (a
 /// case of the whole-domain run, its light and the material's blue kept): the clipped
 /// sliver's corners on the horizon come from the long edges' lines through their midpoints,

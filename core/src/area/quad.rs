@@ -370,7 +370,18 @@ impl<S: Scalar> QuadLight<S> {
             differences(times_4_pow(w, k))
         };
         let line = self.edge_line(frame, j + 1);
-        Some((sliver_sum(b, d, (scaled, k), line, w)?.scale(h), k))
+        // `b_2 − b_0` from its half diagonal where it spans at most 2.5° (seen from far): as
+        // a subtraction it kept only the bits of the corners' rounding (f32 1.1e-4 off for a
+        // 0.88 by 0.029 quad 1200 away).
+        let diagonal = if close(b[0], b[2]) {
+            corner_difference(b[0], w + frame.half_edge(j + 1), b[2], s)
+        } else {
+            b[2] - b[0]
+        };
+        Some((
+            sliver_sum(b, d, (scaled, k), line, w, diagonal)?.scale(h),
+            k,
+        ))
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
@@ -439,7 +450,8 @@ impl<S: Scalar> QuadLight<S> {
                 differences(w, across_of(times_2_pow(w, doublings)).scale(h))
             }
         };
-        let sum = sliver_sum([b0, b1, x1, x3], d, (scaled, own), Some((m1, e1)), w)?;
+        let b = [b0, b1, x1, x3];
+        let sum = sliver_sum(b, d, (scaled, own), Some((m1, e1)), w, x1 - b0)?;
         Some((sum.scale(h), own))
     }
 
@@ -643,7 +655,8 @@ fn corner_difference<S: Scalar>(
 /// and `p_3 − p_1` the polynomial's divided difference times
 /// `±(y_3 − y_1) = ∓(b_0 . d_2 + d_1 . b_3 + d_1 . d_2)`: nothing that cancels.
 ///
-/// Long edges within a right angle (a sliver seen from far beside it), with `D = b_2 − b_0`:
+/// Long edges within a right angle (a sliver seen from far beside it), with `D = b_2 − b_0`
+/// (`diagonal`, from the corners' differences where it is short):
 /// `Σ b_i × b_{i+1} = (d_1 + d_2) × D`, plus `(p_1 − 1) pair + (p_3 − p_1) b_3 × b_0`.
 /// Beyond it (seen from near, beside its long edges, where each edge's term is
 /// `π ĉ − p a × b`): `b_0 × d_1 − b_2 × d_2` for the short edges, plus
@@ -657,6 +670,7 @@ fn sliver_sum<S: Scalar>(
     ([e1, e2], k): ([Vec3<S>; 2], u32),
     line: Option<(Vec3<S>, Vec3<S>)>,
     w: Vec3<S>,
+    diagonal: Vec3<S>,
 ) -> Option<Vec3<S>> {
     let [b0, b1, b2, b3] = b;
     let (y1, y3) = (b1.dot(b2), b3.dot(b0));
@@ -687,7 +701,7 @@ fn sliver_sum<S: Scalar>(
         let planes = opposite_planes(line?, w, k)?;
         return Some(edges + short + planes.scale(S::PI) - pair.scale(p1) + skew);
     }
-    let flat = (e1 + e2).cross(b2 - b0);
+    let flat = (e1 + e2).cross(diagonal);
     Some(flat + short + pair.scale(p1 - S::ONE) - skew)
 }
 
