@@ -386,6 +386,43 @@ fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     relative_within(fixed, want, 0.06, "fixed point");
 }
 
+/// Where the mirror ray meets an area light, its highlight is taken in the ray's direction,
+/// and that direction was the ray itself, `r = 2 (wr . n) n − wr`, as long as `wr` is: for a
+/// view and normal given a few 1e-7 short of unit length (as f32 holds them), `r . r` was
+/// 1 − 2e-6 where `r/|r|` gives 1 − 1e-6, and a Phong highlight of exponent 1024 came out
+/// 1.1e-3 too dark in f32 (5.4901 for 5.4964, 4.3 times the contract; a case of the
+/// whole-domain run, a disk of radius 0.0104 seen from 1.05). It is normalised now, as every
+/// other branch's direction is, for the sphere (inside it), the disk and the quad: all four
+/// f32 disks outside the whole-domain run came in. Asserted: the contract in both backends
+/// (f32 is 1.6e-5 off now, within its allowance for an exponent of 1024).
+#[test]
+fn a_mirror_ray_that_meets_an_area_light_gives_a_unit_direction() {
+    let case = lightcore_host_tests::domain::ShadeCase {
+        lights: vec![LightParams::Disk {
+            center: [-0.92152405, 228.9987, -905.2916],
+            facing: [0.96230507, 0.079250336, 0.26017094],
+            radius: 0.010386467,
+            color: [1.2023706; 3],
+            g: 0.055381775,
+        }],
+        ambient_light: [0.0; 3],
+        hemisphere: None,
+        material: MaterialParams {
+            diffuse: None,
+            specular: SpecularParams::Phong {
+                ms: [2047.0; 3],
+                gamma: 1024,
+            },
+            emission: [0.0; 3],
+            ambient: [0.0; 3],
+        },
+        position: [-0.07960796, 228.51167, -904.903],
+        normal: [0.9629202, 0.2096796, 0.16975975],
+        view: [-0.619401, -0.77584267, 0.1200428],
+    };
+    keeps_the_contract(&case, "a disk the mirror ray meets", true);
+}
+
 /// A thin quad seen small from far (0.88 by 0.029, 1200 away; a case of the whole-domain
 /// run, its colours kept): summed as a sliver, its long edges' term is the short edges'
 /// differences times the long diagonal `b_2 − b_0`, which was a subtraction of two unit

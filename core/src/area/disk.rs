@@ -265,7 +265,10 @@ impl<S: Scalar> DiskLight<S> {
                 Some((u, _)) if scaled_hit.dot(u) > radius * (-b) => {
                     (offset - u.scale(radius)).normalize_or_zero()
                 }
-                _ => r, // the ray meets the disk
+                // The ray meets the disk: its direction, unit as every other branch's (`r` is
+                // as long as `wr` is: a view 1e-6 short made a highlight of exponent 1024
+                // 1e-3 too dark in f32).
+                _ => r.normalize_or_zero(),
             }
         } else {
             let d = offset.dot(offset.normalize_or_zero());

@@ -478,7 +478,7 @@ impl<S: Scalar> QuadLight<S> {
             let (su, sv) = (scaled_hit.dot(eu), scaled_hit.dot(ev));
             let reach = -b;
             if clamp(su, w * reach) == su && clamp(sv, h * reach) == sv {
-                return r; // the ray meets the rectangle
+                return r.normalize_or_zero(); // the ray meets the rectangle: its direction
             }
             // Both coordinates divide by the reach: one inverse square root.
             let unscale = |t: S| match reach.inv_sqrt() {

@@ -159,7 +159,7 @@ impl<S: Scalar> SphereLight<S> {
                 // facing away from the light).
                 closest.normalize_with_inv_length().map_or(lx, |(u, _)| u)
             } else {
-                r
+                r.normalize_or_zero()
             };
             highlight(specular, strength, omega, toward, n, wr)
         };
