@@ -423,6 +423,40 @@ fn a_mirror_ray_that_meets_an_area_light_gives_a_unit_direction() {
     keeps_the_contract(&case, "a disk the mirror ray meets", true);
 }
 
+/// A disk 2047 in radius seen from 1460 away (a case of the whole-domain run): the
+/// representative point of its highlight, the offset plus the rim point, passed fixed
+/// point's range on one axis and saturated there, which turned the direction toward it by
+/// 4° (4.20 for 4.37 with Phong, 3.7% off). The offset and radius are now halved together
+/// while their sum could pass half the range (the quad's point likewise): the contract in
+/// both backends.
+#[test]
+fn the_highlight_of_a_disk_2047_in_radius_keeps_its_direction_in_fixed_point() {
+    let case = lightcore_host_tests::domain::ShadeCase {
+        lights: vec![LightParams::Disk {
+            center: [3.2868204, 225.30782, 0.00447464],
+            facing: [-0.13969421, 0.16905117, 0.97565746],
+            radius: 2047.0,
+            color: [0.010293007, 264.55148, 24.66324],
+            g: 699.0114,
+        }],
+        ambient_light: [0.0; 3],
+        hemisphere: None,
+        material: MaterialParams {
+            diffuse: Some([0.0, 9.417602, 0.0010948181]),
+            specular: SpecularParams::Phong {
+                ms: [0.000995636, 9.536743e-7, 3.5737581],
+                gamma: 1,
+            },
+            emission: [0.000497818; 3],
+            ambient: [0.0; 3],
+        },
+        position: [-638.13153, -747.42444, 883.0861],
+        normal: [-0.584548, -0.78585625, -0.20182419],
+        view: [-0.012861252, 0.9462061, 0.323308],
+    };
+    keeps_the_contract(&case, "a disk 2047 in radius from 1460", true);
+}
+
 /// A thin quad seen small from far (0.88 by 0.029, 1200 away; a case of the whole-domain
 /// run, its colours kept): summed as a sliver, its long edges' term is the short edges'
 /// differences times the long diagonal `b_2 − b_0`, which was a subtraction of two unit

@@ -2,8 +2,8 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, divide, doubled_while_short, halved_if_far, highlight,
-    horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
+    Seen, direction_of_offset, divide, doubled_while_short, halve_while_reaching, halved_if_far,
+    highlight, horizon_cosine, positive, radius, sqrt_and_inverse, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter};
@@ -250,8 +250,10 @@ impl<S: Scalar> DiskLight<S> {
     /// and `radius` as [`Seen`] gives them.
     fn representative_point(&self, offset: Vec3<S>, radius: S, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
-        // From the offset and radius doubled toward unit size, for the direction's bits.
-        let (offset, [radius], _) = doubled_while_short(offset, [radius], false);
+        // From the offset and radius doubled toward unit size, for the direction's bits, or
+        // halved where the disk's far point could pass the backend's range.
+        let (mut offset, [mut radius], _) = doubled_while_short(offset, [radius], false);
+        halve_while_reaching(&mut offset, core::slice::from_mut(&mut radius));
         let b = r.dot(f);
         let depth = offset.dot(f); // < 0: x is in front
         let rim = |v: Vec3<S>| match v.normalize_with_inv_length() {

@@ -279,6 +279,25 @@ pub(crate) fn doubled_while_short<S: Scalar, const N: usize>(
     (offset, lengths, doublings)
 }
 
+/// Halves `offset` and `lengths` together (at most four times) while `|offset|₁ + Σ lengths`
+/// passes half the backend's range: a representative point's sums and differences of them,
+/// at most twice that, then stay within it. Only directions are taken from them. (In fixed
+/// point the rim point of a disk 2047 in radius seen from 1460 saturated: 4.20 for 4.37.)
+pub(crate) fn halve_while_reaching<S: Scalar>(offset: &mut Vec3<S>, lengths: &mut [S]) {
+    let h = S::HALF;
+    for _ in 0..4 {
+        let o = *offset;
+        let reach = lengths
+            .iter()
+            .fold(abs(o.x) + abs(o.y) + abs(o.z), |sum, &v| sum + v);
+        if reach <= S::LIMIT * h {
+            return;
+        }
+        *offset = o.scale(h);
+        lengths.iter_mut().for_each(|v| *v = *v * h);
+    }
+}
+
 /// `|t|`.
 pub(crate) fn abs<S: Scalar>(t: S) -> S {
     if t < S::ZERO { -t } else { t }

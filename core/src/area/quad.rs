@@ -1,7 +1,8 @@
 //! The quad light model: a rectangular panel, window or screen, an area light.
 
 use crate::area::{
-    abs, direction, doubled_while_short, edge_vector, highlight, magnified_below, target_distance,
+    abs, direction, doubled_while_short, edge_vector, halve_while_reaching, highlight,
+    magnified_below, target_distance,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
 use crate::error::{Error, Parameter, Reason, err};
@@ -459,9 +460,12 @@ impl<S: Scalar> QuadLight<S> {
     fn representative_point(&self, frame: &Frame<S>, r: Vec3<S>) -> Vec3<S> {
         let f = self.facing;
         let (eu, ev) = (self.axis_u, self.axis_v);
-        // From the offset and half extents doubled toward unit size, for the direction's bits.
-        let (offset, [w, h], _) =
+        // From the offset and half extents doubled toward unit size, for the direction's bits,
+        // or halved where the rectangle's far point could pass the backend's range.
+        let (mut offset, mut extents, _) =
             doubled_while_short(frame.offset, [frame.half_width, frame.half_height], false);
+        halve_while_reaching(&mut offset, &mut extents);
+        let [w, h] = extents;
         let clamp = |t: S, limit: S| {
             if t >= -limit && t <= limit {
                 t
