@@ -247,25 +247,45 @@ pub fn factors(
     spec: &SpecularParams,
 ) -> Option<(f64, f64)> {
     let s = seen(light, x)?;
-    let r = reflected_ray(n, wr);
-    let (kd, toward) = match *light {
+    let kd = match *light {
+        LightParams::Sphere { .. } | LightParams::Disk { .. } => {
+            s.strength * horizon_cosine(dot(s.lx, n), s.sine)
+        }
+        LightParams::Quad { center, u, v, .. } => {
+            radiance(light) * polygon_cosine_integral(&quad_corners(center, u, v, x), n)
+        }
+        _ => return None,
+    };
+    let toward = representative_point(light, &s, reflected_ray(n, wr))?;
+    let ks = highlight(spec, s.strength, s.omega, toward, n, wr);
+    Some((kd, ks))
+}
+
+/// The highlight's direction `lx` (toward the representative point) and its strength
+/// `Le·Ω/l`, as [`factors`] takes them: what a Blinn half vector is made from.
+pub fn highlight_direction(light: &LightParams, x: V3, n: V3, wr: V3) -> Option<(V3, f64)> {
+    let s = seen(light, x)?;
+    let toward = representative_point(light, &s, reflected_ray(n, wr))?;
+    Some((toward, s.strength))
+}
+
+/// The unit direction toward the light's point nearest the mirror ray `r`.
+fn representative_point(light: &LightParams, s: &Seen, r: V3) -> Option<V3> {
+    let closest = match *light {
         LightParams::Sphere { radius, .. } => {
-            let kd = s.strength * horizon_cosine(dot(s.lx, n), s.sine);
             let on_ray = scale(r, dot(s.offset, r).max(0.0));
             let to_ray = sub(on_ray, s.offset);
             let rr = radius as f64;
             // Inside the sphere (or on it) the mirror ray meets the light in every direction.
-            let closest = if length(s.offset) <= rr {
+            if length(s.offset) <= rr {
                 r
             } else if length(to_ray) > rr {
                 add(s.offset, scale(normalize(to_ray)?, rr))
             } else {
                 on_ray
-            };
-            (kd, normalize(closest).unwrap_or([0.0; 3]))
+            }
         }
         LightParams::Disk { facing, radius, .. } => {
-            let kd = s.strength * horizon_cosine(dot(s.lx, n), s.sine);
             let f = normalize(wide(facing))?;
             let rr = radius as f64;
             let rim = |w: V3| {
@@ -276,18 +296,15 @@ pub fn factors(
                 }
             };
             let b = dot(r, f);
-            let closest = if b < 0.0 {
+            if b < 0.0 {
                 let t = dot(s.offset, f) / b;
                 add(s.offset, rim(sub(scale(r, t), s.offset)))
             } else {
                 let q = sub(scale(r, s.d), s.offset);
                 add(s.offset, rim(sub(q, scale(f, dot(q, f)))))
-            };
-            (kd, normalize(closest).unwrap_or([0.0; 3]))
+            }
         }
-        LightParams::Quad { center, u, v, .. } => {
-            let corners = quad_corners(center, u, v, x);
-            let kd = radiance(light) * polygon_cosine_integral(&corners, n);
+        LightParams::Quad { u, v, .. } => {
             let f = normalize(cross(wide(u), wide(v)))?;
             let (eu, ev) = (normalize(wide(u))?, normalize(wide(v))?);
             let (w, h) = (0.5 * length(wide(u)), 0.5 * length(wide(v)));
@@ -299,13 +316,11 @@ pub fn factors(
                 sub(scale(r, s.d), s.offset)
             };
             let (pu, pv) = (dot(hit, eu).clamp(-w, w), dot(hit, ev).clamp(-h, h));
-            let closest = add(s.offset, add(scale(eu, pu), scale(ev, pv)));
-            (kd, normalize(closest).unwrap_or([0.0; 3]))
+            add(s.offset, add(scale(eu, pu), scale(ev, pv)))
         }
         _ => return None,
     };
-    let ks = highlight(spec, s.strength, s.omega, toward, n, wr);
-    Some((kd, ks))
+    Some(normalize(closest).unwrap_or([0.0; 3]))
 }
 
 /// Gauss–Legendre nodes and weights on [0, 1] (8 points), for the composite rules below.

@@ -266,7 +266,7 @@ pub fn allowance<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64) {
         &case.lights,
         &case.material,
         case.position,
-        case.view,
+        (case.normal, case.view),
         S::MIN_DISTANCE as f64,
     );
     let (bound, q) = if fixed {

@@ -510,12 +510,14 @@ pub fn quantisation(lights: &[LightParams], m: &MaterialParams, x: [f32; 3]) -> 
 /// [`amplification`] counts. Where `s` is below four times the backend's `min_distance`, the
 /// backend may find no half vector at all (a vector that short has no direction in it: fixed
 /// point's 2^-11) and give no highlight: the allowance is then the whole highlight, `L · ms`.
-/// Both are zero without Blinn and for area lights (measured apart).
+/// Both are zero without Blinn. For an area light `lx` is its highlight's direction, toward
+/// the representative point, and `L` its colour times that highlight's strength
+/// ([`crate::area::highlight_direction`]).
 pub fn half_vector_allowance(
     lights: &[LightParams],
     m: &MaterialParams,
     x: [f32; 3],
-    wr: [f32; 3],
+    (n, wr): ([f32; 3], [f32; 3]),
     min_distance: f64,
 ) -> (f64, f64) {
     let (ms, gamma) = match m.specular {
@@ -526,22 +528,27 @@ pub fn half_vector_allowance(
     let mut extra = 0.0;
     let mut absolute = 0.0;
     for light in lights {
-        if matches!(
-            light,
-            LightParams::Directional { .. }
-                | LightParams::Point { .. }
-                | LightParams::Spot { .. }
-                | LightParams::DirectionalSpot { .. }
-                | LightParams::Cosine { .. }
-        ) {
-            let lx = illuminate(light, wide(x)).direction;
-            let s = length(add(lx, wide(wr)));
-            let strength = unconed(light, wide(x));
-            if s < 4.0 * min_distance {
-                absolute += strength * ms;
-            } else {
-                extra += strength * gamma * ms * (1.0 / s - 1.0).max(0.0);
+        let (lx, strength) = match light {
+            LightParams::Sphere { color, .. }
+            | LightParams::Disk { color, .. }
+            | LightParams::Quad { color, .. } => {
+                let Some((lx, k)) =
+                    crate::area::highlight_direction(light, wide(x), wide(n), wide(wr))
+                else {
+                    continue;
+                };
+                (lx, wide(*color).iter().fold(0.0f64, |a, &b| a.max(b)) * k)
             }
+            _ => (
+                illuminate(light, wide(x)).direction,
+                unconed(light, wide(x)),
+            ),
+        };
+        let s = length(add(lx, wide(wr)));
+        if s < 4.0 * min_distance {
+            absolute += strength * ms;
+        } else {
+            extra += strength * gamma * ms * (1.0 / s - 1.0).max(0.0);
         }
     }
     (extra, absolute)
