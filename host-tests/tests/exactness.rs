@@ -16,6 +16,16 @@ fn lambert(md: f32) -> MaterialParams {
     }
 }
 
+/// A material with only the specular BRDF `specular`.
+fn specular_only(specular: SpecularParams) -> MaterialParams {
+    MaterialParams {
+        diffuse: None,
+        specular,
+        emission: [0.0; 3],
+        ambient: [0.0; 3],
+    }
+}
+
 /// The red channel of `LightSet::shade` and `Shader::shade` (which must agree bit for bit)
 /// in backend `S`, and the f64 reference.
 fn shade<S: Scalar>(
@@ -407,15 +417,10 @@ fn a_mirror_ray_that_meets_an_area_light_gives_a_unit_direction() {
         }],
         ambient_light: [0.0; 3],
         hemisphere: None,
-        material: MaterialParams {
-            diffuse: None,
-            specular: SpecularParams::Phong {
-                ms: [2047.0; 3],
-                gamma: 1024,
-            },
-            emission: [0.0; 3],
-            ambient: [0.0; 3],
-        },
+        material: specular_only(SpecularParams::Phong {
+            ms: [2047.0; 3],
+            gamma: 1024,
+        }),
         position: [-0.07960796, 228.51167, -904.903],
         normal: [0.9629202, 0.2096796, 0.16975975],
         view: [-0.619401, -0.77584267, 0.1200428],
@@ -1102,15 +1107,10 @@ fn an_area_light_beyond_2047_is_neither_too_bright_nor_too_narrow() {
         }
         // The highlight, seen near the mirror direction: its representative point was taken
         // from saturated lengths too (a disk 1 across gave 0.0338 for 0.0097).
-        let shiny = MaterialParams {
-            diffuse: None,
-            specular: SpecularParams::Blinn {
-                ms: [1.0; 3],
-                gamma: 8,
-            },
-            emission: [0.0; 3],
-            ambient: [0.0; 3],
-        };
+        let shiny = specular_only(SpecularParams::Blinn {
+            ms: [1.0; 3],
+            gamma: 8,
+        });
         let n = [0.0, 1.0, 0.0];
         let wr = [0.5, 0.5f32.sqrt(), 0.5];
         let (fixed, want) = shade::<Fx>(&light, &shiny, x, n, wr);
@@ -1364,15 +1364,10 @@ fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
             }],
             ambient_light: [0.0; 3],
             hemisphere: None,
-            material: MaterialParams {
-                diffuse: None,
-                specular: SpecularParams::Phong {
-                    ms: [2047.0; 3],
-                    gamma: 1,
-                },
-                emission: [0.0; 3],
-                ambient: [0.0; 3],
-            },
+            material: specular_only(SpecularParams::Phong {
+                ms: [2047.0; 3],
+                gamma: 1,
+            }),
             position: [0, 1, 2].map(|i| center[i] + k * from_center[i]),
             normal: [-0.135_160_45, -0.695_516_6, 0.705_682_75],
             view: [-0.631_187_4, -0.680_530_55, -0.372_129_44],
