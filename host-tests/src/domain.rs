@@ -258,6 +258,11 @@ fn light_near_with(model: Model, x: [f32; 3], max_intensity: f64) -> BoxedStrate
 
 /// A BRDF case: a one-part material and `(lx, n, wr)`, unit vectors rounded to f32. Half the
 /// cases put the viewer near the mirror direction, where highlights are and errors are largest.
+/// Not the light within 2^-6 of opposite the view (`|lx + wr| < 2^-6`, which a grazing light
+/// seen from near its mirror reaches): there Blinn's half vector has few bits or none, and
+/// the whole-domain contract's half-vector terms `H` and `U` apply
+/// ([`crate::reference::half_vector_allowance`], `tests/differential.rs`); these draws are
+/// held to the plain bounds. (A CI run drew `|lx + wr| = 2e-4`: fixed point 0 for 0.89.)
 pub fn brdf_case(kind: BrdfKind) -> BoxedStrategy<BrdfCase> {
     brdf_case_with(kind, 1, MAX_EXPONENT)
 }
@@ -299,6 +304,13 @@ pub fn brdf_case_with(kind: BrdfKind, min_gamma: u16, max_gamma: u16) -> BoxedSt
     );
     (material, vectors)
         .prop_map(|(m, (lx, n, wr))| (m, lx, n, wr))
+        .prop_filter(
+            "the light within 2^-6 of opposite the view",
+            |(_, lx, _, wr)| {
+                let s: f64 = (0..3).map(|i| (lx[i] as f64 + wr[i] as f64).powi(2)).sum();
+                s >= 2f64.powi(-12)
+            },
+        )
         .boxed()
 }
 
