@@ -16,6 +16,23 @@ fn lambert(md: f32) -> MaterialParams {
     }
 }
 
+/// One light over material `m` at `x` with normal `n`, seen from `wr`, with no ambient light.
+fn one_light(
+    light: LightParams,
+    m: MaterialParams,
+    [x, n, wr]: [[f32; 3]; 3],
+) -> lightcore_host_tests::domain::ShadeCase {
+    lightcore_host_tests::domain::ShadeCase {
+        lights: vec![light],
+        ambient_light: [0.0; 3],
+        hemisphere: None,
+        material: m,
+        position: x,
+        normal: n,
+        view: wr,
+    }
+}
+
 /// A material with only the specular BRDF `specular`.
 fn specular_only(specular: SpecularParams) -> MaterialParams {
     MaterialParams {
@@ -407,24 +424,24 @@ fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
 /// (f32 is 1.6e-5 off now, within its allowance for an exponent of 1024).
 #[test]
 fn a_mirror_ray_that_meets_an_area_light_gives_a_unit_direction() {
-    let case = lightcore_host_tests::domain::ShadeCase {
-        lights: vec![LightParams::Disk {
+    let case = one_light(
+        LightParams::Disk {
             center: [-0.92152405, 228.9987, -905.2916],
             facing: [0.96230507, 0.079250336, 0.26017094],
             radius: 0.010386467,
             color: [1.2023706; 3],
             g: 0.055381775,
-        }],
-        ambient_light: [0.0; 3],
-        hemisphere: None,
-        material: specular_only(SpecularParams::Phong {
+        },
+        specular_only(SpecularParams::Phong {
             ms: [2047.0; 3],
             gamma: 1024,
         }),
-        position: [-0.07960796, 228.51167, -904.903],
-        normal: [0.9629202, 0.2096796, 0.16975975],
-        view: [-0.619401, -0.77584267, 0.1200428],
-    };
+        [
+            [-0.07960796, 228.51167, -904.903],
+            [0.9629202, 0.2096796, 0.16975975],
+            [-0.619401, -0.77584267, 0.1200428],
+        ],
+    );
     keeps_the_contract(&case, "a disk the mirror ray meets", true);
 }
 
@@ -436,17 +453,15 @@ fn a_mirror_ray_that_meets_an_area_light_gives_a_unit_direction() {
 /// both backends.
 #[test]
 fn the_highlight_of_a_disk_2047_in_radius_keeps_its_direction_in_fixed_point() {
-    let case = lightcore_host_tests::domain::ShadeCase {
-        lights: vec![LightParams::Disk {
+    let case = one_light(
+        LightParams::Disk {
             center: [3.2868204, 225.30782, 0.00447464],
             facing: [-0.13969421, 0.16905117, 0.97565746],
             radius: 2047.0,
             color: [0.010293007, 264.55148, 24.66324],
             g: 699.0114,
-        }],
-        ambient_light: [0.0; 3],
-        hemisphere: None,
-        material: MaterialParams {
+        },
+        MaterialParams {
             diffuse: Some([0.0, 9.417602, 0.0010948181]),
             specular: SpecularParams::Phong {
                 ms: [0.000995636, 9.536743e-7, 3.5737581],
@@ -455,10 +470,12 @@ fn the_highlight_of_a_disk_2047_in_radius_keeps_its_direction_in_fixed_point() {
             emission: [0.000497818; 3],
             ambient: [0.0; 3],
         },
-        position: [-638.13153, -747.42444, 883.0861],
-        normal: [-0.584548, -0.78585625, -0.20182419],
-        view: [-0.012861252, 0.9462061, 0.323308],
-    };
+        [
+            [-638.13153, -747.42444, 883.0861],
+            [-0.584548, -0.78585625, -0.20182419],
+            [-0.012861252, 0.9462061, 0.323308],
+        ],
+    );
     keeps_the_contract(&case, "a disk 2047 in radius from 1460", true);
 }
 
@@ -1350,28 +1367,27 @@ fn a_small_disk_light_seen_from_near_it_keeps_its_highlight() {
 /// still 7 times with the offset magnified only below 2^-9).
 #[test]
 fn a_point_near_a_large_disk_lights_centre_keeps_its_highlight() {
-    use lightcore_host_tests::domain::ShadeCase;
     let center = [1023.99963f32, 999.5915, -299.566];
     let from_center = [0.00037f32, -0.0009, -0.00025];
     for k in [1.0f32, 3.0, 10.0] {
-        let case = ShadeCase {
-            lights: vec![LightParams::Disk {
+        let case = one_light(
+            LightParams::Disk {
                 center,
                 facing: [0.731_835_4, -0.169_919_97, 0.659_957_9],
                 radius: 20.741_354,
                 color: [0.040_824_89; 3],
                 g: 1571.1113,
-            }],
-            ambient_light: [0.0; 3],
-            hemisphere: None,
-            material: specular_only(SpecularParams::Phong {
+            },
+            specular_only(SpecularParams::Phong {
                 ms: [2047.0; 3],
                 gamma: 1,
             }),
-            position: [0, 1, 2].map(|i| center[i] + k * from_center[i]),
-            normal: [-0.135_160_45, -0.695_516_6, 0.705_682_75],
-            view: [-0.631_187_4, -0.680_530_55, -0.372_129_44],
-        };
+            [
+                [0, 1, 2].map(|i| center[i] + k * from_center[i]),
+                [-0.135_160_45, -0.695_516_6, 0.705_682_75],
+                [-0.631_187_4, -0.680_530_55, -0.372_129_44],
+            ],
+        );
         keeps_the_contract(&case, &format!("{k} × 2^-10 from the centre"), true);
     }
 }

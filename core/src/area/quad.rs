@@ -255,10 +255,9 @@ impl<S: Scalar> QuadLight<S> {
             if (da >= S::ZERO) != (db >= S::ZERO) {
                 let leaves = if da >= S::ZERO { HORIZON } else { edge };
                 // From the midpoint magnified: the crossing's direction at any scale.
-                let line = self.edge_line(frame, edge).map(|(mut m, e)| {
-                    magnify(core::slice::from_mut(&mut m));
-                    (m, e)
-                });
+                let line = self
+                    .edge_line(frame, edge)
+                    .map(|(m, e)| (doubled_while_short(m, [], false).0, e));
                 let crossing = horizon_crossing(line, n)
                     .unwrap_or_else(|| a.scale(abs(db)) + b.scale(abs(da)));
                 keep(crossing, leaves);
@@ -779,9 +778,9 @@ fn min<S: Scalar>(a: S, b: S) -> S {
 }
 
 /// `Φ · 4^k` and a clipped sum `c · 4^j` brought to one power of four, `j` as far as `Φ`
-/// stays well within range (exact), the rest of `c`'s by halvings: `(Φ', c', power)`.
+/// stays within [`scaled_range`] (exact), the rest of `c`'s by halvings: `(Φ', c', power)`.
 fn common_power<S: Scalar>((phi, k): (Vec3<S>, u32), (c, j): (S, u32)) -> (Vec3<S>, S, u32) {
-    let range = S::LIMIT * quarter_pow(S::HALF, 3);
+    let range = scaled_range::<S>();
     let (mut phi, mut power) = (phi, k);
     while power < j {
         let next = times_4_pow(phi, 1);
@@ -810,7 +809,8 @@ fn times_2_pow<T: Copy + core::ops::Add<Output = T>>(v: T, j: u32) -> T {
 
 /// Doubles `vectors` together (exactly) while every component is below 1/4, and returns how
 /// many times (at most 20: an offset of one unit of fixed point's grid takes 18): lines
-/// through `x` keep their directions, and more of their bits.
+/// through `x` keep their directions, and more of their bits ([`doubled_while_short`] for
+/// one vector and lengths).
 fn magnify<S: Scalar>(vectors: &mut [Vec3<S>]) -> u32 {
     let quarter = S::HALF * S::HALF;
     let mut j = 0;
@@ -836,15 +836,20 @@ fn within<S: Scalar>(v: Vec3<S>, bound: S) -> bool {
 
 /// The `k` (at most 10) for which a sliver's corner differences `d`, a few units of fixed
 /// point's grid where it is seen from far, come within 1/4 times `4^k`, recomputed from its
-/// short edge's half `w` times `4^k` (kept within 1/32 of the backend's range, exact).
+/// short edge's half `w` times `4^k` (kept within [`scaled_range`], exact).
 fn sliver_doublings<S: Scalar>(d: [Vec3<S>; 2], w: Vec3<S>) -> u32 {
-    let h = S::HALF;
-    let (sixteenth, wide) = (quarter_pow(S::ONE, 2), S::LIMIT * quarter_pow(h, 3));
+    let (sixteenth, wide) = (quarter_pow(S::ONE, 2), scaled_range::<S>());
     let (mut d, mut w, mut k) = (d, w, 0);
     while k < 10 && d.iter().all(|&e| within(e, sixteenth)) && within(w, wide) {
         (d, w, k) = (d.map(|e| times_4_pow(e, 1)), times_4_pow(w, 1), k + 1);
     }
     k
+}
+
+/// 1/128 of the backend's range (16 in fixed point): how far what is kept times `4^k` may
+/// grow, so that the sums and products of it stay within the range.
+fn scaled_range<S: Scalar>() -> S {
+    S::LIMIT * quarter_pow(S::HALF, 3)
 }
 
 /// `v / 4^k`, by halvings (in fixed point each rounds down, together one rounding down).
