@@ -15,6 +15,24 @@
 use crate::params::{HemisphereParams, LightParams, MaterialParams, SpecularParams};
 use proptest::prelude::*;
 
+/// A proptest configuration of `cases` cases drawn from a fixed seed: the test command meets
+/// the same cases on every run and every machine, so a failure in CI is one a local run
+/// reproduces (proptest's default seed is random per run; the long runs, `differential-report`
+/// and the fuzz targets, draw fresh cases). `PROPTEST_RNG_SEED` still overrides it.
+pub fn seeded(cases: u32) -> proptest::test_runner::Config {
+    use proptest::test_runner::{Config, RngSeed};
+    let config = Config::default();
+    let rng_seed = match config.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(0x6c69_6768_7463_6f72),
+        chosen => chosen,
+    };
+    Config {
+        cases,
+        rng_seed,
+        ..config
+    }
+}
+
 /// Largest light reaching a point before any cone, `l · (g / |p − x|)^beta`, per channel.
 /// With at most 8 lights and materials up to 1, sums stay below fixed point's 2047.
 pub const MAX_INTENSITY: f64 = 100.0;

@@ -1,23 +1,20 @@
 //! Lambert, Phong and Blinn in both backends against the f64 reference.
 
 use lightcore::{Fx, Scalar};
-use lightcore_host_tests::domain::{BrdfKind, brdf_case, brdf_case_with};
+use lightcore_host_tests::domain::{BrdfKind, brdf_case, brdf_case_with, seeded};
 use lightcore_host_tests::measure::{Bound, brdf_values};
 use lightcore_host_tests::reference::{Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, F32_PLAIN, FX_BOUND, FX_PLAIN};
 use proptest::prelude::*;
 use proptest::strategy::BoxedStrategy;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::TestRunner;
 
 fn check<S: Scalar>(
     cases: u32,
     strategy: BoxedStrategy<lightcore_host_tests::domain::BrdfCase>,
     bound: Bound,
 ) {
-    let mut runner = TestRunner::new(Config {
-        cases,
-        ..Config::default()
-    });
+    let mut runner = TestRunner::new(seeded(cases));
     runner
         .run(&strategy, |(m, lx, n, wr)| {
             let (got, want) = brdf_values::<S>(&m, lx, n, wr);

@@ -6,6 +6,7 @@ use lightcore::{
     Illumination, Lambert, Light, LightModel, LightSet, Material, Parameter, Phong, PointLight,
     Reason, Rgb, Scalar, SpotLight, SurfacePoint, Vec3,
 };
+use lightcore_host_tests::domain::seeded;
 use proptest::prelude::*;
 
 fn refused<T: std::fmt::Debug>(r: Result<T, Error>, parameter: Parameter, reason: Reason) {
@@ -382,7 +383,7 @@ fn finite_non_negative<S: Scalar>(c: Rgb<S>) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+    #![proptest_config(seeded(3000))]
 
     #[test]
     fn shading_accepts_anything_f32(x in nasty3(), n in nasty3(), wr in nasty3()) {

@@ -1,12 +1,11 @@
 //! Every light model in both backends against the f64 reference, over the domain.
 
 use lightcore::{Fx, Scalar};
-use lightcore_host_tests::domain::{Model, light_case, light_case_with};
+use lightcore_host_tests::domain::{Model, light_case, light_case_with, seeded};
 use lightcore_host_tests::measure::{Bound, light_values};
 use lightcore_host_tests::reference::{Amplified, amplification};
 use lightcore_host_tests::{F32_BOUND, F32_PLAIN, FX_BOUND, FX_PLAIN};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
 
 const CASES: u32 = 4000;
 
@@ -22,10 +21,7 @@ const FX_DIRECTION: Bound = Bound {
 };
 
 fn check<S: Scalar>(model: Model, bound: Bound, direction_bound: Bound) {
-    let mut runner = proptest::test_runner::TestRunner::new(Config {
-        cases: CASES,
-        ..Config::default()
-    });
+    let mut runner = proptest::test_runner::TestRunner::new(seeded(CASES));
     runner
         .run(&light_case(model), |(light, x)| {
             let v = light_values::<S>(&light, x);
@@ -91,10 +87,7 @@ fn f32_plain_bound_without_cones() {
         Model::Point(2),
         Model::Cosine,
     ] {
-        let mut runner = proptest::test_runner::TestRunner::new(Config {
-            cases: 2000,
-            ..Config::default()
-        });
+        let mut runner = proptest::test_runner::TestRunner::new(seeded(2000));
         runner
             .run(&light_case(model), |(light, x)| {
                 let v = light_values::<f32>(&light, x);
@@ -110,10 +103,7 @@ fn f32_plain_bound_without_cones() {
 #[test]
 fn fixed_plain_bound_for_unit_lights() {
     for model in Model::ALL {
-        let mut runner = proptest::test_runner::TestRunner::new(Config {
-            cases: 2000,
-            ..Config::default()
-        });
+        let mut runner = proptest::test_runner::TestRunner::new(seeded(2000));
         runner
             .run(&light_case_with(model, 1.0), |(light, x)| {
                 let v = light_values::<Fx>(&light, x);

@@ -7,7 +7,7 @@
 //! reproduced exactly.
 
 use lightcore::{Fx, LightSet, Material, Rgb, Scalar, Shader, SurfacePoint, Vec3};
-use lightcore_host_tests::domain::{Model, color, light_case, unit};
+use lightcore_host_tests::domain::{Model, color, light_case, seeded, unit};
 use lightcore_host_tests::measure::{Bound, light_values, rgb64, shade_batch_of};
 use lightcore_host_tests::params::LightParams;
 use lightcore_host_tests::reference::{self, Amplified, amplification, wide};
@@ -53,7 +53,7 @@ fn within<S: Scalar>(bound: Bound, light: &LightParams, x: [f32; 3]) -> Result<(
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(seeded(4000))]
 
     #[test]
     fn range_window_matches_f64_in_both_backends((light, x) in ranged_case()) {

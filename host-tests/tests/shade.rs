@@ -2,23 +2,20 @@
 //! and the 8-bit criteria.
 
 use lightcore::{Encoding, Fx, Scalar};
-use lightcore_host_tests::domain::shade_case;
+use lightcore_host_tests::domain::{seeded, shade_case};
 use lightcore_host_tests::measure::{Bound, Path, rgb64, shade_both, shade_by};
 use lightcore_host_tests::reference::{Amplified, amplification, encode};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::TestRunner;
 
 fn check<S: Scalar>(max_lights: usize, bound: Bound) {
     check_path::<S>(max_lights, bound, Path::LightSet);
 }
 
 fn check_path<S: Scalar>(max_lights: usize, bound: Bound, path: Path) {
-    let mut runner = TestRunner::new(Config {
-        cases: 3000,
-        ..Config::default()
-    });
+    let mut runner = TestRunner::new(seeded(3000));
     runner
         .run(&shade_case(max_lights), |case| {
             let (got, want) = shade_by::<S>(&case, path);
