@@ -535,6 +535,35 @@ fn a_sliver_cut_by_the_horizon_near_its_line_takes_its_crossings_from_magnified_
     within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
+/// A 4.27 by 0.0073 quad 1.5 away that the horizon cuts across (a case of the whole-domain
+/// run, its light made plain): its long edges meet the horizon at 4.4°, and their crossings
+/// were found as `(up . e) m − (up . m) e`, a vector that small factor keeps short (0.06
+/// here), and so their difference, the short horizon edge, 0.0012 long: 0.2% of its bits
+/// in fixed point, which the clipped sliver's sum, 19 times smaller than its terms,
+/// magnified: 4.353 for 4.134, 5.3% too bright. The line is now doubled (exactly) until the
+/// crossing reaches 1/4, and the far crossing is the near one less that edge, so that the
+/// corners and their difference agree: 4.141, 0.16%. f32, 3.8e-5 off here, is not yet
+/// within its plain bound (docs/RELIABILITY.md), so only fixed point is asserted.
+#[test]
+fn a_sliver_cut_by_the_horizon_at_a_shallow_angle_takes_its_crossings_from_magnified_lines() {
+    let light = LightParams::Quad {
+        center: [-756.3739, -732.8431, 1024.0],
+        u: [-0.0063066483, 0.0026769638, 0.0026197433],
+        v: [0.44466305, 3.4609022, -2.4668446],
+        color: [1.0; 3],
+        g: 0.74127007,
+    };
+    let (x, n, wr) = (
+        [-757.8126, -732.459, 1024.0],
+        [0.17894268, 0.4913435, 0.8523855],
+        [-0.94153214, 0.3273611, 0.07969761],
+    );
+    let m = lambert(2047.0);
+    let (fixed, want) = shade::<Fx>(&light, &m, x, n, wr);
+    assert!(want > 4.13, "{want}");
+    within(fixed, want, FX_PLAIN.base, "fixed point");
+}
+
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
 /// the light and material made plain): each long edge spans more than a right angle, its term
 /// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the

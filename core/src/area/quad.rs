@@ -411,30 +411,33 @@ impl<S: Scalar> QuadLight<S> {
         let (b1, r1, ok1) = *seen.get((j + 1) % 4)?;
         let w = frame.half_edge(j);
         let (m1, e1) = self.edge_line(frame, (j + 1) % 4)?;
-        let (m3, e3) = self.edge_line(frame, (j + 3) % 4)?;
         let up = direction(n)?;
-        // The crossings from the lines magnified with `w` (`across` is their difference): a
-        // point near a sliver's line has its midpoints a few widths away, where fixed point
-        // kept few bits of the crossings' directions (8.6% too bright 3 widths from a 0.6 by
-        // 0.0036 quad; `differential-report 300000 1 --area`: fixed-point quads outside
-        // 19 -> 14, with the plain sum's crossings magnified too).
-        let mut lines = [m1, m3, w];
-        let doublings = magnify(&mut lines);
-        let [a1, a3, _] = lines;
-        let p1 = horizon_crossing(Some((a1, e1)), n)?;
-        let p3 = horizon_crossing(Some((a3, e3)), n)?;
-        let (x1, s1) = p1.normalize_with_inv_length()?;
-        let (x3, _) = p3.normalize_with_inv_length()?;
-        if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= near) {
-            return None;
-        }
         let ne = up.dot(e1);
         // p1 − p3 for the short edge's half `w` (linear in it: from `w` times `4^k` too).
         let across_of = |w: Vec3<S>| {
             let across = w.scale(ne) - e1.scale(up.dot(w));
             if ne < S::ZERO { -across } else { across }
         };
-        let across = across_of(times_2_pow(w, doublings));
+        // The near crossing from its line magnified with `w` (exactly, by doublings) until
+        // the crossing reaches 1/4, the far one that less `across`, their difference: so the
+        // corners and their difference agree. `(up . e) m − (up . m) e` is as short as the
+        // line's `up . e` and its midpoint's offset make it, and fixed point kept few bits of
+        // its direction and of `across` (3 widths from a 0.6 by 0.0036 quad: 8.6% too
+        // bright; a 4.27 by 0.0073 quad whose long edges meet the horizon at 4.4°: 5.3%;
+        // `differential-report 300000 1 --area`: fixed-point quads outside 19 -> 14 -> 11).
+        let (quarter, wide) = (h * h, scaled_range::<S>());
+        let (mut m, mut doubled, mut doublings) = (m1, w, 0);
+        let mut p = horizon_crossing(Some((m, e1)), n)?;
+        while doublings < 24 && within(p, quarter) && within(m, wide) && within(doubled, wide) {
+            (m, doubled, p, doublings) = (m + m, doubled + doubled, p + p, doublings + 1);
+        }
+        let across = across_of(doubled);
+        let p1 = horizon_crossing(Some((m, e1)), n)?;
+        let (x1, s1) = p1.normalize_with_inv_length()?;
+        let (x3, _) = (p1 - across).normalize_with_inv_length()?;
+        if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= near) {
+            return None;
+        }
         let differences = |w, across| {
             [
                 corner_difference(b0, w, b1, r1),
@@ -442,13 +445,14 @@ impl<S: Scalar> QuadLight<S> {
             ]
         };
         let d = differences(w, across.scale(h));
-        let own = sliver_doublings(d, w).min(sliver_doublings(d, across));
+        // (From the doubled edge: `across` is recomputed from it times `4^own`.)
+        let own = sliver_doublings(d, doubled).min(sliver_doublings(d, across));
         let scaled = match own {
             0 => d,
-            _ => {
-                let w = times_4_pow(w, own);
-                differences(w, across_of(times_2_pow(w, doublings)).scale(h))
-            }
+            _ => differences(
+                times_4_pow(w, own),
+                across_of(times_4_pow(doubled, own)).scale(h),
+            ),
         };
         let b = [b0, b1, x1, x3];
         let sum = sliver_sum(b, d, (scaled, own), Some((m1, e1)), w, x1 - b0)?;
@@ -799,26 +803,7 @@ fn common_power<S: Scalar>((phi, k): (Vec3<S>, u32), (c, j): (S, u32)) -> (Vec3<
 
 /// `v · 4^k`, by doublings (exact).
 fn times_4_pow<T: Copy + core::ops::Add<Output = T>>(v: T, k: u32) -> T {
-    times_2_pow(v, 2 * k)
-}
-
-/// `v · 2^j`, by doublings (exact).
-fn times_2_pow<T: Copy + core::ops::Add<Output = T>>(v: T, j: u32) -> T {
-    (0..j).fold(v, |v, _| v + v)
-}
-
-/// Doubles `vectors` together (exactly) while every component is below 1/4, and returns how
-/// many times (at most 20: an offset of one unit of fixed point's grid takes 18): lines
-/// through `x` keep their directions, and more of their bits ([`doubled_while_short`] for
-/// one vector and lengths).
-fn magnify<S: Scalar>(vectors: &mut [Vec3<S>]) -> u32 {
-    let quarter = S::HALF * S::HALF;
-    let mut j = 0;
-    while j < 20 && vectors.iter().all(|&v| within(v, quarter)) {
-        vectors.iter_mut().for_each(|v| *v = *v + *v);
-        j += 1;
-    }
-    j
+    (0..2 * k).fold(v, |v, _| v + v)
 }
 
 /// `|b − a|₁`, the chord between unit corners `a`, `b` summed over its axes: within `√3`
