@@ -564,6 +564,34 @@ fn a_sliver_cut_by_the_horizon_at_a_shallow_angle_takes_its_crossings_from_magni
     within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
+/// A 0.1 by 17 quad 1.2 away, cut across by the horizon (a case of the whole-domain run, its
+/// light made plain): its short edge spans 4.8°, the horizon's edge between the long edges'
+/// crossings a few degrees, and the plain clipped sum of its four edges, the long ones
+/// nearly opposite, kept 1.6e-5 of f32's bits. Summed as a clipped sliver wherever the
+/// horizon's edge spans at most 14.4° (as a quad seen small), not 2.5°: 2e-6 (fixed point
+/// 1.6e-4, 9.3e-5 before: within its bound either way).
+#[test]
+fn a_sliver_cut_by_the_horizon_a_few_degrees_across_is_summed_as_a_sliver() {
+    let light = LightParams::Quad {
+        center: [-278.5921, -0.29581642, 7.2896423],
+        u: [0.03806591, -0.09329033, -0.003484726],
+        v: [-2.2428837, -1.5413465, 16.764519],
+        color: [1.0; 3],
+        g: 1.2274494,
+    };
+    let (x, n, wr) = (
+        [-279.81424, 8.583069e-6, 7.375786],
+        [-0.017069817, -0.95930195, -0.28186703],
+        [-0.97741795, -0.2025814, -0.060129166],
+    );
+    let m = lambert(2047.0);
+    let (single, want) = shade::<f32>(&light, &m, x, n, wr);
+    let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
+    assert!(want > 30.0, "{want}");
+    within(single, want, F32_PLAIN.base, "f32");
+    within(fixed, want, FX_PLAIN.base, "fixed point");
+}
+
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
 /// the light and material made plain): each long edge spans more than a right angle, its term
 /// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the

@@ -385,8 +385,9 @@ impl<S: Scalar> QuadLight<S> {
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
-    /// clipped polygon is the two corners of a short edge `j` above the horizon, and where
-    /// the long edges `j + 1` and `j + 3` cross it ([`horizon_crossing`]), whose difference,
+    /// clipped polygon is the two corners of a short edge `j` (within 2.5°) above the
+    /// horizon, and where the long edges `j + 1` and `j + 3` cross it ([`horizon_crossing`];
+    /// within 14.4° of each other), whose difference,
     /// the short horizon edge, is `±(w (up . e) − e (up . w))` exactly (`w` edge `j`'s half,
     /// `e` edge `j + 1`'s direction). `None` for any other polygon (`edges` its labels,
     /// `count` its corners). Times `4^k`, with `k` what [`sliver_doublings`] allows from the
@@ -435,7 +436,12 @@ impl<S: Scalar> QuadLight<S> {
         let p1 = horizon_crossing(Some((m, e1)), n)?;
         let (x1, s1) = p1.normalize_with_inv_length()?;
         let (x3, _) = (p1 - across).normalize_with_inv_length()?;
-        if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= near) {
+        // The horizon's edge within 14.4°, as a quad seen small ([`small_vector`](Self::small_vector)):
+        // within 2.5° only, the plain clipped sum of a 0.1 by 17 quad 1.2 away, cut a few
+        // degrees across, kept 1.6e-5 of f32's bits (`differential-report 300000 1 --area`:
+        // f32 quads outside 4 -> 3, fixed point unchanged).
+        let across_near = S::ONE - h * h * h * h * h;
+        if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= across_near) {
             return None;
         }
         let differences = |w, across| {
