@@ -1,9 +1,11 @@
 //! The differential run over everything the constructors accept, long: `cargo run -p
-//! lightcore-host-tests --release --bin differential-report [CASES] [MAX_LIGHTS] [--area]`.
-//! Prints per light model and BRDF how many cases, how many outside the contract, the largest
-//! share of the contract used, and the worst case; exits 1 if any case of punctual lights is
-//! outside. With `--area`, area lights are among the lights one in five: their rows are
-//! measured, not a failure (docs/RELIABILITY.md).
+//! lightcore-host-tests --release --bin differential-report [CASES] [MAX_LIGHTS] [--area]
+//! [--outside]`. Prints per light model and BRDF how many cases, how many outside the
+//! contract, the largest share of the contract used, and the worst case; exits 1 if any case
+//! of punctual lights is outside. With `--area`, area lights are among the lights one in
+//! five: their rows are measured, not a failure (docs/RELIABILITY.md). With `--outside`,
+//! every case outside the contract too, as it is met (its number in the run, the backend,
+//! the share, the colours and the case), for classifying what is left.
 
 use lightcore::Fx;
 use lightcore_host_tests::accepted::{shade_case, shade_case_with_area_lights};
@@ -33,7 +35,9 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let cases: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(100_000);
     let max_lights: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
-    let area = args.next().as_deref() == Some("--area");
+    let flags: Vec<String> = args.collect();
+    let area = flags.iter().any(|f| f == "--area");
+    let every_outside = flags.iter().any(|f| f == "--outside");
     let strategy = if area {
         shade_case_with_area_lights(max_lights)
     } else {
@@ -43,7 +47,7 @@ fn main() {
     type Row = (usize, usize, f64, Option<(ShadeCase, [f64; 3], [f64; 3])>);
     let mut rows: BTreeMap<(String, &str), Row> = BTreeMap::new();
     let mut outside = 0usize;
-    for _ in 0..cases {
+    for number in 0..cases {
         let case = strategy.new_tree(&mut runner).unwrap().current();
         let brdf = match (case.material.diffuse.is_some(), case.material.specular) {
             (_, SpecularParams::Phong { .. }) => "Phong",
@@ -65,6 +69,11 @@ fn main() {
             row.0 += 1;
             if u > 1.0 {
                 row.1 += 1;
+                if every_outside {
+                    println!(
+                        "outside #{number} {backend} {key} {brdf} ({u:.3}): got {got:?} want {want:?}\n{case:?}\n"
+                    );
+                }
                 let punctual = case.lights.iter().all(|l| {
                     !matches!(
                         l,
