@@ -436,10 +436,10 @@ impl<S: Scalar> QuadLight<S> {
         let p1 = horizon_crossing(Some((m, e1)), n)?;
         let (x1, s1) = p1.normalize_with_inv_length()?;
         let (x3, _) = (p1 - across).normalize_with_inv_length()?;
-        // The horizon's edge within 14.4°, as a quad seen small ([`small_vector`](Self::small_vector)):
-        // within 2.5° only, the plain clipped sum of a 0.1 by 17 quad 1.2 away, cut a few
-        // degrees across, kept 1.6e-5 of f32's bits (`differential-report 300000 1 --area`:
-        // f32 quads outside 4 -> 3, fixed point unchanged).
+        // The horizon's edge within 14.4°, as for a quad seen small (`small_vector`): with
+        // 2.5° only, the plain clipped sum of a 0.1 by 17 quad 1.2 away, cut a few degrees
+        // across, kept 1.6e-5 of f32's bits (`differential-report 300000 1 --area`: f32
+        // quads outside 4 -> 3, fixed point unchanged).
         let across_near = S::ONE - h * h * h * h * h;
         if !(ok0 && ok1 && b0.dot(b1) >= near && x1.dot(x3) >= across_near) {
             return None;
