@@ -85,8 +85,10 @@ const AREA_CASES: u32 = 6_000;
 /// The area lights are not yet within the contract everywhere; this holds them to what they
 /// reach, a ratchet: over these fixed cases no more may fall outside than
 /// [`AREA_OUTSIDE`] (lower it when a change brings some in), every colour is finite and
-/// non-negative, and `LightSet::shade` and `Shader::shade` agree bit for bit. A change to
-/// the kernel that loses accuracy anywhere in the area lights' domain fails here.
+/// non-negative, and `LightSet::shade` and `Shader::shade` agree bit for bit. Where the
+/// limit is 0 (spheres and disks in both backends, quads in f32) each case is asserted
+/// against the contract as it is drawn, and a failure names it. A change to the kernel that
+/// loses accuracy anywhere in the area lights' domain fails here.
 #[test]
 fn area_lights_keep_their_share_of_the_accepted_domain() {
     use lightcore_host_tests::accepted::area_light_case;
@@ -104,10 +106,25 @@ fn area_lights_keep_their_share_of_the_accepted_domain() {
             let Some(model) = AREA_OUTSIDE.iter().position(|(n, _, _)| *n == name) else {
                 return Err(TestCaseError::fail(format!("not an area light: {name}")));
             };
-            let shares = [
-                checked_share::<f32>(&case)?.0,
-                checked_share::<lightcore::Fx>(&case)?.0,
-            ];
+            let (_, f32_limit, fixed_limit) = AREA_OUTSIDE[model];
+            let mut shares = [0.0; 2];
+            for (i, (backend, (share, got, want), limit)) in [
+                ("f32", checked_share::<f32>(&case)?, f32_limit),
+                (
+                    "fixed point",
+                    checked_share::<lightcore::Fx>(&case)?,
+                    fixed_limit,
+                ),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                prop_assert!(
+                    limit > 0 || share <= 1.0,
+                    "{name} in {backend}: {share:.3} of the bound, {got:?} vs {want:?}"
+                );
+                shares[i] = share;
+            }
             let mut o = outside.borrow_mut();
             o[model].2 += 1;
             o[model].0 += usize::from(shares[0] > 1.0);
