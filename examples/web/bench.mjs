@@ -11,7 +11,6 @@ const CHUNK = 256 * 256, CHUNKS = smoke ? 1 : 16, RUNS = smoke ? 1 : 7, PROCESSE
 
 // Each measurement's best time (ms) in one Node process.
 async function measure() {
-
   const p = new Float32Array(PARAMS);
   p.set([0.7, 0.7, 0.7], 3); p[6] = 2; p.set([0.4, 0.4, 0.4], 7); p[10] = 32; p[17] = 1;
   p.set([1, 1.5, 1.0, 1.5, 0, 0, 0, 0.8, 0.7, 0.6, 0, 0, 2, 1.5], 18);

@@ -385,14 +385,15 @@ fn a_sliver_seen_small_keeps_the_bound() {
 /// A sliver cut across by the horizon, seen from 200 times its width (4.27 by 7.3e-3, 1.49
 /// away; a case of the whole-domain run, the light and material made plain), where `n . Φ`
 /// is 4% of `|Φ|`: the clipped sum's short horizon edge, `p1 − p3`, was taken times `4^k`
-/// after its rounding, which kept a share of its length, and fixed point was 10.8% off; now
-/// it is made from the short edge times `4^k`, as the other differences are: 5.7% off, 5.3%
-/// since the crossings come from magnified lines and the clipped sum keeps its own power of
-/// four. The rest is not found (taking the second crossing from the first and `p1 − p3`
-/// changed nothing; a suspect, not measured: the crossings' place along the edge comes from
-/// `n . e`, 0.076 here, where a few units of 2^-20 are about 1e-5 of it). f32 is 3.8e-5 off relative to the light (0.18 here, within its absolute
-/// bound). Asserted: f32 within 1e-4, fixed point within 6% relative to the light (today's
-/// errors, as regression bounds).
+/// after its rounding, which kept a share of its length (fixed point 10.8% off); it is made
+/// from the short edge times `4^k` now, as the other differences are. The long edges meet
+/// the horizon at 4.4°, and their crossings, `(up . e) m − (up . m) e`, were as short as
+/// that small `up . e` made them (0.06), and so was the horizon edge between them (5.3%
+/// off); the near crossing's line is now doubled until the crossing reaches 1/4, and the
+/// far crossing is the near one less that edge: 1.7e-3 off. f32 is 3.8e-5 off relative to
+/// the light (0.18 here, within its absolute bound; the flat and skew terms cancel,
+/// docs/RELIABILITY.md). Asserted: f32 within 1e-4 and fixed point within 2^-9, relative
+/// to the light.
 #[test]
 fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     let light = LightParams::Quad {
@@ -410,7 +411,7 @@ fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
     assert!(want > 1e-2, "{want}");
     relative_within(single, want, 1e-4, "f32");
-    relative_within(fixed, want, 0.06, "fixed point");
+    relative_within(fixed, want, 2f64.powi(-9), "fixed point");
 }
 
 /// Where the mirror ray meets an area light, its highlight is taken in the ray's direction,
@@ -532,35 +533,6 @@ fn a_sliver_cut_by_the_horizon_near_its_line_takes_its_crossings_from_magnified_
     let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
     assert!(want > 12.8, "{want}");
     within(single, want, F32_PLAIN.base, "f32");
-    within(fixed, want, FX_PLAIN.base, "fixed point");
-}
-
-/// A 4.27 by 0.0073 quad 1.5 away that the horizon cuts across (a case of the whole-domain
-/// run, its light made plain): its long edges meet the horizon at 4.4°, and their crossings
-/// were found as `(up . e) m − (up . m) e`, a vector that small factor keeps short (0.06
-/// here), and so their difference, the short horizon edge, 0.0012 long: 0.2% of its bits
-/// in fixed point, which the clipped sliver's sum, 19 times smaller than its terms,
-/// magnified: 4.353 for 4.134, 5.3% too bright. The line is now doubled (exactly) until the
-/// crossing reaches 1/4, and the far crossing is the near one less that edge, so that the
-/// corners and their difference agree: 4.141, 0.16%. f32, 3.8e-5 off here, is not yet
-/// within its plain bound (docs/RELIABILITY.md), so only fixed point is asserted.
-#[test]
-fn a_sliver_cut_by_the_horizon_at_a_shallow_angle_takes_its_crossings_from_magnified_lines() {
-    let light = LightParams::Quad {
-        center: [-756.3739, -732.8431, 1024.0],
-        u: [-0.0063066483, 0.0026769638, 0.0026197433],
-        v: [0.44466305, 3.4609022, -2.4668446],
-        color: [1.0; 3],
-        g: 0.74127007,
-    };
-    let (x, n, wr) = (
-        [-757.8126, -732.459, 1024.0],
-        [0.17894268, 0.4913435, 0.8523855],
-        [-0.94153214, 0.3273611, 0.07969761],
-    );
-    let m = lambert(2047.0);
-    let (fixed, want) = shade::<Fx>(&light, &m, x, n, wr);
-    assert!(want > 4.13, "{want}");
     within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
