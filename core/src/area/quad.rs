@@ -254,12 +254,11 @@ impl<S: Scalar> QuadLight<S> {
             }
             if (da >= S::ZERO) != (db >= S::ZERO) {
                 let leaves = if da >= S::ZERO { HORIZON } else { edge };
-                // From the midpoint magnified: the crossing's direction at any scale.
-                let line = self
+                // From the line magnified: the crossing's direction at any scale.
+                let crossing = self
                     .edge_line(frame, edge)
-                    .map(|(m, e)| (doubled_while_short(m, [], false).0, e));
-                let crossing = horizon_crossing(line, n)
-                    .unwrap_or_else(|| a.scale(abs(db)) + b.scale(abs(da)));
+                    .and_then(|line| magnified_crossing(line, Vec3::ZERO, n))
+                    .map_or_else(|| a.scale(abs(db)) + b.scale(abs(da)), |(p, _)| p);
                 keep(crossing, leaves);
             }
         }
@@ -419,21 +418,14 @@ impl<S: Scalar> QuadLight<S> {
             let across = w.scale(ne) - e1.scale(up.dot(w));
             if ne < S::ZERO { -across } else { across }
         };
-        // The near crossing from its line magnified with `w` (exactly, by doublings) until
-        // the crossing reaches 1/4, the far one that less `across`, their difference: so the
-        // corners and their difference agree. `(up . e) m − (up . m) e` is as short as the
-        // line's `up . e` and its midpoint's offset make it, and fixed point kept few bits of
-        // its direction and of `across` (3 widths from a 0.6 by 0.0036 quad: 8.6% too
+        // The near crossing from its line magnified with `w` ([`magnified_crossing`]), the
+        // far one that less `across`, their difference: so the corners and their difference
+        // agree. Unmagnified, fixed point kept few bits of the crossing's direction and of
+        // `across` (3 widths from a 0.6 by 0.0036 quad: 8.6% too
         // bright; a 4.27 by 0.0073 quad whose long edges meet the horizon at 4.4°: 5.3%;
         // `differential-report 300000 1 --area`: fixed-point quads outside 19 -> 14 -> 11).
-        let (quarter, wide) = (h * h, scaled_range::<S>());
-        let (mut m, mut doubled, mut doublings) = (m1, w, 0);
-        let mut p = horizon_crossing(Some((m, e1)), n)?;
-        while doublings < 24 && within(p, quarter) && within(m, wide) && within(doubled, wide) {
-            (m, doubled, p, doublings) = (m + m, doubled + doubled, p + p, doublings + 1);
-        }
+        let (p1, doubled) = magnified_crossing((m1, e1), w, n)?;
         let across = across_of(doubled);
-        let p1 = horizon_crossing(Some((m, e1)), n)?;
         let (x1, s1) = p1.normalize_with_inv_length()?;
         let (x3, _) = (p1 - across).normalize_with_inv_length()?;
         // The horizon's edge within 14.4°, as for a quad seen small (`small_vector`): with
@@ -878,6 +870,25 @@ fn horizon_crossing<S: Scalar>(line: Option<(Vec3<S>, Vec3<S>)>, n: Vec3<S>) -> 
     let (ne, nm) = (up.dot(e), up.dot(m));
     let p = m.scale(ne * S::HALF) - e.scale(nm * S::HALF);
     Some(if ne < S::ZERO { -p } else { p })
+}
+
+/// [`horizon_crossing`] of the line `(m, e)` with `m` and `w` doubled (exactly) together
+/// until the crossing reaches 1/4 on an axis (or `m` or `w` nears the range), and the doubled
+/// `w`: `(up . e) m − (up . m) e` is as short as the line's `up . e` and its
+/// midpoint's offset make it, and fixed point keeps few bits of a short vector's direction.
+fn magnified_crossing<S: Scalar>(
+    (mut m, e): (Vec3<S>, Vec3<S>),
+    mut w: Vec3<S>,
+    n: Vec3<S>,
+) -> Option<(Vec3<S>, Vec3<S>)> {
+    let (quarter, wide) = (S::HALF * S::HALF, scaled_range::<S>());
+    let mut p = horizon_crossing(Some((m, e)), n)?;
+    let mut doublings = 0;
+    // The test from `p` doubled, the crossing itself from the doubled line.
+    while doublings < 24 && within(p, quarter) && within(m, wide) && within(w, wide) {
+        (m, w, p, doublings) = (m + m, w + w, p + p, doublings + 1);
+    }
+    Some((horizon_crossing(Some((m, e)), n)?, w))
 }
 
 crate::light::light_fields!(
