@@ -536,6 +536,35 @@ fn a_sliver_cut_by_the_horizon_near_its_line_takes_its_crossings_from_magnified_
     within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
+/// A 147 by 12 quad seen nearly edge-on from 1024 (a case of the whole-domain run, its light
+/// made plain): a sliver by its angles (6.6° by 0.39°) whose `Φ`, 6.7e-5, is a few hundred
+/// units of fixed point's grid even times `4^k`, and whose short edges' terms, below the
+/// grid, were each rounded down a unit per axis and then taken times `4^k`: 5.028 for 5.189,
+/// 3.1% too dark. Made at `64^k` and rounded once (`scaled_bend`): 1.3%; with `k` from the
+/// sliver's differences, not held to 1 by its short edge's absolute length
+/// (`sliver_doublings`' bounds where the long edges span less than a right angle): 0.07%.
+#[test]
+fn a_quad_seen_nearly_edge_on_from_far_keeps_its_short_edges_bits() {
+    let light = LightParams::Quad {
+        center: [-93.93384, 158.51768, -1.8119812e-5],
+        u: [74.99352, -30.697258, 122.472725],
+        v: [5.6070204, 10.532098, -0.79351234],
+        color: [0.32326508; 3],
+        g: 713.3523,
+    };
+    let (x, n, wr) = (
+        [-55.489353, 1024.0, -545.7004],
+        [-0.16776371, 0.1451292, 0.9750862],
+        [-0.09459305, 0.9577837, 0.2714815],
+    );
+    let m = lambert(2047.0);
+    let (single, want) = shade::<f32>(&light, &m, x, n, wr);
+    let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
+    assert!(want > 5.18, "{want}");
+    within(single, want, F32_PLAIN.base, "f32");
+    within(fixed, want, FX_PLAIN.base, "fixed point");
+}
+
 /// A 0.1 by 17 quad 1.2 away, cut across by the horizon (a case of the whole-domain run, its
 /// light made plain): its short edge spans 4.8°, the horizon's edge between the long edges'
 /// crossings a few degrees, and the plain clipped sum of its four edges, the long ones

@@ -362,7 +362,7 @@ impl<S: Scalar> QuadLight<S> {
             ]
         };
         let d = differences(w);
-        let k = sliver_doublings(d, w);
+        let k = sliver_doublings(d, w, b[1].dot(b[2]) >= S::ZERO);
         let scaled = if k == 0 {
             d
         } else {
@@ -444,7 +444,7 @@ impl<S: Scalar> QuadLight<S> {
         };
         let d = differences(w, across.scale(h));
         // (From the doubled edge: `across` is recomputed from it times `4^own`.)
-        let own = sliver_doublings(d, doubled).min(sliver_doublings(d, across));
+        let own = sliver_doublings(d, doubled, false).min(sliver_doublings(d, across, false));
         let scaled = match own {
             0 => d,
             _ => differences(
@@ -684,8 +684,7 @@ fn sliver_sum<S: Scalar>(
         return None;
     }
     // Each term times 4^k: those linear in the differences from the scaled ones (`e`).
-    let short = bend(b0, d1, d1) + bend(b2, Vec3::ZERO - d2, Vec3::ZERO - d2);
-    let short = times_4_pow(short, k); // third order in the differences: a few bits suffice
+    let short = scaled_bend(b0, d1, e1, k) + scaled_bend(b2, Vec3::ZERO - d2, Vec3::ZERO - e2, k);
     let pair = b0.cross(e2) + e1.cross(b3) + e1.cross(d2);
     let dy = b0.dot(d2) + d1.dot(b3) + d1.dot(d2); // y_1 − y_3
     let scaled_dy = b0.dot(e2) + e1.dot(b3) + e1.dot(d2);
@@ -775,6 +774,24 @@ fn bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>) -> Vec3<S> {
         .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
 }
 
+/// [`bend`] times `4^k` where `scaled` is the chord times `4^k` (a sliver's short edge,
+/// recomputed from its scaled width): made at `64^k` and brought down by halvings, so that
+/// it is rounded once, at the end. Made from the chord and taken times `4^k`, each of the
+/// two short edges' terms, below fixed point's grid when seen from far, rounded down a unit
+/// per axis and kept that `4^k` times: a 147 by 12 quad seen nearly edge-on from 1024 was
+/// 3% too dark.
+fn scaled_bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>, k: u32) -> Vec3<S> {
+    let [c0, c1, c2, c3] = S::SMALL_EDGE;
+    let quarter = S::HALF * S::HALF;
+    let t = chord.dot(chord) * quarter;
+    let scaled_t = scaled.dot(scaled) * quarter; // 16^k t
+    let bent = a
+        .cross(scaled)
+        .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))));
+    let down = |v: S| quarter_pow(v, 2 * k);
+    Vec3::new(down(bent.x), down(bent.y), down(bent.z))
+}
+
 fn min<S: Scalar>(a: S, b: S) -> S {
     if a < b { a } else { b }
 }
@@ -819,11 +836,25 @@ fn within<S: Scalar>(v: Vec3<S>, bound: S) -> bool {
 
 /// The `k` (at most 10) for which a sliver's corner differences `d`, a few units of fixed
 /// point's grid where it is seen from far, come within 1/4 times `4^k`, recomputed from its
-/// short edge's half `w` times `4^k` (kept within [`scaled_range`], exact).
-fn sliver_doublings<S: Scalar>(d: [Vec3<S>; 2], w: Vec3<S>) -> u32 {
-    let (sixteenth, wide) = (quarter_pow(S::ONE, 2), scaled_range::<S>());
+/// short edge's half `w` times `4^k` (kept within [`scaled_range`], exact). Where its long
+/// edges span less than a right angle (`far`), `Φ 4^k` is at most about their angle times
+/// the differences, and `d` may reach 1/2, `w` a quarter of the range: the terms rounded
+/// down a unit each (fixed point) are then 16 times smaller against `Φ` (a 147 by 12 quad
+/// seen nearly edge-on from 1024 was 0.5% off with `k = 2`, which `w`'s old bound set, and
+/// is within 2^-9 with 3). Seen from near, beside its long edges, `Φ` is up to `π` and its
+/// planes' term `2 W/|B|` grows with `w`: the old bounds there (in `differential-report
+/// 300000 1 --area`, fixed-point quads outside 11 before; 18 with `w` to a quarter of the
+/// range for every sliver, 13 with `w` to a sixteenth; 10 with the new bounds only where
+/// `far`).
+fn sliver_doublings<S: Scalar>(d: [Vec3<S>; 2], w: Vec3<S>, far: bool) -> u32 {
+    let h = S::HALF;
+    let (near, wide) = if far {
+        (h * h * h, S::LIMIT * quarter_pow(S::ONE, 2))
+    } else {
+        (h * h * h * h, scaled_range::<S>())
+    };
     let (mut d, mut w, mut k) = (d, w, 0);
-    while k < 10 && d.iter().all(|&e| within(e, sixteenth)) && within(w, wide) {
+    while k < 10 && d.iter().all(|&e| within(e, near)) && within(w, wide) {
         (d, w, k) = (d.map(|e| times_4_pow(e, 1)), times_4_pow(w, 1), k + 1);
     }
     k
