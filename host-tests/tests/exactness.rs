@@ -565,6 +565,36 @@ fn a_quad_seen_nearly_edge_on_from_far_keeps_its_short_edges_bits() {
     within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
+/// A 0.0019 by 2050 sliver seen from 0.2 beside its long edges, which the horizon cuts (a
+/// case of the whole-domain run, its light made plain): its short edges are a thousand away,
+/// their differences a few units of the grid, and the power of four they allowed (`4^8`)
+/// took the unclipped sum, `Φ` about `π` times the width over the distance, past fixed
+/// point's range: its direction, which the highlight takes, turned by 10° (0.302 for 0.453
+/// here, 33% too dark). One power less until the sum is within range: the contract in both
+/// backends (0.07% off in fixed point).
+#[test]
+fn a_sliver_seen_from_near_keeps_its_vector_irradiance_within_range() {
+    let case = one_light(
+        LightParams::Quad {
+            center: [0.03383732, -955.577, 260.15488],
+            u: [0.0009737015, -0.0016107559, 0.00038719177],
+            v: [-142.61327, 394.8733, 2003.4834],
+            color: [1.0; 3],
+            g: 8.356658,
+        },
+        specular_only(SpecularParams::Blinn {
+            ms: [1.0; 3],
+            gamma: 31,
+        }),
+        [
+            [-9.536743e-7, -955.61584, 260.35477],
+            [-0.53302, -0.3987856, -0.7462301],
+            [-0.761611, -0.6344309, 0.1320858],
+        ],
+    );
+    keeps_the_contract(&case, "a sliver seen from near, cut by the horizon", true);
+}
+
 /// A 0.1 by 17 quad 1.2 away, cut across by the horizon (a case of the whole-domain run, its
 /// light made plain): its short edge spans 4.8°, the horizon's edge between the long edges'
 /// crossings a few degrees, and the plain clipped sum of its four edges, the long ones

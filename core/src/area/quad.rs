@@ -362,12 +362,7 @@ impl<S: Scalar> QuadLight<S> {
             ]
         };
         let d = differences(w);
-        let k = sliver_doublings(d, w, b[1].dot(b[2]) >= S::ZERO);
-        let scaled = if k == 0 {
-            d
-        } else {
-            differences(times_4_pow(w, k))
-        };
+        let mut k = sliver_doublings(d, w, b[1].dot(b[2]) >= S::ZERO);
         let line = self.edge_line(frame, j + 1);
         // `b_2 − b_0` from its half diagonal where it spans at most 2.5° (seen from far): as
         // a subtraction it kept only the bits of the corners' rounding (f32 1.1e-4 off for a
@@ -377,10 +372,23 @@ impl<S: Scalar> QuadLight<S> {
         } else {
             b[2] - b[0]
         };
-        Some((
-            sliver_sum(b, d, (scaled, k), line, w, diagonal)?.scale(h),
-            k,
-        ))
+        // Seen from near beside its long edges `Φ` is up to `π`, and `4^k` from the
+        // differences alone (a few units of the grid there too, the short edges being far)
+        // took its terms past the range: a 0.0019 by 2050 sliver seen from 0.2, `k = 8`,
+        // saturated, and its highlight turned 10° away (33% too dark). One power less until
+        // the sum is within [`scaled_range`].
+        loop {
+            let scaled = if k == 0 {
+                d
+            } else {
+                differences(times_4_pow(w, k))
+            };
+            let sum = sliver_sum(b, d, (scaled, k), line, w, diagonal)?;
+            if k == 0 || within(sum, scaled_range::<S>()) {
+                return Some((sum.scale(h), k));
+            }
+            k -= 1;
+        }
     }
 
     /// [`sliver_vector`](Self::sliver_vector) for a sliver the horizon cuts across: the
