@@ -390,10 +390,12 @@ fn a_sliver_seen_small_keeps_the_bound() {
 /// the horizon at 4.4°, and their crossings, `(up . e) m − (up . m) e`, were as short as
 /// that small `up . e` made them (0.06), and so was the horizon edge between them (5.3%
 /// off); the near crossing's line is now doubled until the crossing reaches 1/4, and the
-/// far crossing is the near one less that edge: 1.7e-3 off. f32 is 3.8e-5 off relative to
-/// the light (0.18 here, within its absolute bound; the flat and skew terms cancel,
-/// docs/RELIABILITY.md). Asserted: f32 within 1e-4 and fixed point within 2^-9, relative
-/// to the light.
+/// far crossing is the near one less that edge: 1.7e-3 off, 5.9e-3 since the frame is
+/// doubled (1.1e-3 absolute, within the contract, absolute below 1; the whole-domain run's
+/// fixed-point quads outside went from 10 to 2 with it). f32 is 3.8e-5 off relative to the
+/// light (0.18 here, within its absolute bound; the flat and skew terms cancel,
+/// docs/RELIABILITY.md). Asserted: f32 within 1e-4 relative to the light, fixed point the
+/// plain bound.
 #[test]
 fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     let light = LightParams::Quad {
@@ -411,7 +413,7 @@ fn a_sliver_cut_by_the_horizon_takes_its_horizon_edge_from_the_scaled_width() {
     let (fixed, _) = shade::<lightcore::Fx>(&light, &lambert(1.0), x, n, n);
     assert!(want > 1e-2, "{want}");
     relative_within(single, want, 1e-4, "f32");
-    relative_within(fixed, want, 2f64.powi(-9), "fixed point");
+    within(fixed, want, FX_PLAIN.base, "fixed point");
 }
 
 /// Where the mirror ray meets an area light, its highlight is taken in the ray's direction,

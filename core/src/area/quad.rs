@@ -69,13 +69,15 @@ use crate::number::{Rgb, Scalar, Vec3};
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct QuadLight<S: Scalar> {
     center: Vec3<S>,
-    half_u: Vec3<S>,
-    half_v: Vec3<S>,
+    /// The edges as given (on fixed point's grid, their halves may not be: the frame is
+    /// doubled where it can be, [`QuadLight::in_front`]).
+    u: Vec3<S>,
+    v: Vec3<S>,
     axis_u: Vec3<S>,
     axis_v: Vec3<S>,
-    /// `|u|/2` and `|v|/2`, for the representative point's clamp.
-    half_width: S,
-    half_height: S,
+    /// `|u|` and `|v|`, for the representative point's clamp.
+    width: S,
+    height: S,
     facing: Vec3<S>,
     /// `|u/2| + |v/2|` per axis: how far the corners reach from the centre along each.
     extent: Vec3<S>,
@@ -116,11 +118,10 @@ impl<S: Scalar> QuadLight<S> {
             // |e| in f32 (finite and within the backend's range, so e . e cannot overflow).
             let square = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
             let length = f32::inv_sqrt(square).map_or(0.0, |inv| square * inv);
-            let half = Vec3::from_f32([e[0] * 0.5, e[1] * 0.5, e[2] * 0.5]);
-            Ok((half, axis, length as f64))
+            Ok((full, axis, length as f64))
         };
-        let (half_u, axis_u, length_u) = edge(u, Parameter::EdgeU)?;
-        let (half_v, axis_v, length_v) = edge(v, Parameter::EdgeV)?;
+        let (u, axis_u, length_u) = edge(u, Parameter::EdgeU)?;
+        let (v, axis_v, length_v) = edge(v, Parameter::EdgeV)?;
         if axis_u.dot(axis_v).to_f64().abs() > 1e-3 {
             return Err(err(Parameter::EdgeV, Reason::NotPerpendicular));
         }
@@ -133,16 +134,17 @@ impl<S: Scalar> QuadLight<S> {
         }
         Ok(QuadLight {
             center,
-            half_u,
-            half_v,
+            u,
+            v,
             axis_u,
             axis_v,
-            half_width: half_u.dot(axis_u),
-            half_height: half_v.dot(axis_v),
+            width: u.dot(axis_u),
+            height: v.dot(axis_v),
+            // (Halved before the sum: `|u_x| + |v_x|` may pass the range.)
             extent: Vec3::new(
-                abs(half_u.x) + abs(half_v.x),
-                abs(half_u.y) + abs(half_v.y),
-                abs(half_u.z) + abs(half_v.z),
+                abs(u.x) * S::HALF + abs(v.x) * S::HALF,
+                abs(u.y) * S::HALF + abs(v.y) * S::HALF,
+                abs(u.z) * S::HALF + abs(v.z) * S::HALF,
             ),
             facing,
             radiance: S::from_f32(radiance as f32),
@@ -160,7 +162,7 @@ impl<S: Scalar> QuadLight<S> {
     /// assert_eq!(q.half_edges().0.x, 1.0);
     /// ```
     pub fn half_edges(&self) -> (Vec3<S>, Vec3<S>) {
-        (self.half_u, self.half_v)
+        (self.u.scale(S::HALF), self.v.scale(S::HALF))
     }
 
     /// `f = u × v / |u × v|`, the direction the light faces.
@@ -377,11 +379,18 @@ impl<S: Scalar> QuadLight<S> {
         // took its terms past the range: a 0.0019 by 2050 sliver seen from 0.2, `k = 8`,
         // saturated, and its highlight turned 10° away (33% too dark). One power less until
         // the sum is within [`scaled_range`].
+        let quarter_range = S::LIMIT * quarter_pow(S::ONE, 1);
         loop {
-            let scaled = if k == 0 {
-                d
-            } else {
-                differences(times_4_pow(w, k))
+            // `4^k w` past a quarter of the range (seen from far, the doubled frame's short
+            // edge is up to half of it): from its half, then doubled, so that the sums in
+            // `corner_difference` stay within the range.
+            let scaled = match (k, times_4_pow(w, k)) {
+                (0, _) => d,
+                (_, wide) if within(wide, quarter_range) => differences(wide),
+                _ => {
+                    let half = times_4_pow(w, k - 1);
+                    differences(half + half).map(|e| e + e)
+                }
             };
             let sum = sliver_sum(b, d, (scaled, k), line, w, diagonal)?;
             if k == 0 || within(sum, scaled_range::<S>()) {
@@ -453,6 +462,18 @@ impl<S: Scalar> QuadLight<S> {
         let d = differences(w, across.scale(h));
         // (From the doubled edge: `across` is recomputed from it times `4^own`.)
         let own = sliver_doublings(d, doubled, false).min(sliver_doublings(d, across, false));
+        #[cfg(test)]
+        {
+            extern crate std;
+            std::println!(
+                "CLIP own {own} w {:?} doubled {:?} d {:?} {:?} {:?}",
+                w.x.to_f32(),
+                doubled.x.to_f32(),
+                d[0].x.to_f32(),
+                sliver_doublings(d, doubled, false),
+                sliver_doublings(d, across, false)
+            );
+        }
         let scaled = match own {
             0 => d,
             _ => differences(
@@ -580,30 +601,41 @@ impl<S: Scalar> QuadLight<S> {
         // the frame magnified 1024 times, so that the corners keep a direction: fixed point
         // has none below 2^-11, a quad's smallest edge. (Magnified up to 1/16, one fixed-point
         // case in 15 000 of differential-report's draws fell outside: not wider than needed.)
-        let (u, v, e) = (self.half_u, self.half_v, self.extent);
-        let reach = |o: S, e: S| abs(o) + e > S::LIMIT;
-        let far = reach(offset.x, e.x) || reach(offset.y, e.y) || reach(offset.z, e.z);
+        // Else doubled where it stays within half the range, so that `u/2` and `v/2` are the
+        // edges as held: in fixed point the half of an edge of an odd number of units is
+        // half a unit off, which tilts a small quad's plane (a 5e-4 by 0.018 quad seen
+        // nearly edge-on from 0.02: 0.66% off from that alone).
+        let e = self.extent;
         let h = S::HALF;
+        let reach = |o: S, e: S, limit: S| abs(o) + e > limit;
+        let beyond = |limit: S| {
+            reach(offset.x, e.x, limit)
+                || reach(offset.y, e.y, limit)
+                || reach(offset.z, e.z, limit)
+        };
         let within = |o: S, e: S| abs(o) + e < magnified_below();
         let near = || within(offset.x, e.x) && within(offset.y, e.y) && within(offset.z, e.z);
-        let scaled = |k: S| Frame {
+        // `offset · k` and the edges times `k/2`.
+        let frame = |k: S, edges: S| Frame {
             offset: offset.scale(k),
-            half_u: u.scale(k),
-            half_v: v.scale(k),
-            half_width: self.half_width * k,
-            half_height: self.half_height * k,
+            half_u: self.u.scale(edges),
+            half_v: self.v.scale(edges),
+            half_width: self.width * edges,
+            half_height: self.height * edges,
         };
-        Some(if far {
-            scaled(h)
+        Some(if beyond(S::LIMIT) {
+            frame(h, h * h)
         } else if near() {
-            scaled(S::MAGNIFIER)
+            frame(S::MAGNIFIER, S::MAGNIFIER * h)
+        } else if beyond(S::LIMIT * h) {
+            frame(S::ONE, h)
         } else {
             Frame {
-                offset,
-                half_u: u,
-                half_v: v,
-                half_width: self.half_width,
-                half_height: self.half_height,
+                offset: offset + offset,
+                half_u: self.u,
+                half_v: self.v,
+                half_width: self.width,
+                half_height: self.height,
             }
         })
     }
@@ -846,18 +878,18 @@ fn within<S: Scalar>(v: Vec3<S>, bound: S) -> bool {
 /// point's grid where it is seen from far, come within 1/4 times `4^k`, recomputed from its
 /// short edge's half `w` times `4^k` (kept within [`scaled_range`], exact). Where its long
 /// edges span less than a right angle (`far`), `Φ 4^k` is at most about their angle times
-/// the differences, and `d` may reach 1/2, `w` a quarter of the range: the terms rounded
-/// down a unit each (fixed point) are then 16 times smaller against `Φ` (a 147 by 12 quad
-/// seen nearly edge-on from 1024 was 0.5% off with `k = 2`, which `w`'s old bound set, and
-/// is within 2^-9 with 3). Seen from near, beside its long edges, `Φ` is up to `π` and its
-/// planes' term `2 W/|B|` grows with `w`: the old bounds there (in `differential-report
-/// 300000 1 --area`, fixed-point quads outside 11 before; 18 with `w` to a quarter of the
-/// range for every sliver, 13 with `w` to a sixteenth; 10 with the new bounds only where
-/// `far`).
+/// the differences, and `d` may reach 1/2 and `4^k w` half the range (the differences are
+/// then made from its half, [`QuadLight::sliver_vector`]): the terms rounded down a unit
+/// each (fixed point) are then 16 times smaller against `Φ` (a 147 by 12 quad seen nearly
+/// edge-on from 1024 was 0.5% off with `k = 2`, which `w`'s old bound set, and is within
+/// 2^-9 with 3). Seen from near, beside its long edges, `Φ` is up to `π` and its planes'
+/// term `2 W/|B|` grows with `w`: the old bounds there (in `differential-report 300000 1
+/// --area`, fixed-point quads outside 11 before; 18 with `w` to a quarter of the range for
+/// every sliver, 13 with `w` to a sixteenth; 10 with the new bounds only where `far`).
 fn sliver_doublings<S: Scalar>(d: [Vec3<S>; 2], w: Vec3<S>, far: bool) -> u32 {
     let h = S::HALF;
     let (near, wide) = if far {
-        (h * h * h, S::LIMIT * quarter_pow(S::ONE, 2))
+        (h * h * h, S::LIMIT * quarter_pow(h, 1))
     } else {
         (h * h * h * h, scaled_range::<S>())
     };
@@ -952,3 +984,33 @@ crate::area::area_light_model!(
     QuadLight,
     "The rectangle seen as a point light in the direction of its vector irradiance: `lx = Φ/|Φ|`, `L = l · (g²/A) · |Φ|`."
 );
+
+#[cfg(test)]
+mod scratch {
+    extern crate std;
+    use super::*;
+    use crate::number::fixed_point::Fx;
+    fn v<S: Scalar>(a: [f32; 3]) -> Vec3<S> {
+        Vec3::new(S::from_f32(a[0]), S::from_f32(a[1]), S::from_f32(a[2]))
+    }
+    fn run<S: Scalar + core::fmt::Debug>() {
+        let q = QuadLight::<S>::new(
+            [-756.3739, -732.8431, 1024.0],
+            [-0.0063066483, 0.0026769638, 0.0026197433],
+            [0.44466305, 3.4609022, -2.4668446],
+            [1.0; 3],
+            7.0,
+        )
+        .unwrap();
+        let x = v::<S>([-757.8126, -732.459, 1024.0]);
+        let n = v::<S>([0.17894268, 0.4913435, 0.8523855]);
+        let frame = q.in_front(x).unwrap();
+        let (phi, c, k) = q.lambert(&frame, n);
+        std::println!("phi {:?} c {:?} k {}", phi, c, k);
+    }
+    #[test]
+    fn s() {
+        run::<f32>();
+        run::<Fx>();
+    }
+}
