@@ -58,8 +58,10 @@ fn fixed_within_its_bound_or_saturated_over_the_accepted_domain() {
 /// and to 1 since a sliver seen small is summed as a sliver
 /// (`exactness::a_sliver_seen_small_keeps_the_bound`); the f32 quads to 0 since a sliver
 /// seen from far takes its long diagonal from the corners' differences
-/// (`exactness::a_thin_quad_seen_small_from_far_takes_its_diagonal_from_the_corners`).
-const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 0, 1)];
+/// (`exactness::a_thin_quad_seen_small_from_far_takes_its_diagonal_from_the_corners`); the
+/// fixed-point quads to 0 since the quad's frame is doubled, so that its corners are exact
+/// (docs/RELIABILITY.md).
+const AREA_OUTSIDE: [(&str, usize, usize); 3] = [("sphere", 0, 0), ("disk", 0, 0), ("quad", 0, 0)];
 
 /// The share of the contract one backend uses on `case` ([`contract_share`]: the share, the
 /// colour and f64's), after the checks every case must pass: finite, non-negative colours,
@@ -86,8 +88,8 @@ const AREA_CASES: u32 = 6_000;
 /// reach, a ratchet: over these fixed cases no more may fall outside than
 /// [`AREA_OUTSIDE`] (lower it when a change brings some in), every colour is finite and
 /// non-negative, and `LightSet::shade` and `Shader::shade` agree bit for bit. Where the
-/// limit is 0 (spheres and disks in both backends, quads in f32) each case is asserted
-/// against the contract as it is drawn, and a failure names it. A change to the kernel that
+/// limit is 0 (today every light and backend) each case is asserted against the contract as
+/// it is drawn, and a failure names it. A change to the kernel that
 /// loses accuracy anywhere in the area lights' domain fails here.
 #[test]
 fn area_lights_keep_their_share_of_the_accepted_domain() {
