@@ -462,18 +462,6 @@ impl<S: Scalar> QuadLight<S> {
         let d = differences(w, across.scale(h));
         // (From the doubled edge: `across` is recomputed from it times `4^own`.)
         let own = sliver_doublings(d, doubled, false).min(sliver_doublings(d, across, false));
-        #[cfg(test)]
-        {
-            extern crate std;
-            std::println!(
-                "CLIP own {own} w {:?} doubled {:?} d {:?} {:?} {:?}",
-                w.x.to_f32(),
-                doubled.x.to_f32(),
-                d[0].x.to_f32(),
-                sliver_doublings(d, doubled, false),
-                sliver_doublings(d, across, false)
-            );
-        }
         let scaled = match own {
             0 => d,
             _ => differences(
@@ -984,33 +972,3 @@ crate::area::area_light_model!(
     QuadLight,
     "The rectangle seen as a point light in the direction of its vector irradiance: `lx = Φ/|Φ|`, `L = l · (g²/A) · |Φ|`."
 );
-
-#[cfg(test)]
-mod scratch {
-    extern crate std;
-    use super::*;
-    use crate::number::fixed_point::Fx;
-    fn v<S: Scalar>(a: [f32; 3]) -> Vec3<S> {
-        Vec3::new(S::from_f32(a[0]), S::from_f32(a[1]), S::from_f32(a[2]))
-    }
-    fn run<S: Scalar + core::fmt::Debug>() {
-        let q = QuadLight::<S>::new(
-            [-756.3739, -732.8431, 1024.0],
-            [-0.0063066483, 0.0026769638, 0.0026197433],
-            [0.44466305, 3.4609022, -2.4668446],
-            [1.0; 3],
-            7.0,
-        )
-        .unwrap();
-        let x = v::<S>([-757.8126, -732.459, 1024.0]);
-        let n = v::<S>([0.17894268, 0.4913435, 0.8523855]);
-        let frame = q.in_front(x).unwrap();
-        let (phi, c, k) = q.lambert(&frame, n);
-        std::println!("phi {:?} c {:?} k {}", phi, c, k);
-    }
-    #[test]
-    fn s() {
-        run::<f32>();
-        run::<Fx>();
-    }
-}
