@@ -67,6 +67,21 @@ fn shade<S: Scalar>(
     (general.r.to_f64(), want[0])
 }
 
+/// Asserts that f64 gives more than `at_least` for `light` and material `m` at `[x, n, wr]`
+/// (so the case keeps its meaning), and both backends within the plain bounds of it.
+fn keeps_the_plain_bounds(
+    light: &LightParams,
+    m: &MaterialParams,
+    [x, n, wr]: [[f32; 3]; 3],
+    at_least: f64,
+) {
+    let (single, want) = shade::<f32>(light, m, x, n, wr);
+    let (fixed, _) = shade::<Fx>(light, m, x, n, wr);
+    assert!(want > at_least, "{want}");
+    within(single, want, F32_PLAIN.base, "f32");
+    within(fixed, want, FX_PLAIN.base, "fixed point");
+}
+
 /// Asserts `|got − want| ≤ bound · max(1, |want|)`.
 fn within(got: f64, want: f64, bound: f64, what: &str) {
     let e = (got - want).abs() / want.abs().max(1.0);
@@ -530,12 +545,7 @@ fn a_sliver_cut_by_the_horizon_near_its_line_takes_its_crossings_from_magnified_
         [-0.22780037, -0.24312401, -0.9428663],
         [-0.32203293, -0.71898746, 0.6159153],
     );
-    let m = lambert(2047.0);
-    let (single, want) = shade::<f32>(&light, &m, x, n, wr);
-    let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
-    assert!(want > 12.8, "{want}");
-    within(single, want, F32_PLAIN.base, "f32");
-    within(fixed, want, FX_PLAIN.base, "fixed point");
+    keeps_the_plain_bounds(&light, &lambert(2047.0), [x, n, wr], 12.8);
 }
 
 /// A 147 by 12 quad seen nearly edge-on from 1024 (a case of the whole-domain run, its light
@@ -559,12 +569,7 @@ fn a_quad_seen_nearly_edge_on_from_far_keeps_its_short_edges_bits() {
         [-0.16776371, 0.1451292, 0.9750862],
         [-0.09459305, 0.9577837, 0.2714815],
     );
-    let m = lambert(2047.0);
-    let (single, want) = shade::<f32>(&light, &m, x, n, wr);
-    let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
-    assert!(want > 5.18, "{want}");
-    within(single, want, F32_PLAIN.base, "f32");
-    within(fixed, want, FX_PLAIN.base, "fixed point");
+    keeps_the_plain_bounds(&light, &lambert(2047.0), [x, n, wr], 5.18);
 }
 
 /// A 0.0019 by 2050 sliver seen from 0.2 beside its long edges, which the horizon cuts (a
@@ -617,12 +622,7 @@ fn a_sliver_cut_by_the_horizon_a_few_degrees_across_is_summed_as_a_sliver() {
         [-0.017069817, -0.95930195, -0.28186703],
         [-0.97741795, -0.2025814, -0.060129166],
     );
-    let m = lambert(2047.0);
-    let (single, want) = shade::<f32>(&light, &m, x, n, wr);
-    let (fixed, _) = shade::<Fx>(&light, &m, x, n, wr);
-    assert!(want > 30.0, "{want}");
-    within(single, want, F32_PLAIN.base, "f32");
-    within(fixed, want, FX_PLAIN.base, "fixed point");
+    keeps_the_plain_bounds(&light, &lambert(2047.0), [x, n, wr], 30.0);
 }
 
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
