@@ -595,14 +595,11 @@ impl<S: Scalar> QuadLight<S> {
         // nearly edge-on from 0.02: 0.66% off from that alone).
         let e = self.extent;
         let h = S::HALF;
-        let reach = |o: S, e: S, limit: S| abs(o) + e > limit;
-        let beyond = |limit: S| {
-            reach(offset.x, e.x, limit)
-                || reach(offset.y, e.y, limit)
-                || reach(offset.z, e.z, limit)
-        };
-        let within = |o: S, e: S| abs(o) + e < magnified_below();
-        let near = || within(offset.x, e.x) && within(offset.y, e.y) && within(offset.z, e.z);
+        // How far the corners may lie from x on the farthest axis.
+        let reach = max(
+            max(abs(offset.x) + e.x, abs(offset.y) + e.y),
+            abs(offset.z) + e.z,
+        );
         // `offset · k` and the edges times `k/2`.
         let frame = |k: S, edges: S| Frame {
             offset: offset.scale(k),
@@ -611,11 +608,11 @@ impl<S: Scalar> QuadLight<S> {
             half_width: self.width * edges,
             half_height: self.height * edges,
         };
-        Some(if beyond(S::LIMIT) {
+        Some(if reach > S::LIMIT {
             frame(h, h * h)
-        } else if near() {
+        } else if reach < magnified_below() {
             frame(S::MAGNIFIER, S::MAGNIFIER * h)
-        } else if beyond(S::LIMIT * h) {
+        } else if reach > S::LIMIT * h {
             frame(S::ONE, h)
         } else {
             Frame {
@@ -794,12 +791,19 @@ fn sliver_near<S: Scalar>() -> S {
 /// terms is magnified. Not inlined: four calls.
 #[inline(never)]
 fn bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>) -> Vec3<S> {
-    let [c0, c1, c2, c3] = S::SMALL_EDGE;
     let quarter = S::HALF * S::HALF;
-    let t = chord.dot(chord) * quarter;
     let scaled_t = scaled.dot(chord) * quarter;
-    a.cross(scaled)
-        .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))))
+    a.cross(scaled).scale(scaled_t * small_edge_series(chord))
+}
+
+/// `(θ/sin θ − 1)/t` for an edge with chord `b − a`, `t = |b − a|²/4 = sin²(θ/2)`, from
+/// [`SMALL_EDGE`](crate::number::scalar::SMALL_EDGE): the part of [`bend`] and
+/// [`scaled_bend`] that needs only a few bits.
+#[inline(always)]
+fn small_edge_series<S: Scalar>(chord: Vec3<S>) -> S {
+    let [c0, c1, c2, c3] = S::SMALL_EDGE;
+    let t = chord.dot(chord) * (S::HALF * S::HALF);
+    c0 + t * (c1 + t * (c2 + t * c3))
 }
 
 /// [`bend`] times `4^k` where `scaled` is the chord times `4^k` (a sliver's short edge,
@@ -809,19 +813,19 @@ fn bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>) -> Vec3<S> {
 /// per axis and kept that `4^k` times: a 147 by 12 quad seen nearly edge-on from 1024 was
 /// 3% too dark.
 fn scaled_bend<S: Scalar>(a: Vec3<S>, chord: Vec3<S>, scaled: Vec3<S>, k: u32) -> Vec3<S> {
-    let [c0, c1, c2, c3] = S::SMALL_EDGE;
-    let quarter = S::HALF * S::HALF;
-    let t = chord.dot(chord) * quarter;
-    let scaled_t = scaled.dot(scaled) * quarter; // 16^k t
-    let bent = a
-        .cross(scaled)
-        .scale(scaled_t * (c0 + t * (c1 + t * (c2 + t * c3))));
+    let scaled_t = scaled.dot(scaled) * (S::HALF * S::HALF); // 16^k t
+    let bent = a.cross(scaled).scale(scaled_t * small_edge_series(chord));
     let down = |v: S| quarter_pow(v, 2 * k);
     Vec3::new(down(bent.x), down(bent.y), down(bent.z))
 }
 
 fn min<S: Scalar>(a: S, b: S) -> S {
     if a < b { a } else { b }
+}
+
+// A comparison and a select (`f32::max` is a call to `fmaxf` on thumbv7em and wasm32).
+fn max<S: Scalar>(a: S, b: S) -> S {
+    if a > b { a } else { b }
 }
 
 /// `Φ · 4^k` and a clipped sum `c · 4^j` brought to one power of four, `j` as far as `Φ`
