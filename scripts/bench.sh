@@ -61,12 +61,15 @@ grep '^figure' "$work/sizes" | tee -a "$figures"
 grep -E '^\| (thumb|riscv)' "$work/sizes" | awk -F'|' 'NF == 8' > "$work/sizes.table"
 grep -E '^\| (thumb|riscv)' "$work/sizes" | awk -F'|' 'NF == 4' > "$work/sizes_const.table"
 
-# Host throughput, one core (criterion), and the ratios to the glam loop (alternating runs).
+# Host throughput, one core (criterion), and the ratios to the glam loop (alternating runs):
+# with lightcore's `std`, as a host user builds it, then the ratios without it.
 cd "$here/.."
 if $smoke; then
-    cargo bench -q -p lightcore-host-tests --bench throughput -- --test | grep '^figure' | tee -a "$figures"
+    cargo bench -q -p lightcore-host-tests --features std --bench throughput -- --test | grep '^figure' | tee -a "$figures"
+    cargo bench -q -p lightcore-host-tests --bench throughput -- --test --ratios-only | grep '^figure' | tee -a "$figures"
 else
-    cargo bench -q -p lightcore-host-tests --bench throughput | grep '^figure' | tee -a "$figures"
+    cargo bench -q -p lightcore-host-tests --features std --bench throughput | grep '^figure' | tee -a "$figures"
+    cargo bench -q -p lightcore-host-tests --bench throughput -- --ratios-only | grep '^figure' | tee -a "$figures"
 fi
 
 # wasm against JavaScript in Node; the modules (and their sizes) from scripts/web.sh.

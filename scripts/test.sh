@@ -41,11 +41,17 @@ images() {
     cmp "$tmp/display.png" docs/display.png || { echo "docs/display.png is stale: regenerate it"; exit 1; }
 }
 
+# lightcore's features but `std` (which takes the f32 square root from std): the tests run
+# lightcore's own maths, as firmware does, and the bare-metal targets have no std. The std
+# maths get a run of their own below.
+but_std=$(sed -n '/^\[features\]/,/^\[/s/^\([a-z0-9-]*\) = .*/\1/p' core/Cargo.toml | grep -vx -e default -e std | paste -sd, -)
+workspace_but_std=$(echo "$but_std" | sed 's/[^,]*/lightcore\/&/g')
+
 if $quick; then
     step "quick: format, clippy, the workspace's tests, docs/ images (the full run adds targets, firmware, web, fuzzing, benchmarks)"
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
-    cargo test --workspace --all-features
+    cargo test --workspace --features "$workspace_but_std"
     images
     echo
     echo "Quick checks passed in $((SECONDS - start)) s (scripts/test.sh without --quick runs everything)."
@@ -72,7 +78,7 @@ RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features
 # And the maintainers' view, with the private items (their links resolve in their modules).
 RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features --document-private-items
 
-step "lightcore on every target: checked with default, all and no default features, built with all"
+step "lightcore on every target: checked with default, all and no default features, built with all (but std)"
 # A library's build adds only code generation to the check (generic code waits for a user);
 # the firmware and the wasm modules below build and run release binaries with the default
 # features and without them on each target, so the release build here is the one with all.
@@ -80,12 +86,15 @@ for target in thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-e
     echo "-- $target"
     cargo check -p lightcore --target "$target"
     cargo check -p lightcore --target "$target" --no-default-features
-    cargo build -p lightcore --target "$target" --release --all-features
+    cargo build -p lightcore --target "$target" --release --features "$but_std"
 done
 
 step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
-cargo test --workspace --all-features
+cargo test --workspace --features "$workspace_but_std"
 cargo test -p lightcore --no-default-features
+echo "-- with lightcore's std (the f32 square root from std; release): every host test but the"
+echo "   golden fixture's staleness (the fixture holds the f32 results of lightcore's own maths)"
+cargo test -q --release -p lightcore-host-tests --features std -- --skip golden_fixture_is_what_the_generator_writes
 
 step "the published crate: cargo package, the packaged crate's doc tests outside the workspace, the MSRV"
 # No verify build: the packaged crate's doc tests below build it outside the workspace.

@@ -99,6 +99,9 @@
 //! - `area-lights` (default): [`SphereLight`], [`DiskLight`] and [`QuadLight`]. A light set of
 //!   [`Light`]s then links their code, used or not (BENCHMARKS.md gives the flash it takes); a
 //!   set of [`PunctualLight`]s, or of one model ([`SceneLight`]), links none of it.
+//! - `std`: the f32 inverse square root from std's `f32::sqrt` (the CPU's square root
+//!   instruction, vectorised in [`Shader::shade_batch`]), for hosts and wasm32: faster there,
+//!   and within the same bounds. Not for firmware; fixed point is unchanged.
 //! - `defmt`: `defmt::Format` on every public type.
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
 //! - `rgb`: `Rgb::to_rgb8_pixel`, giving the `rgb` crate's `RGB8` that `smart-leds` takes.
@@ -113,6 +116,10 @@
 #![cfg_attr(lightcore_float_math, feature(core_float_math))]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+// `std`: only for `f32::sqrt` (the f32 inverse square root, see `float`).
+#[cfg(all(feature = "std", not(test)))]
+extern crate std;
 
 /// The crate README's example (crates.io shows it), compiled and run as a doc test. (The
 /// repository's README is tested by `lightcore-host-tests`: the package holds only this one.)

@@ -6,7 +6,10 @@
 //! quad in turn) in place of the point lights.
 //!
 //! `cargo bench -p lightcore-host-tests --bench throughput` runs them and prints
-//! `figure NAME VALUE UNIT` lines; with `-- --test` each runs once (the smoke mode).
+//! `figure NAME VALUE UNIT` lines; with `-- --test` each runs once (the smoke mode), with
+//! `-- --ratios-only` only the ratios run. Built with this package's feature `std`
+//! (lightcore's `std`: its f32 square root from std, as a host user builds it), the ratios'
+//! names are as the fast-kernel issue writes them; without it they end in `_without_std`.
 
 use criterion::{BenchmarkId, Criterion, Throughput};
 use glam::Vec3;
@@ -248,11 +251,17 @@ fn ratios(cols: &[Vec<f32>; 9], rounds: usize) {
                 black_box(shader_fx.shade_batch(black_box(&points_fx), [r, g, b]));
             }));
         }
+        let std = if cfg!(feature = "std") {
+            ""
+        } else {
+            "_without_std"
+        };
         println!(
-            "figure host_f32_batch_over_glam_{name} {:.2} times",
+            "figure host_f32_batch_over_glam_{name}{std} {:.2} times",
             glam / f32_batch
         );
-        if count == 8 {
+        // Fixed point takes no square root from std: one figure, from the run with it.
+        if count == 8 && cfg!(feature = "std") {
             println!(
                 "figure host_fixed_batch_over_glam_{name} {:.2} times",
                 glam / fixed_batch
@@ -266,6 +275,9 @@ fn main() {
     // `-- --test` (the smoke mode): one round of each, so the figures are printed there too.
     let smoke = std::env::args().any(|a| a == "--test");
     ratios(&cols, if smoke { 1 } else { 7 });
+    if std::env::args().any(|a| a == "--ratios-only") {
+        return;
+    }
     let mut c = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))

@@ -17,6 +17,11 @@
 //! golden cases on the Cortex-M4F that way). A cfg rather than a feature, so that
 //! `--all-features` builds on stable.
 //!
+//! Where std is there (a host, wasm32), the feature `std` takes the same `1 / sqrt(x)` from
+//! std's `f32::sqrt`: the same bits as the cfg (both are correctly rounded), the CPU's square
+//! root (`sqrtss`, or `sqrtps` in the vectorised batch, on x86_64). Host tests run without it,
+//! so that they test the maths firmware runs; `scripts/test.sh` runs them once with it.
+//!
 //! # Domain
 //! Colours, target distances and material colours up to 2^20; distances from 2^-20 up to
 //! about 1.8e19 (where the squared length overflows; farther points receive nothing). Within
@@ -111,7 +116,7 @@ impl crate::number::scalar::sealed::Sealed for f32 {
 /// computed from the small residual, which lands within 1.25 ulp of the true value and on the
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
 /// 2.8e5 values from 1e-6 to 1e6.
-#[cfg(not(lightcore_float_math))]
+#[cfg(not(any(lightcore_float_math, feature = "std")))]
 fn inv_sqrt(x: f32) -> f32 {
     let mut y = micromath::F32(x).invsqrt().0;
     let half = 0.5 * x;
@@ -127,6 +132,14 @@ fn inv_sqrt(x: f32) -> f32 {
 #[cfg(lightcore_float_math)]
 fn inv_sqrt(x: f32) -> f32 {
     1.0 / core::f32::math::sqrt(x)
+}
+
+/// `1/sqrt(x)` from std's `f32::sqrt` (the feature `std`, without `lightcore_float_math`):
+/// the same formula and bits as the cfg above, the CPU's square root (`sqrtss`, and `sqrtps`
+/// where the batch vectorises, on x86_64; `f32.sqrt` on wasm32).
+#[cfg(all(feature = "std", not(lightcore_float_math)))]
+fn inv_sqrt(x: f32) -> f32 {
+    1.0 / x.sqrt()
 }
 
 impl Scalar for f32 {
