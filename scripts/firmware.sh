@@ -46,6 +46,7 @@ if ! $sizes_only; then
         local status=0
         timeout 120 "$@" > "$log" 2>&1 || status=$?
         sed "s/^/  [$name] /" "$log"
+        golden_line=$(grep "^golden cases:" "$log" || true)
         if [ "$status" != 0 ] || ! grep -q "golden: PASS" "$log"; then
             echo "error: golden cases failed on $name (exit status $status)"
             exit 1
@@ -59,13 +60,20 @@ if ! $sizes_only; then
     done
     run_qemu "Cortex-M0, microbit" qemu-system-arm -machine microbit "${semihosting[@]}" -kernel "$(elf thumbv6m-none-eabi golden)"
     run_qemu "Cortex-M4F, mps2-an386" qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "$(elf thumbv7em-none-eabihf golden)"
+    m4f_line=$golden_line
     run_qemu "RISC-V, virt" qemu-system-riscv32 -machine virt -bios none "${semihosting[@]}" -kernel "$(elf riscv32imc-unknown-none-elf golden)"
 
-    echo "-- the f32 backend with the hardware square root (--cfg lightcore_float_math, nightly's"
-    echo "   core_float_math through RUSTC_BOOTSTRAP=1): the golden cases within bound on the Cortex-M4F"
+    echo "-- the f32 backend with nightly's square root (--cfg lightcore_float_math, core_float_math"
+    echo "   through RUSTC_BOOTSTRAP=1): the golden cases within bound on the Cortex-M4F, and the same"
+    echo "   bits as the default build's VSQRT.F32 from lightcore-vsqrt (both correctly rounded)"
     RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C link-arg=-Tlink.x --cfg lightcore_float_math" \
         cargo build --release --target thumbv7em-none-eabihf --bin golden --target-dir target/float-math
-    run_qemu "Cortex-M4F, hardware square root" qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "target/float-math/thumbv7em-none-eabihf/release/golden"
+    run_qemu "Cortex-M4F, core::f32::math::sqrt" qemu-system-arm -machine mps2-an386 "${semihosting[@]}" -kernel "target/float-math/thumbv7em-none-eabihf/release/golden"
+    if [ "$golden_line" != "$m4f_line" ]; then
+        echo "error: the Cortex-M4F's f32 results differ between lightcore-vsqrt and core::f32::math::sqrt:"
+        echo "  $m4f_line"; echo "  $golden_line"; exit 1
+    fi
+    echo "  the same results and checksum as the default build (lightcore-vsqrt)"
 
     echo "-- the display example on Cortex-M4F: same RGB565 bits as on the host"
     cargo build --release --target thumbv7em-none-eabihf --bin display

@@ -69,6 +69,8 @@ step "clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy -p lightcore --all-targets --all-features -- -D warnings
 cargo clippy -p lightcore --all-targets --no-default-features -- -D warnings
+# lightcore-vsqrt's function, and lightcore's path through it, exist on hard-float ARM only.
+cargo clippy -p lightcore-vsqrt -p lightcore --target thumbv7em-none-eabihf -- -D warnings
 # The fuzz crate is a workspace of its own with the same locked versions: in the main target
 # directory it reuses the checks above rather than checking every dependency again.
 (cd host-tests/fuzz && cargo fmt --check && CARGO_TARGET_DIR=../../target cargo clippy --all-targets -- -D warnings)
@@ -77,6 +79,7 @@ step "docs (broken links fail)"
 RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features
 # And the maintainers' view, with the private items (their links resolve in their modules).
 RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore --no-deps --all-features --document-private-items
+RUSTDOCFLAGS="-D warnings" cargo doc -p lightcore-vsqrt --no-deps --target thumbv7em-none-eabihf
 
 step "lightcore on every target: checked with default, all and no default features, built with all (but std)"
 # A library's build adds only code generation to the check (generic code waits for a user);
@@ -97,13 +100,18 @@ echo "   golden fixture's staleness (the fixture holds the f32 results of lightc
 cargo test -q --release -p lightcore-host-tests --features std -- --skip golden_fixture_is_what_the_generator_writes
 
 step "the published crate: cargo package, the packaged crate's doc tests outside the workspace, the MSRV"
-# No verify build: the packaged crate's doc tests below build it outside the workspace.
-cargo package -p lightcore --no-verify
+# No verify build: the packaged crate's doc tests below build it outside the workspace. With
+# lightcore-vsqrt, which lightcore depends on for hard-float ARM targets and which is not on
+# crates.io yet: packaged together, and patched in as if published.
+cargo package -p lightcore-vsqrt -p lightcore --no-verify
 root="$(pwd)"
 pkg="$(mktemp -d)"
-crate=$(ls -t target/package/lightcore-*.crate | head -n 1)
-tar -xzf "$crate" -C "$pkg"
-(cd "$pkg/$(basename "$crate" .crate)" && CARGO_TARGET_DIR="$root/target/packaged" cargo test -q --doc --all-features)
+version=$(sed -n 's/^version = "\(.*\)"/\1/p' core/Cargo.toml)
+vsqrt_version=$(sed -n 's/^version = "\(.*\)"/\1/p' core/vsqrt/Cargo.toml)
+tar -xzf "target/package/lightcore-$version.crate" -C "$pkg"
+tar -xzf "target/package/lightcore-vsqrt-$vsqrt_version.crate" -C "$pkg"
+(cd "$pkg/lightcore-$version" && CARGO_TARGET_DIR="$root/target/packaged" cargo test -q --doc --all-features \
+    --config "patch.crates-io.lightcore-vsqrt.path=\"$pkg/lightcore-vsqrt-$vsqrt_version\"")
 msrv=$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)
 echo "-- installing Rust $msrv (minimal profile) for the MSRV check, if missing"
 rustup toolchain install "$msrv" --profile minimal

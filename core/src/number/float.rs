@@ -4,23 +4,22 @@
 //! without one (Cortex-M0+) it runs in soft float; the fixed-point backend is the one to use there.
 //!
 //! Square roots: stable `core` has no `f32::sqrt`, and libm's `sqrtf` is software even on a
-//! Cortex-M4F, so the inverse square root starts from micromath's bit-trick estimate (about
-//! 3.5% off) and refines it with two Newton steps and a residual correction. micromath is
-//! called through its `F32` wrapper, never through a `sqrt` method, so a std host runs exactly
-//! the maths the MCU runs.
+//! Cortex-M4F. So the inverse square root is, by target:
 //!
-//! On a nightly compiler, `RUSTFLAGS="--cfg lightcore_float_math"` takes the inverse square
-//! root from `core::f32::math::sqrt` instead (unstable `core_float_math`; safe code), which is
-//! the hardware `vsqrt.f32` on a Cortex-M4F, and one division: within 1 ulp, and fewer
-//! instructions (BENCHMARKS.md, `_hardware_sqrt`). The f32 bits then differ from the
-//! default's by an ulp here and there, within the same bounds (the test command checks the
-//! golden cases on the Cortex-M4F that way). A cfg rather than a feature, so that
-//! `--all-features` builds on stable.
+//! | where | `1/sqrt(x)` | bits |
+//! | --- | --- | --- |
+//! | ARM with the hard-float ABI (Cortex-M4F, M7, M33) | `1 / VSQRT.F32(x)`, from `lightcore-vsqrt` (one audited `asm!` block in a crate of its own, so that lightcore keeps `forbid(unsafe_code)`) | correctly rounded root and quotient |
+//! | with the feature `std` (a host, wasm32) | `1 / x.sqrt()`, std's (`sqrtss`, or `sqrtps` in the vectorised batch, on x86_64) | the same |
+//! | `RUSTFLAGS="--cfg lightcore_float_math"`, nightly | `1 / core::f32::math::sqrt(x)` (unstable `core_float_math`) | the same |
+//! | anywhere else (Cortex-M0+ soft float, RISC-V, wasm32 and hosts without `std`) | micromath's bit-trick estimate (about 3.5% off), two Newton steps and a residual correction | within 1.25 ulp of the correctly rounded value |
 //!
-//! Where std is there (a host, wasm32), the feature `std` takes the same `1 / sqrt(x)` from
-//! std's `f32::sqrt`: the same bits as the cfg (both are correctly rounded), the CPU's square
-//! root (`sqrtss`, or `sqrtps` in the vectorised batch, on x86_64). Host tests run without it,
-//! so that they test the maths firmware runs; `scripts/test.sh` runs them once with it.
+//! The two kinds of bits differ by an ulp here and there, within the same bounds: the test
+//! command checks the golden cases within bound on the Cortex-M4F (and that its
+//! `lightcore-vsqrt` and `lightcore_float_math` builds give the same bits), and runs the host
+//! tests with `std` once. micromath is called through its `F32` wrapper, never through a
+//! `sqrt` method, so a std host without the feature runs exactly the maths the Cortex-M0+
+//! runs. `lightcore_float_math` is a cfg rather than a feature, so that `--all-features`
+//! builds on stable.
 //!
 //! # Domain
 //! Colours, target distances and material colours up to 2^20; distances from 2^-20 up to
@@ -116,7 +115,11 @@ impl crate::number::scalar::sealed::Sealed for f32 {
 /// computed from the small residual, which lands within 1.25 ulp of the true value and on the
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
 /// 2.8e5 values from 1e-6 to 1e6.
-#[cfg(not(any(lightcore_float_math, feature = "std")))]
+#[cfg(not(any(
+    lightcore_float_math,
+    feature = "std",
+    all(target_arch = "arm", target_abi = "eabihf")
+)))]
 fn inv_sqrt(x: f32) -> f32 {
     let mut y = micromath::F32(x).invsqrt().0;
     let half = 0.5 * x;
@@ -140,6 +143,18 @@ fn inv_sqrt(x: f32) -> f32 {
 #[cfg(all(feature = "std", not(lightcore_float_math)))]
 fn inv_sqrt(x: f32) -> f32 {
     1.0 / x.sqrt()
+}
+
+/// `1/sqrt(x)` from `VSQRT.F32` (`lightcore-vsqrt`) on an ARM core with the hard-float ABI
+/// (Cortex-M4F, M7, M33), without std or `lightcore_float_math`: the same formula and bits as
+/// those, the instruction the nightly cfg reaches, on stable.
+#[cfg(all(
+    target_arch = "arm",
+    target_abi = "eabihf",
+    not(any(lightcore_float_math, feature = "std"))
+))]
+fn inv_sqrt(x: f32) -> f32 {
+    1.0 / lightcore_vsqrt::sqrt(x)
 }
 
 impl Scalar for f32 {
