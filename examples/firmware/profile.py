@@ -66,7 +66,7 @@ if "--lines" in sys.argv:
     per_line = collections.Counter()
     for address, line in zip(addresses, where):
         line = re.sub(r" \(discriminator \d+\)", "", line)
-        line = re.sub(r"^.*?/(core/src/|library/core/src/|examples/firmware/src/)", r"\1", line)
+        line = re.sub(r"^.*?/(core/src/|core/vsqrt/src/|library/core/src/|examples/firmware/src/)", r"\1", line)
         per_line[line] += per_address[address]
     total = sum(per_line.values())
     def text(where):
