@@ -100,8 +100,9 @@
 //!   [`Light`]s then links their code, used or not (BENCHMARKS.md gives the flash it takes); a
 //!   set of [`PunctualLight`]s, or of one model ([`SceneLight`]), links none of it.
 //! - `std`: the f32 inverse square root from std's `f32::sqrt` (the CPU's square root
-//!   instruction, vectorised in [`Shader::shade_batch`]), for hosts and wasm32: faster there,
-//!   and within the same bounds. Not for firmware; fixed point is unchanged.
+//!   instruction, vectorised in [`Shader::shade_batch`]), for hosts and wasm32 programs that
+//!   have std: faster there, and within the same bounds. Not for a `no_std` binary (firmware,
+//!   a wasm module with its own panic handler); fixed point is unchanged.
 //! - `defmt`: `defmt::Format` on every public type.
 //! - `glam`: conversions between [`Vec3`] and `glam::Vec3`.
 //! - `rgb`: `Rgb::to_rgb8_pixel`, giving the `rgb` crate's `RGB8` that `smart-leds` takes.
