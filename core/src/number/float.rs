@@ -8,10 +8,10 @@
 //!
 //! | where | `1/sqrt(x)` | bits |
 //! | --- | --- | --- |
-//! | ARM with the hard-float ABI (Cortex-M4F, M7, M33) | `1 / VSQRT.F32(x)`, from `lightcore-vsqrt` (one audited `asm!` block in a crate of its own, so that lightcore keeps `forbid(unsafe_code)`) | correctly rounded root and quotient |
-//! | with the feature `std` (a host, wasm32) | `1 / x.sqrt()`, std's (`sqrtss`, or `sqrtps` in the vectorised batch, on x86_64) | the same |
-//! | `RUSTFLAGS="--cfg lightcore_float_math"`, nightly | `1 / core::f32::math::sqrt(x)` (unstable `core_float_math`) | the same |
-//! | anywhere else (Cortex-M0+ soft float, RISC-V, wasm32 and hosts without `std`) | micromath's bit-trick estimate (about 3.5% off), two Newton steps and a residual correction | within 1.25 ulp of the correctly rounded value |
+//! | ARM with the hard-float ABI (Cortex-M4F, M7, M33) | `VSQRT.F32(1/x)`, from `lightcore-vsqrt` (one audited `asm!` block in a crate of its own, so that lightcore keeps `forbid(unsafe_code)`) | a correctly rounded quotient and root: within 0.84 ulp |
+//! | with the feature `std` (a host, wasm32) | `(1/x).sqrt()`, std's (`sqrtss`, or `sqrtps` in the vectorised batch, on x86_64) | the same |
+//! | `RUSTFLAGS="--cfg lightcore_float_math"`, nightly | `core::f32::math::sqrt(1/x)` (unstable `core_float_math`) | the same |
+//! | anywhere else (Cortex-M0+ soft float, RISC-V, wasm32 and hosts without `std`) | micromath's bit-trick estimate (about 3.5% off), two Newton steps and a residual correction | within 1.25 ulp |
 //!
 //! The two kinds of bits differ by an ulp here and there, within the same bounds: the test
 //! command checks the golden cases within bound on the Cortex-M4F (and that its
@@ -129,23 +129,28 @@ fn inv_sqrt(x: f32) -> f32 {
     y + 0.5 * y * residual
 }
 
-/// `1/sqrt(x)` from `core::f32::math::sqrt` (`--cfg lightcore_float_math`): the hardware
-/// square root where the core has one (`vsqrt.f32` on a Cortex-M4F), then one division;
-/// within 1 ulp (a correctly rounded root, then a correctly rounded quotient).
+/// `1/sqrt(x)` as `sqrt(1/x)` from `core::f32::math::sqrt` (`--cfg lightcore_float_math`):
+/// the hardware square root where the core has one (`vsqrt.f32` on a Cortex-M4F). Within
+/// 0.84 ulp and correctly rounded for 87% of inputs, measured as for the estimate above: the
+/// root halves the quotient's rounding error, where `1 / sqrt(x)` (within 1.46 ulp, 73%)
+/// would pass the root's on whole, which took punctual Phong highlights of exponent 1024
+/// past the bound (3 cases in `differential-report 1000000 1 --area`, 2026-12-23; none with
+/// this form). `1/x` is subnormal only for `x` above 2^126, far beyond any squared length
+/// of the accepted domain.
 #[cfg(lightcore_float_math)]
 fn inv_sqrt(x: f32) -> f32 {
-    1.0 / core::f32::math::sqrt(x)
+    core::f32::math::sqrt(1.0 / x)
 }
 
-/// `1/sqrt(x)` from std's `f32::sqrt` (the feature `std`, without `lightcore_float_math`):
+/// `sqrt(1/x)` from std's `f32::sqrt` (the feature `std`, without `lightcore_float_math`):
 /// the same formula and bits as the cfg above, the CPU's square root (`sqrtss`, and `sqrtps`
 /// where the batch vectorises, on x86_64; `f32.sqrt` on wasm32).
 #[cfg(all(feature = "std", not(lightcore_float_math)))]
 fn inv_sqrt(x: f32) -> f32 {
-    1.0 / x.sqrt()
+    (1.0 / x).sqrt()
 }
 
-/// `1/sqrt(x)` from `VSQRT.F32` (`lightcore-vsqrt`) on an ARM core with the hard-float ABI
+/// `sqrt(1/x)` from `VSQRT.F32` (`lightcore-vsqrt`) on an ARM core with the hard-float ABI
 /// (Cortex-M4F, M7, M33), without std or `lightcore_float_math`: the same formula and bits as
 /// those, the instruction the nightly cfg reaches, on stable.
 #[cfg(all(
@@ -154,7 +159,7 @@ fn inv_sqrt(x: f32) -> f32 {
     not(any(lightcore_float_math, feature = "std"))
 ))]
 fn inv_sqrt(x: f32) -> f32 {
-    1.0 / lightcore_vsqrt::sqrt(x)
+    lightcore_vsqrt::sqrt(1.0 / x)
 }
 
 impl Scalar for f32 {
