@@ -96,8 +96,8 @@ step "tests: unit, doc and host-tests (debug, so integer overflow would panic)"
 cargo test --workspace --features "$workspace_but_std"
 cargo test -p lightcore --no-default-features
 echo "-- with lightcore's std (the f32 square root from std; release): every host test but the"
-echo "   golden fixture's staleness (the fixture holds the f32 results of lightcore's own maths)"
-cargo test -q --release -p lightcore-host-tests --features std -- --skip golden_fixture_is_what_the_generator_writes
+echo "   golden fixture's staleness, ignored there (the fixture holds lightcore's own f32 maths)"
+cargo test -q --release -p lightcore-host-tests --features std
 
 step "the published crate: cargo package, the packaged crate's doc tests outside the workspace, the MSRV"
 # No verify build: the packaged crate's doc tests below build it outside the workspace. With

@@ -16,6 +16,10 @@ fn fixture() -> String {
 }
 
 #[test]
+#[cfg_attr(
+    feature = "std",
+    ignore = "the fixture holds lightcore's own f32 maths; with std the f32 square root is std's"
+)]
 fn golden_fixture_is_what_the_generator_writes() {
     assert!(
         fixture() == to_json(&generate()),

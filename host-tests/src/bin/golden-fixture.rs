@@ -7,6 +7,14 @@
 use lightcore_host_tests::golden::{fixture_path, generate, to_json};
 
 fn main() -> std::io::Result<()> {
+    // The fixture holds lightcore's own f32 maths, as firmware without an FPU runs them.
+    if cfg!(feature = "std") {
+        eprintln!(
+            "error: built with the feature `std` (std's square root): the golden fixture holds \
+             lightcore's own f32 maths; run it without `--features std` (or `--all-features`)"
+        );
+        std::process::exit(2);
+    }
     let cases = generate();
     let path = fixture_path();
     // Whole or not at all: write beside it, then rename over it.
