@@ -98,6 +98,7 @@ cargo test -p lightcore --no-default-features
 echo "-- with lightcore's std (the f32 square root from std; release): every host test but the"
 echo "   golden fixture's staleness, ignored there (the fixture holds lightcore's own f32 maths)"
 cargo test -q --release -p lightcore-host-tests --features std
+cargo test -q -p lightcore --lib --features std
 
 step "the published crate: cargo package, the packaged crate's doc tests outside the workspace, the MSRV"
 # No verify build: the packaged crate's doc tests below build it outside the workspace. With

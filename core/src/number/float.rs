@@ -114,7 +114,7 @@ impl crate::number::scalar::sealed::Sealed for f32 {
 /// `y ← y (1.5 − 0.5 x y²)` (to about 5e-6), then one correction `y ← y + y (1 − x y²) / 2`
 /// computed from the small residual, which lands within 1.25 ulp of the true value and on the
 /// correctly rounded one for 84% of inputs (exact for powers of four). Measured over
-/// 2.8e5 values from 1e-6 to 1e6.
+/// 2.8e5 values from 1e-6 to 1e6 (the tests of `inverse_square_root_accuracy`).
 #[cfg(not(any(
     lightcore_float_math,
     feature = "std",
@@ -378,5 +378,49 @@ mod compare {
                 assert_eq!(bits::within(v, min), floats::within(v, min), "{v:e}");
             }
         }
+    }
+}
+
+/// The inverse square roots' accuracy, as their docs state it: over 2.8e5 values from 1e-6 to
+/// 1e6, against the correctly rounded `1/sqrt(x)` of f64.
+#[cfg(test)]
+mod inverse_square_root_accuracy {
+    /// `(largest error in ulp, share correctly rounded)` of `f`.
+    fn measure(f: impl Fn(f32) -> f32) -> (f64, f64) {
+        let n = 280_000;
+        let (mut worst, mut exact) = (0f64, 0usize);
+        for i in 0..n {
+            let x = (1e-6f64 * 1e12f64.powf(i as f64 / n as f64)) as f32;
+            let truth = 1.0 / (x as f64).sqrt();
+            let rounded = truth as f32;
+            let ulp = f32::from_bits(rounded.to_bits() + 1) as f64 - rounded as f64;
+            let y = f(x);
+            worst = worst.max((y as f64 - truth).abs() / ulp);
+            exact += (y == rounded) as usize;
+        }
+        (worst, exact as f64 / n as f64)
+    }
+
+    /// The form this build compiles: the estimate and its steps, or the hardware root's.
+    #[test]
+    fn the_inverse_square_root_is_within_its_stated_ulps() {
+        let (worst, exact) = measure(super::inv_sqrt);
+        let hardware = cfg!(any(
+            lightcore_float_math,
+            feature = "std",
+            all(target_arch = "arm", target_abi = "eabihf")
+        ));
+        let (bound, share) = if hardware { (0.84, 0.87) } else { (1.25, 0.83) };
+        assert!(worst <= bound && exact >= share, "{worst} ulp, {exact}");
+    }
+
+    /// Why the hardware root's form is `sqrt(1/x)`: it halves the quotient's rounding, where
+    /// `1 / sqrt(x)` passes the root's on whole.
+    #[test]
+    fn the_root_of_the_reciprocal_is_closer_than_the_reciprocal_of_the_root() {
+        let (worst, exact) = measure(|x| (1.0 / x).sqrt());
+        assert!(worst <= 0.84 && exact >= 0.87, "{worst} ulp, {exact}");
+        let (worst, exact) = measure(|x| 1.0 / x.sqrt());
+        assert!(worst > 1.4 && exact < 0.75, "{worst} ulp, {exact}");
     }
 }
