@@ -129,37 +129,47 @@ fn inv_sqrt(x: f32) -> f32 {
     y + 0.5 * y * residual
 }
 
-/// `1/sqrt(x)` as `sqrt(1/x)` from `core::f32::math::sqrt` (`--cfg lightcore_float_math`):
-/// the hardware square root where the core has one (`vsqrt.f32` on a Cortex-M4F). Within
+/// `1/sqrt(x)` as `sqrt(1/x)`, with the hardware square root ([`hardware_sqrt`]). Within
 /// 0.84 ulp and correctly rounded for 87% of inputs, measured as for the estimate above: the
 /// root halves the quotient's rounding error, where `1 / sqrt(x)` (within 1.46 ulp, 73%)
 /// would pass the root's on whole, which took punctual Phong highlights of exponent 1024
 /// past the bound (3 cases in `differential-report 1000000 1 --area`, 2026-12-23; none with
 /// this form). `1/x` is subnormal only for `x` above 2^126, far beyond any squared length
 /// of the accepted domain.
+#[cfg(any(
+    lightcore_float_math,
+    feature = "std",
+    all(target_arch = "arm", target_abi = "eabihf")
+))]
+fn inv_sqrt(x: f32) -> f32 {
+    hardware_sqrt(1.0 / x)
+}
+
+/// `core::f32::math::sqrt` (`--cfg lightcore_float_math`, nightly): `vsqrt.f32` on a
+/// Cortex-M4F, whatever the core has elsewhere.
 #[cfg(lightcore_float_math)]
-fn inv_sqrt(x: f32) -> f32 {
-    core::f32::math::sqrt(1.0 / x)
+fn hardware_sqrt(x: f32) -> f32 {
+    core::f32::math::sqrt(x)
 }
 
-/// `sqrt(1/x)` from std's `f32::sqrt` (the feature `std`, without `lightcore_float_math`):
-/// the same formula and bits as the cfg above, the CPU's square root (`sqrtss`, and `sqrtps`
-/// where the batch vectorises, on x86_64; `f32.sqrt` on wasm32).
+/// std's `f32::sqrt` (the feature `std`, without `lightcore_float_math`): `sqrtss`, and
+/// `sqrtps` where the batch vectorises, on x86_64; `f32.sqrt` on wasm32. The same bits as
+/// the others: every one is correctly rounded.
 #[cfg(all(feature = "std", not(lightcore_float_math)))]
-fn inv_sqrt(x: f32) -> f32 {
-    (1.0 / x).sqrt()
+fn hardware_sqrt(x: f32) -> f32 {
+    x.sqrt()
 }
 
-/// `sqrt(1/x)` from `VSQRT.F32` (`lightcore-vsqrt`) on an ARM core with the hard-float ABI
-/// (Cortex-M4F, M7, M33), without std or `lightcore_float_math`: the same formula and bits as
-/// those, the instruction the nightly cfg reaches, on stable.
+/// `VSQRT.F32` (`lightcore-vsqrt`) on an ARM core with the hard-float ABI (Cortex-M4F, M7,
+/// M33), without std or `lightcore_float_math`: the instruction the nightly cfg reaches, on
+/// stable.
 #[cfg(all(
     target_arch = "arm",
     target_abi = "eabihf",
     not(any(lightcore_float_math, feature = "std"))
 ))]
-fn inv_sqrt(x: f32) -> f32 {
-    lightcore_vsqrt::sqrt(1.0 / x)
+fn hardware_sqrt(x: f32) -> f32 {
+    lightcore_vsqrt::sqrt(x)
 }
 
 impl Scalar for f32 {
