@@ -6,7 +6,7 @@ use crate::number::Fx;
 use crate::number::input::ColorInput;
 use crate::number::input::color;
 use crate::number::input::{attempt, fx_color};
-use crate::number::{Rgb, Scalar, Vec3};
+use crate::number::{Rgb, Scalar, Vec3, powi};
 
 /// The specular part of a [`Material`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,11 +58,13 @@ impl<S: Scalar> Specular<S> {
     /// assert_eq!(Specular::None.factor(up, up, up), 0.0);
     /// ```
     pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
-        match self {
-            Specular::None => S::ZERO,
-            Specular::Phong(p) => p.factor(lx, n, wr),
-            Specular::Blinn(b) => b.factor(lx, n, wr),
-        }
+        // One power for either BRDF, so that its inlined loop is there once.
+        let (cosine, exponent) = match self {
+            Specular::None => return S::ZERO,
+            Specular::Phong(p) => (Phong::cosine(lx, n, wr), p.exponent()),
+            Specular::Blinn(b) => (Blinn::cosine(lx, n, wr), b.exponent()),
+        };
+        powi(cosine, exponent)
     }
 }
 

@@ -241,6 +241,7 @@ pub trait Scalar:
 /// assert_eq!(lightcore::powi(0.5f32, 3), 0.125);
 /// assert_eq!(lightcore::powi(0.5f32, 0), 1.0);
 /// ```
+#[inline(always)]
 pub fn powi<S: Scalar>(base: S, exponent: u16) -> S {
     if exponent == 0 {
         return S::ONE;
