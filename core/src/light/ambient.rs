@@ -41,6 +41,11 @@ impl<S: Scalar> Ambient<S> {
     /// `Le + La(n) * ma`: what the shader adds before any light, prepared once per material.
     pub(crate) fn times_plus(&self, ma: Rgb<S>, le: Rgb<S>) -> AmbientTerm<S> {
         match self {
+            // No products for no ambient light (the default) where they are dear: `Le + 0 · ma`
+            // is `Le` exactly, and `LightSet::shade` makes this term at every point.
+            Ambient::Constant(la) if S::DEAR_PRODUCTS && *la == Rgb::BLACK => {
+                AmbientTerm::Constant(le)
+            }
             Ambient::Constant(la) => AmbientTerm::Constant(le + *la * ma),
             Ambient::Hemisphere(h) => AmbientTerm::Hemisphere {
                 up: h.up(),
@@ -118,5 +123,32 @@ impl Ambient<crate::number::Fx> {
             Ok(c) => Ok(Ambient::Constant(c)),
             Err(e) => Err(e),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Ambient, AmbientTerm};
+    use crate::number::{Fx, Rgb, Scalar};
+
+    /// The skipped products by 0 give what they would: `Le + 0 · ma` is `Le`, to the bit.
+    fn no_ambient_light_is_the_emission<S: Scalar>() {
+        let values = [0.0, 1e-6, 0.3, 1.0, 1500.0, 2047.0];
+        for &le in &values {
+            for &ma in &values {
+                let (le, ma) = (Rgb::<S>::from_f32([le; 3]), Rgb::<S>::from_f32([ma; 3]));
+                let made = le + Rgb::BLACK * ma;
+                assert_eq!(
+                    Ambient::Constant(Rgb::BLACK).times_plus(ma, le),
+                    AmbientTerm::Constant(made)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn no_ambient_light_is_the_emission_in_both_backends() {
+        no_ambient_light_is_the_emission::<f32>();
+        no_ambient_light_is_the_emission::<Fx>();
     }
 }

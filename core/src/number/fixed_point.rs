@@ -50,6 +50,7 @@ pub(crate) mod wide;
 // The backend's part of the sealed contract: its constants and exact helpers.
 impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     const LIMIT: crate::number::Fx = crate::number::Fx::from_bits(2047 << 20);
+    const DEAR_PRODUCTS: bool = true;
     const MAGNIFIER: crate::number::Fx = crate::number::Fx::from_bits(1024 << 20);
     #[inline]
     fn ratio_over_pi(n: u32, k: u32) -> crate::number::Fx {

@@ -43,6 +43,7 @@ use crate::number::scalar::Scalar;
 // The backend's part of the sealed contract: its constants and exact helpers.
 impl crate::number::scalar::sealed::Sealed for f32 {
     const LIMIT: f32 = 1_048_576.0;
+    const DEAR_PRODUCTS: bool = false;
     const MAGNIFIER: f32 = 1024.0;
     #[inline]
     fn ratio_over_pi(n: u32, k: u32) -> f32 {

@@ -100,6 +100,12 @@ pub(crate) mod sealed {
         /// integers only.
         fn ratio_over_pi(n: u32, k: u32) -> Self;
 
+        /// Whether a product costs more than a test of its operands: in fixed point it is a
+        /// routine (ARMv6-M) or a long multiply with saturation; in f32 one instruction where
+        /// there is an FPU (there the test cost the Cortex-M4F 6 instructions, and saved the
+        /// Cortex-M0 85 in fixed point). Where true, the shading skips products by 0.
+        const DEAR_PRODUCTS: bool;
+
         /// Whether the value is finite (always in fixed point).
         fn finite(self) -> bool;
 
