@@ -209,18 +209,46 @@ impl Fx {
     }
 
     /// [`Scalar::inv_length`], as a `const fn` (the same function).
+    ///
+    /// In block floating point: the components' magnitudes shifted together until the
+    /// largest has its top bit at bit 30, so that their squares' upper words (a 32-bit sum)
+    /// carry the length to 2^-26 and its normalisation is a choice of two shifts (the three
+    /// exact 64-bit squares and the normalisation of their sum cost a Cortex-M0 37 instructions
+    /// more an inverse length, 2026-12-23). Within 2^-23 relative, tested.
     pub(crate) const fn inverse_length(x: Fx, y: Fx, z: Fx) -> Option<InvLength> {
-        // Squares in Q24.40 fit u64 (< 2^62); dropping two bits (Q26.38) lets three of them
-        // add without overflow, whatever the inputs.
-        const fn sq(v: Fx) -> u64 {
-            (wide::mul_i32(v.to_bits(), v.to_bits()) as u64) >> 2
-        }
-        let a = sq(x) + sq(y) + sq(z);
-        // |v| ≥ 2^-11 (the smallest distance is accepted, as in f32)  ⟺  a ≥ 2^-22 · 2^38 = 2^16.
-        if a < 1 << 16 {
+        let (ax, ay, az) = (
+            x.to_bits().unsigned_abs(),
+            y.to_bits().unsigned_abs(),
+            z.to_bits().unsigned_abs(),
+        );
+        let largest = ax | ay | az; // the largest magnitude's top bit
+        // |v| ≥ 2^-11 (the smallest distance is accepted, as in f32) ⟺ Σ bits² ≥ 2^18; below
+        // 2^9 the squares are exact in 32 bits, above it the length is at least 2^9 bits.
+        if largest < 1 << 9 && ax * ax + ay * ay + az * az < 1 << 18 {
             return None;
         }
-        Some(inverse_root(a))
+        // v' = v · 2^(e − 1): the largest magnitude in [2^30, 2^31) (`a << e` fits u32 for every
+        // component, with the largest's top bit at bit 31; halved where that is 2^31).
+        let e = wide::leading_zeros_u32(largest);
+        const fn scaled(a: u32, e: u32) -> u32 {
+            (a << e) >> 1
+        }
+        // ⌊a'² / 2^32⌋ to a unit or two, from 16-bit halves: h² + 2hl / 2^16 (l² < 2^32).
+        const fn square(a: u32) -> u32 {
+            let (h, l) = (a >> 16, a & 0xFFFF);
+            h * h + ((h * l) >> 15)
+        }
+        let (sx, sy, sz) = (scaled(ax, e), scaled(ay, e), scaled(az, e));
+        // In [2^28, 3 · 2^30): a'² of the largest is at least 2^60.
+        let a = square(sx) + square(sy) + square(sz);
+        // m = a · 4^k in [2^30, 2^32), k = 1 or 0; |v| in bits is 2^(32 − e − k) sqrt(m / 2^30).
+        let k = if a < 1 << 30 { 1 } else { 0 };
+        let y = inv_sqrt_normalised(a << (2 * k));
+        // x · (1/|v|) in bits = x_bits · y · 2^(e + k − 42) (y in Q2.30).
+        Some(InvLength {
+            mantissa: y,
+            shift: 42 - e - k,
+        })
     }
 
     /// [`Scalar::mul_inv_length`], as a `const fn` (the same function).
@@ -526,18 +554,26 @@ impl InvLength {
 
 /// `1 / sqrt(a)` for `a` a squared length in Q26.38, as a mantissa y in Q2.30 of `1/sqrt(m)`
 /// and the even normalising shift k: the inverse length in Q12.20 is `y · 2^(k − 22)`.
-///
-/// Two Newton steps `y ← y (3 − m y²) / 2` from a 96-entry seed (0.8%), every product 32 × 32 →
-/// 32 bits (one `muls` on a Cortex-M0, where a 64-bit product is a routine): the first in 16
-/// bits (to about 2.5e-4), the second with `y` in 16 bits, so that `y²` is exact, and `m y²`
-/// from three 16 × 16-bit partial products. Within 2^-23 relative (2^-23.3 measured, tested).
+/// Within 2^-23 relative (2^-23.3 measured, tested).
 const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // Normalise a by an even shift into m = a' / 2^62 in [1, 4); 1/sqrt(a) = 2^(k-31)/sqrt(m).
     let k = wide::leading_zeros(a) / 2;
     let m = wide::upper_after_shift(a, 2 * k); // Q2.30, in [2^30, 2^32)
+    (inv_sqrt_normalised(m) as u64, k)
+}
+
+/// `1/sqrt(m)` in Q2.30 for `m` in Q2.30 in [1, 4) (`m` in [2^30, 2^32)).
+///
+/// Two Newton steps `y ← y (3 − m y²) / 2` from a 96-entry seed (0.8%), every product 32 × 32 →
+/// 32 bits (one `muls` on a Cortex-M0, where a 64-bit product is a routine): the first in 16
+/// bits (to about 2.5e-4), the second with `y` in 16 bits, so that `y²` is exact, and `m y²`
+/// from three 16 × 16-bit partial products. Within 2^-23 relative.
+// Inlined in both users: a call of its own cost the Cortex-M0 18 instructions a normalisation.
+#[inline(always)]
+const fn inv_sqrt_normalised(m: u32) -> u32 {
     let index = ((m >> 25) as usize).saturating_sub(32);
-    // The guard is never false for a > 0 (the top bits of a' are 32..=127); it also proves the
-    // index in range, so that no bounds check (and no panic) is compiled.
+    // The guard is never false for m ≥ 2^30 (the top bits of m are 32..=127); it also proves
+    // the index in range, so that no bounds check (and no panic) is compiled.
     let s = if index < INV_SQRT_SEED.len() {
         INV_SQRT_SEED[index] as u32
     } else {
@@ -557,8 +593,7 @@ const fn inv_sqrt_q38(a: u64) -> (u64, u32) {
     // (m s) >> 32 from three partial products (the dropped ml·sl is below one unit): Q2.30.
     let p = mh * sh + ((mh * sl) >> 16) + ((ml * sh) >> 16);
     let r = (1i32 << 30).wrapping_sub(p as i32) >> 4; // 1 − m y1², Q?.26, |r| < 2^15
-    let y2 = ((y1 << 14) as i32).wrapping_add((y1 as i32 * r) >> 13); // Q2.30
-    (y2 as u64, k)
+    ((y1 << 14) as i32).wrapping_add((y1 as i32 * r) >> 13) as u32 // Q2.30
 }
 
 /// `1/sqrt(a)` for `a > 2^16` in Q26.38, as the inverse length `mul_inv_length` applies:
@@ -937,6 +972,67 @@ mod tests {
             } else {
                 assert!(v.to_f64() >= 16.0 && v.to_f64() <= 32.0);
             }
+        }
+    }
+
+    #[test]
+    fn inverse_lengths_are_accurate_and_refused_below_the_smallest_distance() {
+        // 1/|v| within 2^-23 relative (the inverse root's 2^-23.3 and the 32-bit sum of the
+        // squares' upper words, 2^-26), over magnitudes from the smallest distance to the end
+        // of the range in every direction, i32::MIN included.
+        let check = |bits: [i32; 3]| {
+            let exact = bits.iter().map(|&b| (b as f64).powi(2)).sum::<f64>().sqrt();
+            let v = bits.map(Fx::from_bits);
+            match Fx::inverse_length(v[0], v[1], v[2]) {
+                // Σ bits² ≥ 2^18 ⟺ |v| ≥ 2^-11, exactly.
+                None => assert!(exact * exact < (1u64 << 18) as f64, "{bits:?} refused"),
+                Some(inv) => {
+                    assert!(exact * exact >= (1u64 << 18) as f64, "{bits:?} accepted");
+                    // x · inv has bits x_bits · mantissa / 2^shift = x_bits · 2^20 / |v|_bits.
+                    let got = inv.mantissa as f64 / 2f64.powi(inv.shift as i32);
+                    let want = 2f64.powi(20) / exact;
+                    assert!(
+                        (got - want).abs() <= want * 2f64.powi(-23),
+                        "{bits:?}: {got} for {want}"
+                    );
+                }
+            }
+        };
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..200_000 {
+            let r = next();
+            // A magnitude of 2^0 to 2^31 for the largest component, the others any below it.
+            let top = (r % 32) as u32;
+            let c = |x: u64| {
+                let m = (x >> 1) as u32 % (1u32 << top).max(1);
+                if x & 1 == 0 {
+                    m as i32
+                } else {
+                    (m as i32).wrapping_neg()
+                }
+            };
+            check([c(next()), c(next()), c(next())]);
+        }
+        // The smallest distance itself, and a unit below it; the ends of the range.
+        for bits in [
+            [512, 0, 0],
+            [511, 0, 0],
+            [0, -512, 0],
+            [295, 296, 296],
+            [296, 296, 296],
+            [i32::MIN, 0, 0],
+            [i32::MIN, i32::MIN, i32::MIN],
+            [i32::MAX, i32::MIN, i32::MAX],
+            [1, 0, 0],
+            [0, 0, 0],
+        ] {
+            check(bits);
         }
     }
 

@@ -103,6 +103,19 @@ pub(crate) const fn leading_zeros(a: u64) -> u32 {
     }
 }
 
+/// The number of leading zeros of `a`.
+#[inline(always)]
+pub(crate) const fn leading_zeros_u32(a: u32) -> u32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::leading_zeros_u32(a)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        a.leading_zeros()
+    }
+}
+
 /// The upper 32 bits of `a << s`, for `s` in 0..=63.
 #[inline(always)]
 pub(crate) const fn upper_after_shift(a: u64, s: u32) -> u32 {
@@ -244,7 +257,7 @@ mod halves {
     /// By halving the search five times (written out: `opt-level = "s"` keeps a loop over the
     /// widths as a loop): a few instructions where `__clzsi2` is a call.
     #[inline(always)]
-    const fn leading_zeros_u32(mut x: u32) -> u32 {
+    pub(crate) const fn leading_zeros_u32(mut x: u32) -> u32 {
         if x == 0 {
             return 32;
         }
