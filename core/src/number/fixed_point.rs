@@ -214,7 +214,7 @@ impl Fx {
     /// largest has its top bit at bit 30, so that their squares' upper words (a 32-bit sum)
     /// carry the length to 2^-26 and its normalisation is a choice of two shifts (the three
     /// exact 64-bit squares and the normalisation of their sum cost a Cortex-M0 37 instructions
-    /// more an inverse length, 2026-12-23). Within 2^-23 relative, tested.
+    /// more an inverse length, 2026-12-24). Within 2^-23 relative, tested.
     pub(crate) const fn inverse_length(x: Fx, y: Fx, z: Fx) -> Option<InvLength> {
         let (ax, ay, az) = (
             x.to_bits().unsigned_abs(),
