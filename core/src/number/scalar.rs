@@ -102,8 +102,9 @@ pub(crate) mod sealed {
 
         /// Whether a product costs more than a test of its operands: in fixed point it is a
         /// routine (ARMv6-M) or a long multiply with saturation; in f32 one instruction where
-        /// there is an FPU (there the test cost the Cortex-M4F 6 instructions, and saved the
-        /// Cortex-M0 85 in fixed point). Where true, the shading skips products by 0.
+        /// there is an FPU. Where true, `Ambient::times_plus` leaves out the three products of
+        /// a black ambient light, which `LightSet::shade` would make at every point (its only
+        /// use; BENCHMARKS.md, "What bounds them", has the instructions either way).
         const DEAR_PRODUCTS: bool;
 
         /// Whether the value is finite (always in fixed point).
