@@ -17,33 +17,40 @@ fn gamma22_to_linear(e: f64) -> f64 {
     e.powf(2.2)
 }
 
+/// The most thresholds `Curve::bucketed` looks at from a bucket's first code
+/// (src/output/encode.rs).
+const STEPS: usize = 3;
+
 /// For each code k in 1..=255, the smallest linear value (as a Q0.24 key) that rounds to at
 /// least k: ceil(decode((k - 0.5) / 255) · 2^24). Then the curve's buckets (`Curve` in
-/// src/output/encode.rs): each octave of keys from the one of the first threshold up to
-/// 2^24, cut into 16, and for each bucket how many thresholds lie below it (its first code).
+/// src/output/encode.rs): each octave of keys from the one of the first threshold (at least 5)
+/// up to 2^24, cut into 32, and for each bucket how many thresholds lie below it (its first
+/// code).
 fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
     let table: Vec<u32> = (1..=255u32)
         .map(|k| (decode((k as f64 - 0.5) / 255.0) * 16_777_216.0).ceil() as u32)
         .collect();
-    writeln!(out, "pub(crate) static {name}: Curve = Curve {{").unwrap();
-    writeln!(out, "    thresholds: [").unwrap();
+    assert!(table.windows(2).all(|w| w[0] <= w[1]));
+    // The bucket formula takes the five bits below a key's top one.
+    let low = (31 - table[0].leading_zeros()).max(5);
+    let buckets = ((24 - low) * 32) as usize;
+    writeln!(out, "pub(crate) static {name}: Curve<{buckets}> = Curve {{").unwrap();
+    writeln!(out, "    thresholds: padded([").unwrap();
     for t in &table {
         writeln!(out, "        {t},").unwrap();
     }
-    writeln!(out, "    ],").unwrap();
-    // Keys below 2^low are below every threshold (code 0); the bucket formula needs low ≥ 4.
-    let low = 31 - table[0].leading_zeros();
-    assert!(low >= 4 && table.windows(2).all(|w| w[0] <= w[1]));
+    writeln!(out, "    ]),").unwrap();
     // The buckets only where they are used (not on `lightcore_no_clz` cores, where they
     // would cost flash: a static's fields are linked with it).
-    let buckets = "#[cfg(any(not(lightcore_no_clz), test))]";
-    writeln!(out, "    {buckets}\n    low_octave: {low},").unwrap();
-    writeln!(out, "    {buckets}\n    first_codes: &[").unwrap();
-    let mut widest = 0;
+    let cfg = "#[cfg(any(not(lightcore_no_clz), test))]";
+    writeln!(out, "    {cfg}\n    low_octave: {low},").unwrap();
+    writeln!(out, "    {cfg}\n    first_codes: [").unwrap();
+    // The keys below 2^low are looked up from code 0.
+    let mut widest = table.iter().filter(|&&t| t < 1 << low).count();
     for e in low..24 {
-        for m in 0..16u32 {
-            let lo = (16 + m) << (e - 4);
-            let hi = (17 + m) << (e - 4);
+        for m in 0..32u32 {
+            let lo = (32 + m) << (e - 5);
+            let hi = (33 + m) << (e - 5);
             let below = table.iter().filter(|&&t| t < lo).count();
             let inside = table.iter().filter(|&&t| lo <= t && t < hi).count();
             widest = widest.max(inside);
@@ -52,8 +59,7 @@ fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
     }
     writeln!(out, "    ],").unwrap();
     writeln!(out, "}};").unwrap();
-    // `Curve::code` looks at the STEPS thresholds from a bucket's first code on.
-    assert!(widest <= 5, "{name}: {widest} thresholds in one bucket");
+    assert!(widest <= STEPS, "{name}: {widest} thresholds in one bucket");
 }
 
 /// For each sRGB code k, its linear value: as f32 (rounded to nearest) and as Q12.20 bits
@@ -74,7 +80,11 @@ fn decoded(out: &mut String) {
 
 fn main() {
     let out_dir = PathBuf::from(env::var_os("OUT_DIR").unwrap());
-    let mut out = String::new();
+    let cfg = "#[cfg(any(not(lightcore_no_clz), test))]";
+    let mut out = format!("{cfg}\npub(crate) const STEPS: usize = {STEPS};\n");
+    writeln!(out, "{cfg}\npub(crate) const PAD: usize = STEPS;").unwrap();
+    let no_buckets = "#[cfg(all(lightcore_no_clz, not(test)))]";
+    writeln!(out, "{no_buckets}\npub(crate) const PAD: usize = 0;").unwrap();
     thresholds("SRGB_THRESHOLDS", srgb_to_linear, &mut out);
     thresholds("GAMMA22_THRESHOLDS", gamma22_to_linear, &mut out);
     fs::write(out_dir.join("encode_tables.rs"), out).unwrap();

@@ -9,24 +9,35 @@
 use crate::number::{Rgb, Scalar};
 
 /// A transfer curve as its 255 thresholds (`thresholds[k]`, the smallest Q0.24 key of code
-/// `k + 1`) and, to find a key's place without a chain of eight dependent loads, buckets: each
-/// octave `[2^e, 2^(e+1))` of keys from `e = low_octave` on, cut into 16, with the code of each
-/// bucket's first key. No bucket holds more than [`Curve::STEPS`] thresholds (build.rs checks).
-pub(crate) struct Curve {
-    thresholds: [u32; 255],
+/// `k + 1`; then `PAD` that no key reaches, so that the bucketed search's loads need no
+/// bounds checks, with which the simd128 module was a fifth slower) and, to find a key's place without a chain of eight dependent loads, `B` buckets:
+/// each octave `[2^e, 2^(e+1))` of keys from `e = low_octave` on, cut into 32, with the code
+/// of each bucket's first key. No bucket holds more than `STEPS` thresholds, nor do the keys
+/// below the first bucket (build.rs checks).
+pub(crate) struct Curve<const B: usize> {
+    thresholds: [u32; 255 + PAD],
     #[cfg(any(not(lightcore_no_clz), test))]
     low_octave: u32,
     #[cfg(any(not(lightcore_no_clz), test))]
-    first_codes: &'static [u8],
+    first_codes: [u8; B],
 }
 
+// `SRGB_THRESHOLDS`, `GAMMA22_THRESHOLDS`, `STEPS` (the most thresholds in one bucket) and
+// `PAD` (`STEPS` where the buckets are used, else 0).
 include!(concat!(env!("OUT_DIR"), "/encode_tables.rs"));
 
-impl Curve {
-    /// The most thresholds in one bucket.
-    #[cfg(any(not(lightcore_no_clz), test))]
-    const STEPS: usize = 5;
+/// `thresholds` followed by `PAD` keys no key reaches.
+const fn padded(thresholds: [u32; 255]) -> [u32; 255 + PAD] {
+    let mut out = [u32::MAX; 255 + PAD];
+    let mut i = 0;
+    while i < 255 {
+        out[i] = thresholds[i];
+        i += 1;
+    }
+    out
+}
 
+impl<const B: usize> Curve<B> {
     /// How many thresholds `key` reaches: its code. A binary search on cores without a
     /// count-leading-zeros instruction (ARMv6-M, ARMv8-M Baseline, RISC-V without Zbb: there
     /// it would be a routine, and the buckets' table costs flash); elsewhere the bucket's first
@@ -46,26 +57,33 @@ impl Curve {
 
     #[cfg(any(lightcore_no_clz, test))]
     fn searched(&self, key: u32) -> u8 {
-        self.thresholds.partition_point(|&t| t <= key) as u8
+        let thresholds = self.thresholds.get(..255).unwrap_or(&[]);
+        thresholds.partition_point(|&t| t <= key) as u8
     }
 
+    /// 32 buckets an octave, so that three thresholds are looked at, not five as with 16:
+    /// the encoding is most of the web package's time in its simd128 module (BENCHMARKS.md,
+    /// "What bounds them"). The keys past either end stay branches: in a shaded image they
+    /// come in runs (black, or saturated), and as selects both modules were slower.
     #[cfg(any(not(lightcore_no_clz), test))]
+    #[inline(always)]
     fn bucketed(&self, key: u32) -> u8 {
-        if key >> self.low_octave == 0 {
-            return 0;
+        if key >= 1 << 24 {
+            return 255; // 1.0 and above: past every threshold
         }
-        // The octave, at least `low_octave` ≥ 4; its 16ths from the four bits below its top one.
-        let e = 31 - key.leading_zeros();
-        let bucket = ((e - self.low_octave) << 4 | (key >> (e - 4)) & 15) as usize;
-        // Past the table: the key 2^24, 1.0, beyond every threshold.
-        let Some(&first) = self.first_codes.get(bucket) else {
-            return 255;
+        let first = if key >> self.low_octave == 0 {
+            0 // below the first bucket
+        } else {
+            // The octave, at least `low_octave` ≥ 5; its 32nds from the five bits below its
+            // top one.
+            let e = 31 - key.leading_zeros();
+            let bucket = ((e - self.low_octave) << 5 | (key >> (e - 5)) & 31) as usize;
+            self.first_codes.get(bucket).copied().unwrap_or(255) as usize
         };
-        let first = first as usize;
-        let passed = (0..Self::STEPS)
+        let passed = (0..STEPS)
             .map(|j| {
                 let t = self.thresholds.get(first + j).copied().unwrap_or(u32::MAX);
-                (t <= key) as usize
+                usize::from(t <= key)
             })
             .sum::<usize>();
         (first + passed) as u8
@@ -206,19 +224,21 @@ impl<S: Scalar> Rgb<S> {
 
 #[cfg(test)]
 mod tests {
-    use super::{GAMMA22_THRESHOLDS, SRGB_THRESHOLDS};
+    use super::{Curve, GAMMA22_THRESHOLDS, SRGB_THRESHOLDS};
     use crate::number::{Fx, Rgb, Scalar};
     use crate::output::Encoding;
 
     /// The buckets give the binary search's code for every key, both curves.
     #[test]
     fn the_buckets_give_every_key_the_searched_code() {
-        for curve in [&SRGB_THRESHOLDS, &GAMMA22_THRESHOLDS] {
+        fn check<const B: usize>(curve: &Curve<B>) {
             for key in 0..=1u32 << 24 {
                 assert_eq!(curve.bucketed(key), curve.searched(key), "key {key}");
             }
             assert_eq!(curve.bucketed(u32::MAX), 255);
         }
+        check(&SRGB_THRESHOLDS);
+        check(&GAMMA22_THRESHOLDS);
     }
 
     /// Over every 4 × 4 tile the dithered codes average the exact fraction `c · max / 255` of

@@ -170,10 +170,13 @@ fn shade_into<S: Scalar>(
     const BATCH: usize = 256;
     let (lights, material) = scene;
     let shader = Shader::new(lights, material);
+    // Made once, not for every batch: each batch writes the parts it reads (shade_batch sets
+    // its outputs).
+    let mut columns = [[S::ZERO; BATCH]; 9];
+    let mut out = [[S::ZERO; BATCH]; 3];
     let mut start = 0;
     while start < n {
         let count = (n - start).min(BATCH);
-        let mut columns = [[S::ZERO; BATCH]; 9];
         for (c, column) in columns.iter_mut().enumerate() {
             // The column's slice of this batch, converted in one loop (no per-point index).
             let from = c * n + start;
@@ -182,7 +185,6 @@ fn shade_into<S: Scalar>(
                 *v = S::from_f32(*x);
             }
         }
-        let mut out = [[S::ZERO; BATCH]; 3];
         let [px, py, pz, nx, ny, nz, vx, vy, vz] = &columns;
         fn first<S>(c: &[S], count: usize) -> &[S] {
             c.get(..count).unwrap_or(&[])
