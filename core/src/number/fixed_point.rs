@@ -253,9 +253,20 @@ impl Fx {
 
     /// [`Scalar::mul_inv_length`], as a `const fn` (the same function).
     pub(crate) const fn times_inv_length(self, inv: InvLength) -> Fx {
-        // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 19..=42.
-        let product = wide::mul_i32(self.to_bits(), inv.mantissa as i32);
-        Fx::from_bits(wide::round_shift(product, inv.shift))
+        let (x, y, s) = (self.to_bits(), inv.mantissa as i32, inv.shift);
+        // round(x · y / 2^s) = round((x · 2^p) · y / 2^(s + p)): with s + p ≥ 33 the rounding
+        // bit lies in the product's high word h, so the result is (h + 2^(t − 1)) >> t for
+        // t = s + p − 32, a 32-bit shift and no saturation (|h| < 2^30). p = 33 − s fits
+        // where x is a component of the vector normalised (|x| < 2^(s − 9) there).
+        let p = 33u32.saturating_sub(s);
+        if p < 32 && (x << p) >> p == x {
+            let t = s + p - 32;
+            let h = wide::mul_high(x << p, y);
+            return Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1);
+        }
+        // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 1..=63.
+        let product = wide::mul_i32(x, y);
+        Fx::from_bits(wide::round_shift(product, s))
     }
 
     /// `v / |v|` for `v = (x, y, z)`, or `None` below the smallest distance:
@@ -757,6 +768,53 @@ impl Scalar for Fx {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `times_inv_length`'s high-word path gives the bits of the exact product's rounding
+    /// shift, for every shift and both signs: components of vectors of every length with
+    /// their own inverse length, and any value with any mantissa.
+    #[test]
+    fn times_inv_length_is_the_rounded_exact_product() {
+        let exact = |x: Fx, inv: InvLength| {
+            let p = x.to_bits() as i64 * inv.mantissa as i64;
+            let s = inv.shift;
+            let r = (p + (1i64 << (s - 1))) >> s;
+            Fx::from_bits(r.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+        };
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for i in 0..400_000u32 {
+            let r = next();
+            let v = |s: u64| Fx::from_bits((s as i32) >> ((s >> 59) as u32 + i % 5).min(31));
+            let (x, y, z) = (v(r), v(r >> 21), v(r.rotate_left(17)));
+            if let Some(inv) = Fx::inverse_length(x, y, z) {
+                for c in [x, y, z] {
+                    assert_eq!(c.times_inv_length(inv), exact(c, inv), "{c:?} {inv:?}");
+                }
+            }
+            let inv = InvLength {
+                mantissa: (next() as u32) >> 1,
+                shift: 1 + (next() % 63) as u32,
+            };
+            let c = Fx::from_bits(next() as i32 >> (i % 32));
+            assert_eq!(c.times_inv_length(inv), exact(c, inv), "{c:?} {inv:?}");
+        }
+        // Halfway cases of both signs.
+        for s in 1..=63u32 {
+            for x in [1, -1, 3, -3, i32::MAX, i32::MIN, 1 << 20, -(1 << 20)] {
+                let inv = InvLength {
+                    mantissa: 1 << 30,
+                    shift: s,
+                };
+                let c = Fx::from_bits(x);
+                assert_eq!(c.times_inv_length(inv), exact(c, inv), "{x} {s}");
+            }
+        }
+    }
 
     #[test]
     fn length_is_within_a_step_over_the_range() {

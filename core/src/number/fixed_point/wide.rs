@@ -50,6 +50,19 @@ pub(crate) const fn mul_i32(a: i32, b: i32) -> i64 {
     }
 }
 
+/// `floor(a · b / 2^32)`, exactly: the product's high word.
+#[inline(always)]
+pub(crate) const fn mul_high(a: i32, b: i32) -> i32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_high(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        ((a as i64 * b as i64) >> 32) as i32
+    }
+}
+
 /// `a · b`, exactly.
 #[inline(always)]
 pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
@@ -171,6 +184,22 @@ mod halves {
         let low = (al as u32 * bl as u32) as i64;
         let cross = (ah * bl) as i64 + (al * bh) as i64;
         (((ah * bh) as i64) << 32) + (cross << 16) + low
+    }
+
+    /// The high word from the partial products, with the low word's carries made explicit
+    /// (as in [`mul_q20`]): 32-bit adds, where the 64-bit sum of `mul_i32` is pairs of them.
+    #[inline(always)]
+    pub(crate) const fn mul_high(a: i32, b: i32) -> i32 {
+        let (ah, al) = (a >> 16, a & 0xFFFF);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let (c1, c2) = (ah * bl, al * bh);
+        let (low, carry1) = (al as u32 * bl as u32).overflowing_add((c1 as u32) << 16);
+        let (_, carry2) = low.overflowing_add((c2 as u32) << 16);
+        // |a · b| ≤ 2^62, so the high word cannot overflow.
+        (ah * bh)
+            .wrapping_add(c1 >> 16)
+            .wrapping_add(c2 >> 16)
+            .wrapping_add(carry1 as i32 + carry2 as i32)
     }
 
     #[inline(always)]
@@ -365,6 +394,12 @@ mod tests {
                 assert_eq!(
                     halves::mul_u32(a, b),
                     a as u64 * b as u64,
+                    "{a:#x} * {b:#x}"
+                );
+                let high = ((a as i32 as i64 * b as i32 as i64) >> 32) as i32;
+                assert_eq!(
+                    halves::mul_high(a as i32, b as i32),
+                    high,
                     "{a:#x} * {b:#x}"
                 );
                 let q20 = (a as i32 as i64 * b as i32 as i64) >> 20;
