@@ -9,11 +9,11 @@
 use crate::number::{Rgb, Scalar};
 
 /// A transfer curve as its 255 thresholds (`thresholds[k]`, the smallest Q0.24 key of code
-/// `k + 1`; then `PAD` that no key reaches, so that the bucketed search's loads need no
-/// bounds checks, with which the simd128 module was a fifth slower) and, to find a key's place without a chain of eight dependent loads, `B` buckets:
-/// each octave `[2^e, 2^(e+1))` of keys from `e = low_octave` on, cut into 32, with the code
-/// of each bucket's first key. No bucket holds more than `STEPS` thresholds, nor do the keys
-/// below the first bucket (build.rs checks).
+/// `k + 1`; then `PAD` that no key reaches, so that the bucketed search's loads need no bounds
+/// checks, with which the simd128 module was slower) and, to find a key's place without a
+/// chain of eight dependent loads, `B` buckets: each octave `[2^e, 2^(e+1))` of keys from
+/// `e = low_octave` on, cut into 32, with the code of each bucket's first key. No bucket holds
+/// more than `STEPS` thresholds, nor do the keys below the first bucket (build.rs checks).
 pub(crate) struct Curve<const B: usize> {
     thresholds: [u32; 255 + PAD],
     #[cfg(any(not(lightcore_no_clz), test))]
