@@ -6,7 +6,8 @@ use crate::number::Fx;
 use crate::number::input::ColorInput;
 use crate::number::input::color;
 use crate::number::input::{attempt, fx_color};
-use crate::number::{Rgb, Scalar, Vec3, powi};
+use crate::number::scalar::powi_of_cosine;
+use crate::number::{Rgb, Scalar, Vec3};
 
 /// The specular part of a [`Material`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,7 +65,8 @@ impl<S: Scalar> Specular<S> {
             Specular::Phong(p) => (Phong::cosine(lx, n, wr), p.exponent()),
             Specular::Blinn(b) => (Blinn::cosine(lx, n, wr), b.exponent()),
         };
-        powi(cosine, exponent)
+        // Both cosines are clamped to [0, 1].
+        powi_of_cosine(cosine, exponent)
     }
 }
 

@@ -93,6 +93,13 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
         let (a, b) = (self.to_bits(), rhs.to_bits());
         crate::number::Fx::from_bits(crate::number::fixed_point::wide::mul_q20_near_unit(a, b))
     }
+    #[inline(always)]
+    fn mul_unit_interval(self, rhs: crate::number::Fx) -> crate::number::Fx {
+        let (a, b) = (self.to_bits(), rhs.to_bits());
+        crate::number::Fx::from_bits(crate::number::fixed_point::wide::mul_q20_unit_interval(
+            a, b,
+        ))
+    }
     fn srgb_decoded(code: u8) -> crate::number::Fx {
         let bits = crate::number::scalar::SRGB_DECODED_Q20.get(code as usize);
         crate::number::Fx::from_bits(bits.copied().unwrap_or(0))

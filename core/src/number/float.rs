@@ -80,6 +80,10 @@ impl crate::number::scalar::sealed::Sealed for f32 {
     fn mul_near_unit(self, rhs: f32) -> f32 {
         self * rhs
     }
+    #[inline(always)]
+    fn mul_unit_interval(self, rhs: f32) -> f32 {
+        self * rhs
+    }
     fn srgb_decoded(code: u8) -> f32 {
         crate::number::scalar::SRGB_DECODED_F32
             .get(code as usize)

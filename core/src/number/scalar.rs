@@ -84,6 +84,11 @@ pub(crate) mod sealed {
         /// cost about as much as the product).
         fn mul_near_unit(self, rhs: Self) -> Self;
 
+        /// `self · rhs`, the same bits as `*`, for operands in [0, 1] (clamped cosines and
+        /// their powers): in fixed point on a core without a long multiply, the product's
+        /// two-multiply path with no test of the operands (a wrong product beyond it).
+        fn mul_unit_interval(self, rhs: Self) -> Self;
+
         /// The linear value of the sRGB code `code`, from a table written at build time.
         fn srgb_decoded(code: u8) -> Self;
 
@@ -250,26 +255,69 @@ pub trait Scalar:
 /// ```
 #[inline(always)]
 pub fn powi<S: Scalar>(base: S, exponent: u16) -> S {
+    // Powers of a cosine, within 1: their products' fast path inlined (`mul_near_unit`; in
+    // dot products too it cost the Cortex-M0 size probe 140 bytes more for 1% fewer
+    // instructions).
+    power::<S, false>(base, exponent)
+}
+
+/// [`powi`] of a clamped cosine (in [0, 1]), the same bits: its products need no test of
+/// their operands (`Sealed::mul_unit_interval`).
+#[inline(always)]
+pub(crate) fn powi_of_cosine<S: Scalar>(cosine: S, exponent: u16) -> S {
+    power::<S, true>(cosine, exponent)
+}
+
+/// `base^exponent` by repeated squaring, with `Sealed::mul_unit_interval` for a base in
+/// [0, 1] (`UNIT_INTERVAL`), else `Sealed::mul_near_unit` (the methods called directly: through
+/// a function value they were not inlined).
+#[inline(always)]
+fn power<S: Scalar, const UNIT_INTERVAL: bool>(base: S, exponent: u16) -> S {
+    #[inline(always)]
+    fn mul<S: Scalar, const UNIT_INTERVAL: bool>(a: S, b: S) -> S {
+        if UNIT_INTERVAL {
+            a.mul_unit_interval(b)
+        } else {
+            a.mul_near_unit(b)
+        }
+    }
     if exponent == 0 {
         return S::ONE;
     }
     // Squared up to the lowest set bit first, in a loop without a test of the bits: the
     // result starts there as a copy, which is `1 · base^(2^i)` exactly in both backends.
     let mut square = base;
-    // Powers of a cosine, within 1: their products' fast path inlined (`mul_near_unit`; in
-    // dot products too it cost the Cortex-M0 size probe 140 bytes more for 1% fewer
-    // instructions).
     for _ in 0..exponent.trailing_zeros() {
-        square = square.mul_near_unit(square);
+        square = mul::<S, UNIT_INTERVAL>(square, square);
     }
     let mut result = square;
     let mut e = exponent >> exponent.trailing_zeros() >> 1;
     while e != 0 {
-        square = square.mul_near_unit(square);
+        square = mul::<S, UNIT_INTERVAL>(square, square);
         if e & 1 == 1 {
-            result = result.mul_near_unit(square);
+            result = mul::<S, UNIT_INTERVAL>(result, square);
         }
         e >>= 1;
     }
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{powi, powi_of_cosine};
+    use crate::number::Fx;
+
+    /// The power of a clamped cosine is `powi`'s, bit for bit, in both backends, for every
+    /// exponent a BRDF accepts.
+    #[test]
+    fn the_power_of_a_cosine_is_powi() {
+        for step in 0..=64u32 {
+            let c = step as f32 / 64.0;
+            for exponent in 0..=1024u16 {
+                assert_eq!(powi_of_cosine(c, exponent), powi(c, exponent));
+                let f = Fx::from_f32(c);
+                assert_eq!(powi_of_cosine(f, exponent), powi(f, exponent));
+            }
+        }
+    }
 }

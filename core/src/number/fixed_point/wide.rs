@@ -103,6 +103,21 @@ pub(crate) const fn mul_q20_near_unit(a: i32, b: i32) -> i32 {
     }
 }
 
+/// [`mul_q20`] for operands in [0, 1] (the caller's promise: clamped cosines and their
+/// powers), where the product is built from halves its two-product path with no test; the
+/// same bits.
+#[inline(always)]
+pub(crate) const fn mul_q20_unit_interval(a: i32, b: i32) -> i32 {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_q20_unit(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        mul_q20(a, b)
+    }
+}
+
 /// The number of leading zeros of `a`.
 #[inline(always)]
 pub(crate) const fn leading_zeros(a: u64) -> u32 {
@@ -266,7 +281,7 @@ mod halves {
     /// `floor(a · b / 2^20) = floor(p / 2^10) + floor(((p mod 2^10) · 2^10 + q) / 2^20)`, whose
     /// sum in the second term is below `2^20 + 2^10 · UNIT < 2^31`.
     #[inline(always)]
-    const fn mul_q20_unit(a: i32, b: i32) -> i32 {
+    pub(crate) const fn mul_q20_unit(a: i32, b: i32) -> i32 {
         let (ah, al) = (a >> 10, a & 0x3FF);
         let (p, q) = (ah * b, al * b);
         (p >> 10) + ((((p & 0x3FF) << 10) + q) >> 20)
