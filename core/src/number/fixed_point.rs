@@ -776,6 +776,16 @@ impl Scalar for Fx {
 mod tests {
     use super::*;
 
+    /// A xorshift64 generator starting at `state`: each call steps it, then gives it.
+    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        }
+    }
+
     /// `times_inv_length`'s high-word path gives the bits of the exact product's rounding
     /// shift, for every shift and both signs: components of vectors of every length with
     /// their own inverse length, and any value with any mantissa.
@@ -787,13 +797,7 @@ mod tests {
             let r = (p + (1i64 << (s - 1))) >> s;
             Fx::from_bits(r.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
         };
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
         for i in 0..400_000u32 {
             let r = next();
             let v = |s: u64| Fx::from_bits((s as i32) >> ((s >> 59) as u32 + i % 5).min(31));
@@ -825,11 +829,9 @@ mod tests {
 
     #[test]
     fn length_is_within_a_step_over_the_range() {
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
         for i in 0..20000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            let state = next();
             let v = |s: u64| Fx::from_bits((s as i32) >> ((s >> 59) as u32 + i % 3).min(31));
             let (x, y, z) = (v(state), v(state >> 21), v(state.rotate_left(17)));
             let exact = (x.to_f64().powi(2) + y.to_f64().powi(2) + z.to_f64().powi(2)).sqrt();
@@ -851,11 +853,9 @@ mod tests {
 
     #[test]
     fn quotients_are_fixed_s() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
         for _ in 0..20000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            let state = next();
             let a = (state as i32) >> (state >> 59);
             let b = ((state >> 32) as i32) >> ((state >> 27) & 31);
             if b == 0 {
@@ -933,11 +933,9 @@ mod tests {
 
     #[test]
     fn reciprocals_are_fixed_s_quotients() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
         for i in 0..20000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            let state = next();
             let bits = ((state as i32) >> (state >> 59)).wrapping_add(i % 3 - 1);
             let ours = Fx::from_bits(bits).reciprocal().map(|v| v.0);
             let theirs = I12F20::ONE.checked_div(I12F20::from_bits(bits));
@@ -963,12 +961,10 @@ mod tests {
 
     #[test]
     fn products_round_as_fixed_does() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
         let mut values = std::vec![0, 1, -1, i32::MAX, i32::MIN, 1 << 20, -(1 << 20), 0xFFFFF];
         for _ in 0..3000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            let state = next();
             values.push((state as i32) >> (state >> 59));
         }
         for &a in &values {
@@ -1063,13 +1059,7 @@ mod tests {
                 }
             }
         };
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
         for _ in 0..200_000 {
             let r = next();
             // A magnitude of 2^0 to 2^31 for the largest component, the others any below it.

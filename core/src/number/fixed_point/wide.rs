@@ -201,39 +201,11 @@ mod halves {
         (((ah * bh) as i64) << 32) + (cross << 16) + low
     }
 
-    /// The high word from the partial products, with the low word's carries made explicit
-    /// (as in [`mul_q20`]): 32-bit adds, where the 64-bit sum of `mul_i32` is pairs of them.
+    /// The product as two words, `(high, low)` with `a · b = high · 2^32 + low`, from the
+    /// partial products with the low word's carries made explicit: 32-bit adds, where the
+    /// 64-bit sum of `mul_i32` is pairs of them.
     #[inline(always)]
-    pub(crate) const fn mul_high(a: i32, b: i32) -> i32 {
-        let (ah, al) = (a >> 16, a & 0xFFFF);
-        let (bh, bl) = (b >> 16, b & 0xFFFF);
-        let (c1, c2) = (ah * bl, al * bh);
-        let (low, carry1) = (al as u32 * bl as u32).overflowing_add((c1 as u32) << 16);
-        let (_, carry2) = low.overflowing_add((c2 as u32) << 16);
-        // |a · b| ≤ 2^62, so the high word cannot overflow.
-        (ah * bh)
-            .wrapping_add(c1 >> 16)
-            .wrapping_add(c2 >> 16)
-            .wrapping_add(carry1 as i32 + carry2 as i32)
-    }
-
-    #[inline(always)]
-    pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
-        let (ah, al) = (a >> 16, a & 0xFFFF);
-        let (bh, bl) = (b >> 16, b & 0xFFFF);
-        let cross = (ah * bl) as u64 + (al * bh) as u64;
-        (((ah * bh) as u64) << 32) + (cross << 16) + (al * bl) as u64
-    }
-
-    /// The product as two words, `high · 2^32 + low`, with the carries made explicit, then
-    /// shifted and saturated in 32 bits: a 64-bit clamp would be two 64-bit comparisons.
-    // Not inlined: this routine at every product costs the Cortex-M0 much flash for a few
-    // percent of speed (docs/ARCHITECTURE.md).
-    #[inline(never)]
-    pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
-        if within_unit(a) && within_unit(b) {
-            return mul_q20_unit(a, b);
-        }
+    const fn words(a: i32, b: i32) -> (i32, u32) {
         let (ah, al) = (a >> 16, a & 0xFFFF);
         let (bh, bl) = (b >> 16, b & 0xFFFF);
         let (c1, c2) = (ah * bl, al * bh);
@@ -244,6 +216,33 @@ mod halves {
             .wrapping_add(c1 >> 16)
             .wrapping_add(c2 >> 16)
             .wrapping_add(carry1 as i32 + carry2 as i32);
+        (high, low)
+    }
+
+    /// The high word of [`words`].
+    #[inline(always)]
+    pub(crate) const fn mul_high(a: i32, b: i32) -> i32 {
+        words(a, b).0
+    }
+
+    #[inline(always)]
+    pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
+        let (ah, al) = (a >> 16, a & 0xFFFF);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let cross = (ah * bl) as u64 + (al * bh) as u64;
+        (((ah * bh) as u64) << 32) + (cross << 16) + (al * bl) as u64
+    }
+
+    /// The product as two words ([`words`]), then shifted and saturated in 32 bits: a 64-bit
+    /// clamp would be two 64-bit comparisons.
+    // Not inlined: this routine at every product costs the Cortex-M0 much flash for a few
+    // percent of speed (docs/ARCHITECTURE.md).
+    #[inline(never)]
+    pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
+        if within_unit(a) && within_unit(b) {
+            return mul_q20_unit(a, b);
+        }
+        let (high, low) = words(a, b);
         // The result fits i32 exactly when bits 51..=63 of the product are all equal.
         if high >> 19 == high >> 31 {
             (high << 12) | (low >> 20) as i32
