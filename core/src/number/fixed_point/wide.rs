@@ -277,13 +277,13 @@ mod halves {
     /// [`mul_q20`] for `|a|, |b| ≤ UNIT`, from two products instead of four and with no
     /// saturation: `a = ah · 2^10 + al` with `al` in [0, 2^10), so `a · b = p · 2^10 + q` with
     /// `p = ah · b` (`|p| ≤ 1408 · UNIT < 2^31`) and `q = al · b` (`|q| < 2^10 · UNIT`), and
-    /// `floor(a · b / 2^20) = floor(p / 2^10) + floor(((p mod 2^10) · 2^10 + q) / 2^20)`, whose
-    /// sum in the second term is below `2^20 + 2^10 · UNIT < 2^31`.
+    /// `floor(a · b / 2^20) = floor((p + floor(q / 2^10)) / 2^10)` (the floor of a floor by an
+    /// integer is the floor), whose sum is below `1409 · UNIT < 2^31`.
     #[inline(always)]
     pub(crate) const fn mul_q20_unit(a: i32, b: i32) -> i32 {
         let (ah, al) = (a >> 10, a & 0x3FF);
         let (p, q) = (ah * b, al * b);
-        (p >> 10) + ((((p & 0x3FF) << 10) + q) >> 20)
+        (p + (q >> 10)) >> 10
     }
 
     /// Of the high word, or 32 plus that of the low word.
