@@ -60,6 +60,25 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     fn finite(self) -> bool {
         true
     }
+    #[inline(always)]
+    fn normalized(
+        x: crate::number::Fx,
+        y: crate::number::Fx,
+        z: crate::number::Fx,
+    ) -> Option<([crate::number::Fx; 3], InvLength)> {
+        crate::number::Fx::normalized_with_inverse_length(x, y, z)
+    }
+    #[inline(always)]
+    fn normalized_or_zero(
+        x: crate::number::Fx,
+        y: crate::number::Fx,
+        z: crate::number::Fx,
+    ) -> ([crate::number::Fx; 3], InvLength, bool) {
+        match crate::number::Fx::normalized_with_inverse_length(x, y, z) {
+            Some((v, inv)) => (v, inv, true),
+            None => ([crate::number::Fx::ZERO; 3], InvLength::ZERO, false),
+        }
+    }
     #[inline]
     fn at_an_end(self) -> bool {
         self == crate::number::Fx::MAX || self == crate::number::Fx::MIN
@@ -280,14 +299,44 @@ impl Fx {
     /// [`Vec3::normalize_with_inv_length`](crate::Vec3::normalize_with_inv_length) as a
     /// `const fn` (the same bits).
     pub(crate) const fn normalized(x: Fx, y: Fx, z: Fx) -> Option<[Fx; 3]> {
-        match Fx::inverse_length(x, y, z) {
-            Some(inv) => Some([
-                x.times_inv_length(inv),
-                y.times_inv_length(inv),
-                z.times_inv_length(inv),
-            ]),
+        match Fx::normalized_with_inverse_length(x, y, z) {
+            Some((v, _)) => Some(v),
             None => None,
         }
+    }
+
+    /// `(v / |v|, 1/|v|)`, or `None` below the smallest distance: each component the bits of
+    /// [`times_inv_length`](Self::times_inv_length), in one routine. A component of the
+    /// vector itself always takes that function's high-word path (`|x| < 2^(s − 9)`, so
+    /// `x · 2^(33 − s)` fits 32 bits), so its test and the call per component are left out
+    /// (on the Cortex-M0 they were about a third of a normalisation).
+    #[inline(never)]
+    pub(crate) const fn normalized_with_inverse_length(
+        x: Fx,
+        y: Fx,
+        z: Fx,
+    ) -> Option<([Fx; 3], InvLength)> {
+        let inv = match Fx::inverse_length(x, y, z) {
+            Some(inv) => inv,
+            None => return None,
+        };
+        // s is 19..=42 (the largest component at least 2^9 bits), so p is 0..=14 and t 1..=10.
+        let p = 33u32.saturating_sub(inv.shift);
+        let t = inv.shift + p - 32;
+        let y_bits = inv.mantissa as i32;
+        #[inline(always)]
+        const fn own(c: Fx, p: u32, t: u32, y: i32) -> Fx {
+            let h = wide::mul_high(c.to_bits() << p, y);
+            Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1)
+        }
+        Some((
+            [
+                own(x, p, t, y_bits),
+                own(y, p, t, y_bits),
+                own(z, p, t, y_bits),
+            ],
+            inv,
+        ))
     }
 
     /// [`Scalar::recip`], as a `const fn` (the same function): `1/x` truncated toward zero
@@ -1085,6 +1134,53 @@ mod tests {
             [i32::MIN, i32::MIN, i32::MIN],
             [i32::MAX, i32::MIN, i32::MAX],
             [1, 0, 0],
+            [0, 0, 0],
+        ] {
+            check(bits);
+        }
+    }
+
+    #[test]
+    fn a_vector_normalised_in_one_routine_has_the_bits_of_its_products() {
+        // Each component as `times_inv_length` gives it, over every magnitude of the largest
+        // component (from below the smallest distance to the end of the range, i32::MIN
+        // included) and the others any below it.
+        let check = |bits: [i32; 3]| {
+            let [x, y, z] = bits.map(Fx::from_bits);
+            let want = Fx::inverse_length(x, y, z)
+                .map(|inv| ([x, y, z].map(|c| c.times_inv_length(inv)), inv));
+            assert_eq!(
+                Fx::normalized_with_inverse_length(x, y, z),
+                want,
+                "{bits:?}"
+            );
+        };
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
+        for _ in 0..300_000 {
+            let top = (next() % 33) as u32;
+            let c = |r: u64| {
+                let m = if top == 32 {
+                    r as u32
+                } else {
+                    (r >> 1) as u32 % (1u32 << top).max(1)
+                };
+                if r & 1 == 0 {
+                    m as i32
+                } else {
+                    (m as i32).wrapping_neg()
+                }
+            };
+            check([c(next()), c(next()), c(next())]);
+        }
+        for bits in [
+            [512, 0, 0],
+            [-512, 0, 0],
+            [295, 296, 296],
+            [i32::MIN, 0, 0],
+            [i32::MIN, i32::MIN, i32::MIN],
+            [i32::MAX, i32::MIN, i32::MAX],
+            [i32::MAX, i32::MAX, i32::MAX],
+            [1 << 20, -(1 << 20), 1],
             [0, 0, 0],
         ] {
             check(bits);

@@ -112,6 +112,44 @@ pub(crate) mod sealed {
         /// use; BENCHMARKS.md, "What bounds them", has the instructions either way).
         const DEAR_PRODUCTS: bool;
 
+        /// `(v / |v|, 1/|v|)`, or `None` where [`inv_length`](super::Scalar::inv_length)
+        /// is: the bits of each component times the inverse length
+        /// ([`mul_inv_length`](super::Scalar::mul_inv_length)). In fixed point one routine for
+        /// the three, whose products need no test of their range (a component of the vector
+        /// never leaves it).
+        #[inline(always)]
+        fn normalized(x: Self, y: Self, z: Self) -> Option<([Self; 3], Self::InvLength)>
+        where
+            Self: super::Scalar,
+        {
+            let inv = Self::inv_length(x, y, z)?;
+            // Written out: through `[x, y, z].map` the Cortex-M4F's f32 lost its inlining.
+            let v = [
+                x.mul_inv_length(inv),
+                y.mul_inv_length(inv),
+                z.mul_inv_length(inv),
+            ];
+            Some((v, inv))
+        }
+
+        /// [`normalized`](Self::normalized) as `(zeros, a zero inverse length, false)` where
+        /// that gives `None`, the same bits where it gives a value: in f32 without a branch,
+        /// so that loops over points vectorise.
+        #[inline(always)]
+        fn normalized_or_zero(x: Self, y: Self, z: Self) -> ([Self; 3], Self::InvLength, bool)
+        where
+            Self: super::Scalar,
+        {
+            let (inv, ok) = Self::inv_length_or_zero(x, y, z);
+            let v = [
+                x.mul_inv_length(inv),
+                y.mul_inv_length(inv),
+                z.mul_inv_length(inv),
+            ];
+            // A select: a refused length may be infinite, and ∞ · 0 is NaN.
+            (if ok { v } else { [Self::ZERO; 3] }, inv, ok)
+        }
+
         /// Whether the value is finite (always in fixed point).
         fn finite(self) -> bool;
 

@@ -108,11 +108,12 @@ impl<S: Scalar> Vec3<S> {
     /// assert!(Vec3::<f32>::ZERO.normalize_with_inv_length().is_none());
     /// ```
     pub fn normalize_with_inv_length(self) -> Option<(Self, S::InvLength)> {
-        let inv = S::inv_length(self.x, self.y, self.z)?;
-        Some((self.mul_inv_length(inv), inv))
+        let ([x, y, z], inv) = S::normalized(self.x, self.y, self.z)?;
+        Some((Vec3::new(x, y, z), inv))
     }
 
     /// Each component times `inv` ([`Scalar::mul_inv_length`]): `v / |w|` for `inv = 1/|w|`.
+    #[cfg(feature = "area-lights")]
     #[inline(always)]
     pub(crate) fn mul_inv_length(self, inv: S::InvLength) -> Self {
         Vec3::new(
@@ -140,10 +141,8 @@ impl<S: Scalar> Vec3<S> {
     /// vectorise.
     #[inline(always)]
     pub(crate) fn normalize_or_zero_with_inv_length(self) -> (Self, S::InvLength, bool) {
-        let (inv, ok) = S::inv_length_or_zero(self.x, self.y, self.z);
-        let dir = self.mul_inv_length(inv);
-        // A select: a refused length may be infinite, and ∞ · 0 is NaN.
-        (if ok { dir } else { Vec3::ZERO }, inv, ok)
+        let ([x, y, z], inv, ok) = S::normalized_or_zero(self.x, self.y, self.z);
+        (Vec3::new(x, y, z), inv, ok)
     }
 }
 
