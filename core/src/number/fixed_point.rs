@@ -242,6 +242,12 @@ impl Fx {
     /// exact 64-bit squares and the normalisation of their sum cost a Cortex-M0 37 instructions
     /// more an inverse length, 2026-12-24). Within 2^-23 relative, tested.
     pub(crate) const fn inverse_length(x: Fx, y: Fx, z: Fx) -> Option<InvLength> {
+        Fx::inverse_length_inline(x, y, z)
+    }
+
+    /// [`Fx::inverse_length`], inlined where a normalisation takes it.
+    #[inline(always)]
+    const fn inverse_length_inline(x: Fx, y: Fx, z: Fx) -> Option<InvLength> {
         let (ax, ay, az) = (
             x.to_bits().unsigned_abs(),
             y.to_bits().unsigned_abs(),
@@ -316,7 +322,7 @@ impl Fx {
         y: Fx,
         z: Fx,
     ) -> Option<([Fx; 3], InvLength)> {
-        let inv = match Fx::inverse_length(x, y, z) {
+        let inv = match Fx::inverse_length_inline(x, y, z) {
             Some(inv) => inv,
             None => return None,
         };
