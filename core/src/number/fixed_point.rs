@@ -1114,23 +1114,32 @@ mod tests {
                 }
             }
         };
-        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
-        for _ in 0..200_000 {
-            let r = next();
-            // A magnitude of 2^0 to 2^31 for the largest component, the others any below it.
-            let top = (r % 32) as u32;
-            let c = |x: u64| {
-                let m = (x >> 1) as u32 % (1u32 << top).max(1);
-                if x & 1 == 0 {
+        vectors(0x9E37_79B9_7F4A_7C15u64, 200_000).for_each(check);
+    }
+
+    /// `count` vectors as bits, the largest component's magnitude below 2^0 to 2^32 (the whole
+    /// range) and the others any below it; then the smallest distance itself and a unit below
+    /// it, and the ends of the range.
+    fn vectors(seed: u64, count: usize) -> impl Iterator<Item = [i32; 3]> {
+        let mut next = xorshift(seed);
+        let random = (0..count).map(move |_| {
+            let top = (next() % 33) as u32;
+            let mut c = || {
+                let r = next();
+                let m = if top == 32 {
+                    r as u32
+                } else {
+                    (r >> 1) as u32 % (1u32 << top).max(1)
+                };
+                if r & 1 == 0 {
                     m as i32
                 } else {
                     (m as i32).wrapping_neg()
                 }
             };
-            check([c(next()), c(next()), c(next())]);
-        }
-        // The smallest distance itself, and a unit below it; the ends of the range.
-        for bits in [
+            [c(), c(), c()]
+        });
+        random.chain([
             [512, 0, 0],
             [511, 0, 0],
             [0, -512, 0],
@@ -1139,11 +1148,11 @@ mod tests {
             [i32::MIN, 0, 0],
             [i32::MIN, i32::MIN, i32::MIN],
             [i32::MAX, i32::MIN, i32::MAX],
+            [i32::MAX, i32::MAX, i32::MAX],
+            [1 << 20, -(1 << 20), 1],
             [1, 0, 0],
             [0, 0, 0],
-        ] {
-            check(bits);
-        }
+        ])
     }
 
     #[test]
@@ -1161,36 +1170,7 @@ mod tests {
                 "{bits:?}"
             );
         };
-        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
-        for _ in 0..300_000 {
-            let top = (next() % 33) as u32;
-            let c = |r: u64| {
-                let m = if top == 32 {
-                    r as u32
-                } else {
-                    (r >> 1) as u32 % (1u32 << top).max(1)
-                };
-                if r & 1 == 0 {
-                    m as i32
-                } else {
-                    (m as i32).wrapping_neg()
-                }
-            };
-            check([c(next()), c(next()), c(next())]);
-        }
-        for bits in [
-            [512, 0, 0],
-            [-512, 0, 0],
-            [295, 296, 296],
-            [i32::MIN, 0, 0],
-            [i32::MIN, i32::MIN, i32::MIN],
-            [i32::MAX, i32::MIN, i32::MAX],
-            [i32::MAX, i32::MAX, i32::MAX],
-            [1 << 20, -(1 << 20), 1],
-            [0, 0, 0],
-        ] {
-            check(bits);
-        }
+        vectors(0x2545_F491_4F6C_DD1Du64, 300_000).for_each(check);
     }
 
     #[test]
