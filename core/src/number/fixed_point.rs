@@ -831,15 +831,7 @@ impl Scalar for Fx {
 mod tests {
     use super::*;
 
-    /// A xorshift64 generator starting at `state`: each call steps it, then gives it.
-    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
-        move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        }
-    }
+    use crate::number::xorshift;
 
     /// `times_inv_length`'s high-word path gives the bits of the exact product's rounding
     /// shift, for every shift and both signs: components of vectors of every length with

@@ -646,15 +646,7 @@ mod tests {
     use super::bits::{above, at_most, below_zero, difference, finite, quotient};
     use super::magnitude;
 
-    /// A xorshift64 generator from `state`: reproducible draws of bits.
-    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
-        move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        }
-    }
+    use crate::number::xorshift;
 
     #[test]
     fn differences_in_integers_are_f32_subtraction() {

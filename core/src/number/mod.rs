@@ -15,3 +15,15 @@ pub use fixed_point::Fx;
 pub use input::{ColorInput, NumberInput, VectorInput};
 pub use scalar::{Scalar, powi};
 pub use vec3::Vec3;
+
+/// A xorshift64 generator starting at `state`, for the tests' reproducible draws of bits:
+/// each call steps it, then gives it.
+#[cfg(test)]
+pub(crate) fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    }
+}

@@ -382,11 +382,9 @@ mod tests {
             0x8000_0000,
             0xFFFF_FFFF,
         ];
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = crate::number::xorshift(0x9E37_79B9_7F4A_7C15u64);
         let random = (0..4000).map(move |_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            let state = next();
             // Vary the magnitude too, so that small values are drawn as often as large ones.
             (state as u32) >> (state >> 59)
         });
@@ -437,11 +435,9 @@ mod tests {
                 assert_eq!(halves::mul_q20(a, b), q20, "{a:#x} * {b:#x}");
             }
         }
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = crate::number::xorshift(0x2545_F491_4F6C_DD1Du64);
         for _ in 0..200_000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            let state = next();
             let within = |v: u32| (v % (2 * 0x16_0000 + 1)) as i32 - 0x16_0000;
             let (a, b) = (within(state as u32), within((state >> 32) as u32));
             let q20 = ((a as i64 * b as i64) >> 20) as i32;
