@@ -101,7 +101,11 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     }
     #[inline]
     fn pow2_product(a: u32, b: u32) -> u32 {
-        a.saturating_add(b)
+        // Never near overflow: a `mul_split` gives at most 12, a `mul_inv_length_split` 36,
+        // and no power is a sum of more than three of them. So a plain add (a saturating one
+        // is a compare and a branch more on the Cortex-M0, at every colour product).
+        debug_assert!(a < 1 << 16 && b < 1 << 16);
+        a.wrapping_add(b)
     }
     #[inline]
     fn times_pow2(self, s: u32) -> crate::number::Fx {
