@@ -66,6 +66,7 @@ impl<S: Scalar> Vec3<S> {
     /// use lightcore::Vec3;
     /// assert_eq!(Vec3::new(1.0f32, 2.0, 3.0).dot(Vec3::new(4.0, 5.0, 6.0)), 32.0);
     /// ```
+    #[inline(always)]
     pub fn dot(self, other: Self) -> S {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
