@@ -330,7 +330,8 @@ impl Fx {
             Some(inv) => inv,
             None => return None,
         };
-        // s is 19..=42 (the largest component at least 2^9 bits), so p is 0..=14 and t 1..=10.
+        // s is 18..=42 (the largest component at least 2^8 bits, as |v| ≥ 2^-11), so p is
+        // 0..=15 and t 1..=10.
         let p = 33u32.saturating_sub(inv.shift);
         let t = inv.shift + p - 32;
         let y_bits = inv.mantissa as i32;
