@@ -290,15 +290,12 @@ impl Fx {
     /// [`Scalar::mul_inv_length`], as a `const fn` (the same function).
     pub(crate) const fn times_inv_length(self, inv: InvLength) -> Fx {
         let (x, y, s) = (self.to_bits(), inv.mantissa as i32, inv.shift);
-        // round(x · y / 2^s) = round((x · 2^p) · y / 2^(s + p)): with s + p ≥ 33 the rounding
-        // bit lies in the product's high word h, so the result is (h + 2^(t − 1)) >> t for
-        // t = s + p − 32, a 32-bit shift and no saturation (|h| < 2^30). p = 33 − s fits
-        // where x is a component of the vector normalised (|x| < 2^(s − 9) there).
-        let p = 33u32.saturating_sub(s);
+        // round(x · y / 2^s) = round((x · 2^p) · y / 2^(s + p)), from the high word where
+        // x · 2^p fits 32 bits: always for a component of the vector normalised (|x| < 2^(s − 9)
+        // there); else from the whole product.
+        let p = high_word_scale(s);
         if p < 32 && (x << p) >> p == x {
-            let t = s + p - 32;
-            let h = wide::mul_high(x << p, y);
-            return Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1);
+            return rounded_from_high_word(x, p, s, y);
         }
         // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 1..=63.
         let product = wide::mul_i32(x, y);
@@ -332,19 +329,12 @@ impl Fx {
         };
         // s is 18..=42 (the largest component at least 2^8 bits, as |v| ≥ 2^-11), so p is
         // 0..=15 and t 1..=10.
-        let p = 33u32.saturating_sub(inv.shift);
-        let t = inv.shift + p - 32;
-        let y_bits = inv.mantissa as i32;
-        #[inline(always)]
-        const fn own(c: Fx, p: u32, t: u32, y: i32) -> Fx {
-            let h = wide::mul_high(c.to_bits() << p, y);
-            Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1)
-        }
+        let (p, s, y_bits) = (high_word_scale(inv.shift), inv.shift, inv.mantissa as i32);
         Some((
             [
-                own(x, p, t, y_bits),
-                own(y, p, t, y_bits),
-                own(z, p, t, y_bits),
+                rounded_from_high_word(x.to_bits(), p, s, y_bits),
+                rounded_from_high_word(y.to_bits(), p, s, y_bits),
+                rounded_from_high_word(z.to_bits(), p, s, y_bits),
             ],
             inv,
         ))
@@ -682,6 +672,24 @@ const fn inverse_root(a: u64) -> InvLength {
         mantissa: y as u32,
         shift: 42 - k,
     }
+}
+
+/// `p = 33 − s` (0 for `s ≥ 33`): the scale by `2^p` that puts the rounding bit of
+/// `x · y / 2^s` in the product's high word ([`rounded_from_high_word`]).
+#[inline(always)]
+const fn high_word_scale(s: u32) -> u32 {
+    33u32.saturating_sub(s)
+}
+
+/// `round(x · y / 2^s)` from the high word `h` of `(x · 2^p) · y`, for `p` from
+/// [`high_word_scale`] with `x · 2^p` within 32 bits: `s + p ≥ 33` puts the rounding bit in
+/// `h`, so the result is `(h + 2^(t − 1)) >> t` for `t = s + p − 32`, a 32-bit shift with no
+/// saturation (`|h| < 2^30`).
+#[inline(always)]
+const fn rounded_from_high_word(x: i32, p: u32, s: u32, y: i32) -> Fx {
+    let t = s + p - 32;
+    let h = wide::mul_high(x << p, y);
+    Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1)
 }
 
 /// `a · b = v · 2^s` ([`Sealed::mul_split`](crate::number::scalar::sealed::Sealed::mul_split)):
