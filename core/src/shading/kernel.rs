@@ -298,7 +298,13 @@ pub(crate) fn material_colors<S: Scalar>(material: &Material<S>) -> (Rgb<S>, Rgb
 
 /// How many points a batch stage handles at a time: each stage is a loop over this many
 /// points that the compiler can vectorise, its results in arrays on the stack (seven of
-/// `32 · 4` bytes, under 1 KiB), and the checks before each vectorised loop are paid per chunk.
+/// `CHUNK · 4` bytes), and the checks before each vectorised loop are paid per chunk. 64 where
+/// there are vector units to fill (the host's f32 batch is 1.14 to 1.17 times as fast as with
+/// 32, 2026-12-24); 32 on bare-metal cores, which have none and small stacks (under 1 KiB).
+#[cfg(not(target_os = "none"))]
+const CHUNK: usize = 64;
+/// See above.
+#[cfg(target_os = "none")]
 const CHUNK: usize = 32;
 
 /// One chunk's intermediate results: `lx`, `k`, `kd = k · clamp(lx . n)`, the specular
