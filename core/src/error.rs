@@ -17,6 +17,10 @@ use core::fmt;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+// Aligned as a word, so that a constructor's `Result<T, Error>` keeps its error at an aligned
+// offset: moving one is then word copies, where with two bytes' alignment the Cortex-M0 calls
+// `memcpy` for the unaligned rest (the size probe: 580 bytes of flash less).
+#[repr(align(4))]
 pub struct Error {
     /// The parameter that was refused.
     pub parameter: Parameter,
