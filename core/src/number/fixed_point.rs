@@ -724,11 +724,16 @@ pub(crate) fn mul_inv_length_split(x: Fx, inv: InvLength) -> (Fx, u32) {
 }
 
 /// `x · 2^s`, saturated.
-#[inline]
+#[inline(always)]
 pub(crate) fn times_pow2(x: Fx, s: u32) -> Fx {
-    if s == 0 {
-        return x;
-    }
+    // Most colour products have no power of two: that test inline, the shift a routine. Inlined
+    // whole at every colour product, it was a sixth of `LightSet::shade`'s flash on the Cortex-M0.
+    if s == 0 { x } else { saturating_shift(x, s) }
+}
+
+/// [`times_pow2`] for `s > 0`.
+#[inline(never)]
+fn saturating_shift(x: Fx, s: u32) -> Fx {
     let bits = x.to_bits();
     let limit = i32::MAX.checked_shr(s).unwrap_or(0);
     if bits > limit {
