@@ -97,7 +97,10 @@ fn elapsed(start: u32, end: u32) -> u32 {
 }
 
 fn measure<S: Scalar>(which: u8) -> Option<(u32, u32)> {
-    let (lights, material) = case::<S>(which)?;
+    // Opaque to the compiler, as a scene built or loaded at run time is: with the scene known,
+    // LLVM folded its light kind and parameters into the loop, or did not, as unrelated code
+    // moved (the Cortex-M4F's f32 point light 210 or 232 with the same kernel, 2026-12-24).
+    let (lights, material) = black_box(case::<S>(which)?);
     let p = SurfacePoint::<S>::from_f32([0.1, 0.0, -0.2], [0.0, 1.0, 0.0], [0.0, 0.6, 0.8]);
     // The loop with the shading: through `LightSet::shade`, or (feature `prepared`) a
     // `Shader` made once, as a loop over many points (an LED strip's) uses it, with the
