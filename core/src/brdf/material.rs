@@ -188,6 +188,11 @@ impl<S: Scalar> Material<S> {
         self.specular
     }
 
+    /// The specular part, by reference.
+    pub(crate) fn specular_ref(&self) -> &Specular<S> {
+        &self.specular
+    }
+
     /// `Le`, the emitted colour.
     ///
     /// ```

@@ -217,13 +217,13 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> LightSet<S, N, L> {
         let constant = self
             .ambient
             .times_plus(material.ambient(), material.emission());
-        let specular = material.specular();
+        let specular = material.specular_ref();
         // The colour read once (in an enum of lights its place differs per model), the
         // products made where they are used.
         let products = self.lights.iter().map(|l| {
             let l_color = l.light_color();
             (l, Unmade { l: l_color, md, ms })
         });
-        shade_point(products, &constant, &specular, point)
+        shade_point(products, &constant, specular, point)
     }
 }
