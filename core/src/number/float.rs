@@ -43,7 +43,13 @@ use crate::number::scalar::Scalar;
 // The backend's part of the sealed contract: its constants and exact helpers.
 impl crate::number::scalar::sealed::Sealed for f32 {
     const LIMIT: f32 = 1_048_576.0;
-    const DEAR_PRODUCTS: bool = false;
+    // Soft float where there is no FPU: ARM without the hard-float ABI (the Cortex-M0),
+    // RISC-V without the F extension (the ESP32-C3). There a product is a routine of some
+    // 50 instructions (the Cortex-M0's soft-float ambient products: 203 at every shade).
+    const DEAR_PRODUCTS: bool = cfg!(any(
+        all(target_arch = "arm", not(target_abi = "eabihf")),
+        all(target_arch = "riscv32", not(target_feature = "f"))
+    ));
     const MAGNIFIER: f32 = 1024.0;
     #[inline]
     fn ratio_over_pi(n: u32, k: u32) -> f32 {

@@ -107,7 +107,7 @@ pub(crate) mod sealed {
 
         /// Whether a product costs more than a test of its operands: in fixed point it is a
         /// routine (ARMv6-M) or a long multiply with saturation; in f32 one instruction where
-        /// there is an FPU. Where true, `Ambient::times_plus` leaves out the three products of
+        /// there is an FPU, a routine where there is none. Where true, `Ambient::times_plus` leaves out the three products of
         /// a black ambient light, which `LightSet::shade` would make at every point (its only
         /// use; BENCHMARKS.md, "What bounds them", has the instructions either way).
         const DEAR_PRODUCTS: bool;
