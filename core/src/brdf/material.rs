@@ -59,6 +59,14 @@ impl<S: Scalar> Specular<S> {
     /// assert_eq!(Specular::None.factor(up, up, up), 0.0);
     /// ```
     pub fn factor(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+        self.factor_inline(lx, n, wr)
+    }
+
+    /// [`Specular::factor`], inlined where it is used: where products are cheap (f32 with an
+    /// FPU) the kernel's call of it, with its arguments passed through memory, cost more
+    /// than the products.
+    #[inline(always)]
+    pub(crate) fn factor_inline(&self, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
         // One power for either BRDF, so that its inlined loop is there once.
         let (cosine, exponent) = match self {
             Specular::None => return S::ZERO,

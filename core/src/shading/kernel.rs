@@ -21,6 +21,7 @@ use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
 /// that the per-point factors stay an internal of the one kernel.
 pub(crate) mod dispatch {
     use super::Batch;
+    use super::Incidence;
     use crate::brdf::{Specular, SurfacePoint};
     use crate::light::Factors;
     use crate::number::{Rgb, Scalar};
@@ -31,6 +32,10 @@ pub(crate) mod dispatch {
         fn light_color(&self) -> Rgb<S>;
         /// The light's `(diffuse, specular)` factors at `point` ([`Factors`]).
         fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S>;
+        /// What the light gives at `point` before the BRDF ([`Incidence`]): an enum of lights
+        /// matches on its kind for this alone, so that the BRDF's code follows once, not once
+        /// per model.
+        fn incidence(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Incidence<S>;
         /// Adds the light's `l*md · diffuse + l*ms · specular` to the batch's outputs, in the
         /// order of `shade_point`, with the batch loop of its model.
         fn accumulate(&self, batch: Batch<'_, '_, S>);
@@ -81,12 +86,12 @@ impl<S> SurfacePoints<'_, S> {
     }
 }
 
-/// Each model's factors and batch loop, from one declaration per model: `factors` in terms
-/// of `(light, point, specular)`, `batch` of `(light, batch)`.
+/// Each model's incidence and batch loop, from one declaration per model: `incidence` in
+/// terms of `(light, point, specular)`, `batch` of `(light, batch)`.
 macro_rules! dispatch {
     ($(
         $(#[$meta:meta])*
-        $model:ident: |$l:ident, $p:ident, $s:ident| $factors:expr, |$bl:ident, $b:ident| $batch:expr;
+        $model:ident: |$l:ident, $p:ident, $s:ident| $incidence:expr, |$bl:ident, $b:ident| $batch:expr;
     )*) => {$(
         $(#[$meta])*
         impl<S: Scalar> Dispatch<S> for $model<S> {
@@ -96,9 +101,15 @@ macro_rules! dispatch {
             }
 
             #[inline(always)]
-            fn factors_at(&self, $p: &SurfacePoint<S>, $s: &Specular<S>) -> Factors<S> {
+            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+                self.incidence(point, specular).factors(point, specular)
+            }
+
+            #[inline(always)]
+            #[allow(unused_variables)]
+            fn incidence(&self, $p: &SurfacePoint<S>, $s: &Specular<S>) -> Incidence<S> {
                 let $l = self;
-                $factors
+                $incidence
             }
 
             fn accumulate(&self, $b: Batch<'_, '_, S>) {
@@ -111,21 +122,74 @@ macro_rules! dispatch {
 
 dispatch! {
     // k = 1: no product by it (in fixed point a product is a routine on some cores).
-    DirectionalLight: |l, p, s| unit_punctual(l.direction(), p, s), |l, b| b.punctual(l);
-    DirectionalSpotLight: |l, p, s| punctual(l.toward(p.position), p, s), |l, b| b.punctual(l);
-    CosineLight: |l, p, s| punctual(l.toward(p.position), p, s), |l, b| b.punctual(l);
+    DirectionalLight: |l, p, s| Incidence::unit(l.direction()), |l, b| b.punctual(l);
+    DirectionalSpotLight: |l, p, s| Incidence::punctual(l.toward(p.position)), |l, b| b.punctual(l);
+    CosineLight: |l, p, s| Incidence::punctual(l.toward(p.position)), |l, b| b.punctual(l);
     // The loop chosen by the light's reach.
-    PointLight: |l, p, s| punctual(Positional::toward(l, p.position), p, s),
+    PointLight: |l, p, s| Incidence::punctual(Positional::toward(l, p.position)),
         |l, b| b.reaching(*l, l.range_window());
-    SpotLight: |l, p, s| punctual(Positional::toward(l, p.position), p, s),
+    SpotLight: |l, p, s| Incidence::punctual(Positional::toward(l, p.position)),
         |l, b| b.reaching(*l, l.range_window());
     // Their own factors, point by point in the batch.
     #[cfg(feature = "area-lights")]
-    SphereLight: |l, p, s| l.factors(p, s).unwrap_or_else(Factors::none), |l, b| b.point_by_point(l);
+    SphereLight: |l, p, s| Incidence::area(l.factors(p, s)),
+        |l, b| b.point_by_point(l);
     #[cfg(feature = "area-lights")]
-    DiskLight: |l, p, s| l.factors(p, s).unwrap_or_else(Factors::none), |l, b| b.point_by_point(l);
+    DiskLight: |l, p, s| Incidence::area(l.factors(p, s)),
+        |l, b| b.point_by_point(l);
     #[cfg(feature = "area-lights")]
-    QuadLight: |l, p, s| l.factors(p, s).unwrap_or_else(Factors::none), |l, b| b.point_by_point(l);
+    QuadLight: |l, p, s| Incidence::area(l.factors(p, s)),
+        |l, b| b.point_by_point(l);
+}
+
+/// What a light gives at a point before the BRDF: a punctual light's `(lx, k)`, a
+/// directional light's `lx` (`k = 1`, with no product by it), or an area light's own
+/// factors. Opaque outside the crate, as [`Dispatch`] is sealed.
+#[derive(Clone, Copy)]
+pub struct Incidence<S: Scalar>(Given<S>);
+
+/// [`Incidence`]'s cases.
+#[derive(Clone, Copy)]
+enum Given<S: Scalar> {
+    /// `lx` and `k` ([`Toward`]).
+    Punctual(Toward<S>),
+    /// `lx`, with `k = 1`.
+    Unit(Vec3<S>),
+    /// The factors themselves.
+    #[cfg(feature = "area-lights")]
+    Area(Factors<S>),
+}
+
+impl<S: Scalar> Incidence<S> {
+    /// A punctual light's `(lx, k)`.
+    #[inline(always)]
+    fn punctual(toward: Toward<S>) -> Self {
+        Incidence(Given::Punctual(toward))
+    }
+
+    /// A directional light's `lx`.
+    #[inline(always)]
+    fn unit(lx: Vec3<S>) -> Self {
+        Incidence(Given::Unit(lx))
+    }
+
+    /// An area light's factors.
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    fn area(factors: Option<Factors<S>>) -> Self {
+        Incidence(Given::Area(factors.unwrap_or_else(Factors::none)))
+    }
+
+    /// The light's factors at `point` ([`punctual`], [`unit_punctual`]).
+    #[inline(always)]
+    pub(crate) fn factors(self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+        match self.0 {
+            Given::Punctual(t) => punctual(t, point, specular),
+            Given::Unit(lx) => unit_punctual(lx, point, specular),
+            #[cfg(feature = "area-lights")]
+            Given::Area(f) => f,
+        }
+    }
 }
 
 /// A punctual light model: at `x`, the direction `lx`, the factor `k` of `L(l, lx) = l · k`,
@@ -202,9 +266,20 @@ pub(crate) fn punctual<S: Scalar>(
         diffuse: k * Lambert::cosine(lx, n),
         specular: match specular {
             Specular::None => S::ZERO,
-            s => k * s.factor(lx, n, wr),
+            s => k * specular_factor(s, lx, n, wr),
         },
         pow2: toward.pow2,
+    }
+}
+
+/// [`Specular::factor`]: a call where products are dear (fixed point, soft float), so that
+/// its code is there once; inlined where they are cheap ([`Specular::factor_inline`]).
+#[inline(always)]
+fn specular_factor<S: Scalar>(s: &Specular<S>, lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
+    if S::DEAR_PRODUCTS {
+        s.factor(lx, n, wr)
+    } else {
+        s.factor_inline(lx, n, wr)
     }
 }
 
@@ -221,7 +296,7 @@ fn unit_punctual<S: Scalar>(
         // Matched here, as in `punctual`: without it `factor` stays a call that returns 0.
         specular: match specular {
             Specular::None => S::ZERO,
-            s => s.factor(lx, n, wr),
+            s => specular_factor(s, lx, n, wr),
         },
         pow2: S::Pow2::default(),
     }

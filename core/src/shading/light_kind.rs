@@ -11,7 +11,7 @@ use crate::light::{
     SpotLight,
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
-use crate::shading::kernel::{Batch, Dispatch, material_colors};
+use crate::shading::kernel::{Batch, Dispatch, Incidence, material_colors};
 
 /// A kind of light that a [`LightSet`](crate::LightSet) holds: [`Light`] (any of the eight
 /// models, the default), [`PunctualLight`] (any of the five punctual models) or one model
@@ -86,8 +86,14 @@ macro_rules! light_kind {
 
             #[inline(always)]
             fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+                // The kind's own part in the match, the BRDF's once after it.
+                self.incidence(point, specular).factors(point, specular)
+            }
+
+            #[inline(always)]
+            fn incidence(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Incidence<S> {
                 match self {
-                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.factors_at(point, specular),)*
+                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.incidence(point, specular),)*
                 }
             }
 
