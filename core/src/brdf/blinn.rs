@@ -51,7 +51,7 @@ impl<S: Scalar> Blinn<S> {
     /// ```
     #[inline(always)]
     pub fn cosine(lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
-        n.dot(Self::half_vector(lx, wr)).clamp01()
+        n.dot_near_unit(Self::half_vector(lx, wr)).clamp01()
     }
 }
 

@@ -58,7 +58,7 @@ impl<S: Scalar> Lambert<S> {
     /// assert_eq!(Lambert::<f32>::cosine(up, up), 1.0);
     /// ```
     pub fn cosine(lx: Vec3<S>, n: Vec3<S>) -> S {
-        lx.dot(n).clamp01()
+        lx.dot_near_unit(n).clamp01()
     }
 }
 

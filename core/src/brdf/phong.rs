@@ -51,7 +51,7 @@ impl<S: Scalar> Phong<S> {
     /// ```
     #[inline(always)]
     pub fn cosine(lx: Vec3<S>, n: Vec3<S>, wr: Vec3<S>) -> S {
-        wr.dot(Self::reflect(lx, n)).clamp01()
+        wr.dot_near_unit(Self::reflect(lx, n)).clamp01()
     }
 }
 

@@ -71,6 +71,16 @@ impl<S: Scalar> Vec3<S> {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
 
+    /// [`Vec3::dot`] for unit vectors, the same bits: the products by
+    /// [`mul_near_unit`](crate::number::scalar::sealed::Sealed::mul_near_unit), whose path for
+    /// operands within 1 is inline in fixed point on a core without a long multiply.
+    #[inline(always)]
+    pub(crate) fn dot_near_unit(self, other: Self) -> S {
+        self.x.mul_near_unit(other.x)
+            + self.y.mul_near_unit(other.y)
+            + self.z.mul_near_unit(other.z)
+    }
+
     /// The cross product `a × b = (ay bz − az by, az bx − ax bz, ax by − ay bx)`.
     ///
     /// ```
