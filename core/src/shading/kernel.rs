@@ -16,6 +16,7 @@ use crate::light::{
     RangeWindow, SpotLight, Toward,
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
+use core::convert::Infallible;
 
 /// What the shading paths ask of a light, sealed: only this crate's kinds implement it, so
 /// that the per-point factors stay an internal of the one kernel.
@@ -25,6 +26,19 @@ pub(crate) mod dispatch {
     use crate::brdf::{Specular, SurfacePoint};
     use crate::light::Factors;
     use crate::number::{Rgb, Scalar};
+    use core::convert::Infallible;
+
+    /// What an [`Incidence`] holds for an area light: [`Factors`], or `Infallible` where
+    /// there is none.
+    pub trait AreaPart<S: Scalar>: Copy + Into<Factors<S>> {}
+    impl<S: Scalar> AreaPart<S> for Factors<S> {}
+    impl<S: Scalar> AreaPart<S> for Infallible {}
+
+    impl<S: Scalar> From<Infallible> for Factors<S> {
+        fn from(never: Infallible) -> Self {
+            match never {}
+        }
+    }
 
     /// One implementation per light model; the enums forward by `match`.
     pub trait Dispatch<S: Scalar>: Copy {
@@ -35,13 +49,20 @@ pub(crate) mod dispatch {
         /// What the light gives at `point` before the BRDF ([`Incidence`]): an enum of lights
         /// matches on its kind for this alone, so that the BRDF's code follows once, not once
         /// per model.
-        fn incidence(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Incidence<S>;
+        fn incidence(
+            &self,
+            point: &SurfacePoint<S>,
+            specular: &Specular<S>,
+        ) -> Incidence<S, Self::Area>;
+        /// An area light's part of its [`Incidence`]: its [`Factors`], or `Infallible` for a
+        /// kind that holds no area light, whose code then has no such case at all.
+        type Area: AreaPart<S>;
         /// Adds the light's `l*md · diffuse + l*ms · specular` to the batch's outputs, in the
         /// order of `shade_point`, with the batch loop of its model.
         fn accumulate(&self, batch: Batch<'_, '_, S>);
     }
 }
-pub(crate) use dispatch::Dispatch;
+pub(crate) use dispatch::{AreaPart, Dispatch};
 
 /// Surface points as structure of arrays: `x`, `n` and `wr`, one slice per component, all of
 /// the same length (the shortest one counts).
@@ -91,10 +112,12 @@ impl<S> SurfacePoints<'_, S> {
 macro_rules! dispatch {
     ($(
         $(#[$meta:meta])*
-        $model:ident: |$l:ident, $p:ident, $s:ident| $incidence:expr, |$bl:ident, $b:ident| $batch:expr;
+        $model:ident($area:ty): |$l:ident, $p:ident, $s:ident| $incidence:expr, |$bl:ident, $b:ident| $batch:expr;
     )*) => {$(
         $(#[$meta])*
         impl<S: Scalar> Dispatch<S> for $model<S> {
+            type Area = $area;
+
             #[inline(always)]
             fn light_color(&self) -> Rgb<S> {
                 self.color()
@@ -107,7 +130,7 @@ macro_rules! dispatch {
 
             #[inline(always)]
             #[allow(unused_variables)]
-            fn incidence(&self, $p: &SurfacePoint<S>, $s: &Specular<S>) -> Incidence<S> {
+            fn incidence(&self, $p: &SurfacePoint<S>, $s: &Specular<S>) -> Incidence<S, $area> {
                 let $l = self;
                 $incidence
             }
@@ -122,45 +145,46 @@ macro_rules! dispatch {
 
 dispatch! {
     // k = 1: no product by it (in fixed point a product is a routine on some cores).
-    DirectionalLight: |l, p, s| Incidence::unit(l.direction()), |l, b| b.punctual(l);
-    DirectionalSpotLight: |l, p, s| Incidence::punctual(l.toward(p.position)), |l, b| b.punctual(l);
-    CosineLight: |l, p, s| Incidence::punctual(l.toward(p.position)), |l, b| b.punctual(l);
+    DirectionalLight(Infallible): |l, p, s| Incidence::unit(l.direction()), |l, b| b.punctual(l);
+    DirectionalSpotLight(Infallible): |l, p, s| Incidence::punctual(l.toward(p.position)), |l, b| b.punctual(l);
+    CosineLight(Infallible): |l, p, s| Incidence::punctual(l.toward(p.position)), |l, b| b.punctual(l);
     // The loop chosen by the light's reach.
-    PointLight: |l, p, s| Incidence::punctual(Positional::toward(l, p.position)),
+    PointLight(Infallible): |l, p, s| Incidence::punctual(Positional::toward(l, p.position)),
         |l, b| b.reaching(*l, l.range_window());
-    SpotLight: |l, p, s| Incidence::punctual(Positional::toward(l, p.position)),
+    SpotLight(Infallible): |l, p, s| Incidence::punctual(Positional::toward(l, p.position)),
         |l, b| b.reaching(*l, l.range_window());
     // Their own factors, point by point in the batch.
     #[cfg(feature = "area-lights")]
-    SphereLight: |l, p, s| Incidence::area(l.factors(p, s)),
+    SphereLight(Factors<S>): |l, p, s| Incidence::area(l.factors(p, s)),
         |l, b| b.point_by_point(l);
     #[cfg(feature = "area-lights")]
-    DiskLight: |l, p, s| Incidence::area(l.factors(p, s)),
+    DiskLight(Factors<S>): |l, p, s| Incidence::area(l.factors(p, s)),
         |l, b| b.point_by_point(l);
     #[cfg(feature = "area-lights")]
-    QuadLight: |l, p, s| Incidence::area(l.factors(p, s)),
+    QuadLight(Factors<S>): |l, p, s| Incidence::area(l.factors(p, s)),
         |l, b| b.point_by_point(l);
 }
 
 /// What a light gives at a point before the BRDF: a punctual light's `(lx, k)`, a
 /// directional light's `lx` (`k = 1`, with no product by it), or an area light's own
-/// factors. Opaque outside the crate, as [`Dispatch`] is sealed.
+/// factors (`A`: [`AreaPart`]). Opaque outside the crate, as [`Dispatch`] is sealed.
 #[derive(Clone, Copy)]
-pub struct Incidence<S: Scalar>(Given<S>);
+pub struct Incidence<S: Scalar, A>(Given<S, A>);
 
 /// [`Incidence`]'s cases.
 #[derive(Clone, Copy)]
-enum Given<S: Scalar> {
+enum Given<S: Scalar, A> {
     /// `lx` and `k` ([`Toward`]).
     Punctual(Toward<S>),
     /// `lx`, with `k = 1`.
     Unit(Vec3<S>),
-    /// The factors themselves.
-    #[cfg(feature = "area-lights")]
-    Area(Factors<S>),
+    /// An area light's factors (`Infallible` for a kind without area lights: there is no
+    /// such case then, not even a match arm, and none is made without `area-lights`).
+    #[cfg_attr(not(feature = "area-lights"), allow(dead_code))]
+    Area(A),
 }
 
-impl<S: Scalar> Incidence<S> {
+impl<S: Scalar> Incidence<S, Infallible> {
     /// A punctual light's `(lx, k)`.
     #[inline(always)]
     fn punctual(toward: Toward<S>) -> Self {
@@ -172,12 +196,26 @@ impl<S: Scalar> Incidence<S> {
     fn unit(lx: Vec3<S>) -> Self {
         Incidence(Given::Unit(lx))
     }
+}
 
-    /// An area light's factors.
-    #[cfg(feature = "area-lights")]
+#[cfg(feature = "area-lights")]
+impl<S: Scalar> Incidence<S, Factors<S>> {
+    /// An area light's factors (none where it does not reach).
     #[inline(always)]
     fn area(factors: Option<Factors<S>>) -> Self {
         Incidence(Given::Area(factors.unwrap_or_else(Factors::none)))
+    }
+}
+
+impl<S: Scalar, A: AreaPart<S>> Incidence<S, A> {
+    /// The same, as the incidence of a kind of light whose area part is `B`.
+    #[inline(always)]
+    pub(crate) fn widen<B: AreaPart<S> + From<A>>(self) -> Incidence<S, B> {
+        Incidence(match self.0 {
+            Given::Punctual(t) => Given::Punctual(t),
+            Given::Unit(lx) => Given::Unit(lx),
+            Given::Area(a) => Given::Area(B::from(a)),
+        })
     }
 
     /// The light's factors at `point` ([`punctual`], [`unit_punctual`]).
@@ -186,8 +224,7 @@ impl<S: Scalar> Incidence<S> {
         match self.0 {
             Given::Punctual(t) => punctual(t, point, specular),
             Given::Unit(lx) => unit_punctual(lx, point, specular),
-            #[cfg(feature = "area-lights")]
-            Given::Area(f) => f,
+            Given::Area(a) => a.into(),
         }
     }
 }

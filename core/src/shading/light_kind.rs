@@ -12,6 +12,7 @@ use crate::light::{
 };
 use crate::number::{ColorProduct, Rgb, Scalar, Vec3};
 use crate::shading::kernel::{Batch, Dispatch, Incidence, material_colors};
+use core::convert::Infallible;
 
 /// A kind of light that a [`LightSet`](crate::LightSet) holds: [`Light`] (any of the eight
 /// models, the default), [`PunctualLight`] (any of the five punctual models) or one model
@@ -46,7 +47,7 @@ impl<S: Scalar, T: LightModel<S> + Dispatch<S> + core::fmt::Debug> SceneLight<S>
 macro_rules! light_kind {
     (
         $(#[$meta:meta])*
-        $name:ident {
+        $name:ident($area:ty) {
             $($variant:ident($model:ident) $(if $feature:literal)?, $doc:literal;)*
         }
     ) => {
@@ -90,10 +91,12 @@ macro_rules! light_kind {
                 self.incidence(point, specular).factors(point, specular)
             }
 
+            type Area = $area;
+
             #[inline(always)]
-            fn incidence(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Incidence<S> {
+            fn incidence(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Incidence<S, $area> {
                 match self {
-                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.incidence(point, specular),)*
+                    $($(#[cfg(feature = $feature)])? $name::$variant(l) => l.incidence(point, specular).widen(),)*
                 }
             }
 
@@ -135,7 +138,7 @@ macro_rules! light_kind {
 light_kind! {
     /// One light of any of the eight models: five punctual, three area lights (those with the
     /// default feature `area-lights`). Non-exhaustive, so that the feature stays additive.
-    Light {
+    Light(Factors<S>) {
         Directional(DirectionalLight), "[`DirectionalLight`].";
         Point(PointLight), "[`PointLight`].";
         Spot(SpotLight), "[`SpotLight`], on a point light.";
@@ -150,7 +153,7 @@ light_kind! {
 light_kind! {
     /// One light of any of the five punctual models, for a [`LightSet`](crate::LightSet)
     /// that links no area-light code ([`SceneLight`]). Non-exhaustive, as [`Light`].
-    PunctualLight {
+    PunctualLight(Infallible) {
         Directional(DirectionalLight), "[`DirectionalLight`].";
         Point(PointLight), "[`PointLight`].";
         Spot(SpotLight), "[`SpotLight`], on a point light.";
