@@ -31,18 +31,32 @@ fn thresholds(name: &str, decode: fn(f64) -> f64, out: &mut String) {
         .map(|k| (decode((k as f64 - 0.5) / 255.0) * 16_777_216.0).ceil() as u32)
         .collect();
     assert!(table.windows(2).all(|w| w[0] <= w[1]));
+    // Three bytes each on `lightcore_no_clz` cores (below).
+    assert!(table.iter().all(|&t| t < 1 << 24));
     // The bucket formula takes the five bits below a key's top one.
     let low = (31 - table[0].leading_zeros()).max(5);
     let buckets = ((24 - low) * 32) as usize;
     writeln!(out, "pub(crate) static {name}: Curve<{buckets}> = Curve {{").unwrap();
-    writeln!(out, "    thresholds: padded([").unwrap();
+    // Each representation only where it is used: a static's fields are linked with it.
+    let cfg = "#[cfg(any(not(lightcore_no_clz), test))]";
+    writeln!(out, "    {cfg}\n    thresholds: padded([").unwrap();
     for t in &table {
         writeln!(out, "        {t},").unwrap();
     }
     writeln!(out, "    ]),").unwrap();
+    let compact = "#[cfg(any(lightcore_no_clz, test))]";
+    writeln!(out, "    {compact}\n    low_halves: [").unwrap();
+    for t in &table {
+        writeln!(out, "        {},", t & 0xFFFF).unwrap();
+    }
+    writeln!(out, "    ],").unwrap();
+    writeln!(out, "    {compact}\n    high_bytes: [").unwrap();
+    for t in &table {
+        writeln!(out, "        {},", t >> 16).unwrap();
+    }
+    writeln!(out, "    ],").unwrap();
     // The buckets only where they are used (not on `lightcore_no_clz` cores, where they
-    // would cost flash: a static's fields are linked with it).
-    let cfg = "#[cfg(any(not(lightcore_no_clz), test))]";
+    // would cost flash).
     writeln!(out, "    {cfg}\n    low_octave: {low},").unwrap();
     writeln!(out, "    {cfg}\n    first_codes: [").unwrap();
     // The keys below 2^low are looked up from code 0.
@@ -83,8 +97,6 @@ fn main() {
     let cfg = "#[cfg(any(not(lightcore_no_clz), test))]";
     let mut out = format!("{cfg}\npub(crate) const STEPS: usize = {STEPS};\n");
     writeln!(out, "{cfg}\npub(crate) const PAD: usize = STEPS;").unwrap();
-    let no_buckets = "#[cfg(all(lightcore_no_clz, not(test)))]";
-    writeln!(out, "{no_buckets}\npub(crate) const PAD: usize = 0;").unwrap();
     thresholds("SRGB_THRESHOLDS", srgb_to_linear, &mut out);
     thresholds("GAMMA22_THRESHOLDS", gamma22_to_linear, &mut out);
     fs::write(out_dir.join("encode_tables.rs"), out).unwrap();

@@ -14,8 +14,16 @@ use crate::number::{Rgb, Scalar};
 /// chain of eight dependent loads, `B` buckets: each octave `[2^e, 2^(e+1))` of keys from
 /// `e = low_octave` on, cut into 32, with the code of each bucket's first key. No bucket holds
 /// more than `STEPS` thresholds, nor do the keys below the first bucket (build.rs checks).
+/// On cores without a count-leading-zeros instruction, which search the thresholds instead,
+/// each is three bytes: its low 16 bits and its high 8 (every key is below 2^24), 765 bytes
+/// of flash a curve rather than 1020.
 pub(crate) struct Curve<const B: usize> {
+    #[cfg(any(not(lightcore_no_clz), test))]
     thresholds: [u32; 255 + PAD],
+    #[cfg(any(lightcore_no_clz, test))]
+    low_halves: [u16; 255],
+    #[cfg(any(lightcore_no_clz, test))]
+    high_bytes: [u8; 255],
     #[cfg(any(not(lightcore_no_clz), test))]
     low_octave: u32,
     #[cfg(any(not(lightcore_no_clz), test))]
@@ -23,10 +31,11 @@ pub(crate) struct Curve<const B: usize> {
 }
 
 // `SRGB_THRESHOLDS`, `GAMMA22_THRESHOLDS`, `STEPS` (the most thresholds in one bucket) and
-// `PAD` (`STEPS` where the buckets are used, else 0).
+// `PAD` (where the buckets are used).
 include!(concat!(env!("OUT_DIR"), "/encode_tables.rs"));
 
 /// `thresholds` followed by `PAD` keys no key reaches.
+#[cfg(any(not(lightcore_no_clz), test))]
 const fn padded(thresholds: [u32; 255]) -> [u32; 255 + PAD] {
     let mut out = [u32::MAX; 255 + PAD];
     let mut i = 0;
@@ -55,10 +64,29 @@ impl<const B: usize> Curve<B> {
         }
     }
 
+    /// How many of the 255 thresholds (`2^8 − 1`, sorted) are at most `key`: eight halvings,
+    /// each adding its step where the last threshold it passes is at most `key`.
     #[cfg(any(lightcore_no_clz, test))]
     fn searched(&self, key: u32) -> u8 {
-        let thresholds = self.thresholds.get(..255).unwrap_or(&[]);
-        thresholds.partition_point(|&t| t <= key) as u8
+        let mut passed = 0usize;
+        let mut step = 128;
+        while step > 0 {
+            if self.threshold(passed + step - 1) <= key {
+                passed += step;
+            }
+            step >>= 1;
+        }
+        passed as u8
+    }
+
+    /// Threshold `i` from its three bytes (beyond the table, above every key).
+    #[cfg(any(lightcore_no_clz, test))]
+    #[inline(always)]
+    fn threshold(&self, i: usize) -> u32 {
+        match (self.low_halves.get(i), self.high_bytes.get(i)) {
+            (Some(&low), Some(&high)) => u32::from(high) << 16 | u32::from(low),
+            _ => u32::MAX,
+        }
     }
 
     /// 32 buckets an octave, so that three thresholds are looked at, not five as with 16:
@@ -236,6 +264,26 @@ mod tests {
                 assert_eq!(curve.bucketed(key), curve.searched(key), "key {key}");
             }
             assert_eq!(curve.bucketed(u32::MAX), 255);
+            assert_eq!(curve.searched(u32::MAX), 255);
+        }
+        check(&SRGB_THRESHOLDS);
+        check(&GAMMA22_THRESHOLDS);
+    }
+
+    /// The three-byte thresholds of the search are the 32-bit ones of the buckets, and the
+    /// search counts what `partition_point` counts, at each threshold and on either side.
+    #[test]
+    fn the_compact_thresholds_are_the_full_ones() {
+        fn check<const B: usize>(curve: &Curve<B>) {
+            let full = &curve.thresholds[..255];
+            for (i, &t) in full.iter().enumerate() {
+                assert_eq!(curve.threshold(i), t, "threshold {i}");
+                for key in [t.saturating_sub(1), t, t + 1] {
+                    let count = full.partition_point(|&u| u <= key);
+                    assert_eq!(curve.searched(key) as usize, count, "key {key}");
+                }
+            }
+            assert_eq!(curve.threshold(255), u32::MAX);
         }
         check(&SRGB_THRESHOLDS);
         check(&GAMMA22_THRESHOLDS);
