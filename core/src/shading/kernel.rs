@@ -44,8 +44,12 @@ pub(crate) mod dispatch {
     pub trait Dispatch<S: Scalar>: Copy {
         /// `l`, the light's colour.
         fn light_color(&self) -> Rgb<S>;
-        /// The light's `(diffuse, specular)` factors at `point` ([`Factors`]).
-        fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S>;
+        /// The light's `(diffuse, specular)` factors at `point` ([`Factors`]): its
+        /// [`Dispatch::incidence`], then the BRDF.
+        #[inline(always)]
+        fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
+            self.incidence(point, specular).factors(point, specular)
+        }
         /// What the light gives at `point` before the BRDF ([`Incidence`]): an enum of lights
         /// matches on its kind for this alone, so that the BRDF's code follows once, not once
         /// per model.
@@ -121,11 +125,6 @@ macro_rules! dispatch {
             #[inline(always)]
             fn light_color(&self) -> Rgb<S> {
                 self.color()
-            }
-
-            #[inline(always)]
-            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
-                self.incidence(point, specular).factors(point, specular)
             }
 
             #[inline(always)]

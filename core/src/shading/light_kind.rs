@@ -85,12 +85,6 @@ macro_rules! light_kind {
                 self.color()
             }
 
-            #[inline(always)]
-            fn factors_at(&self, point: &SurfacePoint<S>, specular: &Specular<S>) -> Factors<S> {
-                // The kind's own part in the match, the BRDF's once after it.
-                self.incidence(point, specular).factors(point, specular)
-            }
-
             type Area = $area;
 
             #[inline(always)]
