@@ -201,3 +201,60 @@ fn batch_equals_per_point_bit_for_bit() {
     check::<f32>();
     check::<Fx>();
 }
+
+/// With no light, the batch is the constant term alone (its first light's sums start from a
+/// constant term otherwise, and its last sanitises them): sanitised, as per point, under a
+/// constant ambient light of every kind of value and under a hemisphere one.
+#[test]
+fn batch_without_lights_equals_per_point() {
+    fn check<S: Scalar>() {
+        let m = lightcore::Material::<S>::lambert([0.5; 3])
+            .unwrap()
+            .with_ambient([1.0, 0.5, 2.0])
+            .unwrap()
+            .with_emission([0.25; 3])
+            .unwrap();
+        let normals = [[0.0, 1.0, 0.0], [0.6, -0.8, 0.0], [0.0, 0.0, -1.0]];
+        let cols: Vec<Vec<S>> = (0..9)
+            .map(|c| {
+                normals
+                    .iter()
+                    .map(|n| S::from_f32(if (3..6).contains(&c) { n[c - 3] } else { 0.5 }))
+                    .collect()
+            })
+            .collect();
+        let points = lightcore::SurfacePoints {
+            positions: [&cols[0], &cols[1], &cols[2]],
+            normals: [&cols[3], &cols[4], &cols[5]],
+            views: [&cols[6], &cols[7], &cols[8]],
+        };
+        for hemisphere in [false, true] {
+            let mut set = lightcore::LightSet::<S, 2>::new();
+            if hemisphere {
+                set.set_hemisphere_ambient([0.3, 0.4, 0.6], [0.2, 0.15, 0.1], [0.0, 1.0, 0.0])
+                    .unwrap();
+            } else {
+                set.set_ambient([0.1, 0.2, 0.3]).unwrap();
+            }
+            let shader = lightcore::Shader::new(&set, &m);
+            let (mut r, mut g, mut b) = (vec![S::ONE; 3], vec![S::ONE; 3], vec![S::ONE; 3]);
+            assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), 3);
+            for i in 0..3 {
+                let p = lightcore::SurfacePoint::new(
+                    lightcore::Vec3::new(cols[0][i], cols[1][i], cols[2][i]),
+                    lightcore::Vec3::new(cols[3][i], cols[4][i], cols[5][i]),
+                    lightcore::Vec3::new(cols[6][i], cols[7][i], cols[8][i]),
+                );
+                let one = shader.shade(&p);
+                assert_eq!(
+                    [one.r, one.g, one.b],
+                    [r[i], g[i], b[i]],
+                    "point {i}, hemisphere {hemisphere}"
+                );
+                assert_eq!(one, set.shade(&m, &p));
+            }
+        }
+    }
+    check::<f32>();
+    check::<Fx>();
+}

@@ -431,7 +431,11 @@ struct Stage<S: Scalar> {
 }
 
 /// One light's share of a batch: the points, how many of them, the outputs to add to, the
-/// light's colour products `(l * md, l * ms)` and the material's specular BRDF.
+/// light's colour products `(l * md, l * ms)`, the material's specular BRDF; for the set's
+/// first light under a constant ambient term, that term, which its sums start from rather
+/// than from the outputs; and whether it is the set's last light, whose sums are then
+/// sanitised as they are stored. (Each a pass of its own over the outputs, the fill and the
+/// sanitising were each about a sixth of the host's one-light batch.)
 pub struct Batch<'p, 'o, S: Scalar> {
     pub(crate) points: &'p SurfacePoints<'p, S>,
     pub(crate) n: usize,
@@ -439,6 +443,8 @@ pub struct Batch<'p, 'o, S: Scalar> {
     pub(crate) lmd: ColorProduct<S>,
     pub(crate) lms: ColorProduct<S>,
     pub(crate) specular: &'p Specular<S>,
+    pub(crate) first: Option<Rgb<S>>,
+    pub(crate) last: bool,
 }
 
 impl<S: Scalar> Batch<'_, '_, S> {
@@ -457,6 +463,8 @@ impl<S: Scalar> Batch<'_, '_, S> {
             lmd,
             lms,
             specular,
+            first,
+            last,
         } = self;
         // A copy, so that its fields are values the loops keep in registers rather than memory
         // that the stores to the stage arrays might alias.
@@ -494,7 +502,16 @@ impl<S: Scalar> Batch<'_, '_, S> {
             }
             let outs = [&mut *out_r, &mut *out_g, &mut *out_b]
                 .map(|o| o.get_mut(start..end).unwrap_or(&mut []));
-            specular_and_sums(points, start, end, &mut stage, specular, outs, lmd, lms);
+            specular_and_sums(
+                points,
+                start,
+                end,
+                &mut stage,
+                specular,
+                outs,
+                (lmd, lms),
+                (first, last),
+            );
             start = end;
         }
     }
@@ -520,6 +537,7 @@ impl<S: Scalar> Batch<'_, '_, S> {
     #[inline(always)]
     fn point_by_point(self, light: &impl Dispatch<S>) {
         let (points, n, out, specular) = (self.points, self.n, self.out, self.specular);
+        let (first, last) = (self.first, self.last);
         let (lmd, lms) = (self.lmd, self.lms);
         let factors = |p: &SurfacePoint<S>| light.factors_at(p, specular);
         // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
@@ -537,6 +555,9 @@ impl<S: Scalar> Batch<'_, '_, S> {
             if let (Some(r), Some(g), Some(bl)) =
                 (out_r.get_mut(i), out_g.get_mut(i), out_b.get_mut(i))
             {
+                if let Some(c) = first {
+                    (*r, *g, *bl) = (c.r, c.g, c.b);
+                }
                 let a = lmd.times(f.diffuse, f.pow2);
                 *r = *r + a.r;
                 *g = *g + a.g;
@@ -546,6 +567,9 @@ impl<S: Scalar> Batch<'_, '_, S> {
                     *r = *r + b.r;
                     *g = *g + b.g;
                     *bl = *bl + b.b;
+                }
+                if last {
+                    (*r, *g, *bl) = (r.sanitize(), g.sanitize(), bl.sanitize());
                 }
             }
         }
@@ -563,8 +587,8 @@ fn specular_and_sums<S: Scalar>(
     stage: &mut Stage<S>,
     specular: &Specular<S>,
     out: [&mut [S]; 3],
-    lmd: ColorProduct<S>,
-    lms: ColorProduct<S>,
+    products: (ColorProduct<S>, ColorProduct<S>),
+    (first, last): (Option<Rgb<S>>, bool),
 ) {
     let [nx, ny, nz, vx, vy, vz] = [
         points.normals[0],
@@ -637,23 +661,46 @@ fn specular_and_sums<S: Scalar>(
             .zip(power.iter())
             .for_each(|(k, p)| *k = *k * *p);
     }
-    // The sums, in the order of `shade_point`.
+    // The sums, in the order of `shade_point`: from the constant term for the set's first
+    // light, sanitised after its last.
+    let s = exponent != 0;
+    match (first, last) {
+        (None, false) => sums::<S, false, false>(stage, out, products, Rgb::BLACK, s),
+        (None, true) => sums::<S, false, true>(stage, out, products, Rgb::BLACK, s),
+        (Some(c), false) => sums::<S, true, false>(stage, out, products, c, s),
+        (Some(c), true) => sums::<S, true, true>(stage, out, products, c, s),
+    }
+}
+
+/// The sums of [`specular_and_sums`], from `c` rather than the outputs where `FROM_C`, each
+/// sanitised where `SANITIZE` (constants, so that each loop has no test in it and
+/// vectorises).
+#[inline(always)]
+fn sums<S: Scalar, const FROM_C: bool, const SANITIZE: bool>(
+    stage: &Stage<S>,
+    out: [&mut [S]; 3],
+    (lmd, lms): (ColorProduct<S>, ColorProduct<S>),
+    c: Rgb<S>,
+    with_specular: bool,
+) {
+    let start = |v: &S, c: S| if FROM_C { c } else { *v };
+    let finish = |v: S| if SANITIZE { v.sanitize() } else { v };
     let [out_r, out_g, out_b] = out;
     let outs = out_r.iter_mut().zip(out_g.iter_mut()).zip(out_b.iter_mut());
     let factors = stage.kd.iter().zip(&stage.pow2);
-    if exponent != 0 {
+    if with_specular {
         for (((r, g), b), ((kd, s), ks)) in outs.zip(factors.zip(&stage.k)) {
             let (d, sp) = (lmd.times(*kd, *s), lms.times(*ks, *s));
-            *r = (*r + d.r) + sp.r;
-            *g = (*g + d.g) + sp.g;
-            *b = (*b + d.b) + sp.b;
+            *r = finish((start(r, c.r) + d.r) + sp.r);
+            *g = finish((start(g, c.g) + d.g) + sp.g);
+            *b = finish((start(b, c.b) + d.b) + sp.b);
         }
     } else {
         for (((r, g), b), (kd, s)) in outs.zip(factors) {
             let d = lmd.times(*kd, *s);
-            *r = *r + d.r;
-            *g = *g + d.g;
-            *b = *b + d.b;
+            *r = finish(start(r, c.r) + d.r);
+            *g = finish(start(g, c.g) + d.g);
+            *b = finish(start(b, c.b) + d.b);
         }
     }
 }

@@ -121,7 +121,12 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> Shader<'_, S, N, L> {
         // Every access is `get`, so no bounds check can panic (the firmware's link proves it).
         let at = |s: &[S], i: usize| s.get(i).copied().unwrap_or(S::ZERO);
         let [nx, ny, nz] = points.normals;
+        let count = self.lights.len().min(self.products.len());
+        // A constant term is where the first light's sums start (no pass of its own to
+        // fill the outputs with it), but with no light.
+        let mut first = None;
         match self.constant {
+            AmbientTerm::Constant(c) if count > 0 => first = Some(c),
             AmbientTerm::Constant(c) => {
                 for (o, v) in [(&mut *out_r, c.r), (&mut *out_g, c.g), (&mut *out_b, c.b)] {
                     o.iter_mut().take(n).for_each(|x| *x = v);
@@ -137,7 +142,8 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> Shader<'_, S, N, L> {
         }
         let specular = self.material.specular();
         let spec = &specular;
-        for (light, &(lmd, lms)) in self.lights.iter().zip(self.products.iter()) {
+        let lights = self.lights.iter().zip(self.products.iter());
+        for (i, (light, &(lmd, lms))) in lights.enumerate() {
             let out = [&mut *out_r, &mut *out_g, &mut *out_b];
             let specular = spec;
             light.accumulate(Batch {
@@ -147,10 +153,15 @@ impl<S: Scalar, const N: usize, L: SceneLight<S>> Shader<'_, S, N, L> {
                 lmd,
                 lms,
                 specular,
+                first: if i == 0 { first } else { None },
+                // The last light sanitises its sums as it stores them.
+                last: i + 1 == count,
             });
         }
-        for o in [out_r, out_g, out_b] {
-            o.iter_mut().take(n).for_each(|v| *v = v.sanitize());
+        if count == 0 {
+            for o in [out_r, out_g, out_b] {
+                o.iter_mut().take(n).for_each(|v| *v = v.sanitize());
+            }
         }
         n
     }
