@@ -639,22 +639,37 @@ fn specular_and_sums<S: Scalar>(
         let base = stage.base.get_mut(..m).unwrap_or(&mut []);
         let power = stage.power.get_mut(..m).unwrap_or(&mut []);
         let mut e = exponent;
+        // Two squarings a pass while the exponent's next two bits are 0 (a pass each cost a
+        // load and a store per point; four a pass gained nothing more).
+        while e & 3 == 0 {
+            base.iter_mut().for_each(|b| {
+                let s = *b * *b;
+                *b = s * s;
+            });
+            e >>= 2;
+        }
         while e & 1 == 0 {
             base.iter_mut().for_each(|b| *b = *b * *b);
             e >>= 1;
         }
-        power.iter_mut().zip(base.iter()).for_each(|(p, b)| *p = *b);
         e >>= 1;
-        while e != 0 {
-            base.iter_mut().for_each(|b| *b = *b * *b);
-            if e & 1 == 1 {
-                power
-                    .iter_mut()
-                    .zip(base.iter())
-                    .for_each(|(p, b)| *p = *p * *b);
+        // A power of two is the base itself now.
+        let power: &[S] = if e == 0 {
+            base
+        } else {
+            power.iter_mut().zip(base.iter()).for_each(|(p, b)| *p = *b);
+            while e != 0 {
+                base.iter_mut().for_each(|b| *b = *b * *b);
+                if e & 1 == 1 {
+                    power
+                        .iter_mut()
+                        .zip(base.iter())
+                        .for_each(|(p, b)| *p = *p * *b);
+                }
+                e >>= 1;
             }
-            e >>= 1;
-        }
+            power
+        };
         stage
             .k
             .iter_mut()
