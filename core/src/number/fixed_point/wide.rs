@@ -118,29 +118,78 @@ pub(crate) const fn mul_q20_unit_interval(a: i32, b: i32) -> i32 {
     }
 }
 
-/// The number of leading zeros of `a`.
+/// The number of leading zeros of `a`: the core's instruction, or on a core without one
+/// (`lightcore_no_clz`: there `leading_zeros` is a call of a routine) its words'
+/// [`counted_leading_zeros`].
 #[inline(always)]
 pub(crate) const fn leading_zeros(a: u64) -> u32 {
-    #[cfg(lightcore_short_multiplier)]
+    #[cfg(lightcore_no_clz)]
     {
-        halves::leading_zeros(a)
+        let (high, low) = ((a >> 32) as u32, a as u32);
+        if high != 0 {
+            counted_leading_zeros(high)
+        } else {
+            32 + counted_leading_zeros(low)
+        }
     }
-    #[cfg(not(lightcore_short_multiplier))]
+    #[cfg(not(lightcore_no_clz))]
     {
         a.leading_zeros()
     }
 }
 
-/// The number of leading zeros of `a`.
+/// The number of leading zeros of `a`, as [`leading_zeros`] counts them.
 #[inline(always)]
 pub(crate) const fn leading_zeros_u32(a: u32) -> u32 {
-    #[cfg(lightcore_short_multiplier)]
+    #[cfg(lightcore_no_clz)]
     {
-        halves::leading_zeros_u32(a)
+        counted_leading_zeros(a)
     }
-    #[cfg(not(lightcore_short_multiplier))]
+    #[cfg(not(lightcore_no_clz))]
     {
         a.leading_zeros()
+    }
+}
+
+/// The number of leading zeros of `x` without a count instruction or a branch: `x` smeared
+/// to all ones below its top bit, whose position a de Bruijn multiplication and a 32-byte
+/// table give (16 instructions on ARMv6-M, where a search by halving five times took about
+/// 28: 1678 to 1630 instructions on a point light + Blinn, 2026-12-24).
+#[cfg(any(lightcore_no_clz, test))]
+#[inline(always)]
+const fn counted_leading_zeros(mut x: u32) -> u32 {
+    /// A multiplier whose top five bits differ for each `2^(k + 1) − 1` (the constant of
+    /// "Bit Twiddling Hacks" for the base-2 logarithm).
+    const DE_BRUIJN: u32 = 0x07C4_ACDD;
+    /// `31 − k` at the place the multiplication puts `2^(k + 1) − 1`.
+    const TABLE: [u8; 32] = {
+        let mut t = [0u8; 32];
+        let mut k = 0;
+        while k < 32 {
+            let smeared = if k == 31 {
+                u32::MAX
+            } else {
+                (1u32 << (k + 1)) - 1
+            };
+            t[(smeared.wrapping_mul(DE_BRUIJN) >> 27) as usize] = 31 - k as u8;
+            k += 1;
+        }
+        t
+    };
+    if x == 0 {
+        return 32;
+    }
+    x |= x >> 1;
+    x |= x >> 2;
+    x |= x >> 4;
+    x |= x >> 8;
+    x |= x >> 16;
+    let index = (x.wrapping_mul(DE_BRUIJN) >> 27) as usize;
+    // The index is below 32: the guard only keeps a bounds check (and a panic) out.
+    if index < TABLE.len() {
+        TABLE[index] as u32
+    } else {
+        0
     }
 }
 
@@ -288,46 +337,6 @@ mod halves {
 
     /// Of the high word, or 32 plus that of the low word.
     #[inline(always)]
-    pub(crate) const fn leading_zeros(a: u64) -> u32 {
-        let (high, low) = ((a >> 32) as u32, a as u32);
-        if high != 0 {
-            leading_zeros_u32(high)
-        } else {
-            32 + leading_zeros_u32(low)
-        }
-    }
-
-    /// By halving the search five times (written out: `opt-level = "s"` keeps a loop over the
-    /// widths as a loop): a few instructions where `__clzsi2` is a call.
-    #[inline(always)]
-    pub(crate) const fn leading_zeros_u32(mut x: u32) -> u32 {
-        if x == 0 {
-            return 32;
-        }
-        let mut n = 0;
-        if x >> 16 == 0 {
-            n += 16;
-            x <<= 16;
-        }
-        if x >> 24 == 0 {
-            n += 8;
-            x <<= 8;
-        }
-        if x >> 28 == 0 {
-            n += 4;
-            x <<= 4;
-        }
-        if x >> 30 == 0 {
-            n += 2;
-            x <<= 2;
-        }
-        if x >> 31 == 0 {
-            n += 1;
-        }
-        n
-    }
-
-    #[inline(always)]
     pub(crate) const fn upper_after_shift(a: u64, s: u32) -> u32 {
         let (high, low) = ((a >> 32) as u32, a as u32);
         match s {
@@ -446,13 +455,28 @@ mod tests {
         }
     }
 
+    /// The de Bruijn count at every top bit (each power of two, the values next to it, all
+    /// ones below it) and over the samples.
+    #[test]
+    fn the_leading_zeros_of_every_top_bit() {
+        for k in 0..32 {
+            let top = 1u32 << k;
+            for v in [top, top | (top - 1), top | 1, top.wrapping_add(top >> 1)] {
+                assert_eq!(super::counted_leading_zeros(v), v.leading_zeros(), "{v:#x}");
+            }
+        }
+        for v in samples() {
+            assert_eq!(super::counted_leading_zeros(v), v.leading_zeros(), "{v:#x}");
+        }
+    }
+
     #[test]
     fn halves_shift_and_count_as_64_bit_integers_do() {
         for a in samples() {
             for b in samples().step_by(61) {
                 let wide = ((a as u64) << 32) | b as u64;
                 for v in [wide, a as u64, wide >> 13] {
-                    assert_eq!(halves::leading_zeros(v), v.leading_zeros(), "{v:#x}");
+                    assert_eq!(super::leading_zeros(v), v.leading_zeros(), "{v:#x}");
                     for s in 0..64 {
                         assert_eq!(halves::upper_after_shift(v, s), ((v << s) >> 32) as u32);
                     }
