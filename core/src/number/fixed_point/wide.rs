@@ -8,8 +8,9 @@
 //! product. There (`cfg(lightcore_short_multiplier)`, set by `build.rs` from the target name)
 //! the product is built from four 16 × 16-bit products instead, each exact in 32 bits.
 //! These cores have no `clz` either, and shift 64-bit values by a variable amount through
-//! calls (`__aeabi_llsl`, `__aeabi_lasr`, `__clzsi2`), so the shifts and the count of leading
-//! zeros are written in 32-bit halves there too. Both forms give the same bits on every input
+//! calls (`__aeabi_llsl`, `__aeabi_lasr`, `__clzsi2`), so the shifts are written in 32-bit
+//! halves there too, and the count of leading zeros (there and on every core without the
+//! instruction, `cfg(lightcore_no_clz)`) without a branch. Both forms give the same bits on every input
 //! (tested here on the host, where both are compiled), so fixed point stays bit-identical
 //! across targets.
 
