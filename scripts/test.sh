@@ -111,8 +111,11 @@ version=$(sed -n 's/^version = "\(.*\)"/\1/p' core/Cargo.toml)
 vsqrt_version=$(sed -n 's/^version = "\(.*\)"/\1/p' core/vsqrt/Cargo.toml)
 tar -xzf "target/package/lightcore-$version.crate" -C "$pkg"
 tar -xzf "target/package/lightcore-vsqrt-$vsqrt_version.crate" -C "$pkg"
-(cd "$pkg/lightcore-$version" && CARGO_TARGET_DIR="$root/target/packaged" cargo test -q --doc --all-features \
-    --config "patch.crates-io.lightcore-vsqrt.path=\"$pkg/lightcore-vsqrt-$vsqrt_version\"")
+# The packaged crate's own artefacts cleaned first: on a second run on the same machine cargo
+# reused the earlier build of it, its build script's tables too, though the sources had changed.
+patch="patch.crates-io.lightcore-vsqrt.path=\"$pkg/lightcore-vsqrt-$vsqrt_version\""
+(cd "$pkg/lightcore-$version" && CARGO_TARGET_DIR="$root/target/packaged" cargo clean -q -p lightcore --config "$patch" \
+    && CARGO_TARGET_DIR="$root/target/packaged" cargo test -q --doc --all-features --config "$patch")
 msrv=$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)
 echo "-- installing Rust $msrv (minimal profile) for the MSRV check, if missing"
 rustup toolchain install "$msrv" --profile minimal

@@ -142,6 +142,40 @@ fn light_order_changes_fixed_result_by_rounding_only() {
     }
 }
 
+/// Shades the points of `cols` (x, n and wr, one column per component) with `shader`'s batch
+/// into outputs that start at 1 (none of them may be left as it was), asserts that each
+/// equals `Shader::shade` at its point bit for bit, and returns the points.
+fn batch_equals_shade<S: Scalar, const N: usize>(
+    shader: &lightcore::Shader<'_, S, N>,
+    cols: &[Vec<S>],
+    label: &str,
+) -> Vec<lightcore::SurfacePoint<S>> {
+    let points = lightcore::SurfacePoints {
+        positions: [&cols[0], &cols[1], &cols[2]],
+        normals: [&cols[3], &cols[4], &cols[5]],
+        views: [&cols[6], &cols[7], &cols[8]],
+    };
+    let n = points.len();
+    let (mut r, mut g, mut b) = (vec![S::ONE; n], vec![S::ONE; n], vec![S::ONE; n]);
+    assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), n);
+    (0..n)
+        .map(|i| {
+            let p = lightcore::SurfacePoint::new(
+                lightcore::Vec3::new(cols[0][i], cols[1][i], cols[2][i]),
+                lightcore::Vec3::new(cols[3][i], cols[4][i], cols[5][i]),
+                lightcore::Vec3::new(cols[6][i], cols[7][i], cols[8][i]),
+            );
+            let one = shader.shade(&p);
+            assert_eq!(
+                [one.r, one.g, one.b],
+                [r[i], g[i], b[i]],
+                "point {i} of {label}"
+            );
+            p
+        })
+        .collect()
+}
+
 /// The batch path gives the per-point results bit for bit, in both backends.
 #[test]
 fn batch_equals_per_point_bit_for_bit() {
@@ -176,26 +210,7 @@ fn batch_equals_per_point_bit_for_bit() {
                     c.push(S::from_f32(x));
                 }
             }
-            let points = lightcore::SurfacePoints {
-                positions: [&cols[0], &cols[1], &cols[2]],
-                normals: [&cols[3], &cols[4], &cols[5]],
-                views: [&cols[6], &cols[7], &cols[8]],
-            };
-            let (mut r, mut g, mut b) = (vec![S::ZERO; 33], vec![S::ZERO; 33], vec![S::ZERO; 33]);
-            assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), 33);
-            for i in 0..33 {
-                let p = lightcore::SurfacePoint::new(
-                    lightcore::Vec3::new(cols[0][i], cols[1][i], cols[2][i]),
-                    lightcore::Vec3::new(cols[3][i], cols[4][i], cols[5][i]),
-                    lightcore::Vec3::new(cols[6][i], cols[7][i], cols[8][i]),
-                );
-                let one = shader.shade(&p);
-                assert_eq!(
-                    [one.r, one.g, one.b],
-                    [r[i], g[i], b[i]],
-                    "point {i} of {case:?}"
-                );
-            }
+            batch_equals_shade(&shader, &cols, &format!("{case:?}"));
         }
     }
     check::<f32>();
@@ -223,11 +238,6 @@ fn batch_without_lights_equals_per_point() {
                     .collect()
             })
             .collect();
-        let points = lightcore::SurfacePoints {
-            positions: [&cols[0], &cols[1], &cols[2]],
-            normals: [&cols[3], &cols[4], &cols[5]],
-            views: [&cols[6], &cols[7], &cols[8]],
-        };
         for hemisphere in [false, true] {
             let mut set = lightcore::LightSet::<S, 2>::new();
             if hemisphere {
@@ -237,21 +247,9 @@ fn batch_without_lights_equals_per_point() {
                 set.set_ambient([0.1, 0.2, 0.3]).unwrap();
             }
             let shader = lightcore::Shader::new(&set, &m);
-            let (mut r, mut g, mut b) = (vec![S::ONE; 3], vec![S::ONE; 3], vec![S::ONE; 3]);
-            assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), 3);
-            for i in 0..3 {
-                let p = lightcore::SurfacePoint::new(
-                    lightcore::Vec3::new(cols[0][i], cols[1][i], cols[2][i]),
-                    lightcore::Vec3::new(cols[3][i], cols[4][i], cols[5][i]),
-                    lightcore::Vec3::new(cols[6][i], cols[7][i], cols[8][i]),
-                );
-                let one = shader.shade(&p);
-                assert_eq!(
-                    [one.r, one.g, one.b],
-                    [r[i], g[i], b[i]],
-                    "point {i}, hemisphere {hemisphere}"
-                );
-                assert_eq!(one, set.shade(&m, &p));
+            let label = format!("hemisphere {hemisphere}");
+            for p in batch_equals_shade(&shader, &cols, &label) {
+                assert_eq!(shader.shade(&p), set.shade(&m, &p), "{label}");
             }
         }
     }

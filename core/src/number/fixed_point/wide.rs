@@ -121,7 +121,7 @@ pub(crate) const fn mul_q20_unit_interval(a: i32, b: i32) -> i32 {
 
 /// The number of leading zeros of `a`: the core's instruction, or on a core without one
 /// (`lightcore_no_clz`: there `leading_zeros` is a call of a routine) its words'
-/// [`counted_leading_zeros`].
+/// `counted_leading_zeros`.
 #[inline(always)]
 pub(crate) const fn leading_zeros(a: u64) -> u32 {
     #[cfg(lightcore_no_clz)]
