@@ -188,7 +188,8 @@ impl Stats {
 }
 
 /// `Shader::shade_batch` over `points`, laid out as the structure of arrays it takes: the
-/// colour of each point.
+/// colour of each point. The outputs start at 1, not 0, so that one the batch left unwritten
+/// shows (its first light writes them without reading them).
 pub fn shade_batch_of<S: Scalar, const N: usize, L: lightcore::SceneLight<S>>(
     shader: &lightcore::Shader<'_, S, N, L>,
     points: &[SurfacePoint<S>],
@@ -211,7 +212,7 @@ pub fn shade_batch_of<S: Scalar, const N: usize, L: lightcore::SceneLight<S>>(
         views: [&cols[6], &cols[7], &cols[8]],
     };
     let n = points.len();
-    let (mut r, mut g, mut b) = (vec![S::ZERO; n], vec![S::ZERO; n], vec![S::ZERO; n]);
+    let (mut r, mut g, mut b) = (vec![S::ONE; n], vec![S::ONE; n], vec![S::ONE; n]);
     let shaded = shader.shade_batch(&soa, [&mut r, &mut g, &mut b]);
     assert_eq!(shaded, n, "shade_batch shades every point");
     (0..n).map(|i| Rgb::new(r[i], g[i], b[i])).collect()

@@ -3,7 +3,7 @@
 
 use lightcore::{Encoding, Fx, Scalar};
 use lightcore_host_tests::domain::{seeded, shade_case};
-use lightcore_host_tests::measure::{Bound, Path, rgb64, shade_both, shade_by};
+use lightcore_host_tests::measure::{Bound, Path, rgb64, shade_batch_of, shade_both, shade_by};
 use lightcore_host_tests::reference::{Amplified, amplification, encode};
 use lightcore_host_tests::{F32_BOUND, FX_BOUND};
 use proptest::prelude::*;
@@ -142,38 +142,31 @@ fn light_order_changes_fixed_result_by_rounding_only() {
     }
 }
 
-/// Shades the points of `cols` (x, n and wr, one column per component) with `shader`'s batch
-/// into outputs that start at 1 (none of them may be left as it was), asserts that each
-/// equals `Shader::shade` at its point bit for bit, and returns the points.
+/// The points of `cols` (x, n and wr, one column per component), shaded by `shader`'s batch
+/// ([`shade_batch_of`]): asserts that each equals `Shader::shade` at its point bit for bit,
+/// and returns the points.
 fn batch_equals_shade<S: Scalar, const N: usize>(
     shader: &lightcore::Shader<'_, S, N>,
     cols: &[Vec<S>],
     label: &str,
 ) -> Vec<lightcore::SurfacePoint<S>> {
-    let points = lightcore::SurfacePoints {
-        positions: [&cols[0], &cols[1], &cols[2]],
-        normals: [&cols[3], &cols[4], &cols[5]],
-        views: [&cols[6], &cols[7], &cols[8]],
-    };
-    let n = points.len();
-    let (mut r, mut g, mut b) = (vec![S::ONE; n], vec![S::ONE; n], vec![S::ONE; n]);
-    assert_eq!(shader.shade_batch(&points, [&mut r, &mut g, &mut b]), n);
-    (0..n)
-        .map(|i| {
-            let p = lightcore::SurfacePoint::new(
-                lightcore::Vec3::new(cols[0][i], cols[1][i], cols[2][i]),
-                lightcore::Vec3::new(cols[3][i], cols[4][i], cols[5][i]),
-                lightcore::Vec3::new(cols[6][i], cols[7][i], cols[8][i]),
-            );
-            let one = shader.shade(&p);
-            assert_eq!(
-                [one.r, one.g, one.b],
-                [r[i], g[i], b[i]],
-                "point {i} of {label}"
-            );
-            p
-        })
-        .collect()
+    let v = |c: usize, i: usize| lightcore::Vec3::new(cols[c][i], cols[c + 1][i], cols[c + 2][i]);
+    let points: Vec<_> = (0..cols[0].len())
+        .map(|i| lightcore::SurfacePoint::new(v(0, i), v(3, i), v(6, i)))
+        .collect();
+    for (i, (p, batch)) in points
+        .iter()
+        .zip(shade_batch_of(shader, &points))
+        .enumerate()
+    {
+        let one = shader.shade(p);
+        assert_eq!(
+            [one.r, one.g, one.b],
+            [batch.r, batch.g, batch.b],
+            "point {i} of {label}"
+        );
+    }
+    points
 }
 
 /// The batch path gives the per-point results bit for bit, in both backends.
