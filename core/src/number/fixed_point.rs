@@ -295,7 +295,7 @@ impl Fx {
         // there); else from the whole product.
         let p = high_word_scale(s);
         if p < 32 && (x << p) >> p == x {
-            return rounded_from_high_word(x, p, s, y);
+            return rounded_from_high_word(x, p, s, inv.mantissa);
         }
         // |x_bits| < 2^31 and y < 2^31, so the product fits i64; shift is 1..=63.
         let product = wide::mul_i32(x, y);
@@ -329,7 +329,7 @@ impl Fx {
         };
         // s is 18..=42 (the largest component at least 2^8 bits, as |v| ≥ 2^-11), so p is
         // 0..=15 and t 1..=10.
-        let (p, s, y_bits) = (high_word_scale(inv.shift), inv.shift, inv.mantissa as i32);
+        let (p, s, y_bits) = (high_word_scale(inv.shift), inv.shift, inv.mantissa);
         Some((
             [
                 rounded_from_high_word(x.to_bits(), p, s, y_bits),
@@ -686,7 +686,7 @@ const fn high_word_scale(s: u32) -> u32 {
 /// `h`, so the result is `(h + 2^(t − 1)) >> t` for `t = s + p − 32`, a 32-bit shift with no
 /// saturation (`|h| < 2^30`).
 #[inline(always)]
-const fn rounded_from_high_word(x: i32, p: u32, s: u32, y: i32) -> Fx {
+const fn rounded_from_high_word(x: i32, p: u32, s: u32, y: u32) -> Fx {
     let t = s + p - 32;
     let h = wide::mul_high(x << p, y);
     Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1)

@@ -51,16 +51,17 @@ pub(crate) const fn mul_i32(a: i32, b: i32) -> i64 {
     }
 }
 
-/// `floor(a · b / 2^32)`, exactly: the product's high word.
+/// `floor(a · b / 2^32)`, exactly: the product's high word, for `b` in `[0, 2^31)`.
 #[inline(always)]
-pub(crate) const fn mul_high(a: i32, b: i32) -> i32 {
+pub(crate) const fn mul_high(a: i32, b: u32) -> i32 {
     #[cfg(lightcore_short_multiplier)]
     {
         halves::mul_high(a, b)
     }
     #[cfg(not(lightcore_short_multiplier))]
     {
-        ((a as i64 * b as i64) >> 32) as i32
+        // `b < 2^31`: as a signed word, so that the product is one signed long multiply.
+        ((a as i64 * b as i32 as i64) >> 32) as i32
     }
 }
 
@@ -269,10 +270,18 @@ mod halves {
         (high, low)
     }
 
-    /// The high word of [`words`].
+    /// The high word of `a · b` for `b` in `[0, 2^31)`, from the partial products without
+    /// the low word: `a · b = hh · 2^32 + (hl + lh) · 2^16 + ll`, and with `hl` split at bit 16
+    /// (`hl = (hl >> 16) · 2^16 + (hl & 0xFFFF)`) the rest of the middle term,
+    /// `lh + (hl & 0xFFFF) + (ll >> 16)`, is unsigned and below `2^31 + 2^17`, so one 32-bit
+    /// sum carries it exactly (with `b`'s sign the sum could overflow, hence the domain).
     #[inline(always)]
-    pub(crate) const fn mul_high(a: i32, b: i32) -> i32 {
-        words(a, b).0
+    pub(crate) const fn mul_high(a: i32, b: u32) -> i32 {
+        let (ah, al) = (a >> 16, (a & 0xFFFF) as u32);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let hl = ah * bl as i32;
+        let middle = al * bh + (hl as u32 & 0xFFFF) + ((al * bl) >> 16);
+        (ah * bh as i32) + (hl >> 16) + (middle >> 16) as i32
     }
 
     #[inline(always)]
@@ -418,12 +427,9 @@ mod tests {
                     a as u64 * b as u64,
                     "{a:#x} * {b:#x}"
                 );
-                let high = ((a as i32 as i64 * b as i32 as i64) >> 32) as i32;
-                assert_eq!(
-                    halves::mul_high(a as i32, b as i32),
-                    high,
-                    "{a:#x} * {b:#x}"
-                );
+                let b31 = b & 0x7FFF_FFFF;
+                let high = ((a as i32 as i64 * b31 as i64) >> 32) as i32;
+                assert_eq!(halves::mul_high(a as i32, b31), high, "{a:#x} * {b31:#x}");
                 let q20 = (a as i32 as i64 * b as i32 as i64) >> 20;
                 let q20 = q20.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
                 assert_eq!(halves::mul_q20(a as i32, b as i32), q20, "{a:#x} * {b:#x}");
