@@ -292,7 +292,7 @@ mod bits {
             let (field, fraction) = ((v >> 23) as i32, v & 0x7F_FFFF);
             if field == 0 {
                 // Subnormal: shifted up to a leading bit at 23.
-                let shift = fraction.leading_zeros() as i32 - 8;
+                let shift = wide::leading_zeros_u32(fraction) as i32 - 8;
                 (fraction << shift, -149 - shift)
             } else {
                 (fraction | 0x80_0000, field - 150)

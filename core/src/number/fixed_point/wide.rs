@@ -78,6 +78,20 @@ pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
     }
 }
 
+/// `a · b` for `a, b < 2^31` as its two words `(high, low)`.
+#[inline(always)]
+pub(crate) const fn mul_u31_words(a: u32, b: u32) -> (u32, u32) {
+    #[cfg(lightcore_short_multiplier)]
+    {
+        halves::mul_u31_words(a, b)
+    }
+    #[cfg(not(lightcore_short_multiplier))]
+    {
+        let p = a as u64 * b as u64;
+        ((p >> 32) as u32, p as u32)
+    }
+}
+
 /// `floor(a · b / 2^20)` saturated to `i32`: the Q12.20 product.
 #[inline(always)]
 pub(crate) const fn mul_q20(a: i32, b: i32) -> i32 {
@@ -292,6 +306,17 @@ mod halves {
         (((ah * bh) as u64) << 32) + (cross << 16) + (al * bl) as u64
     }
 
+    /// [`super::mul_u31_words`]: with both operands below `2^31` the halves' cross products
+    /// sum within 32 bits (`ah · bl + al · bh < 2^32`), so one carry is left to make.
+    #[inline(always)]
+    pub(crate) const fn mul_u31_words(a: u32, b: u32) -> (u32, u32) {
+        let (ah, al) = (a >> 16, a & 0xFFFF);
+        let (bh, bl) = (b >> 16, b & 0xFFFF);
+        let cross = ah * bl + al * bh;
+        let (low, carry) = (al * bl).overflowing_add(cross << 16);
+        (ah * bh + (cross >> 16) + carry as u32, low)
+    }
+
     /// The product as two words ([`words`]), then shifted and saturated in 32 bits: a 64-bit
     /// clamp would be two 64-bit comparisons.
     // Not inlined: this routine at every product costs the Cortex-M0 much flash for a few
@@ -427,7 +452,15 @@ mod tests {
                     a as u64 * b as u64,
                     "{a:#x} * {b:#x}"
                 );
+                let a31 = a & 0x7FFF_FFFF;
                 let b31 = b & 0x7FFF_FFFF;
+                let (high, low) = halves::mul_u31_words(a31, b31);
+                let p = a31 as u64 * b31 as u64;
+                assert_eq!(
+                    (high, low),
+                    ((p >> 32) as u32, p as u32),
+                    "{a31:#x} * {b31:#x}"
+                );
                 let high = ((a as i32 as i64 * b31 as i64) >> 32) as i32;
                 assert_eq!(halves::mul_high(a as i32, b31), high, "{a:#x} * {b31:#x}");
                 let q20 = (a as i32 as i64 * b as i32 as i64) >> 20;
