@@ -210,6 +210,63 @@ fn batch_equals_per_point_bit_for_bit() {
     check::<Fx>();
 }
 
+/// Lights that do not reach a point (a spot aimed away, a point light beyond its range) add
+/// nothing there: per point the BRDF is then left out (`kernel::punctual`), and the result is
+/// the constant term alone, sanitised, the bits of the batch (which computes every term) and
+/// of `LightSet::shade`, also for normals and views that are NaN, infinite or huge.
+#[test]
+fn lights_that_do_not_reach_add_nothing() {
+    fn check<S: Scalar>() {
+        let m = lightcore::Material::<S>::lambert([0.8, 0.7, 0.6])
+            .unwrap()
+            .with_blinn([0.5; 3], 32)
+            .unwrap()
+            .with_ambient([1.0; 3])
+            .unwrap();
+        let cone = lightcore::Cone::new(0.95, 0.8).unwrap();
+        let decay = lightcore::Decay::new(2, 1.5).unwrap();
+        let away = lightcore::SpotLight::aimed_at(
+            [0.5, 2.0, 0.5],
+            [10.0, 0.0, 0.0],
+            [2.0; 3],
+            cone,
+            decay,
+        )
+        .unwrap();
+        let bulb = lightcore::PointLight::new([0.5, 2.0, 0.5], [2.0; 3], decay)
+            .unwrap()
+            .with_range(1.0)
+            .unwrap();
+        let mut set = lightcore::LightSet::<S, 2>::new();
+        set.set_ambient([0.1, 0.2, 0.3]).unwrap();
+        set.push(away).unwrap();
+        set.push(bulb).unwrap();
+        let shader = lightcore::Shader::new(&set, &m);
+        let odd = [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY, -3e38, 0.6];
+        let cols: Vec<Vec<S>> = (0..9)
+            .map(|c| {
+                (0..odd.len())
+                    .map(|i| match c {
+                        0 => 0.1,
+                        1 => 0.0,
+                        2 => -0.2,
+                        _ => odd[(i + c) % odd.len()],
+                    })
+                    .map(S::from_f32)
+                    .collect()
+            })
+            .collect();
+        let ambient = lightcore::Rgb::<S>::from_f32([0.1, 0.2, 0.3]);
+        for p in batch_equals_shade(&shader, &cols, "unreached") {
+            let c = set.shade(&m, &p);
+            assert_eq!(c, shader.shade(&p));
+            assert_eq!(c, ambient, "only the ambient term at {p:?}");
+        }
+    }
+    check::<f32>();
+    check::<Fx>();
+}
+
 /// With no light, the batch is the constant term alone (its first light's sums start from a
 /// constant term otherwise, and its last sanitises them): sanitised, as per point, under a
 /// constant ambient light of every kind of value and under a hemisphere one.

@@ -297,6 +297,16 @@ pub(crate) fn punctual<S: Scalar>(
     specular: &Specular<S>,
 ) -> Factors<S> {
     let (lx, k) = (toward.direction, toward.factor);
+    // Where the light does not reach (outside its cone or range, or too far) both factors
+    // are 0 exactly: `k` times a clamped cosine or its power, each in [0, 1]. So the BRDF is
+    // left out there, with the same bits.
+    if k == S::ZERO {
+        return Factors {
+            diffuse: S::ZERO,
+            specular: S::ZERO,
+            pow2: toward.pow2,
+        };
+    }
     let (n, wr) = (point.normal, point.view);
     Factors {
         diffuse: k * Lambert::cosine(lx, n),

@@ -72,6 +72,15 @@ fn case<S: Scalar>(which: u8) -> Option<(LightSet<S, 1>, Material<S>)> {
             set.push(quad.ok()?).ok()?;
             lambert.with_blinn([0.5; 3], 32).ok()?
         }
+        7 => {
+            // The spot of case 2 aimed away: the point lies outside its cone, unlit.
+            let cone = Cone::new(0.95, 0.8).ok()?;
+            let decay = Decay::new(2, 1.5).ok()?;
+            let away =
+                SpotLight::aimed_at([0.5, 2.0, 0.5], [10.0, 0.0, 0.0], [2.0; 3], cone, decay);
+            set.push(away.ok()?).ok()?;
+            lambert.with_blinn([0.5; 3], 32).ok()?
+        }
         _ => {
             let cone = Cone::new(0.95, 0.8).ok()?;
             set.push(
@@ -162,6 +171,7 @@ fn run() -> bool {
         (0u8, &b"directional+lambert"[..]),
         (1, b"point+lambert+blinn"),
         (2, b"spot+lambert+blinn"),
+        (7, b"spot+lambert+blinn_outside_the_cone"),
         (3, b"ranged-point+hemisphere+lambert+blinn"),
         #[cfg(feature = "area-lights")]
         (4, b"sphere+lambert+blinn"),
