@@ -121,7 +121,7 @@ impl<S: Scalar> From<[f32; 3]> for Rgb<S> {
 }
 
 /// A colour product `a * b` held as `v · 2^s` per component
-/// ([`color_split`](crate::number::scalar::sealed::Sealed::color_split)): in fixed point `l * md` reaches
+/// ([`mul_split`](crate::number::scalar::sealed::Sealed::mul_split)): in fixed point `l * md` reaches
 /// 2047², so it keeps its value until the last product of the shading, which alone saturates.
 /// In f32 it is the product itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -134,9 +134,9 @@ impl<S: Scalar> ColorProduct<S> {
     /// `a * b`.
     #[inline(always)]
     pub(crate) fn new(a: Rgb<S>, b: Rgb<S>) -> Self {
-        let (r, pr) = a.r.color_split(b.r);
-        let (g, pg) = a.g.color_split(b.g);
-        let (bl, pb) = a.b.color_split(b.b);
+        let (r, pr) = a.r.mul_split(b.r);
+        let (g, pg) = a.g.mul_split(b.g);
+        let (bl, pb) = a.b.mul_split(b.b);
         ColorProduct {
             value: Rgb::new(r, g, bl),
             pow2: [pr, pg, pb],

@@ -87,9 +87,6 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     fn mul_split(self, rhs: crate::number::Fx) -> (crate::number::Fx, u32) {
         crate::number::fixed_point::mul_split(self, rhs)
     }
-    fn color_split(self, rhs: crate::number::Fx) -> (crate::number::Fx, u32) {
-        crate::number::fixed_point::color_split(self, rhs)
-    }
     fn mul_inv_length_split(
         self,
         inv: crate::number::fixed_point::InvLength,
@@ -695,13 +692,14 @@ const fn rounded_from_high_word(x: i32, p: u32, s: u32, y: u32) -> Fx {
     Fx::from_bits((h >> (t - 1)).wrapping_add(1) >> 1)
 }
 
-/// [`mul_split`] for non-negative operands, a negative one taken as 0
-/// ([`Sealed::color_split`](crate::number::scalar::sealed::Sealed::color_split)): the exact
-/// product's two words made once and the shift read from the high word, where the signed
-/// product is a call of the saturating product and, beyond the range, a second exact one.
-pub(crate) fn color_split(a: Fx, b: Fx) -> (Fx, u32) {
-    let non_negative = |v: i32| (v & !(v >> 31)) as u32;
-    let (high, low) = wide::mul_u31_words(non_negative(a.to_bits()), non_negative(b.to_bits()));
+/// `a · b = v · 2^s` ([`Sealed::mul_split`](crate::number::scalar::sealed::Sealed::mul_split)),
+/// for non-negative operands (a negative one counts as 0): the product where it fits, else 31
+/// significant bits and the shift. The exact product's two words are made once and the shift
+/// read from the high word (a signed product was a call of the saturating product and, beyond
+/// the range, a second exact one).
+pub(crate) fn mul_split(a: Fx, b: Fx) -> (Fx, u32) {
+    let non_negative = |v: Fx| v.max0().to_bits() as u32;
+    let (high, low) = wide::mul_u31_words(non_negative(a), non_negative(b));
     // The product fits the range (is below 2^51) exactly when the high word is below 2^19.
     if high < 1 << 19 {
         return (Fx::from_bits(((high << 12) | (low >> 20)) as i32), 0);
@@ -709,21 +707,6 @@ pub(crate) fn color_split(a: Fx, b: Fx) -> (Fx, u32) {
     // 64 − lz(p) significant bits, 51 of them kept.
     let s = 13 - wide::leading_zeros_u32(high);
     let p = ((high as u64) << 32 | low as u64) as i64;
-    (Fx::from_bits(wide::round_shift(p, 20 + s)), s)
-}
-
-/// `a · b = v · 2^s` ([`Sealed::mul_split`](crate::number::scalar::sealed::Sealed::mul_split)):
-/// the saturating product where it fits, else 31 significant bits and the shift.
-pub(crate) fn mul_split(a: Fx, b: Fx) -> (Fx, u32) {
-    let v = a * b;
-    if v != Fx::MAX && v != Fx::MIN {
-        return (v, 0);
-    }
-    let p = wide::mul_i32(a.to_bits(), b.to_bits());
-    let s = significant_bits(p).saturating_sub(51);
-    if s == 0 {
-        return (v, 0);
-    }
     (Fx::from_bits(wide::round_shift(p, 20 + s)), s)
 }
 
@@ -1091,8 +1074,23 @@ mod tests {
         assert_eq!(times_pow2(Fx::ZERO, 40), Fx::ZERO);
     }
 
-    /// The colours' split product gives the bits of the signed one, at the range's
-    /// edge (the product at and around 2048) and over random magnitudes.
+    /// The split product of signed operands (as `mul_split` was): the saturating product
+    /// where it fits, else the exact one's 31 significant bits and the shift.
+    fn signed_split(a: Fx, b: Fx) -> (Fx, u32) {
+        let v = a * b;
+        if v != Fx::MAX && v != Fx::MIN {
+            return (v, 0);
+        }
+        let p = a.to_bits() as i64 * b.to_bits() as i64;
+        let s = significant_bits(p).saturating_sub(51);
+        if s == 0 {
+            return (v, 0);
+        }
+        (Fx::from_bits(wide::round_shift(p, 20 + s)), s)
+    }
+
+    /// The split product of non-negative operands gives the bits of the signed one, at the
+    /// range's edge (the product at and around 2048) and over random magnitudes.
     #[test]
     fn non_negative_split_products_are_the_signed_ones() {
         let mut next = crate::number::xorshift(0x2545_F491_4F6C_DD1D);
@@ -1117,13 +1115,13 @@ mod tests {
         for (i, &a) in values.iter().enumerate() {
             for &b in values.iter().skip(i % 7).step_by(97).chain(&edges) {
                 let (fa, fb) = (Fx::from_bits(a), Fx::from_bits(b));
-                assert_eq!(color_split(fa, fb), mul_split(fa, fb), "{a:#x} · {b:#x}");
+                assert_eq!(mul_split(fa, fb), signed_split(fa, fb), "{a:#x} · {b:#x}");
             }
         }
-        // A negative operand counts as 0 (no colour is negative; this is the defined answer).
+        // A negative operand counts as 0 (no split product has one; this is the defined answer).
         let (one, minus) = (Fx::ONE, Fx::from_f32(-3.0));
-        assert_eq!(color_split(minus, one), (Fx::ZERO, 0));
-        assert_eq!(color_split(Fx::MAX, Fx::MIN), (Fx::ZERO, 0));
+        assert_eq!(mul_split(minus, one), (Fx::ZERO, 0));
+        assert_eq!(mul_split(Fx::MAX, Fx::MIN), (Fx::ZERO, 0));
     }
 
     /// `g · (1/d)` beyond 32 keeps 25 significant bits and a shift: `g = 2047` at the

@@ -69,10 +69,6 @@ impl crate::number::scalar::sealed::Sealed for f32 {
         (self * rhs, ())
     }
     #[inline(always)]
-    fn color_split(self, rhs: f32) -> (f32, ()) {
-        (self * rhs, ())
-    }
-    #[inline(always)]
     fn mul_inv_length_split(self, inv: f32) -> (f32, ()) {
         (Scalar::mul_inv_length(self, inv), ())
     }

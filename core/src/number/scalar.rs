@@ -53,16 +53,13 @@ pub(crate) mod sealed {
         /// alone saturates: `()` in f32 (its range is wide enough), `u32` in fixed point.
         type Pow2: Copy + core::fmt::Debug + PartialEq + Default;
 
-        /// `self · rhs` as `(v, s)` with `self · rhs = v · 2^s`: the product itself where it
-        /// fits the range (in `Fx` the same bits as `*`), else `v` in [1024, 2048) rounded to
-        /// nearest.
+        /// `self · rhs` as `(v, s)` with `self · rhs = v · 2^s`, for non-negative operands
+        /// (colours, and the quad light's radiance times a length: every split product):
+        /// the product itself where it fits the range (in `Fx` the same bits as `*`), else
+        /// `v` in [1024, 2048) rounded to nearest. In `Fx` a negative operand counts as 0,
+        /// which made the product cheaper than a signed one: a point light with Blinn took
+        /// the Cortex-M0 138 instructions fewer (1590 to 1452, 2026-12-24).
         fn mul_split(self, rhs: Self) -> (Self, Self::Pow2);
-
-        /// [`mul_split`](Self::mul_split) for colours, which are never negative: the same
-        /// bits for non-negative operands (a negative one counts as 0). In fixed point
-        /// cheaper than the signed product: a point light with Blinn took the Cortex-M0 138
-        /// instructions fewer with it (1590 to 1452, 2026-12-24).
-        fn color_split(self, rhs: Self) -> (Self, Self::Pow2);
 
         /// `self · inv` as `(v, s)` with `self · inv = v · 2^s`: the same bits as
         /// [`mul_inv_length`](super::Scalar::mul_inv_length) below 32, else `v` in [16, 32].
