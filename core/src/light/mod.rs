@@ -33,7 +33,7 @@ macro_rules! light_fields {
         $(crate::light::light_fields!(@$field $model $example);)*
     };
     // A getter: its doc and what its example asserts.
-    (@get $model:ident $example:literal $name:ident: $ty:ty, $doc:literal, $check:literal) => {
+    (@get $model:ident $example:literal $name:ident: $ty:ty, $doc:literal, $check:expr) => {
         impl<S: crate::number::Scalar> $model<S> {
             #[doc = $doc]
             ///
@@ -50,7 +50,7 @@ macro_rules! light_fields {
     // A setter: `$field` from the checked `$arg`, its example's call and the parameter a
     // refused value names.
     (@set $model:ident $example:literal $setter:ident($arg:ident: $input:ident) $field:ident = $value:expr, $param:ident,
-        $doc:literal, $call:literal, $check:literal, $refused:literal) => {
+        $doc:literal, $call:literal, $check:expr, $refused:literal) => {
         impl<S: crate::number::Scalar> $model<S> {
             #[doc = concat!($doc, " (refused as in [`", stringify!($model), "::new`]).")]
             ///
@@ -70,20 +70,21 @@ macro_rules! light_fields {
         }
     };
     (@position $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example position: crate::number::Vec3<S>,
-            "`p`, the light's position.", "l.position(), lightcore::Vec3::new(0.0, 2.0, 0.0)");
-        crate::light::light_fields!(@set $model $example set_position(position: VectorInput)
-            position = crate::number::input::point(position, crate::error::Parameter::Position)?, Position,
-            "Moves the light to `position`", "[1.0, 4.0, 0.0]",
-            "l.position(), lightcore::Vec3::new(1.0, 4.0, 0.0)", "[f32::NAN; 3]");
+        crate::light::light_fields!(@point $model $example position set_position,
+            "`p`, the light's position.", "Moves the light to `position`");
     };
     (@center $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example center: crate::number::Vec3<S>,
-            "`c`, the centre.", "l.center(), lightcore::Vec3::new(0.0, 2.0, 0.0)");
-        crate::light::light_fields!(@set $model $example set_center(center: VectorInput)
-            center = crate::number::input::point(center, crate::error::Parameter::Position)?, Position,
-            "Moves the light's centre to `center`", "[1.0, 4.0, 0.0]",
-            "l.center(), lightcore::Vec3::new(1.0, 4.0, 0.0)", "[f32::NAN; 3]");
+        crate::light::light_fields!(@point $model $example center set_center,
+            "`c`, the centre.", "Moves the light's centre to `center`");
+    };
+    // A point of the light (its position or centre), at (0, 2, 0) in the example.
+    (@point $model:ident $example:literal $field:ident $setter:ident, $doc:literal, $moves:literal) => {
+        crate::light::light_fields!(@get $model $example $field: crate::number::Vec3<S>,
+            $doc, concat!("l.", stringify!($field), "(), lightcore::Vec3::new(0.0, 2.0, 0.0)"));
+        crate::light::light_fields!(@set $model $example $setter($field: VectorInput)
+            $field = crate::number::input::point($field, crate::error::Parameter::Position)?, Position,
+            $moves, "[1.0, 4.0, 0.0]",
+            concat!("l.", stringify!($field), "(), lightcore::Vec3::new(1.0, 4.0, 0.0)"), "[f32::NAN; 3]");
     };
     (@axis $model:ident $example:literal) => {
         crate::light::light_fields!(@get $model $example axis: crate::number::Vec3<S>,

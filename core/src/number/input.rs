@@ -124,15 +124,6 @@ const fn below_zero(v: f32) -> bool {
     }
 }
 
-/// `v > max`, for `max ≥ 0`.
-const fn above(v: f32, max: f32) -> bool {
-    if FLOAT_FORMS {
-        v > max
-    } else {
-        bits::above(v, max)
-    }
-}
-
 /// `a <= b`, for `a` and `b` not NaN.
 pub(crate) const fn at_most(a: f32, b: f32) -> bool {
     if FLOAT_FORMS {
@@ -172,43 +163,39 @@ pub(crate) const fn checked_cosine(v: f32, parameter: Parameter) -> Result<f32, 
     Ok(v)
 }
 
-/// `p` if each component is finite and within ±`max`.
-pub(crate) const fn checked_point(
-    p: [f32; 3],
-    max: f32,
-    parameter: Parameter,
-) -> Result<[f32; 3], Error> {
-    let mut i = 0;
-    while i < 3 {
-        if let Err(e) = checked_number(p[i], max, parameter) {
-            return Err(e);
-        }
-        i += 1;
-    }
-    Ok(p)
+/// What a triple [`checked_triple`] checks is: a point (or vector) or a colour.
+#[derive(Clone, Copy)]
+pub(crate) enum Triple {
+    /// Each component finite and within ±`max`.
+    Point,
+    /// Each component finite, non-negative and at most `max`.
+    Color,
 }
 
-/// `c` if each component is finite, non-negative and at most `max`.
-pub(crate) const fn checked_color(
-    c: [f32; 3],
+/// `v` if each component is finite, for a [`Triple::Color`] not below zero, and within ±`max`
+/// (for a non-negative component its magnitude is itself), refused in that order.
+#[inline(always)]
+pub(crate) const fn checked_triple(
+    v: [f32; 3],
     max: f32,
     parameter: Parameter,
+    triple: Triple,
 ) -> Result<[f32; 3], Error> {
     let mut i = 0;
     while i < 3 {
-        let v = c[i];
-        if !finite(v) {
-            return Err(err(parameter, Reason::NotFinite));
-        }
-        if below_zero(v) {
-            return Err(err(parameter, Reason::Negative));
-        }
-        if above(v, max) {
-            return Err(err(parameter, Reason::OutOfRange));
-        }
-        i += 1;
+        let reason = if !finite(v[i]) {
+            Reason::NotFinite
+        } else if matches!(triple, Triple::Color) && below_zero(v[i]) {
+            Reason::Negative
+        } else if magnitude(v[i]) > max.to_bits() {
+            Reason::OutOfRange
+        } else {
+            i += 1;
+            continue;
+        };
+        return Err(err(parameter, reason));
     }
-    Ok(c)
+    Ok(v)
 }
 
 /// `v` scaled to a largest component of 1 (in f32, exact for the comparison), so that a
@@ -265,11 +252,6 @@ mod bits {
     /// test by `magnitude(v) != 0` is one LLVM turns back into a float comparison.
     pub(super) const fn below_zero(v: f32) -> bool {
         (v.to_bits() as i32) < 0 && v.to_bits() != 1 << 31
-    }
-
-    /// `v > max` for `max ≥ 0`, not NaN.
-    pub(super) const fn above(v: f32, max: f32) -> bool {
-        v.to_bits() >> 31 == 0 && v.to_bits() > max.to_bits()
     }
 
     /// `a <= b` for `a` and `b` not NaN: ordered by the bits' magnitude, flipped for negatives.
@@ -432,12 +414,14 @@ const FX_MAX: f32 = <Fx as Scalar>::MAX_VALUE;
 
 /// [`VectorInput::point`] of `[f32; 3]` into fixed point.
 pub(crate) const fn fx_point(p: [f32; 3], parameter: Parameter) -> Result<Vec3<Fx>, Error> {
-    let p = attempt!(checked_point(p, FX_MAX, parameter));
-    Ok(Vec3::new(
-        Fx::from_f32(p[0]),
-        Fx::from_f32(p[1]),
-        Fx::from_f32(p[2]),
-    ))
+    let [x, y, z] = attempt!(fx_triple(p, parameter, Triple::Point));
+    Ok(Vec3::new(x, y, z))
+}
+
+/// A [`checked_triple`] in fixed point.
+const fn fx_triple(v: [f32; 3], parameter: Parameter, triple: Triple) -> Result<[Fx; 3], Error> {
+    let v = attempt!(checked_triple(v, FX_MAX, parameter, triple));
+    Ok([Fx::from_f32(v[0]), Fx::from_f32(v[1]), Fx::from_f32(v[2])])
 }
 
 /// [`VectorInput::direction`] of `[f32; 3]` into fixed point: the same bits.
@@ -451,12 +435,8 @@ pub(crate) const fn fx_direction(v: [f32; 3], parameter: Parameter) -> Result<Ve
 
 /// [`ColorInput::color`] of `[f32; 3]` into fixed point.
 pub(crate) const fn fx_color(c: [f32; 3], parameter: Parameter) -> Result<Rgb<Fx>, Error> {
-    let c = attempt!(checked_color(c, FX_MAX, parameter));
-    Ok(Rgb::new(
-        Fx::from_f32(c[0]),
-        Fx::from_f32(c[1]),
-        Fx::from_f32(c[2]),
-    ))
+    let [r, g, b] = attempt!(fx_triple(c, parameter, Triple::Color));
+    Ok(Rgb::new(r, g, b))
 }
 
 /// [`NumberInput::positive`] of `f32` into fixed point.
@@ -525,7 +505,7 @@ impl NumberInput<Fx> for Fx {
 
 impl<S: Scalar> VectorInput<S> for [f32; 3] {
     fn point(self, parameter: Parameter) -> Result<Vec3<S>, Error> {
-        checked_point(self, S::MAX_VALUE, parameter).map(Vec3::from_f32)
+        checked_triple(self, S::MAX_VALUE, parameter, Triple::Point).map(Vec3::from_f32)
     }
 
     /// Scaled to a largest component of 1 first (in f32, exact for the comparison), then
@@ -582,7 +562,7 @@ impl<S: Scalar> VectorInput<S> for Vec3<S> {
 
 impl<S: Scalar> ColorInput<S> for [f32; 3] {
     fn color(self, parameter: Parameter) -> Result<Rgb<S>, Error> {
-        checked_color(self, S::MAX_VALUE, parameter).map(Rgb::from_f32)
+        checked_triple(self, S::MAX_VALUE, parameter, Triple::Color).map(Rgb::from_f32)
     }
 }
 
@@ -643,7 +623,7 @@ pub(crate) fn color<S: Scalar>(
 
 #[cfg(test)]
 mod tests {
-    use super::bits::{above, at_most, below_zero, difference, finite, quotient};
+    use super::bits::{at_most, below_zero, difference, finite, quotient};
     use super::magnitude;
 
     use crate::number::xorshift;
@@ -785,9 +765,6 @@ mod tests {
             );
             if !v.is_nan() {
                 assert_eq!(below_zero(v), v < 0.0, "{v:e}");
-                for max in [0.0, 1.0, 2047.0, f32::MAX] {
-                    assert_eq!(above(v, max), v > max, "{v:e} > {max}");
-                }
             }
         }
         // Pairs: about 2000 × 2000 of them, the special values among both.
