@@ -628,12 +628,15 @@ mod tests {
 
     use crate::number::xorshift;
 
+    /// `count` pairs drawn by `pair` from the random words of `seed`.
+    fn drawn(seed: u64, count: usize, pair: fn(u64) -> (f32, f32)) -> std::vec::Vec<(f32, f32)> {
+        let mut next = xorshift(seed);
+        (0..count).map(|_| pair(next())).collect()
+    }
+
     #[test]
     fn differences_in_integers_are_f32_subtraction() {
-        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
-        let mut pairs = std::vec::Vec::new();
-        for _ in 0..400_000 {
-            let r = next();
+        let mut pairs = drawn(0x2545_F491_4F6C_DD1Du64, 400_000, |r| {
             let a = f32::from_bits((r as u32 % 0x7F80_0000) | ((r >> 32) as u32 & 1 << 31));
             // b: anything, near a (cancellation, the same exponent), a few steps from a,
             // or small beside it (alignment, sticky bits).
@@ -652,8 +655,8 @@ mod tests {
                 3 => a * f32::from_bits(0x3F00_0000 | ((r >> 41) as u32 % 0x80_0000)),
                 _ => f32::from_bits((a.to_bits() & 0x807F_FFFF) | (((r >> 35) as u32 % 255) << 23)),
             };
-            pairs.push((a, b));
-        }
+            (a, b)
+        });
         let specials = [
             0.0,
             -0.0,
@@ -688,10 +691,7 @@ mod tests {
 
     #[test]
     fn quotients_by_long_division_are_f32_division() {
-        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
-        let mut pairs = std::vec::Vec::new();
-        for _ in 0..300_000 {
-            let r = next();
+        let mut pairs = drawn(0x9E37_79B9_7F4A_7C15u64, 300_000, |r| {
             // Any finite b > 0 and any |a| <= b; exponents near each other half the time,
             // so that a and b also share most bits, and subnormals now and then.
             let b = f32::from_bits((r as u32) % 0x7F80_0000).max(f32::from_bits(1));
@@ -702,8 +702,8 @@ mod tests {
                 _ => b * f32::from_bits(0x3F00_0000 | ((r >> 41) as u32 % 0x80_0000)),
             };
             let a = if a > b { b } else { a };
-            pairs.push((if r & 1 == 1 { -a } else { a }, b));
-        }
+            (if r & 1 == 1 { -a } else { a }, b)
+        });
         for (a, b) in [
             (1.0, 3.0),
             (-0.0, 1.0),
