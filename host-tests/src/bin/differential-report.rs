@@ -1,11 +1,13 @@
 //! The differential run over everything the constructors accept, long: `cargo run -p
 //! lightcore-host-tests --release --bin differential-report [CASES] [MAX_LIGHTS] [--area]
-//! [--outside]`. Prints per light model and BRDF how many cases, how many outside the
+//! [--outside] [--seed N]`. Prints per light model and BRDF how many cases, how many outside the
 //! contract, the largest share of the contract used, and the worst case; exits 1 if any case
 //! of punctual lights is outside. With `--area`, area lights are among the lights one in
 //! five: their rows are measured, not a failure (docs/RELIABILITY.md). With `--outside`,
 //! every case outside the contract too, as it is met (its number in the run, the backend,
-//! the share, the colours and the case), for classifying what is left.
+//! the share, the colours and the case), for classifying what is left. The draws are proptest's
+//! deterministic ones, so a run repeats case for case; `--seed N` (a whole number) draws
+//! others, repeatably too.
 
 use lightcore::Fx;
 use lightcore_host_tests::accepted::{shade_case, shade_case_with_area_lights};
@@ -13,7 +15,7 @@ use lightcore_host_tests::domain::ShadeCase;
 use lightcore_host_tests::measure::contract_share;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
 use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::TestRunner;
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::collections::BTreeMap;
 
 fn model(l: &LightParams) -> &'static str {
@@ -38,12 +40,30 @@ fn main() {
     let flags: Vec<String> = args.collect();
     let area = flags.iter().any(|f| f == "--area");
     let every_outside = flags.iter().any(|f| f == "--outside");
+    let seed = match flags.iter().position(|f| f == "--seed") {
+        None => None,
+        Some(i) => match flags.get(i + 1).and_then(|n| n.parse::<u64>().ok()) {
+            Some(n) => Some(n),
+            None => {
+                eprintln!("differential-report: --seed takes a whole number");
+                std::process::exit(2);
+            }
+        },
+    };
     let strategy = if area {
         shade_case_with_area_lights(max_lights)
     } else {
         shade_case(max_lights)
     };
-    let mut runner = TestRunner::deterministic();
+    let mut runner = match seed {
+        None => TestRunner::deterministic(),
+        Some(n) => {
+            // The seed's bytes, repeated: ChaCha takes 32.
+            let bytes: Vec<u8> = n.to_le_bytes().iter().copied().cycle().take(32).collect();
+            let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &bytes);
+            TestRunner::new_with_rng(Config::default(), rng)
+        }
+    };
     type Row = (usize, usize, f64, Option<(ShadeCase, [f64; 3], [f64; 3])>);
     let mut rows: BTreeMap<(String, &str), Row> = BTreeMap::new();
     let mut outside = 0usize;
