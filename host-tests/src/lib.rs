@@ -45,6 +45,21 @@ pub const F32_BOUND: Bound = Bound {
     per_unit: 4.0 / 16_777_216.0,
 };
 
+/// The f32 bound over the whole accepted domain ([`measure::contract_share`]):
+/// `1e-5 · max(1, |f64|) + 6 · 2^-24 · (A + H)`.
+///
+/// Six roundings of a cosine rather than [`F32_BOUND`]'s four: near its peak Phong's cosine
+/// `wr . (2 (lx . n) n − lx)` carries the rounding of `lx` (its length within about 1.3
+/// units of 1), of `lx . n`, of the three products and differences of the mirror vector and
+/// of the last dot product, about five units at worst. A cosine light with Phong of exponent
+/// 326 used 4.8 (`differential-report 1000000 1 --seed 3` with `std`, 2026-12-24:
+/// `exactness::a_phong_highlight_in_f32_keeps_the_whole_domain_bound`), 1.05 times a bound
+/// of four.
+pub const F32_WHOLE_DOMAIN: Bound = Bound {
+    base: 1e-5,
+    per_unit: 6.0 / 16_777_216.0,
+};
+
 /// The fixed-point bound: `|fixed − f64| ≤ 2^-9 · max(1, |f64|) + 4 · 2^-20 · A`, over the
 /// domain (cones with `c_in − c_out ≥ 0.01`, exponents up to 256).
 ///

@@ -224,7 +224,7 @@ pub const FX_TOP: f64 = 2048.0 - 1.0 / 1_048_576.0;
 /// How much of the accuracy contract over the whole accepted domain a case uses in backend
 /// `S` (at most 1 passes), with lightcore's and the reference's colours.
 ///
-/// The contract, per channel: f32 within [`crate::F32_BOUND`] of f64; fixed point within
+/// The contract, per channel: f32 within [`crate::F32_WHOLE_DOMAIN`] of f64; fixed point within
 /// [`crate::FX_WHOLE_DOMAIN`] of `min(f64, top)` ([`allowance`]). Along [`Path::LightSet`]:
 /// the largest error over the allowed one, lightcore's colour and the value compared with.
 pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
@@ -275,7 +275,7 @@ pub fn allowance<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64) {
             + ambient.quantisation(&case.material);
         (crate::FX_WHOLE_DOMAIN, q)
     } else {
-        (crate::F32_BOUND, 0.0)
+        (crate::F32_WHOLE_DOMAIN, 0.0)
     };
     (bound, a + q + h, undefined)
 }

@@ -1634,3 +1634,129 @@ fn a_small_disk_light_seen_from_near_it_keeps_the_bound() {
         keeps_the_contract(case, &format!("case {i}"), true);
     }
 }
+
+/// A point a few units of 2^-20 behind a disk's or a quad's plane was lit in fixed point: the
+/// test of the side took `(c − x) . f` from three products each rounded down, whose sum can be
+/// up to three units below the exact one, so a point just behind came out in front, and with
+/// the light's `(g/h)²` of a near point it got the whole light (differential-report's disk
+/// with `--seed 5`: 451 for 0.0016, a point 5e-4 from the centre of a disk 3.5 in radius with
+/// `g = 2047`). The side is now the exact sign in fixed point. Every point of a grid of 2^-20
+/// steps across the plane, near the centre, keeps the contract in both backends.
+#[test]
+fn a_point_just_behind_an_area_lights_plane_is_not_lit() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::measure::contract_share;
+    let center = [-782.499_4f32, 372.225, 771.271_67];
+    let facing = [-0.315_117_84f32, -0.718_675_6, 0.619_843_5];
+    // Two edges perpendicular to the facing direction, `u × v` along it: a quad in the
+    // same plane.
+    let u = [0.0f32, 0.653_118_25, 0.757_255_9];
+    let v = [-0.949_052_6_f32, 0.238_624_87, -0.205_809_24];
+    let disk = LightParams::Disk {
+        center,
+        facing,
+        radius: 3.485_844_6,
+        color: [6.675_72e-6; 3],
+        g: 2047.0,
+    };
+    let quad = LightParams::Quad {
+        center,
+        u: u.map(|c| c * 46.0),
+        v: v.map(|c| c * 46.0),
+        color: [6.675_72e-6; 3],
+        g: 2047.0,
+    };
+    let material = MaterialParams {
+        diffuse: Some([8.392_334e-5, 9.536_743e-7, 2047.0]),
+        specular: SpecularParams::Phong {
+            ms: [2047.0, 1.907_348_6e-6, 1_542.831_9],
+            gamma: 1024,
+        },
+        emission: [0.001_607_894_9; 3],
+        ambient: [0.0; 3],
+    };
+    let step = 1.0 / 1_048_576.0;
+    for light in [disk, quad] {
+        let mut worst = (0.0f64, 0.0f64);
+        for i in -6..=6 {
+            for j in -6..=6 {
+                for k in -6..=6 {
+                    // The point, moved by whole steps of the grid.
+                    let position = [
+                        -782.499_1 + i as f32 * step,
+                        372.224_6 + j as f32 * step,
+                        771.271_36 + k as f32 * step,
+                    ];
+                    let case = ShadeCase {
+                        lights: vec![light],
+                        ambient_light: [0.722_701_1, 1.907_348_6e-6, 9.536_743e-7],
+                        hemisphere: None,
+                        material,
+                        position,
+                        normal: [-0.484_318_73, -0.734_538_1, -0.475_277_9],
+                        view: [0.997_448_9, 0.046_189_31, -0.054_433_823],
+                    };
+                    let (fixed, got, want) = contract_share::<Fx>(&case);
+                    let (single, _, _) = contract_share::<f32>(&case);
+                    assert!(
+                        fixed <= 1.0,
+                        "fixed point at {position:?}: {got:?} for {want:?} ({fixed:.3} of the contract)"
+                    );
+                    assert!(
+                        single <= 1.0,
+                        "f32 at {position:?}: {single:.3} of the contract"
+                    );
+                    worst = (worst.0.max(fixed), worst.1.max(single));
+                }
+            }
+        }
+        assert!(worst.0 < 1.0 && worst.1 < 1.0, "{worst:?}");
+    }
+}
+
+/// The whole-domain contract allowed f32 four roundings of a cosine, and Phong's near its peak
+/// takes about five: a cosine light of 2047 under Phong of exponent 326, `ms` 2047, used 4.8
+/// with the hardware square root (`differential-report 1000000 1 --seed 3` with `std`: 1.05
+/// times that bound). The contract now allows six (`F32_WHOLE_DOMAIN`, as fixed point's does
+/// for its squarings); this case keeps it in both backends, with either square root.
+#[test]
+fn a_phong_highlight_in_f32_keeps_the_whole_domain_bound() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::measure::contract_share;
+    use lightcore_host_tests::params::HemisphereParams;
+    let case = ShadeCase {
+        lights: vec![LightParams::Cosine {
+            position: [1_017.435_5, 613.958_3, 873.879_2],
+            aim: [-0.029_485_703, 0.356_634_14, -0.925_194_74],
+            color: [0.0, 434.294_6, 2047.0],
+        }],
+        ambient_light: [0.0; 3],
+        hemisphere: Some(HemisphereParams {
+            sky: [0.002_276_420_6, 1.049_041_75e-5, 2047.0],
+            ground: [9.536_743e-7, 0.247_253_42, 0.512_038_23],
+            up: [0.098_533_63, 0.063_231_47, -0.156_889_92],
+        }),
+        material: MaterialParams {
+            diffuse: None,
+            specular: SpecularParams::Phong {
+                ms: [0.001_916_885_4, 0.080_051_42, 2047.0],
+                gamma: 326,
+            },
+            emission: [0.0; 3],
+            ambient: [0.0; 3],
+        },
+        position: [1024.0, 642.243_65, 808.726_87],
+        normal: [-0.542_099, -0.136_178_97, 0.829_207_4],
+        view: [-0.843_077_66, 0.156_208_04, 0.514_605_5],
+    };
+    let (single, got, want) = contract_share::<f32>(&case);
+    assert!(
+        single <= 1.0,
+        "f32: {got:?} for {want:?}, {single:.3} of the contract"
+    );
+    let (fixed, got, want) = contract_share::<Fx>(&case);
+    assert!(
+        fixed <= 1.0,
+        "fixed point: {got:?} for {want:?}, {fixed:.3} of the contract"
+    );
+}

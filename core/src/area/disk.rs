@@ -115,10 +115,13 @@ impl<S: Scalar> DiskLight<S> {
     fn seen_from(&self, x: Vec3<S>) -> Option<Seen<S>> {
         let f = self.facing;
         let offset = self.center - x;
-        let height = -offset.dot(f);
-        if !positive(height) {
+        let side = offset.dot(f);
+        // In front where `offset . f < 0` exactly (rounded, it could put a point just behind
+        // the plane in front of it); the height `−side` is then positive.
+        if !S::exactly_negative(side, offset, f) {
             return None;
         }
+        let height = -side;
         // The lengths below from the offset's half where it is beyond the backend's range:
         // only their ratios to `h` are used (`g/h` and `h/R` from halves too). A point nearer
         // the centre than the backend's smallest distance sees the disk as well as any
@@ -243,6 +246,7 @@ impl<S: Scalar> DiskLight<S> {
             diffuse: kd,
             specular: ks,
             pow2,
+            reaches: true,
         })
     }
 

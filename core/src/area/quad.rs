@@ -558,6 +558,7 @@ impl<S: Scalar> QuadLight<S> {
             diffuse: quarter_pow(kd, k),
             specular: ks,
             pow2,
+            reaches: true,
         })
     }
 
@@ -580,7 +581,9 @@ impl<S: Scalar> QuadLight<S> {
     /// The light seen from a point in front of it ([`Frame`]).
     fn in_front(&self, x: Vec3<S>) -> Option<Frame<S>> {
         let offset = self.center - x;
-        if offset.dot(self.facing) >= S::ZERO {
+        // In front where `offset . facing < 0` exactly: rounded, the dot product could put a
+        // point just behind the plane in front of it.
+        if !S::exactly_negative(offset.dot(self.facing), offset, self.facing) {
             return None;
         }
         // Where a corner may lie beyond the backend's range from x (fixed point: 2047; a

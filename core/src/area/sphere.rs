@@ -167,6 +167,7 @@ impl<S: Scalar> SphereLight<S> {
             diffuse: kd,
             specular: ks,
             pow2,
+            reaches: true,
         })
     }
 }

@@ -221,6 +221,9 @@ pub struct Factors<S: Scalar> {
     /// The power of two of the light's factor ([`Toward`]), 1 but for a point or spot light
     /// much nearer than `g` in fixed point.
     pub(crate) pow2: S::Pow2,
+    /// Whether the light reaches the point at all: where not, both factors are 0 and the
+    /// light's colour products are not made.
+    pub(crate) reaches: bool,
 }
 
 impl<S: Scalar> Factors<S> {
@@ -232,6 +235,7 @@ impl<S: Scalar> Factors<S> {
             diffuse: S::ZERO,
             specular: S::ZERO,
             pow2: S::Pow2::default(),
+            reaches: false,
         }
     }
 }

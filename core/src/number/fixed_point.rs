@@ -146,6 +146,24 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
     };
     #[cfg(feature = "area-lights")]
     const PI: crate::number::Fx = crate::number::fixed_point::fx_const(core::f64::consts::PI);
+    #[cfg(feature = "area-lights")]
+    fn exactly_negative(
+        dot: crate::number::Fx,
+        a: crate::number::Vec3<crate::number::Fx>,
+        b: crate::number::Vec3<crate::number::Fx>,
+    ) -> bool {
+        // The exact sum is in [dot, dot + 3 units): decided by `dot` but for -3..=-1.
+        let bits = dot.to_bits();
+        if !(-3..0).contains(&bits) {
+            return bits < 0;
+        }
+        // The exact products (below 2^52 in bits: a coordinate below 2^31 times a unit
+        // component at most about 2^20), summed in 64 bits.
+        let p = |x: crate::number::Fx, y: crate::number::Fx| {
+            crate::number::fixed_point::wide::mul_i32(x.to_bits(), y.to_bits())
+        };
+        p(a.x, b.x) + p(a.y, b.y) + p(a.z, b.z) < 0
+    }
 }
 
 // `inline` hints on the small arithmetic only (+, −, ×, negation, clamps, bit conversions),

@@ -115,6 +115,16 @@ impl crate::number::scalar::sealed::Sealed for f32 {
     };
     #[cfg(feature = "area-lights")]
     const PI: f32 = core::f32::consts::PI;
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    fn exactly_negative(
+        dot: f32,
+        _a: crate::number::Vec3<f32>,
+        _b: crate::number::Vec3<f32>,
+    ) -> bool {
+        // Each product rounded to nearest: no bias toward either side.
+        dot < 0.0
+    }
 }
 
 // No `inline` hints: these are a few instructions each, which every build inlines on its

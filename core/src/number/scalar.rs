@@ -47,6 +47,17 @@ pub(crate) mod sealed {
         #[cfg(feature = "area-lights")]
         /// π.
         const PI: Self;
+        #[cfg(feature = "area-lights")]
+        /// Whether `a . b < 0`, given `dot = a.dot(b)`, for `b` a unit vector: which side of
+        /// an area light's plane a point is on. Exact in `Fx`: the sum of three products each
+        /// rounded down is up to three units below the exact one, which put points just behind
+        /// a plane in front of it (and lit them with the whole light); so where `dot` is within
+        /// three units below 0, the exact products decide.
+        fn exactly_negative(
+            dot: Self,
+            a: crate::number::Vec3<Self>,
+            b: crate::number::Vec3<Self>,
+        ) -> bool;
 
         /// A power of two a value is to be multiplied by, `2^s`, so that a product of
         /// colours and a decay can exceed the backend's range until the last product, which

@@ -299,12 +299,14 @@ pub(crate) fn punctual<S: Scalar>(
     let (lx, k) = (toward.direction, toward.factor);
     // Where the light does not reach (outside its cone or range, or too far) both factors
     // are 0 exactly: `k` times a clamped cosine or its power, each in [0, 1]. So the BRDF is
-    // left out there, with the same bits.
+    // left out there, and (`reaches: false`) the light's colour products in `shade_point`,
+    // with the same bits.
     if k == S::ZERO {
         return Factors {
             diffuse: S::ZERO,
             specular: S::ZERO,
             pow2: toward.pow2,
+            reaches: false,
         };
     }
     let (n, wr) = (point.normal, point.view);
@@ -315,6 +317,7 @@ pub(crate) fn punctual<S: Scalar>(
             s => k * specular_factor(s, lx, n, wr),
         },
         pow2: toward.pow2,
+        reaches: true,
     }
 }
 
@@ -345,6 +348,7 @@ fn unit_punctual<S: Scalar>(
             s => specular_factor(s, lx, n, wr),
         },
         pow2: S::Pow2::default(),
+        reaches: true,
     }
 }
 
@@ -403,6 +407,10 @@ pub(crate) fn shade_point<'a, S: Scalar + 'a, L: Dispatch<S> + 'a, P: ColorProdu
     let mut sum = constant.at(point.normal);
     for (light, products) in products {
         let f = light.factors_at(point, specular);
+        // A light that does not reach the point adds 0: its products are left out.
+        if !f.reaches {
+            continue;
+        }
         sum = sum + products.diffuse().times(f.diffuse, f.pow2);
         if !matches!(specular, Specular::None) {
             sum = sum + products.specular().times(f.specular, f.pow2);
