@@ -872,6 +872,48 @@ mod tests {
 
     use crate::number::xorshift;
 
+    /// `exactly_negative` is the sign of the exact `a . b` for a coordinate vector `a` and a
+    /// unit `b`, near the plane (where the rounded sum is within a few units of 0) and away
+    /// from it, and the rounded sum it is given is never above the exact one.
+    #[cfg(feature = "area-lights")]
+    #[test]
+    fn exactly_negative_is_the_exact_sign() {
+        use crate::number::Vec3;
+        use crate::number::scalar::sealed::Sealed;
+        let mut next = xorshift(0x1234_5678_9ABC_DEF1u64);
+        let mut near = 0;
+        for _ in 0..200_000 {
+            let r = next();
+            let unit = Vec3::new(
+                Fx::from_bits((r as i32) >> 11),
+                Fx::from_bits(((r >> 21) as i32) >> 11),
+                Fx::from_bits(((r >> 42) as i32) >> 11),
+            )
+            .normalize_or_zero();
+            let r2 = next();
+            // Offsets anywhere, and two times in three a few units from the plane through 0.
+            let shift = [1, 20, 26][(r2 % 3) as usize];
+            let c = |k: u32| Fx::from_bits(((r2 >> k) as i32) >> shift);
+            let a = Vec3::new(c(2), c(23), c(44));
+            let dot = a.dot(unit);
+            let exact: i64 = [(a.x, unit.x), (a.y, unit.y), (a.z, unit.z)]
+                .iter()
+                .map(|(x, y)| x.to_bits() as i64 * y.to_bits() as i64)
+                .sum();
+            assert!(
+                (dot.to_bits() as i64) << 20 <= exact || dot == Fx::MIN,
+                "{a:?} . {unit:?}"
+            );
+            near += (-3..0).contains(&dot.to_bits()) as u32;
+            assert_eq!(
+                Fx::exactly_negative(dot, a, unit),
+                exact < 0,
+                "{a:?} . {unit:?}"
+            );
+        }
+        assert!(near > 1000, "{near} draws near the plane");
+    }
+
     /// `times_inv_length`'s high-word path gives the bits of the exact product's rounding
     /// shift, for every shift and both signs: components of vectors of every length with
     /// their own inverse length, and any value with any mantissa.
