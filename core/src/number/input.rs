@@ -163,7 +163,7 @@ pub(crate) const fn checked_cosine(v: f32, parameter: Parameter) -> Result<f32, 
     Ok(v)
 }
 
-/// What a triple [`checked_triple`] checks is: a point (or vector) or a colour.
+/// What [`checked_triple`] checks three `f32`s as: a point (or vector), or a colour.
 #[derive(Clone, Copy)]
 pub(crate) enum Triple {
     /// Each component finite and within ±`max`.
