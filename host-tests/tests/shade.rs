@@ -211,7 +211,8 @@ fn batch_equals_per_point_bit_for_bit() {
 }
 
 /// Lights that do not reach a point (a spot aimed away, a point light beyond its range) add
-/// nothing there: per point the BRDF is then left out (`kernel::punctual`), and the result is
+/// nothing there: per point their BRDF and colour products are then left out
+/// (`kernel::punctual`, `shade_point`), and the result is
 /// the constant term alone, sanitised, the bits of the batch (which computes every term) and
 /// of `LightSet::shade`, also for normals and views that are NaN, infinite or huge.
 #[test]

@@ -227,8 +227,7 @@ pub struct Factors<S: Scalar> {
 }
 
 impl<S: Scalar> Factors<S> {
-    /// Nothing: where an area light does not reach.
-    #[cfg(feature = "area-lights")]
+    /// Nothing: where a light does not reach.
     #[inline(always)]
     pub(crate) fn none() -> Self {
         Factors {

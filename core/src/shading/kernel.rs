@@ -302,12 +302,7 @@ pub(crate) fn punctual<S: Scalar>(
     // left out there, and (`reaches: false`) the light's colour products in `shade_point`,
     // with the same bits.
     if k == S::ZERO {
-        return Factors {
-            diffuse: S::ZERO,
-            specular: S::ZERO,
-            pow2: toward.pow2,
-            reaches: false,
-        };
+        return Factors::none();
     }
     let (n, wr) = (point.normal, point.view);
     Factors {
