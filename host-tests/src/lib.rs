@@ -52,7 +52,7 @@ pub const F32_BOUND: Bound = Bound {
 /// `wr . (2 (lx . n) n − lx)` carries the rounding of `lx` (its length within about 1.3
 /// units of 1), of `lx . n`, of the three products and differences of the mirror vector and
 /// of the last dot product, about five units at worst. A cosine light with Phong of exponent
-/// 326 used 4.8 (`differential-report 1000000 1 --seed 3` with `std`, 2026-12-24:
+/// 326 used 4.8 (found by a seeded run of `differential-report` with `std`, 2026-12-24:
 /// `exactness::a_phong_highlight_in_f32_keeps_the_whole_domain_bound`), 1.05 times a bound
 /// of four.
 pub const F32_WHOLE_DOMAIN: Bound = Bound {

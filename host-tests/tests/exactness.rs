@@ -1638,9 +1638,9 @@ fn a_small_disk_light_seen_from_near_it_keeps_the_bound() {
 /// A point a few units of 2^-20 behind a disk's or a quad's plane was lit in fixed point: the
 /// test of the side took `(c − x) . f` from three products each rounded down, whose sum can be
 /// up to three units below the exact one, so a point just behind came out in front, and with
-/// the light's `(g/h)²` of a near point it got the whole light (differential-report's disk
-/// with `--seed 5`: 451 for 0.0016, a point 5e-4 from the centre of a disk 3.5 in radius with
-/// `g = 2047`). The side is now the exact sign in fixed point. Every point of a grid of 2^-20
+/// the light's `(g/h)²` of a near point it got the whole light (found by a seeded run of
+/// `differential-report --area`: 451 for 0.0016, a point 5e-4 from the centre of a disk 3.5 in
+/// radius with `g = 2047`). The side is now the exact sign in fixed point. Every point of a grid of 2^-20
 /// steps across the plane, near the centre, keeps the contract in both backends.
 #[test]
 fn a_point_just_behind_an_area_lights_plane_is_not_lit() {
@@ -1716,8 +1716,8 @@ fn a_point_just_behind_an_area_lights_plane_is_not_lit() {
 
 /// The whole-domain contract allowed f32 four roundings of a cosine, and Phong's near its peak
 /// takes about five: a cosine light of 2047 under Phong of exponent 326, `ms` 2047, used 4.8
-/// with the hardware square root (`differential-report 1000000 1 --seed 3` with `std`: 1.05
-/// times that bound). The contract now allows six (`F32_WHOLE_DOMAIN`, as fixed point's does
+/// with the hardware square root (found by a seeded run of `differential-report` with `std`:
+/// 1.05 times that bound). The contract now allows six (`F32_WHOLE_DOMAIN`, as fixed point's does
 /// for its squarings); this case keeps it in both backends, with either square root.
 #[test]
 fn a_phong_highlight_in_f32_keeps_the_whole_domain_bound() {

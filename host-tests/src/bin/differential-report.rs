@@ -7,7 +7,7 @@
 //! every case outside the contract too, as it is met (its number in the run, the backend,
 //! the share, the colours and the case), for classifying what is left. The draws are proptest's
 //! deterministic ones, so a run repeats case for case; `--seed N` (a whole number) draws
-//! others, repeatably too.
+//! others, repeatably too (proptest's `RngSeed::Fixed(N)`).
 
 use lightcore::Fx;
 use lightcore_host_tests::accepted::{shade_case, shade_case_with_area_lights};
@@ -15,7 +15,7 @@ use lightcore_host_tests::domain::ShadeCase;
 use lightcore_host_tests::measure::contract_share;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
 use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, RngSeed, TestRunner};
 use std::collections::BTreeMap;
 
 fn model(l: &LightParams) -> &'static str {
@@ -57,12 +57,12 @@ fn main() {
     };
     let mut runner = match seed {
         None => TestRunner::deterministic(),
-        Some(n) => {
-            // The seed's bytes, repeated: ChaCha takes 32.
-            let bytes: Vec<u8> = n.to_le_bytes().iter().copied().cycle().take(32).collect();
-            let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &bytes);
-            TestRunner::new_with_rng(Config::default(), rng)
-        }
+        // proptest's own seeding (ChaCha from the seed), as `PROPTEST_RNG_SEED` gives it.
+        Some(n) => TestRunner::new(Config {
+            rng_seed: RngSeed::Fixed(n),
+            rng_algorithm: RngAlgorithm::ChaCha,
+            ..Config::default()
+        }),
     };
     type Row = (usize, usize, f64, Option<(ShadeCase, [f64; 3], [f64; 3])>);
     let mut rows: BTreeMap<(String, &str), Row> = BTreeMap::new();
