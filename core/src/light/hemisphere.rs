@@ -1,62 +1,54 @@
 //! [`HemisphereAmbient`]: an ambient light with a sky colour above and a ground colour below.
 
-use crate::error::{Error, Parameter};
-use crate::number::Fx;
-use crate::number::input::{ColorInput, VectorInput};
-use crate::number::input::{attempt, fx_color, fx_direction};
-use crate::number::input::{color, direction};
 use crate::number::{Rgb, Scalar, Vec3};
 
-/// Sky and ground colours blended by the normal's elevation:
-/// `La(n) = ground · (1 − k) + sky · k`, `k = clamp(0.5 · (n . up) + 0.5)`.
-///
-/// An alternative to the constant ambient light `La` of the rendering equation: a surface
-/// facing `up` receives `sky`, one facing down `ground`, one facing sideways their mean. It
-/// costs one dot product and a blend per point, and no light direction. Set it with
-/// [`LightSet::set_hemisphere_ambient`](crate::LightSet::set_hemisphere_ambient).
-///
-/// Accuracy, for unit normals and colours up to 2 (asserted by host-tests'
-/// `hemisphere_accuracy_as_documented`): `f32`, within 2.4e-7 (a few ulp); `Fx`, within 2^-18.
-///
-/// ```
-/// use lightcore::{HemisphereAmbient, Rgb, Vec3};
-/// let h = HemisphereAmbient::<f32>::new([0.4, 0.6, 1.0], [0.2, 0.1, 0.0], [0.0, 1.0, 0.0]).unwrap();
-/// assert_eq!(h.at(Vec3::new(0.0, 1.0, 0.0)), Rgb::new(0.4, 0.6, 1.0)); // facing the sky
-/// assert_eq!(h.at(Vec3::new(0.0, -1.0, 0.0)), Rgb::new(0.2, 0.1, 0.0)); // facing the ground
-/// assert_eq!(h.at(Vec3::new(1.0, 0.0, 0.0)).r, 0.3); // sideways: the mean
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct HemisphereAmbient<S> {
-    sky: Rgb<S>,
-    ground: Rgb<S>,
-    up: Vec3<S>,
+crate::light::declare_light! {
+    /// Sky and ground colours blended by the normal's elevation:
+    /// `La(n) = ground · (1 − k) + sky · k`, `k = clamp(0.5 · (n . up) + 0.5)`.
+    ///
+    /// An alternative to the constant ambient light `La` of the rendering equation: a surface
+    /// facing `up` receives `sky`, one facing down `ground`, one facing sideways their mean. It
+    /// costs one dot product and a blend per point, and no light direction. Set it with
+    /// [`LightSet::set_hemisphere_ambient`](crate::LightSet::set_hemisphere_ambient).
+    ///
+    /// Accuracy, for unit normals and colours up to 2 (asserted by host-tests'
+    /// `hemisphere_accuracy_as_documented`): `f32`, within 2.4e-7 (a few ulp); `Fx`, within 2^-18.
+    ///
+    /// ```
+    /// use lightcore::{HemisphereAmbient, Rgb, Vec3};
+    /// let h = HemisphereAmbient::<f32>::new([0.4, 0.6, 1.0], [0.2, 0.1, 0.0], [0.0, 1.0, 0.0]).unwrap();
+    /// assert_eq!(h.at(Vec3::new(0.0, 1.0, 0.0)), Rgb::new(0.4, 0.6, 1.0)); // facing the sky
+    /// assert_eq!(h.at(Vec3::new(0.0, -1.0, 0.0)), Rgb::new(0.2, 0.1, 0.0)); // facing the ground
+    /// assert_eq!(h.at(Vec3::new(1.0, 0.0, 0.0)).r, 0.3); // sideways: the mean
+    /// ```
+    HemisphereAmbient<S> {
+        sky: Rgb = color(sky, SkyColor),
+        ground: Rgb = color(ground, GroundColor),
+        up: Vec3 = direction(up, Up),
+    }
+    new {
+        /// Sky colour `sky`, ground colour `ground`, and `up`, the direction toward the sky (any
+        /// length; normalised here).
+        ///
+        /// Refused: a colour not finite, negative or above [`Scalar::MAX_VALUE`] (`SkyColor`,
+        /// `GroundColor`); `up` not finite or of zero length (`Up`).
+        ///
+        /// ```
+        /// use lightcore::{HemisphereAmbient, Parameter, Reason};
+        /// let e = HemisphereAmbient::<f32>::new([1.0; 3], [0.5; 3], [0.0; 3]).unwrap_err();
+        /// assert_eq!((e.parameter, e.reason), (Parameter::Up, Reason::ZeroLength));
+        /// ```
+    }
+    new_const {
+        /// ```
+        /// use lightcore::{unwrap_const, Fx, HemisphereAmbient};
+        /// const SKY: HemisphereAmbient<Fx> = unwrap_const!(HemisphereAmbient::new_const([0.4, 0.6, 1.0], [0.2; 3], [0.0, 2.0, 0.0]));
+        /// assert_eq!(SKY, HemisphereAmbient::new([0.4, 0.6, 1.0], [0.2; 3], [0.0, 2.0, 0.0]).unwrap());
+        /// ```
+    }
 }
 
 impl<S: Scalar> HemisphereAmbient<S> {
-    /// Sky colour `sky`, ground colour `ground`, and `up`, the direction toward the sky (any
-    /// length; normalised here).
-    ///
-    /// Refused: a colour not finite, negative or above [`Scalar::MAX_VALUE`] (`SkyColor`,
-    /// `GroundColor`); `up` not finite or of zero length (`Up`).
-    ///
-    /// ```
-    /// use lightcore::{HemisphereAmbient, Parameter, Reason};
-    /// let e = HemisphereAmbient::<f32>::new([1.0; 3], [0.5; 3], [0.0; 3]).unwrap_err();
-    /// assert_eq!((e.parameter, e.reason), (Parameter::Up, Reason::ZeroLength));
-    /// ```
-    pub fn new(
-        sky: impl ColorInput<S>,
-        ground: impl ColorInput<S>,
-        up: impl VectorInput<S>,
-    ) -> Result<Self, Error> {
-        Ok(HemisphereAmbient {
-            sky: color(sky, Parameter::SkyColor)?,
-            ground: color(ground, Parameter::GroundColor)?,
-            up: direction(up, Parameter::Up)?,
-        })
-    }
-
     /// The sky colour.
     ///
     /// ```
@@ -107,19 +99,5 @@ impl<S: Scalar> HemisphereAmbient<S> {
     /// `k = clamp(0.5 · (n . up) + 0.5)`, the sky's share of the blend at `n`.
     pub(crate) fn sky_share(n: Vec3<S>, up: Vec3<S>) -> S {
         (S::HALF * n.dot(up) + S::HALF).clamp01()
-    }
-}
-
-impl HemisphereAmbient<Fx> {
-    /// [`HemisphereAmbient::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
-    /// `static` it runs at compile time, so no float is linked for it, and
-    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
-    /// same checks and the same bits as [`HemisphereAmbient::new`].
-    pub const fn new_const(sky: [f32; 3], ground: [f32; 3], up: [f32; 3]) -> Result<Self, Error> {
-        Ok(HemisphereAmbient {
-            sky: attempt!(fx_color(sky, Parameter::SkyColor)),
-            ground: attempt!(fx_color(ground, Parameter::GroundColor)),
-            up: attempt!(fx_direction(up, Parameter::Up)),
-        })
     }
 }

@@ -4,6 +4,7 @@ pub(crate) mod ambient;
 pub(crate) mod cone;
 pub(crate) mod cosine;
 pub(crate) mod decay;
+pub(crate) mod declare;
 pub(crate) mod directional;
 pub(crate) mod directional_spot;
 pub(crate) mod hemisphere;
@@ -16,195 +17,13 @@ pub(crate) use ambient::AmbientTerm;
 pub use cone::Cone;
 pub use cosine::CosineLight;
 pub use decay::Decay;
+pub(crate) use declare::{declare_light, light_fields};
 pub use directional::DirectionalLight;
 pub use directional_spot::DirectionalSpotLight;
 pub use hemisphere::HemisphereAmbient;
 pub use point::PointLight;
 pub use range_window::RangeWindow;
 pub use spot::SpotLight;
-
-/// The accessors and setters the light models share, declared once: `light_fields!(Model,
-/// "an f32 example", field ...)` writes them for `Model`, each with its doc and an example on
-/// the example light, which has `p` (or `c`) at (0, 2, 0), an aim straight down, `l = 0.5`, a
-/// cone (0.9, 0.8), `beta = 1`, `g = 2` and `R = 0.5`. The setters check as the constructors do
-/// and leave the light unchanged when they refuse.
-macro_rules! light_fields {
-    ($model:ident, $example:literal, $($field:ident)*) => {
-        $(crate::light::light_fields!(@$field $model $example);)*
-    };
-    // A getter: its doc and what its example asserts.
-    (@get $model:ident $example:literal $name:ident: $ty:ty, $doc:literal, $check:expr) => {
-        impl<S: crate::number::Scalar> $model<S> {
-            #[doc = $doc]
-            ///
-            /// ```
-            #[doc = concat!("let l: lightcore::", stringify!($model), "<f32> = ", $example, ";")]
-            #[doc = concat!("assert_eq!(", $check, ");")]
-            /// ```
-            #[must_use]
-            pub fn $name(&self) -> $ty {
-                self.$name
-            }
-        }
-    };
-    // A setter: `$field` from the checked `$arg`, its example's call and the parameter a
-    // refused value names.
-    (@set $model:ident $example:literal $setter:ident($arg:ident: $input:ident) $field:ident = $value:expr, $param:ident,
-        $doc:literal, $call:literal, $check:expr, $refused:literal) => {
-        impl<S: crate::number::Scalar> $model<S> {
-            #[doc = concat!($doc, " (refused as in [`", stringify!($model), "::new`]).")]
-            ///
-            /// ```
-            #[doc = concat!("let mut l: lightcore::", stringify!($model), "<f32> = ", $example, ";")]
-            #[doc = concat!("l.", stringify!($setter), "(", $call, ").unwrap();")]
-            #[doc = concat!("assert_eq!(", $check, ");")]
-            #[doc = concat!("assert_eq!(l.", stringify!($setter), "(", $refused, ").unwrap_err().parameter, lightcore::Parameter::", stringify!($param), ");")]
-            /// ```
-            pub fn $setter(
-                &mut self,
-                $arg: impl crate::number::$input<S>,
-            ) -> Result<(), crate::error::Error> {
-                self.$field = $value;
-                Ok(())
-            }
-        }
-    };
-    (@position $model:ident $example:literal) => {
-        crate::light::light_fields!(@point $model $example position set_position,
-            "`p`, the light's position.", "Moves the light to `position`");
-    };
-    (@center $model:ident $example:literal) => {
-        crate::light::light_fields!(@point $model $example center set_center,
-            "`c`, the centre.", "Moves the light's centre to `center`");
-    };
-    // A point of the light (its position or centre), at (0, 2, 0) in the example.
-    (@point $model:ident $example:literal $field:ident $setter:ident, $doc:literal, $moves:literal) => {
-        crate::light::light_fields!(@get $model $example $field: crate::number::Vec3<S>,
-            $doc, concat!("l.", stringify!($field), "(), lightcore::Vec3::new(0.0, 2.0, 0.0)"));
-        crate::light::light_fields!(@set $model $example $setter($field: VectorInput)
-            $field = crate::number::input::point($field, crate::error::Parameter::Position)?, Position,
-            $moves, "[1.0, 4.0, 0.0]",
-            concat!("l.", stringify!($field), "(), lightcore::Vec3::new(1.0, 4.0, 0.0)"), "[f32::NAN; 3]");
-    };
-    (@axis $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example axis: crate::number::Vec3<S>,
-            "`d`, the unit axis pointing from the lit area back toward the light (minus the aim).",
-            "l.axis(), lightcore::Vec3::new(0.0, 1.0, 0.0)");
-        crate::light::light_fields!(@set $model $example set_aim(aim: VectorInput)
-            axis = crate::light::spot::axis(aim)?, Aim,
-            "Aims the light in the direction `aim`, of any length", "[2.0, 0.0, 0.0]",
-            "l.axis(), lightcore::Vec3::new(-1.0, 0.0, 0.0)", "[0.0; 3]");
-    };
-    (@color $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example color: crate::number::Rgb<S>,
-            "`l`, the light's colour.", "l.color(), lightcore::Rgb::new(0.5, 0.5, 0.5)");
-        crate::light::light_fields!(@set $model $example set_color(color_l: ColorInput)
-            color = crate::number::input::color(color_l, crate::error::Parameter::LightColor)?, LightColor,
-            "Recolours the light", "[0.0, 1.0, 0.0]",
-            "l.color(), lightcore::Rgb::new(0.0, 1.0, 0.0)", "[-1.0; 3]");
-    };
-    // A point or spot light's range window, and what `Positional` reads of the light (its
-    // `shaped` is the model's own `shaped_by`).
-    (@range $model:ident $example:literal) => {
-        impl<S: crate::number::Scalar> $model<S> {
-        /// The same light with range `r`: its intensity is multiplied by the [`RangeWindow`]
-        /// `(clamp(1 − (|p − x|/r)^4))^2`, so it gives nothing from `|p − x| = r` on.
-        ///
-        /// Refused as [`RangeWindow::new`].
-        ///
-        /// ```
-        /// use lightcore::{LightModel, Vec3};
-        #[doc = concat!("let l: lightcore::", stringify!($model), "<f32> = ", $example, ";")]
-        /// let ranged = l.with_range(1.0).unwrap();
-        /// assert_eq!(ranged.illuminate(Vec3::new(0.0, 0.5, 0.0)).intensity.r, 0.0); // 1.5 away
-        /// // Half the range away: l (g/d)^beta = 0.5 · 4, times (1 − 1/16)².
-        /// let near = ranged.illuminate(Vec3::new(0.0, 1.5, 0.0)).intensity.r;
-        /// assert!((near - 2.0 * (15.0f32 / 16.0).powi(2)).abs() < 1e-6);
-        /// ```
-        pub fn with_range(
-            self,
-            r: impl crate::number::NumberInput<S>,
-        ) -> Result<Self, crate::error::Error> {
-            Ok($model {
-                window: Some(crate::light::RangeWindow::new(r)?),
-                ..self
-            })
-        }
-
-        /// The same light with the window `window` (for glTF's, [`RangeWindow::gltf`]).
-        ///
-        /// ```
-        #[doc = concat!("let l: lightcore::", stringify!($model), "<f32> = ", $example, ";")]
-        /// let gltf = l.with_window(lightcore::RangeWindow::gltf(10.0).unwrap());
-        /// assert!(!gltf.range_window().unwrap().is_squared());
-        /// ```
-        #[must_use]
-        pub fn with_window(self, window: crate::light::RangeWindow<S>) -> Self {
-            $model {
-                window: Some(window),
-                ..self
-            }
-        }
-
-        /// The range window, if the light has one.
-        ///
-        /// ```
-        #[doc = concat!("let l: lightcore::", stringify!($model), "<f32> = ", $example, ";")]
-        /// assert!(l.range_window().is_none());
-        /// assert_eq!(l.with_range(5.0).unwrap().range_window().unwrap().range(), 5.0);
-        /// ```
-        #[must_use]
-        pub fn range_window(&self) -> Option<crate::light::RangeWindow<S>> {
-            self.window
-        }
-    }
-
-    impl $model<crate::number::Fx> {
-        #[doc = concat!("[`", stringify!($model), "::with_range`] as a `const fn`, in fixed point, from `f32` values: in a `const` or `static` it runs at compile time, so no float is linked for it, and [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The same checks and the same bits as [`", stringify!($model), "::with_range`].")]
-        pub const fn with_range_const(self, r: f32) -> Result<Self, crate::error::Error> {
-            Ok($model {
-                window: Some(crate::number::input::attempt!(crate::light::RangeWindow::new_const(r))),
-                ..self
-            })
-        }
-    }
-
-    impl<S: crate::number::Scalar> crate::light::point::Positional<S> for $model<S> {
-        #[inline(always)]
-        fn position(&self) -> crate::number::Vec3<S> {
-            self.position
-        }
-        #[inline(always)]
-        fn decay(&self) -> crate::light::Decay<S> {
-            self.decay
-        }
-        #[inline(always)]
-        fn window(&self) -> Option<&crate::light::RangeWindow<S>> {
-            self.window.as_ref()
-        }
-        #[inline(always)]
-        fn shaped(&self, k: S, direction: crate::number::Vec3<S>) -> S {
-            self.shaped_by(k, direction)
-        }
-    }
-    };
-    (@cone $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example cone: crate::light::Cone<S>,
-            "The cone.", "(l.cone().inner_cosine(), l.cone().outer_cosine()), (0.9, 0.8)");
-    };
-    (@decay $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example decay: crate::light::Decay<S>,
-            "The decay.", "l.decay().beta(), 1");
-    };
-    (@radius $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example radius: S, "`R`, the radius.", "l.radius(), 0.5");
-    };
-    (@target_distance $model:ident $example:literal) => {
-        crate::light::light_fields!(@get $model $example target_distance: S,
-            "`g`, the target distance.", "l.target_distance(), 2.0");
-    };
-}
-pub(crate) use light_fields;
 
 use crate::brdf::{Brdf, Material, SurfacePoint};
 use crate::number::{Rgb, Scalar, Vec3};

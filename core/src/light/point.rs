@@ -1,61 +1,59 @@
 //! The point light model: a lamp, a bulb, a candle, shining in all directions from `p`.
 
-use crate::error::{Error, Parameter};
 use crate::light::Toward;
 use crate::light::range_window::{Everywhere, Reach, cull};
-use crate::light::{Decay, Illumination, LightModel, RangeWindow};
-use crate::number::Fx;
-use crate::number::input::{ColorInput, VectorInput};
-use crate::number::input::{attempt, fx_color, fx_point};
-use crate::number::input::{color, point};
+use crate::light::{Decay, RangeWindow};
 use crate::number::{Rgb, Scalar, Vec3};
 
-/// A point light at `p` with colour `l` and a [`Decay`].
-///
-/// `lx = (p − x) / |p − x|`, `L(l, lx) = l · (g / |p − x|)^beta`.
-///
-/// Per point: one inverse square root (for both `lx` and the decay), no division. A point
-/// nearer to `p` than the backend's [`Scalar::MIN_DISTANCE`] receives
-/// [`Illumination::NONE`]: its direction toward the light is undefined.
-///
-/// ```
-/// use lightcore::{Decay, LightModel, PointLight, Vec3};
-/// let bulb = PointLight::<f32>::new([0.0, 2.0, 0.0], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
-/// let lit = bulb.illuminate(Vec3::new(0.0, 0.0, 0.0));
-/// assert_eq!(lit.direction, Vec3::new(0.0, 1.0, 0.0));
-/// assert!((lit.intensity.r - 0.25).abs() < 1e-6); // (1/2)^2
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct PointLight<S: Scalar> {
-    position: Vec3<S>,
-    color: Rgb<S>,
-    decay: Decay<S>,
-    window: Option<RangeWindow<S>>,
-}
-
-impl<S: Scalar> PointLight<S> {
-    /// A point light at `position` with colour `l` and the given decay.
+crate::light::declare_light! {
+    /// A point light at `p` with colour `l` and a [`Decay`].
     ///
-    /// Refused: a position component that is not finite or above [`Scalar::MAX_VALUE`] in
-    /// magnitude; a colour that is not finite, negative or too large.
+    /// `lx = (p − x) / |p − x|`, `L(l, lx) = l · (g / |p − x|)^beta`.
+    ///
+    /// Per point: one inverse square root (for both `lx` and the decay), no division. A point
+    /// nearer to `p` than the backend's [`Scalar::MIN_DISTANCE`] receives
+    /// [`Illumination::NONE`](crate::Illumination::NONE): its direction toward the light is undefined.
     ///
     /// ```
-    /// use lightcore::{Decay, Parameter, PointLight, Reason};
-    /// let e = PointLight::<f32>::new([0.0; 3], [-1.0, 0.0, 0.0], Decay::CONSTANT).unwrap_err();
-    /// assert_eq!((e.parameter, e.reason), (Parameter::LightColor, Reason::Negative));
+    /// use lightcore::{Decay, LightModel, PointLight, Vec3};
+    /// let bulb = PointLight::<f32>::new([0.0, 2.0, 0.0], [1.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap();
+    /// let lit = bulb.illuminate(Vec3::new(0.0, 0.0, 0.0));
+    /// assert_eq!(lit.direction, Vec3::new(0.0, 1.0, 0.0));
+    /// assert!((lit.intensity.r - 0.25).abs() < 1e-6); // (1/2)^2
     /// ```
-    pub fn new(
-        position: impl VectorInput<S>,
-        color_l: impl ColorInput<S>,
-        decay: Decay<S>,
-    ) -> Result<Self, Error> {
-        Ok(PointLight {
-            position: point(position, Parameter::Position)?,
-            color: color(color_l, Parameter::LightColor)?,
-            decay,
-            window: None,
-        })
+    PointLight<S: Scalar> {
+        position: Vec3 = point(position, Position),
+        color: Rgb = color(color_l, LightColor),
+        decay: Decay = given(decay),
+    }
+    window: window,
+    new {
+        /// A point light at `position` with colour `l` and the given decay.
+        ///
+        /// Refused: a position component that is not finite or above [`Scalar::MAX_VALUE`] in
+        /// magnitude; a colour that is not finite, negative or too large.
+        ///
+        /// ```
+        /// use lightcore::{Decay, Parameter, PointLight, Reason};
+        /// let e = PointLight::<f32>::new([0.0; 3], [-1.0, 0.0, 0.0], Decay::CONSTANT).unwrap_err();
+        /// assert_eq!((e.parameter, e.reason), (Parameter::LightColor, Reason::Negative));
+        /// ```
+    }
+    new_const {
+        /// ```
+        /// use lightcore::{unwrap_const, Decay, Fx, PointLight};
+        /// const BULB: PointLight<Fx> = unwrap_const!(PointLight::new_const(
+        ///     [0.0, 2.0, 0.0],
+        ///     [4.0; 3],
+        ///     unwrap_const!(Decay::new_const(2, 1.0)),
+        /// ));
+        /// assert_eq!(BULB, PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap());
+        /// ```
+    }
+    fields "lightcore::PointLight::new([0.0, 2.0, 0.0], [0.5; 3], lightcore::Decay::inverse_linear(2.0).unwrap()).unwrap()":
+        position color decay range;
+    illuminate {
+        /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta` (times the range window, if any).
     }
 }
 
@@ -102,52 +100,10 @@ pub(crate) trait Positional<S: Scalar> {
     }
 }
 
-impl PointLight<Fx> {
-    /// [`PointLight::new`] as a `const fn`, in fixed point, from `f32` values: in a `const` or
-    /// `static` it runs at compile time, so no float is linked for it, and
-    /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
-    /// same checks and the same bits as [`PointLight::new`].
-    ///
-    /// ```
-    /// use lightcore::{unwrap_const, Decay, Fx, PointLight};
-    /// const BULB: PointLight<Fx> = unwrap_const!(PointLight::new_const(
-    ///     [0.0, 2.0, 0.0],
-    ///     [4.0; 3],
-    ///     unwrap_const!(Decay::new_const(2, 1.0)),
-    /// ));
-    /// assert_eq!(BULB, PointLight::new([0.0, 2.0, 0.0], [4.0; 3], Decay::inverse_squared(1.0).unwrap()).unwrap());
-    /// ```
-    pub const fn new_const(
-        position: [f32; 3],
-        color_l: [f32; 3],
-        decay: Decay<Fx>,
-    ) -> Result<Self, Error> {
-        Ok(PointLight {
-            position: attempt!(fx_point(position, Parameter::Position)),
-            color: attempt!(fx_color(color_l, Parameter::LightColor)),
-            decay,
-            window: None,
-        })
-    }
-}
-
 impl<S: Scalar> PointLight<S> {
     /// The point light does not shape its light: `k`.
     #[inline(always)]
     fn shaped_by(&self, k: S, _direction: Vec3<S>) -> S {
         k
-    }
-}
-
-crate::light::light_fields!(
-    PointLight,
-    "lightcore::PointLight::new([0.0, 2.0, 0.0], [0.5; 3], lightcore::Decay::inverse_linear(2.0).unwrap()).unwrap()",
-    position color decay range
-);
-
-impl<S: Scalar> LightModel<S> for PointLight<S> {
-    /// `lx = (p − x)/|p − x|`, `L = l · (g/|p − x|)^beta` (times the range window, if any).
-    fn illuminate(&self, x: Vec3<S>) -> Illumination<S> {
-        Illumination::from_factor(self.color, self.toward(x))
     }
 }
