@@ -45,11 +45,12 @@ enum Command {
     Shade {
         /// The scene file (JSON): its lights and material are used.
         scene: PathBuf,
-        /// A JSON array of points: `[{"x": [..], "n": [..], "wr": [..]}, ...]`.
+        /// A JSON array of points: `[{"x": [..], "n": [..], "wr": [..]}, ...]`; `-` reads it
+        /// from standard input.
         #[arg(long)]
         points: PathBuf,
-        /// Which backend shades.
-        #[arg(long)]
+        /// Which backend shades (as for `render`, fixed point unless asked).
+        #[arg(long, default_value = "fixed")]
         backend: Backend,
     },
 }
@@ -367,12 +368,21 @@ struct ShadeLine {
 /// before it.
 fn shade(scene: &Path, points: &Path, backend: Backend) -> Result<(), Failure> {
     let scene = read_scene(scene)?;
-    let file = std::fs::File::open(points).map_err(|e| bad_file(points, e))?;
+    // `-`: standard input, named so in errors.
+    let (reader, points): (Box<dyn std::io::Read>, &Path) = if points == Path::new("-") {
+        (
+            Box::new(std::io::stdin().lock()),
+            Path::new("standard input"),
+        )
+    } else {
+        let file = std::fs::File::open(points).map_err(|e| bad_file(points, e))?;
+        (Box::new(file), points)
+    };
     let shading = Shading::new(&scene, backend);
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let mut written = Ok(());
-    scene::for_each_point(std::io::BufReader::new(file), |p| {
+    scene::for_each_point(std::io::BufReader::new(reader), |p| {
         let rgb = shading.shade(0, p.x, p.n, p.wr);
         let line = ShadeLine {
             x: p.x,

@@ -918,6 +918,47 @@ fn shade_streams_its_points() {
     assert_eq!(lines(&assert.get_output().stdout), 2);
 }
 
+/// `--points -` reads the points from standard input, and `shade` shades in fixed point
+/// unless asked otherwise, as `render` does: the same lines as from the file with
+/// `--backend fixed`; a bad point on standard input is reported as there.
+#[test]
+fn shade_reads_points_from_standard_input_in_fixed_point_by_default() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, GOOD).unwrap();
+    let text = r#"[{"x": [0, 0, 0], "n": [0, 1, 0], "wr": [0, 1, 0]},
+        {"x": [0.5, 0, 0.25], "n": [0, 0.6, 0.8], "wr": [0, 1, 0]}]"#;
+    let points = dir.path().join("points.json");
+    std::fs::write(&points, text).unwrap();
+    let from_file = shade_command(&scene, &points, "fixed").assert().success();
+    let from_stdin = lightcore()
+        .arg("shade")
+        .arg(&scene)
+        .args(["--points", "-"])
+        .write_stdin(text)
+        .assert()
+        .success();
+    assert_eq!(lines(&from_file.get_output().stdout), 2);
+    assert_eq!(
+        from_stdin.get_output().stdout,
+        from_file.get_output().stdout
+    );
+    let f32_lines = shade_command(&scene, &points, "f32").assert().success();
+    assert_ne!(f32_lines.get_output().stdout, from_file.get_output().stdout);
+    let bad = lightcore()
+        .arg("shade")
+        .arg(&scene)
+        .args(["--points", "-"])
+        .write_stdin(r#"[{"x": [0, 0, 0]}]"#)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(bad.get_output().stderr.clone()).unwrap();
+    assert!(
+        stderr.contains("standard input") && stderr.contains("missing field `n`"),
+        "{stderr}"
+    );
+}
+
 /// The documented input limits: a scene file over 16 MiB and more than 1024 surfaces are
 /// refused with the limit named.
 #[test]
