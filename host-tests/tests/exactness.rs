@@ -625,6 +625,34 @@ fn a_sliver_cut_by_the_horizon_a_few_degrees_across_is_summed_as_a_sliver() {
     keeps_the_plain_bounds(&light, &lambert(2047.0), [x, n, wr], 30.0);
 }
 
+/// A 10 by 253 quad 1160 away, cut across by the horizon (the case of the deterministic
+/// `differential-report 1000000 1 --area` furthest outside in fixed point, 6.4 times the
+/// bound, its light and material as there): its kept part lies near the horizon, so `n . Φ`
+/// is about 50 units of fixed point's grid at the clipped sliver's doublings. Two causes:
+/// the clipped sliver was held to a sliver seen from near's doublings though its kept long
+/// edges span a few degrees (`far`), and `n . Φ` rounded each of its three products down,
+/// up to three units below. Fixed point was 3.7% too dark; with the doublings 0.9%, with
+/// `n . Φ` rounded once (`dot_rounded`) 0.4%, within the contract.
+#[test]
+fn a_far_quad_cut_by_the_horizon_keeps_its_bits_in_fixed_point() {
+    let case = one_light(
+        LightParams::Quad {
+            center: [-1.2397766e-5, 0.0, -890.3233],
+            u: [-8.772722, 4.038144, -2.6713686],
+            v: [50.472313, -51.442024, -243.51186],
+            color: [7.5905704, 435.63025, 0.0],
+            g: 671.98364,
+        },
+        lambert(17.583078),
+        [
+            [90.52102, -1024.0, -351.72073],
+            [0.8738165, -0.18156719, -0.4510851],
+            [-0.16931152, 0.9524355, 0.25337887],
+        ],
+    );
+    keeps_the_contract(&case, "a far quad cut by the horizon", true);
+}
+
 /// A sliver seen from near, beside its long edges (two cases of the whole-domain run, with
 /// the light and material made plain): each long edge spans more than a right angle, its term
 /// `π ĉ − (θ'/sin θ') a × b`, and the two planes' normals `ĉ`, nearly opposite, cancel to the

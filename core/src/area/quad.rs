@@ -230,8 +230,12 @@ impl<S: Scalar> QuadLight<S> {
             None
         };
         let (phi, k) = special.unwrap_or_else(|| (half_sum(&corners, &[0, 1, 2, 3]), 0));
+        // `n . Φ` rounded once ([`dot_rounded`](crate::number::scalar::sealed::Sealed::dot_rounded)):
+        // near the horizon it is a few units of the grid, which three products each rounded
+        // down took up to three units below (quads outside in `differential-report 1000000 1
+        // --area`, fixed point: 8 -> 5, with the clipped sliver's doublings below).
         if corners.iter().all(|c| c.dot(n) >= S::ZERO) {
-            return (phi, phi.dot(n).max0(), k);
+            return (phi, S::dot_rounded(phi, n).max0(), k);
         }
         // Each kept corner with the edge that leaves it: the original edge it lies on, or
         // the horizon from where the polygon goes below it.
@@ -270,9 +274,9 @@ impl<S: Scalar> QuadLight<S> {
         // was held to `k`: 14 fixed-point quads outside in the run named below, now 12).
         let Some((sum, own)) = self.clipped_sliver_vector(frame, &seen, (&edges, count), n) else {
             let sum = half_sum(polygon.get(..count).unwrap_or(&[]), &edges);
-            return (phi, times_4_pow(sum.dot(n).max0(), k), k);
+            return (phi, times_4_pow(S::dot_rounded(sum, n).max0(), k), k);
         };
-        common_power((phi, k), (sum.dot(n).max0(), own))
+        common_power((phi, k), (S::dot_rounded(sum, n).max0(), own))
     }
 
     /// `Φ` where every edge spans at most 14.4° (`a_i . a_{i+1} ≥ 31/32`, a rectangle small
@@ -460,18 +464,33 @@ impl<S: Scalar> QuadLight<S> {
             ]
         };
         let d = differences(w, across.scale(h));
-        // (From the doubled edge: `across` is recomputed from it times `4^own`.)
-        let own = sliver_doublings(d, doubled, false).min(sliver_doublings(d, across, false));
-        let scaled = match own {
-            0 => d,
-            _ => differences(
-                times_4_pow(w, own),
-                across_of(times_4_pow(doubled, own)).scale(h),
-            ),
-        };
+        // (From the doubled edge: `across` is recomputed from it times `4^own`.) Where the
+        // kept long edges span less than a right angle, the doublings a sliver seen from far
+        // is allowed ([`sliver_doublings`]): with the near bound, a 10 by 253 quad 1160 away
+        // cut by the horizon kept `n . Φ` to about 50 units of the grid, 3.7% too dark in
+        // fixed point (with the rounded `n . Φ`, 0.4%).
+        let far = b1.dot(x1) >= S::ZERO;
+        let mut own = sliver_doublings(d, doubled, far).min(sliver_doublings(d, across, far));
+        let quarter_range = S::LIMIT * quarter_pow(S::ONE, 1);
         let b = [b0, b1, x1, x3];
-        let sum = sliver_sum(b, d, (scaled, own), Some((m1, e1)), w, x1 - b0)?;
-        Some((sum.scale(h), own))
+        loop {
+            // As in `sliver_vector`: `across` from edges within a quarter of the range, and
+            // one power less until the sum is within [`scaled_range`].
+            let magnified = times_4_pow(doubled, own);
+            if own > 0 && !within(magnified, quarter_range) {
+                own -= 1;
+                continue;
+            }
+            let scaled = match own {
+                0 => d,
+                _ => differences(times_4_pow(w, own), across_of(magnified).scale(h)),
+            };
+            let sum = sliver_sum(b, d, (scaled, own), Some((m1, e1)), w, x1 - b0)?;
+            if own == 0 || within(sum, scaled_range::<S>()) {
+                return Some((sum.scale(h), own));
+            }
+            own -= 1;
+        }
     }
 
     /// The unit direction toward the rectangle's point nearest the reflected ray `r`.

@@ -164,6 +164,22 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
         };
         p(a.x, b.x) + p(a.y, b.y) + p(a.z, b.z) < 0
     }
+
+    #[cfg(feature = "area-lights")]
+    fn dot_rounded(
+        a: crate::number::Vec3<crate::number::Fx>,
+        b: crate::number::Vec3<crate::number::Fx>,
+    ) -> crate::number::Fx {
+        use crate::number::fixed_point::wide;
+        // Three products below 2^62 in magnitude each (operands below 2^31 bits), summed
+        // saturating: a sum past i64 is past 2^62, far beyond the range either way.
+        let p =
+            |x: crate::number::Fx, y: crate::number::Fx| wide::mul_i32(x.to_bits(), y.to_bits());
+        let sum = p(a.x, b.x)
+            .saturating_add(p(a.y, b.y))
+            .saturating_add(p(a.z, b.z));
+        crate::number::Fx::from_bits(wide::round_shift(sum, 20))
+    }
 }
 
 // `inline` hints on the small arithmetic only (+, −, ×, negation, clamps, bit conversions),
@@ -912,6 +928,41 @@ mod tests {
             );
         }
         assert!(near > 1000, "{near} draws near the plane");
+    }
+
+    /// `dot_rounded` is the exact `a . b` rounded to nearest (ties up), for vectors anywhere
+    /// in the range and unit ones, saturated beyond it.
+    #[cfg(feature = "area-lights")]
+    #[test]
+    fn dot_rounded_is_the_exact_dot_product_rounded_once() {
+        use crate::number::Vec3;
+        use crate::number::scalar::sealed::Sealed;
+        let mut next = xorshift(0x0DD0_7A11_5EED_0001u64);
+        for i in 0..200_000 {
+            let r = next();
+            let shift = [0, 8, 11, 20][(i % 4) as usize];
+            let c = |k: u32, r: u64| Fx::from_bits(((r >> k) as i32) >> shift);
+            let a = Vec3::new(c(0, r), c(21, r), c(42, r));
+            let r2 = next();
+            let b = if i % 2 == 0 {
+                Vec3::new(c(1, r2), c(22, r2), c(43, r2)).normalize_or_zero()
+            } else {
+                Vec3::new(c(1, r2), c(22, r2), c(43, r2))
+            };
+            let exact: i128 = [(a.x, b.x), (a.y, b.y), (a.z, b.z)]
+                .iter()
+                .map(|(x, y)| x.to_bits() as i128 * y.to_bits() as i128)
+                .sum();
+            let nearest = (exact + (1 << 19)) >> 20;
+            let want = nearest.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
+            let got = Fx::dot_rounded(a, b);
+            assert_eq!(got.to_bits(), want, "{a:?} . {b:?}");
+            if (i32::MIN as i128..=i32::MAX as i128).contains(&nearest) {
+                // Within half a unit, where the plain dot product is up to three below.
+                assert!(((got.to_bits() as i128) << 20) - exact <= 1 << 19);
+                assert!(exact - ((got.to_bits() as i128) << 20) <= 1 << 19);
+            }
+        }
     }
 
     /// `times_inv_length`'s high-word path gives the bits of the exact product's rounding

@@ -125,6 +125,11 @@ impl crate::number::scalar::sealed::Sealed for f32 {
         // Each product rounded to nearest: no bias toward either side.
         dot < 0.0
     }
+    #[cfg(feature = "area-lights")]
+    #[inline(always)]
+    fn dot_rounded(a: crate::number::Vec3<f32>, b: crate::number::Vec3<f32>) -> f32 {
+        a.dot(b)
+    }
 }
 
 // No `inline` hints: these are a few instructions each, which every build inlines on its

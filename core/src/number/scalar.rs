@@ -59,6 +59,14 @@ pub(crate) mod sealed {
             b: crate::number::Vec3<Self>,
         ) -> bool;
 
+        #[cfg(feature = "area-lights")]
+        /// `a . b` rounded once, to nearest: in `Fx` from the exact products summed in 64
+        /// bits, where `a.dot(b)` rounds each of its three products down (up to three units
+        /// below the exact sum). For an area light's `n . Φ`, which near the horizon is a
+        /// few units of the grid: there that bias was most of the error. In `f32` the dot
+        /// product (each product rounded to nearest already).
+        fn dot_rounded(a: crate::number::Vec3<Self>, b: crate::number::Vec3<Self>) -> Self;
+
         /// A power of two a value is to be multiplied by, `2^s`, so that a product of
         /// colours and a decay can exceed the backend's range until the last product, which
         /// alone saturates: `()` in f32 (its range is wide enough), `u32` in fixed point.
