@@ -228,6 +228,14 @@ pub const FX_TOP: f64 = 2048.0 - 1.0 / 1_048_576.0;
 /// [`crate::FX_WHOLE_DOMAIN`] of `min(f64, top)` ([`allowance`]). Along [`Path::LightSet`]:
 /// the largest error over the allowed one, lightcore's colour and the value compared with.
 pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
+    let (share, _, got, want) = contract_shares::<S>(case);
+    (share, got, want)
+}
+
+/// [`contract_share`], and the share without the area lights' conditioning term `P`
+/// ([`reference::position_conditioning`]): a case within the contract with it and outside
+/// without it is within only because the f64 result moves that much with the point.
+pub fn contract_shares<S: Scalar + 'static>(case: &ShadeCase) -> (f64, f64, V3, V3) {
     let (got, want) = shade_by::<S>(case, Path::LightSet);
     let got = rgb64(got);
     let want = if is_fixed::<S>() {
@@ -235,8 +243,9 @@ pub fn contract_share<S: Scalar + 'static>(case: &ShadeCase) -> (f64, V3, V3) {
     } else {
         want
     };
-    let (bound, amplification, absolute) = allowance::<S>(case);
+    let (bound, amplification, absolute, p) = allowance_parts::<S>(case);
     (
+        bound.ratio_with(got, want, amplification, absolute + p),
         bound.ratio_with(got, want, amplification, absolute),
         got,
         want,
@@ -251,11 +260,18 @@ fn is_fixed<S: 'static>() -> bool {
 /// fixed point of `min(f64, top)`): the bound, the amplification `A + Q + H`
 /// ([`reference::amplification`] and the ambient light's, [`reference::quantisation`] and the
 /// ambient light's in fixed point, and the half-vector part of
-/// [`reference::half_vector_allowance`]), and that function's absolute allowance where a
-/// Blinn half vector is too short for the backend. The golden fixture's and the wasm
+/// [`reference::half_vector_allowance`]), and the absolute allowance: that function's where a
+/// Blinn half vector is too short for the backend, plus the area lights' conditioning
+/// [`reference::position_conditioning`]. The golden fixture's and the wasm
 /// fixture's f32 tolerances come from it (the wasm fixture's fixed-point one is the domain's
 /// [`crate::FX_BOUND`]).
 pub fn allowance<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64) {
+    let (bound, amplification, absolute, p) = allowance_parts::<S>(case);
+    (bound, amplification, absolute + p)
+}
+
+/// [`allowance`] with its absolute part in two: the half vector's, and `P`.
+fn allowance_parts<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64, f64) {
     let fixed = is_fixed::<S>();
     let ambient = reference::AmbientLight::of(case.ambient_light, case.hemisphere);
     let a = reference::amplification(reference::Amplified::Shade(
@@ -270,12 +286,19 @@ pub fn allowance<S: Scalar + 'static>(case: &ShadeCase) -> (Bound, f64, f64) {
         (case.normal, case.view),
         S::MIN_DISTANCE as f64,
     );
-    let (bound, q) = if fixed {
+    let (bound, q, grid) = if fixed {
         let q = reference::quantisation(&case.lights, &case.material, case.position)
             + ambient.quantisation(&case.material);
-        (crate::FX_WHOLE_DOMAIN, q)
+        (crate::FX_WHOLE_DOMAIN, q, (2f64.powi(-20), 3f64.sqrt()))
     } else {
-        (crate::F32_WHOLE_DOMAIN, 0.0)
+        (crate::F32_WHOLE_DOMAIN, 0.0, (2f64.powi(-24), 0.0))
     };
-    (bound, a + q + h, undefined)
+    let p = reference::position_conditioning(
+        &case.lights,
+        &case.material,
+        case.position,
+        (case.normal, case.view),
+        grid,
+    );
+    (bound, a + q + h, undefined, p)
 }

@@ -501,6 +501,66 @@ pub fn quantisation(lights: &[LightParams], m: &MaterialParams, x: [f32; 3]) -> 
         .sum()
 }
 
+/// The backend units an area light's point may move by in the whole-domain contract's
+/// conditioning term ([`position_conditioning`]): six, as the contract allows six roundings
+/// per unit of a cosine's amplification (`crate::F32_WHOLE_DOMAIN`).
+pub const CONDITIONING_UNITS: f64 = 6.0;
+
+/// The conditioning term `P` of the whole-domain contract, for the area lights among
+/// `lights`: per area light, the largest change of any channel of the light it reflects
+/// (f64) when `x` moves by `δ = 6 · unit · (|c − x| + offset)` along the light's axis (a disk's
+/// or quad's normal, toward a sphere's centre), either way; summed over the lights.
+///
+/// A backend computes with the directions toward the light's parts rounded to its `unit`
+/// (2^-24 in f32, 2^-20 in fixed point), which is the light seen from a point up to about
+/// `unit · |c − x|` away; fixed point also holds `x` and `c` on its 2^-20 grid, up to
+/// `√3 · 2^-20` apart along the axis (`offset = √3`). Where the result hardly depends on
+/// where the point is, `P` is far below the bound; where it does, seen nearly edge-on (a
+/// point within `10^-3` of `|c − x|` of a small quad's plane gives about `L · δ/h` for its
+/// height `h`) or from the surface of a small sphere, no arithmetic in the backend's
+/// precision that takes `c − x` in it can do better, and `P` is that change.
+pub fn position_conditioning(
+    lights: &[LightParams],
+    m: &MaterialParams,
+    x: [f32; 3],
+    (n, wr): ([f32; 3], [f32; 3]),
+    (unit, offset): (f64, f64),
+) -> f64 {
+    let (x, n, wr) = (wide(x), wide(n), wide(wr));
+    lights
+        .iter()
+        .filter_map(|light| {
+            let (c, axis) = match *light {
+                LightParams::Sphere { center, .. } => (wide(center), sub(wide(center), x)),
+                LightParams::Disk { center, facing, .. } => (wide(center), wide(facing)),
+                LightParams::Quad { center, u, v, .. } => {
+                    let (u, v) = (wide(u), wide(v));
+                    let f = [
+                        u[1] * v[2] - u[2] * v[1],
+                        u[2] * v[0] - u[0] * v[2],
+                        u[0] * v[1] - u[1] * v[0],
+                    ];
+                    (wide(center), f)
+                }
+                _ => return None,
+            };
+            let e = normalize(axis)?;
+            let delta = CONDITIONING_UNITS * unit * (length(sub(c, x)) + offset);
+            let here = reflected(light, m, x, n, wr);
+            let change = [-delta, delta]
+                .iter()
+                .map(|&t| {
+                    let moved = reflected(light, m, add(x, scale(e, t)), n, wr);
+                    (0..3)
+                        .map(|i| (moved[i] - here[i]).abs())
+                        .fold(0.0, f64::max)
+                })
+                .fold(0.0, f64::max);
+            Some(change)
+        })
+        .sum()
+}
+
 /// The half-vector allowance of the whole-domain contract, for a Blinn material: per light,
 /// with `s = |lx + wr|` (the unnormalised half vector, in f64) and `L = l · (g/|p − x|)^beta`
 /// (largest channel), returns `(extra amplification, absolute allowance)`.

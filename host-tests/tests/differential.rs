@@ -152,3 +152,97 @@ fn area_lights_keep_their_share_of_the_accepted_domain() {
         );
     }
 }
+
+/// The area lights' conditioning term `P` ([`position_conditioning`]) is what a point nearly
+/// in a small quad's plane needs, and nothing elsewhere. The first case, of the deterministic
+/// `differential-report 1000000 1 --area` (its light and material as there): a 1.7 by 4.3 mm
+/// quad 71 mm away, seen 89.92° off its axis, the point 9.3e-5 from its plane. Moving the
+/// point six units of the backend along the light's normal moves f64's colour by about
+/// `L · δ/h`; f32 is 4.7e-5 off (4.3 times the bound without `P`), fixed point 4% (3.3
+/// times), from its grid alone: `x` and `c` held to 2^-20 move the plane by up to 1.7e-6, 2%
+/// of the height. With `P` both are within. The second, the same quad seen face on from 1:
+/// there `P` is the light's fall-off over `δ`, `2 δ/d` of it, under a tenth of the plain
+/// bound (7% of f32's, 1.6% of fixed point's).
+#[test]
+fn the_conditioning_term_is_what_a_point_nearly_in_a_quads_plane_needs_and_little_elsewhere() {
+    use lightcore_host_tests::domain::ShadeCase;
+    use lightcore_host_tests::measure::contract_shares;
+    use lightcore_host_tests::params::{LightParams, MaterialParams, SpecularParams};
+    use lightcore_host_tests::reference::position_conditioning;
+    let quad = LightParams::Quad {
+        center: [631.65186, 0.014674187, 618.07684],
+        u: [-0.0014705658, -0.0009212494, 3.71933e-5],
+        v: [0.0005712509, -0.0010795593, -0.0041484833],
+        color: [8.69078, 0.0, 0.010325432],
+        g: 0.046203613,
+    };
+    let material = MaterialParams {
+        diffuse: Some([822.6412; 3]),
+        specular: SpecularParams::None,
+        emission: [0.0; 3],
+        ambient: [0.0; 3],
+    };
+    let case = |position, normal| ShadeCase {
+        lights: vec![quad],
+        ambient_light: [0.0; 3],
+        hemisphere: None,
+        material,
+        position,
+        normal,
+        view: [0.24606514, -0.6182451, -0.7464752],
+    };
+    let edge_on = case(
+        [631.60236, -9.536743e-7, 618.1254],
+        [0.5354328, -0.233181, -0.8117504],
+    );
+    for (backend, (with_p, without_p, got, want)) in [
+        ("f32", contract_shares::<f32>(&edge_on)),
+        ("fixed point", contract_shares::<lightcore::Fx>(&edge_on)),
+    ] {
+        assert!(
+            with_p <= 1.0 && without_p > 2.0,
+            "{backend}: {got:?} for {want:?}: {with_p:.3} of the bound with P, {without_p:.3} without"
+        );
+    }
+    // Face on from 1: the point on the light's axis in front of it (`u × v` is the way it
+    // faces), the normal toward it.
+    let (u, v) = (
+        [-0.0014705658f64, -0.0009212494, 3.71933e-5],
+        [0.0005712509f64, -0.0010795593, -0.0041484833],
+    );
+    let f = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    let l = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+    let axis = [f[0] / l, f[1] / l, f[2] / l];
+    let c = [631.65186f64, 0.014674187, 618.07684];
+    let x = [0, 1, 2].map(|i| (c[i] + axis[i]) as f32);
+    let n = axis.map(|a| -a as f32);
+    let face_on = case(x, n);
+    let want = lightcore_host_tests::reference::shade(
+        &face_on.lights,
+        [0.0f32; 3],
+        &material,
+        lightcore_host_tests::reference::wide(x),
+        lightcore_host_tests::reference::wide(n),
+        lightcore_host_tests::reference::wide(face_on.view),
+    );
+    let light = want.iter().fold(0.0f64, |a, &b| a.max(b));
+    assert!(light > 1e-3, "{want:?}");
+    // The plain bounds: 1e-5 and 2^-9 of the light (above 1).
+    for (unit, offset, plain) in [
+        (2f64.powi(-24), 0.0, 1e-5 * light),
+        (2f64.powi(-20), 3f64.sqrt(), light / 512.0),
+    ] {
+        let p = position_conditioning(
+            &face_on.lights,
+            &material,
+            x,
+            (n, face_on.view),
+            (unit, offset),
+        );
+        assert!(p < 0.1 * plain, "P = {p:e} for a light of {light}");
+    }
+}

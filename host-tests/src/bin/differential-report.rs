@@ -8,11 +8,13 @@
 //! the share, the colours and the case), for classifying what is left. The draws are proptest's
 //! deterministic ones, so a run repeats case for case; `--seed N` (a whole number) draws
 //! others, repeatably too (proptest's `RngSeed::Fixed(N)`).
+//! It also counts the cases within the contract only with the area lights' conditioning
+//! term `P` (`reference::position_conditioning`), per backend and light model.
 
 use lightcore::Fx;
 use lightcore_host_tests::accepted::{shade_case, shade_case_with_area_lights};
 use lightcore_host_tests::domain::ShadeCase;
-use lightcore_host_tests::measure::contract_share;
+use lightcore_host_tests::measure::contract_shares;
 use lightcore_host_tests::params::{LightParams, SpecularParams};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::{Config, RngAlgorithm, RngSeed, TestRunner};
@@ -67,6 +69,8 @@ fn main() {
     type Row = (usize, usize, f64, Option<(ShadeCase, [f64; 3], [f64; 3])>);
     let mut rows: BTreeMap<(String, &str), Row> = BTreeMap::new();
     let mut outside = 0usize;
+    // Cases within the contract only with the area lights' conditioning term `P`.
+    let mut only_with_p: BTreeMap<String, usize> = BTreeMap::new();
     for number in 0..cases {
         let case = strategy.new_tree(&mut runner).unwrap().current();
         let brdf = match (case.material.diffuse.is_some(), case.material.specular) {
@@ -79,10 +83,13 @@ fn main() {
             [one] => model(one).to_string(),
             many => format!("{} lights", many.len()),
         };
-        for (backend, (u, got, want)) in [
-            ("f32", contract_share::<f32>(&case)),
-            ("fixed", contract_share::<Fx>(&case)),
+        for (backend, (u, without_p, got, want)) in [
+            ("f32", contract_shares::<f32>(&case)),
+            ("fixed", contract_shares::<Fx>(&case)),
         ] {
+            if u <= 1.0 && without_p > 1.0 {
+                *only_with_p.entry(format!("{backend} {key}")).or_insert(0) += 1;
+            }
             let row = rows
                 .entry((format!("{backend} {key}"), brdf))
                 .or_insert((0, 0, 0.0, None));
@@ -117,6 +124,16 @@ fn main() {
     for ((k, brdf), (n, bad, worst, _)) in &rows {
         let within = 100.0 * (n - bad) as f64 / *n as f64;
         println!("| {k} | {brdf} | {n} | {bad} | {within:.3}% | {worst:.3} |");
+    }
+    if !only_with_p.is_empty() {
+        let each: Vec<String> = only_with_p
+            .iter()
+            .map(|(k, n)| format!("{k} {n}"))
+            .collect();
+        println!(
+            "\nwithin only with the area lights' conditioning term P: {}",
+            each.join(", ")
+        );
     }
     for ((k, brdf), (_, bad, worst, case)) in &rows {
         if *bad > 0 {
