@@ -55,6 +55,7 @@ impl Draws {
 fn const_constructors_give_what_the_run_time_ones_give() {
     let mut d = Draws(0x9E37_79B9_7F4A_7C15);
     let (mut accepted, mut refused) = (0, 0);
+    let (mut area_accepted, mut area_refused) = (0usize, 0usize);
     for _ in 0..20_000 {
         let (a, b, c) = (d.triple(), d.triple(), d.triple());
         let (x, y) = (d.number(), d.number());
@@ -131,6 +132,30 @@ fn const_constructors_give_what_the_run_time_ones_give() {
             CosineLight::new_const(a, b, c),
             CosineLight::<Fx>::new(a, b, c)
         );
+        // The sphere and disk lights, where `y` is a radius and `x` a target distance (a
+        // counted pair, so that both sides of their checks are exercised too).
+        let sphere = lightcore::SphereLight::<Fx>::new(a, y.abs(), c, x.abs());
+        assert_eq!(
+            lightcore::SphereLight::new_const(a, y.abs(), c, x.abs()),
+            sphere,
+            "sphere {a:?} {y} {c:?} {x}"
+        );
+        assert_eq!(
+            lightcore::SphereLight::new_const(a, y, c, x),
+            lightcore::SphereLight::<Fx>::new(a, y, c, x)
+        );
+        let disk = lightcore::DiskLight::<Fx>::new(a, b, y.abs(), c, x.abs());
+        assert_eq!(
+            lightcore::DiskLight::new_const(a, b, y.abs(), c, x.abs()),
+            disk,
+            "disk {a:?} {b:?} {y} {c:?} {x}"
+        );
+        assert_eq!(
+            lightcore::DiskLight::new_const(a, b, y, c, x),
+            lightcore::DiskLight::<Fx>::new(a, b, y, c, x)
+        );
+        area_accepted += usize::from(sphere.is_ok()) + usize::from(disk.is_ok());
+        area_refused += usize::from(sphere.is_err()) + usize::from(disk.is_err());
         assert_eq!(Lambert::new_const(a), Lambert::<Fx>::new(a));
         assert_eq!(Blinn::new_const(a, gamma), Blinn::<Fx>::new(a, gamma));
         assert_eq!(Phong::new_const(a, gamma), Phong::<Fx>::new(a, gamma));
@@ -160,6 +185,10 @@ fn const_constructors_give_what_the_run_time_ones_give() {
     assert!(
         accepted > 1000 && refused > 1000,
         "{accepted} accepted, {refused} refused"
+    );
+    assert!(
+        area_accepted > 1000 && area_refused > 1000,
+        "area lights: {area_accepted} accepted, {area_refused} refused"
     );
 }
 

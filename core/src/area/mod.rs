@@ -16,14 +16,30 @@ pub use quad::QuadLight;
 pub use sphere::SphereLight;
 
 use crate::brdf::{Material, Specular};
-use crate::error::{Error, Parameter};
+use crate::error::{Error, Parameter, Reason, err};
 use crate::light::{Decay, Factors};
-use crate::number::input::positive_length;
+use crate::number::Fx;
+use crate::number::input::{attempt, fx_positive, positive_length};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// `R` and `1/R` for a radius, refused as a range is ([`positive_length`]).
 pub(crate) fn radius<S: Scalar>(r: f32) -> Result<(S, S::InvLength), Error> {
     positive_length(r, Parameter::Radius)
+}
+
+/// [`radius`] at compile time, in fixed point, from an `f32` (`new_const`): the same checks
+/// and bits.
+pub(crate) const fn fx_radius(r: f32) -> Result<(Fx, <Fx as Scalar>::InvLength), Error> {
+    let length = attempt!(fx_positive(r, Parameter::Radius));
+    match Fx::inverse_length(length, Fx::ZERO, Fx::ZERO) {
+        Some(inv) => Ok((length, inv)),
+        None => Err(err(Parameter::Radius, Reason::OutOfRange)),
+    }
+}
+
+/// [`target_distance`] at compile time, in fixed point, from an `f32` (`new_const`).
+pub(crate) const fn fx_target_distance(g: f32) -> Result<Fx, Error> {
+    Ok(attempt!(Decay::new_const(2, g)).target_distance())
 }
 
 /// `g`, refused as [`Decay::new`] refuses it.

@@ -91,7 +91,7 @@ impl<S: Scalar> Decay<S> {
     /// ```
     /// assert_eq!(lightcore::Decay::<f32>::new(1, 3.0).unwrap().target_distance(), 3.0);
     /// ```
-    pub fn target_distance(&self) -> S {
+    pub const fn target_distance(&self) -> S {
         self.target_distance
     }
 
