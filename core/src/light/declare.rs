@@ -12,18 +12,18 @@ use crate::number::{Fx, Scalar, Vec3, VectorInput};
 /// ```text
 /// declare_light! {
 ///     /// The struct's doc.
-///     SpotLight<S: Scalar> {                    // or `<S>`: the struct's bound
+///     SpotLight<S: Scalar> {          // or `<S>`: the struct's bound
 ///         position: Vec3 = point(position, Position),
 ///         axis: Vec3 = axis(aim),
 ///         color: Rgb = color(color_l, LightColor),
 ///         cone: Cone = given(cone),
 ///     }
-///     window: window,                  // optional: a range window, `None` when built
+///     window: window,                 // optional: a range window, `None` when built
 ///     new { /// The doc of `new`. }
-///     aimed_at { /// The doc of `aimed_at`. }   // only for a light that starts as above
-///     new_const { /// The example of `new_const`. }
-///     fields "an f32 example": position axis color cone;   // optional: `light_fields!`
-///     illuminate { /// The formula. }  // optional: `LightModel` from the light's `toward`
+///     aimed_at { /// The doc. }       // only for a light that starts as above
+///     new_const { /// Its example. }
+///     fields "an f32 example": position axis color cone;  // optional: `light_fields!`
+///     illuminate { /// The formula. } // optional: `LightModel` from the light's `toward`
 /// }
 /// ```
 ///
