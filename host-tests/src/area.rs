@@ -10,7 +10,8 @@ use crate::params::{LightParams, SpecularParams};
 use crate::reference::{V3, add, dot, length, normalize, scale, sub, wide};
 use std::f64::consts::PI;
 
-fn cross(a: V3, b: V3) -> V3 {
+/// `a × b`.
+pub(crate) fn cross(a: V3, b: V3) -> V3 {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],

@@ -534,13 +534,7 @@ pub fn position_conditioning(
                 LightParams::Sphere { center, .. } => (wide(center), sub(wide(center), x)),
                 LightParams::Disk { center, facing, .. } => (wide(center), wide(facing)),
                 LightParams::Quad { center, u, v, .. } => {
-                    let (u, v) = (wide(u), wide(v));
-                    let f = [
-                        u[1] * v[2] - u[2] * v[1],
-                        u[2] * v[0] - u[0] * v[2],
-                        u[0] * v[1] - u[1] * v[0],
-                    ];
-                    (wide(center), f)
+                    (wide(center), crate::area::cross(wide(u), wide(v)))
                 }
                 _ => return None,
             };

@@ -158,11 +158,8 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
             return bits < 0;
         }
         // The exact products (below 2^52 in bits: a coordinate below 2^31 times a unit
-        // component at most about 2^20), summed in 64 bits.
-        let p = |x: crate::number::Fx, y: crate::number::Fx| {
-            crate::number::fixed_point::wide::mul_i32(x.to_bits(), y.to_bits())
-        };
-        p(a.x, b.x) + p(a.y, b.y) + p(a.z, b.z) < 0
+        // component at most about 2^20).
+        exact_dot(a, b) < 0
     }
 
     #[cfg(feature = "area-lights")]
@@ -170,16 +167,27 @@ impl crate::number::scalar::sealed::Sealed for crate::number::Fx {
         a: crate::number::Vec3<crate::number::Fx>,
         b: crate::number::Vec3<crate::number::Fx>,
     ) -> crate::number::Fx {
-        use crate::number::fixed_point::wide;
-        // Three products below 2^62 in magnitude each (operands below 2^31 bits), summed
-        // saturating: a sum past i64 is past 2^62, far beyond the range either way.
-        let p =
-            |x: crate::number::Fx, y: crate::number::Fx| wide::mul_i32(x.to_bits(), y.to_bits());
-        let sum = p(a.x, b.x)
-            .saturating_add(p(a.y, b.y))
-            .saturating_add(p(a.z, b.z));
-        crate::number::Fx::from_bits(wide::round_shift(sum, 20))
+        crate::number::Fx::from_bits(crate::number::fixed_point::wide::round_shift(
+            exact_dot(a, b),
+            20,
+        ))
     }
+}
+
+/// `a . b` in bits times 2^20, exact but where it saturates: three products below 2^62 in
+/// magnitude each (operands below 2^31 bits), summed saturating, so that a sum past i64 is
+/// past 2^62, far beyond the range, and keeps its sign (`exactly_negative`, `dot_rounded`).
+#[cfg(feature = "area-lights")]
+fn exact_dot(
+    a: crate::number::Vec3<crate::number::Fx>,
+    b: crate::number::Vec3<crate::number::Fx>,
+) -> i64 {
+    let p = |x: crate::number::Fx, y: crate::number::Fx| {
+        crate::number::fixed_point::wide::mul_i32(x.to_bits(), y.to_bits())
+    };
+    p(a.x, b.x)
+        .saturating_add(p(a.y, b.y))
+        .saturating_add(p(a.z, b.z))
 }
 
 // `inline` hints on the small arithmetic only (+, −, ×, negation, clamps, bit conversions),
