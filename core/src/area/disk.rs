@@ -2,15 +2,11 @@
 //! facing one way; an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, divide, doubled_while_short, fx_radius, fx_target_distance,
-    halve_while_reaching, halved_if_far, highlight, horizon_cosine, positive, radius,
-    sqrt_and_inverse, target_distance,
+    Seen, area_constructors, direction_of_offset, divide, doubled_while_short,
+    halve_while_reaching, halved_if_far, highlight, horizon_cosine, positive, sqrt_and_inverse,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
-use crate::error::{Error, Parameter};
 use crate::light::{Factors, Illumination, LightModel};
-use crate::number::Fx;
-use crate::number::input::{attempt, color, direction, fx_color, fx_direction, fx_point, point};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A disk light: a one-sided disk of radius `R` around `c`, facing `f` (it emits toward the
@@ -62,68 +58,33 @@ pub struct DiskLight<S: Scalar> {
     target_distance: S,
 }
 
-impl<S: Scalar> DiskLight<S> {
-    /// A disk light around `center` facing `facing` (any length), of radius `R`, colour `l`
-    /// and target distance `g`.
-    ///
-    /// Refused: as [`SphereLight::new`](crate::SphereLight::new), and a `facing` of zero
-    /// length or not finite.
-    ///
-    /// ```
-    /// use lightcore::{DiskLight, Parameter};
-    /// let e = DiskLight::<f32>::new([0.0; 3], [0.0; 3], 1.0, [1.0; 3], 1.0).unwrap_err();
-    /// assert_eq!(e.parameter, Parameter::Facing);
-    /// ```
-    pub fn new(
-        center: [f32; 3],
-        facing: [f32; 3],
-        radius_r: f32,
-        color_l: [f32; 3],
-        target_distance_g: f32,
-    ) -> Result<Self, Error> {
-        let center = point(center, Parameter::Position)?;
-        let facing = direction(facing, Parameter::Facing)?;
-        let (radius, inv_radius) = radius(radius_r)?;
-        Ok(DiskLight {
-            center,
-            facing,
-            radius,
-            inv_radius,
-            color: color(color_l, Parameter::LightColor)?,
-            target_distance: target_distance(target_distance_g)?,
-        })
+area_constructors! {
+    DiskLight {
+        center = point(center, Position);
+        facing = direction(facing, Facing);
+        radius, inv_radius = radius(radius_r);
+        color = color(color_l, LightColor);
+        target_distance = target_distance(target_distance_g);
     }
-}
-
-impl DiskLight<Fx> {
-    /// [`DiskLight::new`] as a `const fn`, in fixed point: in a `const` or `static` it runs at
-    /// compile time, so no float is linked for it, and [`unwrap_const!`](crate::unwrap_const)
-    /// makes a refused parameter a compile error. The same checks and the same bits as
-    /// [`DiskLight::new`].
-    ///
-    /// ```
-    /// use lightcore::{unwrap_const, DiskLight, Fx};
-    /// const PANEL: DiskLight<Fx> = unwrap_const!(DiskLight::new_const([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], 0.4, [2.0; 3], 1.5));
-    /// assert_eq!(PANEL, DiskLight::new([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], 0.4, [2.0; 3], 1.5).unwrap());
-    /// ```
-    pub const fn new_const(
-        center: [f32; 3],
-        facing: [f32; 3],
-        radius_r: f32,
-        color_l: [f32; 3],
-        target_distance_g: f32,
-    ) -> Result<Self, Error> {
-        let center = attempt!(fx_point(center, Parameter::Position));
-        let facing = attempt!(fx_direction(facing, Parameter::Facing));
-        let (radius, inv_radius) = attempt!(fx_radius(radius_r));
-        Ok(DiskLight {
-            center,
-            facing,
-            radius,
-            inv_radius,
-            color: attempt!(fx_color(color_l, Parameter::LightColor)),
-            target_distance: attempt!(fx_target_distance(target_distance_g)),
-        })
+    new {
+        /// A disk light around `center` facing `facing` (any length), of radius `R`, colour `l`
+        /// and target distance `g`.
+        ///
+        /// Refused: as [`SphereLight::new`](crate::SphereLight::new), and a `facing` of zero
+        /// length or not finite.
+        ///
+        /// ```
+        /// use lightcore::{DiskLight, Parameter};
+        /// let e = DiskLight::<f32>::new([0.0; 3], [0.0; 3], 1.0, [1.0; 3], 1.0).unwrap_err();
+        /// assert_eq!(e.parameter, Parameter::Facing);
+        /// ```
+    }
+    new_const {
+        /// ```
+        /// use lightcore::{unwrap_const, DiskLight, Fx};
+        /// const PANEL: DiskLight<Fx> = unwrap_const!(DiskLight::new_const([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], 0.4, [2.0; 3], 1.5));
+        /// assert_eq!(PANEL, DiskLight::new([0.0, 3.0, 0.0], [0.0, -1.0, 0.0], 0.4, [2.0; 3], 1.5).unwrap());
+        /// ```
     }
 }
 

@@ -47,6 +47,82 @@ pub(crate) fn target_distance<S: Scalar>(g: f32) -> Result<S, Error> {
     Ok(Decay::<S>::inverse_squared(g)?.target_distance())
 }
 
+/// `new` and `new_const` of a round area light (sphere, disk) from one list of its
+/// parameters, in the order they are taken and checked (the first refused is the one
+/// reported), each with the fields its check gives:
+///
+/// ```text
+/// area_constructors! {
+///     DiskLight {
+///         center = point(center, Position);
+///         facing = direction(facing, Facing);
+///         radius, inv_radius = radius(radius_r);
+///         color = color(color_l, LightColor);
+///         target_distance = target_distance(target_distance_g);
+///     }
+///     new { /// The doc of `new`. }
+///     new_const { /// Its example. }
+/// }
+/// ```
+///
+/// `new` runs each check in `S`, `new_const` its `fx_` twin in fixed point at compile time:
+/// the same checks and the same bits.
+macro_rules! area_constructors {
+    (
+        $model:ident {
+            $($($field:ident),+ = $check:ident($arg:ident $(, $param:ident)?);)*
+        }
+        new { $(#[$new_doc:meta])* }
+        new_const { $(#[$const_doc:meta])* }
+    ) => {
+        impl<S: Scalar> $model<S> {
+            $(#[$new_doc])*
+            pub fn new(
+                $($arg: crate::area::area_constructors!(@input $check),)*
+            ) -> Result<Self, crate::error::Error> {
+                $(let crate::area::area_constructors!(@fields $($field),+) =
+                    crate::area::area_constructors!(@checked $check $arg $(, $param)?)?;)*
+                Ok($model { $($($field,)+)* })
+            }
+        }
+
+        impl $model<crate::number::Fx> {
+            #[doc = concat!("[`", stringify!($model), "::new`] as a `const fn`, in fixed point: in a `const` or `static` it runs at compile time, so no float is linked for it, and [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The same checks and the same bits as [`", stringify!($model), "::new`].")]
+            ///
+            $(#[$const_doc])*
+            pub const fn new_const(
+                $($arg: crate::area::area_constructors!(@input $check),)*
+            ) -> Result<Self, crate::error::Error> {
+                $(let crate::area::area_constructors!(@fields $($field),+) = crate::number::input::attempt!(
+                    crate::area::area_constructors!(@const_checked $check $arg $(, $param)?));)*
+                Ok($model { $($($field,)+)* })
+            }
+        }
+    };
+    (@input point) => { [f32; 3] };
+    (@input direction) => { [f32; 3] };
+    (@input color) => { [f32; 3] };
+    (@input $check:ident) => { f32 };
+    (@fields $field:ident) => { $field };
+    (@fields $($field:ident),+) => { ($($field),+) };
+    (@checked $check:ident $arg:ident, $param:ident) => {
+        crate::number::input::$check($arg, crate::error::Parameter::$param)
+    };
+    (@checked $check:ident $arg:ident) => { crate::area::$check($arg) };
+    (@const_checked point $arg:ident, $param:ident) => {
+        crate::number::input::fx_point($arg, crate::error::Parameter::$param)
+    };
+    (@const_checked direction $arg:ident, $param:ident) => {
+        crate::number::input::fx_direction($arg, crate::error::Parameter::$param)
+    };
+    (@const_checked color $arg:ident, $param:ident) => {
+        crate::number::input::fx_color($arg, crate::error::Parameter::$param)
+    };
+    (@const_checked radius $arg:ident) => { crate::area::fx_radius($arg) };
+    (@const_checked target_distance $arg:ident) => { crate::area::fx_target_distance($arg) };
+}
+pub(crate) use area_constructors;
+
 /// [`LightModel`](crate::LightModel) for an area light, declared once: `illuminate` from the model's
 /// `representative(x)` (the direction `lx` it is seen in as a point light and its strength,
 /// `L = l · strength · 2^pow2`, `None` where it gives nothing), `reflected` from its factors.

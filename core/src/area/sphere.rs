@@ -1,14 +1,10 @@
 //! The sphere light model: a bulb or a glowing ball of radius `R` around `c`, an area light.
 
 use crate::area::{
-    Seen, direction_of_offset, fx_radius, fx_target_distance, halved_if_far, highlight,
-    horizon_cosine, radius, target_distance,
+    Seen, area_constructors, direction_of_offset, halved_if_far, highlight, horizon_cosine,
 };
 use crate::brdf::{Material, Phong, Specular, SurfacePoint};
-use crate::error::{Error, Parameter};
 use crate::light::{Factors, Illumination, LightModel};
-use crate::number::Fx;
-use crate::number::input::{attempt, color, fx_color, fx_point, point};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// A sphere light: a ball of radius `R` around `c` that glows with the uniform radiance
@@ -60,61 +56,31 @@ pub struct SphereLight<S: Scalar> {
     target_distance: S,
 }
 
-impl<S: Scalar> SphereLight<S> {
-    /// A sphere light around `center` of radius `R`, colour `l` and target distance `g`.
-    ///
-    /// Refused: a coordinate or colour component not finite (or too large for the backend),
-    /// a negative colour, `R` or `g` not positive, or beyond the backend's distances.
-    ///
-    /// ```
-    /// use lightcore::{Parameter, Reason, SphereLight};
-    /// let e = SphereLight::<f32>::new([0.0; 3], 0.0, [1.0; 3], 1.0).unwrap_err();
-    /// assert_eq!((e.parameter, e.reason), (Parameter::Radius, Reason::NotPositive));
-    /// ```
-    pub fn new(
-        center: [f32; 3],
-        radius_r: f32,
-        color_l: [f32; 3],
-        target_distance_g: f32,
-    ) -> Result<Self, Error> {
-        let center = point(center, Parameter::Position)?;
-        let (radius, inv_radius) = radius(radius_r)?;
-        Ok(SphereLight {
-            center,
-            radius,
-            inv_radius,
-            color: color(color_l, Parameter::LightColor)?,
-            target_distance: target_distance(target_distance_g)?,
-        })
+area_constructors! {
+    SphereLight {
+        center = point(center, Position);
+        radius, inv_radius = radius(radius_r);
+        color = color(color_l, LightColor);
+        target_distance = target_distance(target_distance_g);
     }
-}
-
-impl SphereLight<Fx> {
-    /// [`SphereLight::new`] as a `const fn`, in fixed point: in a `const` or `static` it runs
-    /// at compile time, so no float is linked for it, and [`unwrap_const!`](crate::unwrap_const)
-    /// makes a refused parameter a compile error. The same checks and the same bits as
-    /// [`SphereLight::new`].
-    ///
-    /// ```
-    /// use lightcore::{unwrap_const, Fx, SphereLight};
-    /// const BULB: SphereLight<Fx> = unwrap_const!(SphereLight::new_const([0.0, 4.0, 0.0], 0.5, [1.0; 3], 2.0));
-    /// assert_eq!(BULB, SphereLight::new([0.0, 4.0, 0.0], 0.5, [1.0; 3], 2.0).unwrap());
-    /// ```
-    pub const fn new_const(
-        center: [f32; 3],
-        radius_r: f32,
-        color_l: [f32; 3],
-        target_distance_g: f32,
-    ) -> Result<Self, Error> {
-        let center = attempt!(fx_point(center, Parameter::Position));
-        let (radius, inv_radius) = attempt!(fx_radius(radius_r));
-        Ok(SphereLight {
-            center,
-            radius,
-            inv_radius,
-            color: attempt!(fx_color(color_l, Parameter::LightColor)),
-            target_distance: attempt!(fx_target_distance(target_distance_g)),
-        })
+    new {
+        /// A sphere light around `center` of radius `R`, colour `l` and target distance `g`.
+        ///
+        /// Refused: a coordinate or colour component not finite (or too large for the backend),
+        /// a negative colour, `R` or `g` not positive, or beyond the backend's distances.
+        ///
+        /// ```
+        /// use lightcore::{Parameter, Reason, SphereLight};
+        /// let e = SphereLight::<f32>::new([0.0; 3], 0.0, [1.0; 3], 1.0).unwrap_err();
+        /// assert_eq!((e.parameter, e.reason), (Parameter::Radius, Reason::NotPositive));
+        /// ```
+    }
+    new_const {
+        /// ```
+        /// use lightcore::{unwrap_const, Fx, SphereLight};
+        /// const BULB: SphereLight<Fx> = unwrap_const!(SphereLight::new_const([0.0, 4.0, 0.0], 0.5, [1.0; 3], 2.0));
+        /// assert_eq!(BULB, SphereLight::new([0.0, 4.0, 0.0], 0.5, [1.0; 3], 2.0).unwrap());
+        /// ```
     }
 }
 
