@@ -16,10 +16,10 @@ pub use quad::QuadLight;
 pub use sphere::SphereLight;
 
 use crate::brdf::{Material, Specular};
-use crate::error::{Error, Parameter, Reason, err};
+use crate::error::{Error, Parameter};
 use crate::light::{Decay, Factors};
 use crate::number::Fx;
-use crate::number::input::{attempt, fx_positive, positive_length};
+use crate::number::input::{attempt, fx_positive_length, positive_length};
 use crate::number::{Rgb, Scalar, Vec3};
 
 /// `R` and `1/R` for a radius, refused as a range is ([`positive_length`]).
@@ -30,11 +30,7 @@ pub(crate) fn radius<S: Scalar>(r: f32) -> Result<(S, S::InvLength), Error> {
 /// [`radius`] at compile time, in fixed point, from an `f32` (`new_const`): the same checks
 /// and bits.
 pub(crate) const fn fx_radius(r: f32) -> Result<(Fx, <Fx as Scalar>::InvLength), Error> {
-    let length = attempt!(fx_positive(r, Parameter::Radius));
-    match Fx::inverse_length(length, Fx::ZERO, Fx::ZERO) {
-        Some(inv) => Ok((length, inv)),
-        None => Err(err(Parameter::Radius, Reason::OutOfRange)),
-    }
+    fx_positive_length(r, Parameter::Radius)
 }
 
 /// [`target_distance`] at compile time, in fixed point, from an `f32` (`new_const`).

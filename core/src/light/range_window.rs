@@ -1,11 +1,10 @@
 //! [`RangeWindow`]: a point or spot light's optional range `r`, beyond which it gives nothing.
 
 use crate::error::{Error, Parameter};
-use crate::error::{Reason, err};
 use crate::number::Fx;
 use crate::number::input::NumberInput;
 use crate::number::input::positive_length;
-use crate::number::input::{attempt, fx_positive};
+use crate::number::input::{attempt, fx_positive_length};
 use crate::number::{Scalar, Vec3};
 
 /// A smooth range window: `w = (clamp(1 − (|p − x| / r)^4))^2` ([`RangeWindow::new`], the
@@ -150,15 +149,12 @@ impl RangeWindow<Fx> {
     /// [`unwrap_const!`](crate::unwrap_const) makes a refused parameter a compile error. The
     /// same checks and the same bits as [`RangeWindow::new`].
     pub const fn new_const(r: f32) -> Result<Self, Error> {
-        let range = attempt!(fx_positive(r, Parameter::Range));
-        match Fx::inverse_length(range, Fx::from_bits(0), Fx::from_bits(0)) {
-            Some(inv_range) => Ok(RangeWindow {
-                range,
-                inv_range,
-                squared: true,
-            }),
-            None => Err(err(Parameter::Range, Reason::OutOfRange)),
-        }
+        let (range, inv_range) = attempt!(fx_positive_length(r, Parameter::Range));
+        Ok(RangeWindow {
+            range,
+            inv_range,
+            squared: true,
+        })
     }
 }
 

@@ -447,6 +447,18 @@ pub(crate) const fn fx_positive(v: f32, parameter: Parameter) -> Result<Fx, Erro
     }
 }
 
+/// [`positive_length`] of `f32` into fixed point: the same checks and bits.
+pub(crate) const fn fx_positive_length(
+    v: f32,
+    parameter: Parameter,
+) -> Result<(Fx, <Fx as Scalar>::InvLength), Error> {
+    let length = attempt!(fx_positive(v, parameter));
+    match Fx::inverse_length(length, Fx::ZERO, Fx::ZERO) {
+        Some(inv) => Ok((length, inv)),
+        None => Err(err(parameter, Reason::OutOfRange)),
+    }
+}
+
 /// [`NumberInput::cosine`] of `f32` into fixed point.
 pub(crate) const fn fx_cosine(v: f32, parameter: Parameter) -> Result<Fx, Error> {
     match checked_cosine(v, parameter) {
